@@ -1,0 +1,22 @@
+/* cont_status.c -- text for cont_ status codes. */
+#include "cont/cont_status.h"
+
+const char *cont_strerror(int status) {
+  switch (status) {
+  case CONT_SUCCESS: return "success";
+  case CONT_EINVAL: return "invalid argument";
+  case CONT_ENOMEM: return "out of memory";
+  case CONT_EMAXITER: return "no convergence within the iteration limit";
+  case CONT_ESTEP: return "step size below its minimum";
+  case CONT_ESING: return "singular matrix";
+  case CONT_ECALLBACK: return "callback reported a fatal failure";
+  case CONT_ERECOVER: return "callback reported a recoverable failure";
+  case CONT_ELAPACK: return "LAPACK error";
+  case CONT_EARPACK: return "ARPACK error or no convergence";
+  case CONT_ESPARSE: return "sparse factorisation failed";
+  case CONT_EIO: return "output error";
+  case CONT_EDONE: return "stop condition reached";
+  case CONT_EFAILED: return "numerical failure";
+  default: return "unknown status";
+  }
+}

@@ -1,0 +1,19 @@
+/* status.c -- text for vf_ status codes. */
+#include "vesflow/status.h"
+
+const char *vf_strerror(int status) {
+  switch (status) {
+  case VF_SUCCESS: return "success";
+  case VF_EINVAL: return "invalid argument";
+  case VF_ENOMEM: return "out of memory";
+  case VF_EMAXITER: return "no convergence within the iteration limit";
+  case VF_ESTEP: return "step size below its minimum";
+  case VF_ESING: return "singular matrix";
+  case VF_EDOM: return "point outside the model domain";
+  case VF_EIO: return "input/output error";
+  case VF_ECALLBACK: return "callback reported a fatal failure";
+  case VF_EUNDECIDED: return "classification undecided within its cap";
+  case VF_EFAILED: return "numerical failure";
+  default: return "unknown status";
+  }
+}

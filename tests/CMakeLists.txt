@@ -1,0 +1,28 @@
+# One deterministic program per module. tests/cont/ programs link the engine only
+# (layering check: they cannot see vesflow headers); tests/vf/ link the model.
+# A file named *_slow.c is labelled "slow" (run alone: ctest -L slow).
+function(vf_register_tests dir lib)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/test_*.c)
+  foreach(src ${srcs})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    target_link_libraries(${name} PRIVATE ${lib})
+    add_test(NAME ${dir}/${name} COMMAND ${name})
+    set_tests_properties(${dir}/${name} PROPERTIES TIMEOUT 600
+                         ENVIRONMENT "VESFLOW_BIN=${CMAKE_BINARY_DIR}/vesflow")
+    if(name MATCHES "_slow$")
+      set_tests_properties(${dir}/${name} PROPERTIES LABELS slow)
+    endif()
+  endforeach()
+endfunction()
+vf_register_tests(cont cont)
+vf_register_tests(vf vesflow_lib)
+
+# Command-line checks (bad input, exit codes) are shell scripts run against the binary.
+file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_*.sh)
+foreach(t ${cli_tests})
+  get_filename_component(name ${t} NAME_WE)
+  add_test(NAME cli/${name} COMMAND bash ${t} ${CMAKE_BINARY_DIR}/vesflow)
+  set_tests_properties(cli/${name} PROPERTIES TIMEOUT 600)
+endforeach()
