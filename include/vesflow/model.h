@@ -1,0 +1,114 @@
+/* vesflow/model.h -- the two-variable vesicle model (model.md section 5).
+ *
+ * CONTRACT HEADER: written before the implementation so that the integrator,
+ * the CLI and the continuation adapter can be built against it in parallel.
+ * The implementer may add functions; changing these signatures needs every
+ * caller changed in the same commit.
+ *
+ * State.  Internally the model lives in the regular coordinate
+ *     y = (s, theta),   s = sqrt(alpha_max - alpha_D)      (model.md section 2)
+ * s = 0 is the maximal extension alpha_D = alpha_max (where dF/dalpha_D
+ * diverges but every right-hand side in s is smooth), s = s_max =
+ * sqrt(alpha_max) is the oblate end alpha_D = 0 (where B ~ 1/alpha_D and the
+ * reset rule applies).  Every public output reports alpha_D and theta; s is
+ * what integrators and Newton iterate on.
+ *
+ * Time is reduced, t / tau with tau = eta0 R_S^3 / kappa; energies in kappa.
+ *
+ * Ownership.  A vf_shape_table (shape_table.h) is built once per V* and
+ * shared read-only by any number of models (and threads).  A vf_model borrows
+ * its table (the table must outlive it) and holds the parameters; evaluating
+ * it allocates nothing and touches no global state. */
+#ifndef VESFLOW_MODEL_H
+#define VESFLOW_MODEL_H
+
+#include "vesflow/shape_table.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The two readings of the membrane dissipation in f3 (model.md section 4). */
+typedef enum {
+  VF_F3_DEVIATORIC = 0, /* phi = 2[2 - 2(n1^2+n2^2) + 2 n1^2 n2^2], default */
+  VF_F3_FULL = 1        /* phi = 2[2 - 2(n1^2+n2^2) + 4 n1^2 n2^2] */
+} vf_f3_reading;
+
+/* Physical parameters, all reduced (model.md section 1). */
+typedef struct {
+  double vstar;       /* reduced volume V*, in (0, 1); must equal the table's */
+  double eta_in;      /* eta_in* = eta_in / eta0, >= 0 */
+  double eta_mb;      /* eta_mb* = eta_mb / (eta0 R_S), >= 0 */
+  double shear;       /* gamma_dot* = gamma_dot tau, >= 0 */
+  double kT;          /* k_B T / kappa, >= 0 (used by the stochastic integrator only) */
+  vf_f3_reading f3;   /* f3 convention */
+} vf_params;
+
+/* Identifiers of the free parameters (continuation, parameter derivatives). */
+typedef enum {
+  VF_PAR_SHEAR = 0,
+  VF_PAR_ETA_IN = 1,
+  VF_PAR_ETA_MB = 2
+} vf_param_id;
+
+/* V* = 0.78, eta_in* = 1, eta_mb* = 0, gamma_dot* = 1, kT = 0, deviatoric. */
+void vf_params_default(vf_params *p);
+
+/* VF_SUCCESS or VF_EINVAL; on VF_EINVAL, msg (if non-NULL) receives a
+ * one-line reason naming the parameter and its allowed range. */
+int vf_params_check(const vf_params *p, char *msg, size_t msglen);
+
+typedef struct vf_model vf_model;
+
+/* Allocate a model on a shared table; p->vstar must match the table's V*.
+ * Returns NULL (and *status = VF_EINVAL / VF_ENOMEM) on failure. */
+vf_model *vf_model_alloc(const vf_shape_table *table, const vf_params *p,
+                         int *status);
+void vf_model_free(vf_model *m);
+
+/* Change eta_in, eta_mb, shear, kT, f3 (V* must stay that of the table). */
+int vf_model_set_params(vf_model *m, const vf_params *p);
+/* Set one free parameter (fast path for continuation and sweeps). */
+int vf_model_set_param(vf_model *m, vf_param_id which, double value);
+const vf_params *vf_model_params(const vf_model *m);
+const vf_shape_table *vf_model_table(const vf_model *m);
+
+/* Geometry of the coordinate: alpha_max and s_max = sqrt(alpha_max). */
+double vf_model_alpha_max(const vf_model *m);
+double vf_model_s_max(const vf_model *m);
+double vf_model_alpha_of_s(const vf_model *m, double s);   /* alpha_max - s^2 */
+double vf_model_s_of_alpha(const vf_model *m, double alpha);
+
+/* Vector field in y = (s, theta): dydt = dy/dt (model.md section 5, eq. for
+ * d alpha_D/dt and d theta/dt transformed by ds = -d alpha / (2 s)).
+ * Defined and smooth for s in [0, s_max); returns VF_EDOM for s outside
+ * [-s_max, s_max) or non-finite input (dydt then untouched). */
+int vf_model_rhs(const vf_model *m, const double y[2], double dydt[2]);
+
+/* Jacobian in y, row-major: J[2*i + j] = d(dy_i/dt)/dy_j.  Same domain. */
+int vf_model_jac(const vf_model *m, const double y[2], double J[4]);
+
+/* d(dy/dt)/d(parameter) at fixed y. */
+int vf_model_dparam(const vf_model *m, const double y[2], vf_param_id which,
+                    double dfdp[2]);
+
+/* Vector field in the physical coordinates (alpha_D, theta), for output and
+ * cross-checks: d alpha_D/dt and d theta/dt (finite for alpha_D in
+ * (0, alpha_max]; at alpha_max d alpha/dt = 0 by the P factor). */
+int vf_model_rhs_alpha(const vf_model *m, double alpha, double theta,
+                       double *dalpha_dt, double *dtheta_dt);
+
+/* Keller-Skalak B at shape alpha_D (model.md section 4) for the model's
+ * viscosities and f3 reading. */
+double vf_model_B(const vf_model *m, double alpha);
+
+/* Noise intensities of model.md section 5 at state y (reduced units):
+ * the Stratonovich SDE is dy = f dt + G dW with diagonal G = (g_s, g_theta);
+ * g_s is the alpha noise amplitude sqrt(2 kT A0 P / V*) mapped through
+ * ds = -d alpha / (2 s) (finite at s = 0), g_theta = sqrt(kT / (4 pi)). */
+int vf_model_noise(const vf_model *m, const double y[2], double g[2]);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
