@@ -32,11 +32,21 @@ typedef struct {
 cont_csc *cont_csc_alloc(int n, int nnz);
 void cont_csc_free(cont_csc *A);
 
-/* Build from triplets (duplicates are summed). Returns NULL on bad input. */
+/* Build from triplets (duplicates are summed). Returns NULL on bad input.
+ * (n < 1, ntrip < 0, an index outside [0, n), NULL arrays with ntrip > 0).
+ * The result has nnz = colptr[n] = number of distinct (row, col) pairs;
+ * explicit zeros, and duplicates summing to zero, stay in the pattern, so
+ * the pattern depends only on the index lists.  The inputs are copied. */
 cont_csc *cont_csc_from_triplets(int n, int ntrip, const int *row,
                                  const int *col, const double *val);
 
-/* y = A x. */
+/* CONT_SUCCESS if A is a valid square CSC matrix (n >= 1, colptr[0] = 0,
+ * colptr nondecreasing with colptr[n] <= nnz, row indices in [0, n) and
+ * strictly increasing within each column), CONT_EINVAL otherwise.
+ * O(n + nnz); the LU calls it whenever it sees a new pattern. */
+int cont_csc_check(const cont_csc *A);
+
+/* y = A x (x and y must not overlap). */
 void cont_csc_matvec(const cont_csc *A, const double *x, double *y);
 
 /* Dense column-major copy (n*n doubles) for cross-checks on small n. */
@@ -52,27 +62,69 @@ int cont_csc_border(const cont_csc *A, int k, const double *B,
 /* ---- sparse LU (UMFPACK) ------------------------------------------------ */
 typedef struct cont_splu cont_splu;
 
+/* Tuning of the LU; cont_splu_params_default() documents the defaults. */
+typedef struct {
+  double rcond_min;  /* factors whose UMFPACK estimate Info[UMFPACK_RCOND] =
+                        min|U_ii| / max|U_ii| (after UMFPACK's row scaling)
+                        falls below this are refused as singular; default
+                        1e-14 (about 50 machine epsilons) */
+  int refine_steps;  /* iterative-refinement steps per solve (UMFPACK's
+                        Control[UMFPACK_IRSTEP]); default 2, 0 = none */
+} cont_splu_params;
+
+void cont_splu_params_default(cont_splu_params *p);
+
+/* cont_splu_alloc() uses the defaults; _alloc_params copies *p (NULL =
+ * defaults) and returns NULL for a negative rcond_min or refine_steps. */
 cont_splu *cont_splu_alloc(void);
+cont_splu *cont_splu_alloc_params(const cont_splu_params *p);
 void cont_splu_free(cont_splu *lu);
 /* Factor A (symbolic analysis redone only if the pattern changed).
  * Returns CONT_ESING for a numerically singular matrix. */
 int cont_splu_factor(cont_splu *lu, const cont_csc *A);
 /* Solve A x = b (trans = 0) or A^T x = b (trans = 1) with the last factors. */
 int cont_splu_solve(cont_splu *lu, int trans, const double *b, double *x);
+/* Details of the two calls above:
+ * - factor copies A's pattern and values, so A may be changed or freed
+ *   afterwards; allocation happens only when the pattern changes (plus what
+ *   umfpack_di_numeric allocates for its factors).  Status: CONT_EINVAL for an
+ *   invalid matrix (cont_csc_check) or a non-finite entry, CONT_ESING when
+ *   UMFPACK finds a zero pivot or the pivot ratio is below rcond_min,
+ *   CONT_ENOMEM, CONT_ESPARSE for any other UMFPACK failure.
+ * - solve: b and x may be the same array.  CONT_EINVAL without valid factors
+ *   or for a non-finite b, CONT_ESING after a refused factorisation or if the
+ *   solution overflowed. */
+
+/* UMFPACK's pivot-ratio estimate of the last factorisation (0 if none). */
+double cont_splu_rcond(const cont_splu *lu);
+/* det A = mantissa * 10^exponent of the last factorisation (1 <= |mantissa|
+ * < 10, or mantissa = 0 for an exactly singular matrix); also available after
+ * a factor that returned CONT_ESING.  The sign is what branch-point tests on
+ * bordered matrices need.  CONT_EINVAL if nothing was factored. */
+int cont_splu_det(const cont_splu *lu, double *mantissa, double *exponent);
 
 /* ---- sparse eigenvalues (ARPACK dnaupd/dneupd, shift-invert) ------------ */
+/* Thread safety: the cont_ code keeps no global state, but the reference
+ * ARPACK (arpack-ng) keeps SAVEd variables inside dnaupd/dneupd, so two
+ * cont_eigs_shift_invert calls must not run at the same time in one process.
+ * The CSC and LU parts above carry no such restriction. */
 typedef struct {
   int ncv;         /* Lanczos/Arnoldi basis size; 0 = min(n, max(2 nev + 1, 20)) */
   int maxiter;     /* Arnoldi restarts; default 1000 */
   double tol;      /* ARPACK relative tolerance; default 1e-12 */
   unsigned seed;   /* starting vector seed (deterministic); default 1 */
+  int refine_steps; /* iterative refinement per LU solve inside the Arnoldi
+                       loop (cont_splu_params.refine_steps); default 0 */
 } cont_eigs_params;
 
 void cont_eigs_params_default(cont_eigs_params *p);
 
 typedef struct cont_eigs cont_eigs;
 
-/* Workspace for problems of size n asking for nev eigenvalues. */
+/* Workspace for problems of size n asking for nev eigenvalues.  NULL on bad
+ * input: n >= 3 and 1 <= nev <= n - 2 (ARPACK), ncv = 0 or
+ * nev + 2 <= ncv <= n, maxiter >= 1, tol >= 0 (0 = machine precision).
+ * p = NULL means the defaults. */
 cont_eigs *cont_eigs_alloc(int n, int nev, const cont_eigs_params *p);
 void cont_eigs_free(cont_eigs *w);
 
@@ -84,6 +136,15 @@ void cont_eigs_free(cont_eigs *w);
  * still written, the rest set to NAN). */
 int cont_eigs_shift_invert(cont_eigs *w, const cont_csc *A, double sigma,
                            double *re, double *im, int *nconv);
+/* More on the call above: A need not store its diagonal (the shifted copy
+ * A - sigma I is assembled inside w, reallocated only when A's pattern
+ * grows).  The starting vector is drawn from p->seed afresh on each call, so
+ * equal input gives bit-identical output.  If the nev-th value is one half
+ * of a complex pair, its conjugate (also an eigenvalue) is not listed.
+ * Status: CONT_EINVAL (bad arguments, A->n != n, non-finite sigma or entry),
+ * CONT_ESING if A - sigma I is numerically singular (sigma is an eigenvalue:
+ * move it), CONT_EARPACK (ARPACK error or fewer than nev converged),
+ * CONT_ENOMEM / CONT_ESPARSE from the LU. */
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,57 @@
+/* cont/cont_newton.h -- fixed points f(x, p) = 0 at fixed p by damped Newton.
+ *
+ * Each iteration solves J dx = -f (dense LAPACK dgetrf/dgetrs, or the sparse
+ * LU of cont_sparse.h when the problem has jac_sparse) and backtracks
+ * x + lambda dx, lambda = 1, 1/2, 1/4, ..., until the Armijo condition
+ * |f(x + lambda dx)|^2 <= (1 - 2 c lambda) |f(x)|^2 holds (a callback's
+ * recoverable failure at a trial point also halves lambda).
+ *
+ * set / iterate / test like gsl_multiroot_fdfsolver, plus cont_newton_solve.
+ * No allocation after _alloc. */
+#ifndef CONT_NEWTON_H
+#define CONT_NEWTON_H
+
+#include "cont/cont_problem.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+  double tol_res;   /* converged when |f|_inf <= tol_res ... [1e-10] */
+  double tol_step;  /* ... and |dx|_inf <= tol_step (1 + |x|_inf) [1e-10] */
+  int maxit;        /* iteration limit of cont_newton_solve [50] */
+  double min_damp;  /* smallest lambda tried before CONT_EMAXITER [1e-4] */
+  double armijo;    /* sufficient-decrease constant c [1e-4] */
+} cont_newton_params;
+
+void cont_newton_params_default(cont_newton_params *par);
+
+typedef struct cont_newton cont_newton;
+
+/* E is borrowed (must outlive the solver); par copied (NULL = defaults). */
+cont_newton *cont_newton_alloc(cont_eval *E, const cont_newton_params *par);
+void cont_newton_free(cont_newton *s);
+
+/* Start from x0 (n) at parameters p (np, copied). Evaluates f(x0). */
+int cont_newton_set(cont_newton *s, const double *x0, const double *p);
+/* One damped Newton step.  CONT_SUCCESS, CONT_ESING (singular Jacobian),
+ * CONT_EMAXITER (no decrease even at min_damp), or an evaluation status. */
+int cont_newton_iterate(cont_newton *s);
+/* 1 if converged (both tolerances), else 0. */
+int cont_newton_test(const cont_newton *s);
+
+const double *cont_newton_x(const cont_newton *s);   /* current iterate */
+double cont_newton_residual(const cont_newton *s);   /* |f(x)|_inf */
+int cont_newton_iters(const cont_newton *s);
+
+/* Driver: x (n) in = guess, out = solution.  Returns CONT_SUCCESS,
+ * CONT_EMAXITER (no convergence in maxit), CONT_ESING, or an evaluation
+ * status.  iters (may be NULL) receives the iteration count. */
+int cont_newton_solve(cont_eval *E, double *x, const double *p,
+                      const cont_newton_params *par, int *iters);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

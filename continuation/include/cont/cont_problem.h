@@ -1,0 +1,127 @@
+/* cont/cont_problem.h -- the problem an engine user hands to the cont_ engine:
+ * a vector field  x' = f(x, p),  x in R^n,  p in R^np,  given by callbacks,
+ * plus helpers that evaluate f, its Jacobian, parameter derivatives and the
+ * second/third directional derivatives, falling back to finite differences
+ * when a callback is not supplied.
+ *
+ * Callback convention (SUNDIALS): return 0 on success, > 0 for a recoverable
+ * failure (e.g. x outside the domain of f: the continuation shrinks its step
+ * and retries), < 0 for a fatal failure (the engine stops, keeping what it
+ * has computed).  Callbacks must not keep pointers to their arguments.
+ *
+ * Matrices are dense column-major (entry (i,j) at [i + j*n]) unless stated.
+ * Nothing here holds global state; a cont_eval workspace must not be shared
+ * by two threads at once (the problem itself may be, if its callbacks are
+ * thread-safe). */
+#ifndef CONT_PROBLEM_H
+#define CONT_PROBLEM_H
+
+#include "cont/cont_sparse.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* f(x, p) -> f[n]. */
+typedef int (*cont_f_fn)(const double *x, const double *p, double *f,
+                         void *user);
+/* Dense Jacobian J = df/dx, n x n column-major. */
+typedef int (*cont_jac_fn)(const double *x, const double *p, double *J,
+                           void *user);
+/* Derivative df/dp_k (k = 0..np-1) -> fp[n]. */
+typedef int (*cont_fp_fn)(const double *x, const double *p, int k, double *fp,
+                          void *user);
+/* Sparse Jacobian: write J->colptr, J->rowind, J->val.  J has n = problem n
+ * and room for problem.nnz entries.  The pattern must be the same at every
+ * call (only the values change). */
+typedef int (*cont_jac_sparse_fn)(const double *x, const double *p,
+                                  cont_csc *J, void *user);
+/* Second directional derivative B(q1,q2) = sum_jk d2f/dx_j dx_k q1_j q2_k
+ * (symmetric bilinear form) -> out[n]. */
+typedef int (*cont_B_fn)(const double *x, const double *p, const double *q1,
+                         const double *q2, double *out, void *user);
+/* Third directional derivative C(q1,q2,q3) (symmetric trilinear) -> out[n]. */
+typedef int (*cont_C_fn)(const double *x, const double *p, const double *q1,
+                         const double *q2, const double *q3, double *out,
+                         void *user);
+
+typedef struct {
+  int n;                  /* state dimension, >= 1 */
+  int np;                 /* number of parameters, >= 1 */
+  cont_f_fn f;            /* required */
+  cont_jac_fn jac;        /* optional (NULL: finite differences, or the
+                             dense copy of jac_sparse if that is given) */
+  cont_fp_fn fp;          /* optional (NULL: finite differences) */
+  cont_jac_sparse_fn jac_sparse; /* optional; selects the sparse path */
+  int nnz;                /* entries of the sparse pattern (with jac_sparse) */
+  cont_B_fn B;            /* optional (NULL: finite differences) */
+  cont_C_fn C;            /* optional (NULL: finite differences) */
+  void *user;             /* passed to every callback */
+} cont_problem;
+
+/* Finite-difference steps.  A step for direction/coordinate v at point z is
+ * h = step * max(1, |z|_inf) (for the Jacobian, per coordinate:
+ * h_j = step * max(1, |x_j|)); directions are normalised to unit length
+ * before differencing and the result is rescaled (multilinearity). */
+typedef struct {
+  double jac_step;   /* Jacobian columns; default 6.0e-6 ~ eps^(1/3) */
+  int jac_central;   /* 1 = central differences (error O(h^2), default),
+                        0 = forward (O(h), half the f calls) */
+  double fp_step;    /* df/dp, central; default 6.0e-6 */
+  double B_step;     /* B(q1,q2) by a 4-point central formula on f;
+                        default 1.0e-4 ~ eps^(1/4), error ~1e-8 */
+  double C_step;     /* C(q1,q2,q3) by an 8-point central formula on f;
+                        default 1.0e-3 ~ eps^(1/5), error ~1e-6 */
+} cont_fd_params;
+
+void cont_fd_params_default(cont_fd_params *fd);
+
+/* Returns CONT_SUCCESS if P is well formed (n, np >= 1, f set, nnz >= 1
+ * when jac_sparse is set), else CONT_EINVAL. */
+int cont_problem_check(const cont_problem *P);
+
+/* ---- evaluation workspace ------------------------------------------------ */
+typedef struct cont_eval cont_eval;
+
+/* The workspace copies *P and *fd (fd may be NULL: defaults).  It holds the
+ * scratch vectors of the finite-difference formulas, so no evaluation below
+ * allocates (except the first call of cont_eval_jac on a problem that only
+ * has jac_sparse, which allocates its CSC copy once).  NULL on bad input. */
+cont_eval *cont_eval_alloc(const cont_problem *P, const cont_fd_params *fd);
+void cont_eval_free(cont_eval *E);
+const cont_problem *cont_eval_problem(const cont_eval *E);
+
+/* Each returns CONT_SUCCESS, CONT_ERECOVER (callback > 0), CONT_ECALLBACK
+ * (callback < 0) or CONT_EFAILED (non-finite value produced). */
+int cont_eval_f(cont_eval *E, const double *x, const double *p, double *f);
+/* Dense n x n Jacobian (column-major). */
+int cont_eval_jac(cont_eval *E, const double *x, const double *p, double *J);
+/* Sparse Jacobian (only with P->jac_sparse; else CONT_EINVAL).  J must have
+ * been allocated with cont_csc_alloc(n, P->nnz). */
+int cont_eval_jac_sparse(cont_eval *E, const double *x, const double *p,
+                         cont_csc *J);
+/* df/dp_k. */
+int cont_eval_fp(cont_eval *E, const double *x, const double *p, int k,
+                 double *fp);
+/* B(q1,q2) and C(q1,q2,q3), real arguments. */
+int cont_eval_B(cont_eval *E, const double *x, const double *p,
+                const double *q1, const double *q2, double *out);
+int cont_eval_C(cont_eval *E, const double *x, const double *p,
+                const double *q1, const double *q2, const double *q3,
+                double *out);
+/* Complex arguments by multilinearity: q = qr + i qi; out = outr + i outi.
+ * Used for the first Lyapunov coefficient. */
+int cont_eval_B_complex(cont_eval *E, const double *x, const double *p,
+                        const double *q1r, const double *q1i,
+                        const double *q2r, const double *q2i, double *outr,
+                        double *outi);
+int cont_eval_C_complex(cont_eval *E, const double *x, const double *p,
+                        const double *q1r, const double *q1i,
+                        const double *q2r, const double *q2i,
+                        const double *q3r, const double *q3i, double *outr,
+                        double *outi);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

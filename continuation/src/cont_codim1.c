@@ -1,0 +1,680 @@
+/* cont_codim1.c -- codim-1 test functions, polishing, l1, fold coefficient,
+ * branching direction (formulas and references in cont/cont_codim1.h). */
+#include "cont/cont_codim1.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cont/cont_eig.h"
+#include "cont/cont_status.h"
+#include "cont_dense.h"
+
+struct cont_codim1 {
+  cont_eval *E;
+  cont_codim1_params par;
+  int n, np, sparse, m;
+  double *pw, *xw, *fv, *fp, *v, *w, *bb, *cc, *gx, *tmp, *tmp2; /* n / np */
+  double *rhs, *sol;                  /* n + 1 */
+  /* dense */
+  double *J, *J2, *Mb;                /* n*n, n*n, (n+1)^2 */
+  int *ipb;
+  double *Pm;                          /* m*m bialternate */
+  int *ipm;
+  cont_eig *eigLR, *eigN;
+  double *re, *im;
+  double *R2;                          /* (2n)^2 */
+  int *ip2;
+  double *DHs, *U, *S, *VT, *superb;   /* SVD of DH */
+  double *yw, *y2;                     /* n+1 */
+  /* sparse */
+  cont_csc *A, *A2, *Mbs;
+  cont_splu *lu;
+};
+
+void cont_codim1_params_default(cont_codim1_params *par) {
+  par->bialt_max_n = 30;
+  par->polish_tol = 1e-10;
+  par->polish_maxit = 20;
+  par->grad_step = 1e-5;
+  par->jdir_step = 1e-5;
+  par->d2_step = 1e-4;
+  par->omega_min = 1e-8;
+}
+
+void cont_codim1_free(cont_codim1 *w) {
+  if (!w) return;
+  free(w->pw);
+  free(w->J);
+  free(w->J2);
+  free(w->Mb);
+  free(w->ipb);
+  free(w->Pm);
+  free(w->ipm);
+  cont_eig_free(w->eigLR);
+  cont_eig_free(w->eigN);
+  free(w->re);
+  free(w->R2);
+  free(w->ip2);
+  free(w->DHs);
+  if (w->A) cont_csc_free(w->A);
+  if (w->A2) cont_csc_free(w->A2);
+  if (w->Mbs) cont_csc_free(w->Mbs);
+  if (w->lu) cont_splu_free(w->lu);
+  free(w);
+}
+
+static int alloc_dense(cont_codim1 *w) {
+  size_t n = (size_t)w->n, n1 = n + 1;
+  w->J = malloc(n * n * sizeof(double));
+  w->J2 = malloc(n * n * sizeof(double));
+  w->Mb = malloc(n1 * n1 * sizeof(double));
+  w->ipb = malloc(2 * n1 * sizeof(int));
+  w->eigLR = cont_eig_alloc(w->n, CONT_EIG_RIGHT | CONT_EIG_LEFT);
+  w->eigN = cont_eig_alloc(w->n, 0);
+  w->re = malloc(2 * n * sizeof(double));
+  w->R2 = malloc(4 * n * n * sizeof(double));
+  w->ip2 = malloc(2 * n * sizeof(int));
+  w->DHs = malloc((n * n1 + n * n + n + n1 * n1 + n) * sizeof(double));
+  if (!w->J || !w->J2 || !w->Mb || !w->ipb || !w->eigLR || !w->eigN ||
+      !w->re || !w->R2 || !w->ip2 || !w->DHs)
+    return CONT_ENOMEM;
+  w->im = w->re + n;
+  w->U = w->DHs + n * n1;
+  w->S = w->U + n * n;
+  w->VT = w->S + n;
+  w->superb = w->VT + n1 * n1;
+  if (w->n >= 2 && w->n <= w->par.bialt_max_n) {
+    size_t m = (size_t)w->m;
+    w->Pm = malloc(m * m * sizeof(double));
+    w->ipm = malloc(m * sizeof(int));
+    if (!w->Pm || !w->ipm) return CONT_ENOMEM;
+  }
+  return CONT_SUCCESS;
+}
+
+cont_codim1 *cont_codim1_alloc(cont_eval *E, const cont_codim1_params *par) {
+  if (!E) return NULL;
+  const cont_problem *P = cont_eval_problem(E);
+  cont_codim1 *w = calloc(1, sizeof *w);
+  if (!w) return NULL;
+  w->E = E;
+  if (par) w->par = *par; else cont_codim1_params_default(&w->par);
+  const cont_codim1_params *q = &w->par;
+  if (!(q->polish_tol > 0 && q->polish_maxit >= 1 && q->grad_step > 0 &&
+        q->jdir_step > 0 && q->d2_step > 0 && q->omega_min >= 0)) {
+    free(w);
+    return NULL;
+  }
+  size_t n = (size_t)P->n;
+  w->n = P->n;
+  w->np = P->np;
+  w->m = P->n * (P->n - 1) / 2;
+  w->sparse = P->jac_sparse != NULL;
+  w->pw = calloc(12 * n + 4 * (n + 1) + (size_t)P->np, sizeof(double));
+  if (!w->pw) {
+    free(w);
+    return NULL;
+  }
+  w->xw = w->pw + P->np;
+  w->fv = w->xw + n;
+  w->fp = w->fv + n;
+  w->v = w->fp + n;
+  w->w = w->v + n;
+  w->bb = w->w + n;
+  w->cc = w->bb + n;
+  w->gx = w->cc + n;
+  w->tmp = w->gx + n;
+  w->tmp2 = w->tmp + 2 * n;
+  w->rhs = w->tmp2 + 2 * n;
+  w->sol = w->rhs + n + 1;
+  w->yw = w->sol + n + 1;
+  w->y2 = w->yw + n + 1;
+  int st;
+  if (w->sparse) {
+    w->A = cont_csc_alloc(P->n, P->nnz);
+    w->A2 = cont_csc_alloc(P->n, P->nnz);
+    w->lu = cont_splu_alloc();
+    st = (w->A && w->A2 && w->lu) ? CONT_SUCCESS : CONT_ENOMEM;
+  } else {
+    st = alloc_dense(w);
+  }
+  if (st) {
+    cont_codim1_free(w);
+    return NULL;
+  }
+  return w;
+}
+
+/* ---- bialternate product ------------------------------------------------ */
+
+static int pair_index(int p, int q) { return p * (p - 1) / 2 + q; }
+
+void cont_bialternate(int n, const double *A, double *P) {
+  int m = n * (n - 1) / 2;
+#define a(i, j) A[(i) + (size_t)(j) * n]
+  for (int p = 1; p < n; p++)
+    for (int q = 0; q < p; q++) {
+      int row = pair_index(p, q);
+      for (int r = 1; r < n; r++)
+        for (int s = 0; s < r; s++) {
+          double val = 0.0;
+          /* Kuznetsov (10.2.2): entries of 2A (.) I */
+          if (r == q) val = -a(p, s);
+          else if (r != p && s == q) val = a(p, r);
+          else if (r == p && s == q) val = a(p, p) + a(q, q);
+          else if (r == p && s != q) val = a(q, s);
+          else if (s == p) val = -a(q, r);
+          P[row + (size_t)pair_index(r, s) * m] = val;
+        }
+    }
+#undef a
+}
+
+int cont_hopf_testfn(cont_codim1 *w, const double *J, int force, double *sign,
+                     double *logabs) {
+  if (!w || w->sparse || w->n < 2 || !J) return CONT_EINVAL;
+  int n = w->n, st;
+  int use_matrix = force == 1 || (force == 0 && w->Pm);
+  if (use_matrix && !w->Pm) return CONT_EINVAL;
+  if (use_matrix) {
+    cont_bialternate(n, J, w->Pm);
+    st = cont_dense_lu(w->m, w->Pm, w->ipm);
+    if (st == CONT_ESING) {
+      *sign = 0.0;
+      *logabs = -INFINITY;
+      return CONT_SUCCESS;
+    }
+    if (st) return st;
+    cont_dense_lu_det(w->m, w->Pm, w->ipm, sign, logabs);
+    return CONT_SUCCESS;
+  }
+  /* det(2J (.) I) = prod_{i<j} (lambda_i + lambda_j) */
+  if ((st = cont_eig_dense(w->eigN, J, w->re, w->im))) return st;
+  double sg = 1.0, la = 0.0;
+  for (int i = 0; i < n; i++)
+    for (int j = i + 1; j < n; j++) {
+      double sr = w->re[i] + w->re[j], si = w->im[i] + w->im[j];
+      if (fabs(si) > 1e-14 * (1 + fabs(w->im[i]) + fabs(w->im[j]))) {
+        /* a conjugate partner pairing appears twice with conjugate values:
+         * accumulate |z| here and let the sign come out real below */
+        la += log(hypot(sr, si));
+        continue;
+      }
+      if (sr == 0.0) {
+        *sign = 0.0;
+        *logabs = -INFINITY;
+        return CONT_SUCCESS;
+      }
+      if (sr < 0) sg = -sg;
+      la += log(fabs(sr));
+    }
+  *sign = sg;
+  *logabs = la;
+  return CONT_SUCCESS;
+}
+
+/* ---- bordered solves (dense or sparse) ----------------------------------- */
+
+/* Factor [J b; c^T d] with J = w->J (dense) or w->A (sparse). */
+static int border_factor(cont_codim1 *w, const double *b, const double *c,
+                         double d) {
+  int n = w->n, n1 = n + 1;
+  if (w->sparse) {
+    int st = cont_csc_border(w->A, 1, b, c, &d, &w->Mbs);
+    if (st) return st;
+    return cont_splu_factor(w->lu, w->Mbs);
+  }
+  for (int j = 0; j < n; j++) {
+    memcpy(&w->Mb[(size_t)j * n1], &w->J[(size_t)j * n], sizeof(double) * n);
+    w->Mb[n + (size_t)j * n1] = c[j];
+  }
+  memcpy(&w->Mb[(size_t)n * n1], b, sizeof(double) * n);
+  w->Mb[n + (size_t)n * n1] = d;
+  return cont_dense_lu(n1, w->Mb, w->ipb);
+}
+
+/* sol = M^{-1} rhs (trans = 0) or M^{-T} rhs. */
+static int border_solve(cont_codim1 *w, int trans) {
+  if (w->sparse) return cont_splu_solve(w->lu, trans, w->rhs, w->sol);
+  memcpy(w->sol, w->rhs, sizeof(double) * (w->n + 1));
+  return cont_dense_lu_solve(w->n + 1, w->Mb, w->ipb, trans, 1, w->sol);
+}
+
+static int eval_J(cont_codim1 *w, const double *x, const double *p) {
+  return w->sparse ? cont_eval_jac_sparse(w->E, x, p, w->A)
+                   : cont_eval_jac(w->E, x, p, w->J);
+}
+
+static double scale1(double a) { return fabs(a) > 1 ? fabs(a) : 1.0; }
+
+/* out = (d/dx (J(x) v))^T w = sum over J(x +- eps vhat) (central). */
+static int jdir_transpose(cont_codim1 *w, const double *x, const double *p,
+                          const double *v, const double *wl, double *out) {
+  int n = w->n, st;
+  double nv = cont_norm2(n, v);
+  double eps = w->par.jdir_step * scale1(cont_norm_inf(n, x));
+  memset(out, 0, sizeof(double) * n);
+  if (nv == 0) return CONT_SUCCESS;
+  for (int sgn = -1; sgn <= 1; sgn += 2) {
+    for (int i = 0; i < n; i++) w->xw[i] = x[i] + sgn * eps * v[i] / nv;
+    double f = sgn * nv / (2 * eps);
+    if (w->sparse) {
+      if ((st = cont_eval_jac_sparse(w->E, w->xw, p, w->A2))) return st;
+      const cont_csc *A = w->A2;
+      for (int j = 0; j < n; j++) {
+        double s = 0;
+        for (int k = A->colptr[j]; k < A->colptr[j + 1]; k++)
+          s += A->val[k] * wl[A->rowind[k]];
+        out[j] += f * s;
+      }
+    } else {
+      if ((st = cont_eval_jac(w->E, w->xw, p, w->J2))) return st;
+      for (int j = 0; j < n; j++)
+        out[j] += f * cont_dot(n, &w->J2[(size_t)j * n], wl);
+    }
+  }
+  return CONT_SUCCESS;
+}
+
+/* w^T (dJ/dp_k) v, central differences in p_k. */
+static int jpar_form(cont_codim1 *w, const double *x, const double *p, int k,
+                     const double *v, const double *wl, double *out) {
+  int n = w->n, st;
+  double eps = w->par.jdir_step * scale1(p[k]);
+  *out = 0;
+  memcpy(w->pw, p, sizeof(double) * w->np);
+  for (int sgn = -1; sgn <= 1; sgn += 2) {
+    w->pw[k] = p[k] + sgn * eps;
+    if (w->sparse) {
+      if ((st = cont_eval_jac_sparse(w->E, x, w->pw, w->A2))) return st;
+      cont_csc_matvec(w->A2, v, w->tmp);
+    } else {
+      if ((st = cont_eval_jac(w->E, x, w->pw, w->J2))) return st;
+      for (int i = 0; i < n; i++) {
+        double s = 0;
+        for (int j = 0; j < n; j++) s += w->J2[i + (size_t)j * n] * v[j];
+        w->tmp[i] = s;
+      }
+    }
+    *out += sgn * cont_dot(n, wl, w->tmp) / (2 * eps);
+  }
+  return CONT_SUCCESS;
+}
+
+/* Minimally augmented fold function at (x, p) with borders bb, cc:
+ * g, right vector v, left vector w (J already evaluated into J / A). */
+static int minaug_fold(cont_codim1 *w, double *g) {
+  int n = w->n, st;
+  if ((st = border_factor(w, w->bb, w->cc, 0.0))) return st;
+  memset(w->rhs, 0, sizeof(double) * (n + 1));
+  w->rhs[n] = 1.0;
+  if ((st = border_solve(w, 0))) return st;
+  memcpy(w->v, w->sol, sizeof(double) * n);
+  *g = w->sol[n];
+  if ((st = border_solve(w, 1))) return st;
+  memcpy(w->w, w->sol, sizeof(double) * n);
+  return CONT_SUCCESS;
+}
+
+static int set_borders(cont_codim1 *w, const double *v0) {
+  double nv = cont_norm2(w->n, v0);
+  if (!(nv > 0) || !isfinite(nv)) return CONT_EINVAL;
+  for (int i = 0; i < w->n; i++) w->bb[i] = w->cc[i] = v0[i] / nv;
+  return CONT_SUCCESS;
+}
+
+static int refresh_borders(cont_codim1 *w) {
+  double nv = cont_norm2(w->n, w->v), nw = cont_norm2(w->n, w->w);
+  if (!(nv > 0) || !(nw > 0)) return CONT_ESING;
+  for (int i = 0; i < w->n; i++) {
+    w->cc[i] = w->v[i] / nv;
+    w->bb[i] = w->w[i] / nw;
+  }
+  return CONT_SUCCESS;
+}
+
+static int converged(const cont_codim1 *w, double fn, double dn,
+                     const double *x, const double *p, int k) {
+  double zn = fmax(cont_norm_inf(w->n, x), fabs(p[k]));
+  return fn <= w->par.polish_tol && dn <= w->par.polish_tol * (1 + zn);
+}
+
+int cont_fold_polish(cont_codim1 *w, int k, double *x, double *p,
+                     const double *v0, int *iters) {
+  if (!w || !x || !p || !v0 || k < 0 || k >= w->np) return CONT_EINVAL;
+  int n = w->n, st;
+  if ((st = set_borders(w, v0))) return st;
+  double dn = INFINITY;
+  for (int it = 0; it <= w->par.polish_maxit; it++) {
+    double g;
+    if ((st = cont_eval_f(w->E, x, p, w->fv))) return st;
+    if ((st = eval_J(w, x, p))) return st;
+    if ((st = minaug_fold(w, &g))) return st;
+    double fn = fmax(cont_norm_inf(n, w->fv), 0.0);
+    if (it > 0 && converged(w, fn, dn, x, p, k)) {
+      if (iters) *iters = it;
+      return CONT_SUCCESS;
+    }
+    if (it == w->par.polish_maxit) break;
+    /* grad g = -w^T J_z v */
+    double gp;
+    if ((st = jdir_transpose(w, x, p, w->v, w->w, w->gx))) return st;
+    if ((st = jpar_form(w, x, p, k, w->v, w->w, &gp))) return st;
+    for (int i = 0; i < n; i++) w->gx[i] = -w->gx[i];
+    gp = -gp;
+    if ((st = cont_eval_fp(w->E, x, p, k, w->fp))) return st;
+    if ((st = eval_J(w, x, p))) return st; /* J was overwritten? no: J2/A2 */
+    /* Newton: [J f_p; g_x^T g_p] dz = -[f; g] */
+    if ((st = border_factor(w, w->fp, w->gx, gp))) return st;
+    for (int i = 0; i < n; i++) w->rhs[i] = -w->fv[i];
+    w->rhs[n] = -g;
+    if ((st = border_solve(w, 0))) return st;
+    for (int i = 0; i < n; i++) x[i] += w->sol[i];
+    p[k] += w->sol[n];
+    dn = cont_norm_inf(n + 1, w->sol);
+    if (!isfinite(dn)) return CONT_EFAILED;
+    if ((st = refresh_borders(w))) return st;
+  }
+  return CONT_EMAXITER;
+}
+
+/* psi(x, p) = det(2J (.) I) / scale. */
+static int hopf_psi(cont_codim1 *w, const double *x, const double *p,
+                    double logscale, double *psi) {
+  int st;
+  double sg, la;
+  if ((st = cont_eval_jac(w->E, x, p, w->J2))) return st;
+  if ((st = cont_hopf_testfn(w, w->J2, 0, &sg, &la))) return st;
+  *psi = sg == 0.0 ? 0.0 : sg * exp(la - logscale);
+  return isfinite(*psi) ? CONT_SUCCESS : CONT_EFAILED;
+}
+
+int cont_hopf_polish(cont_codim1 *w, int k, double *x, double *p, int *iters) {
+  if (!w || w->sparse || w->n < 2 || !x || !p || k < 0 || k >= w->np)
+    return CONT_EINVAL;
+  int n = w->n, n1 = n + 1, st;
+  if ((st = cont_eval_jac(w->E, x, p, w->J))) return st;
+  double logscale = w->m * log(fmax(cont_norm_inf(n * n, w->J), 1e-300));
+  double dn = INFINITY;
+  for (int it = 0; it <= w->par.polish_maxit; it++) {
+    double psi;
+    if ((st = cont_eval_f(w->E, x, p, w->fv))) return st;
+    if ((st = hopf_psi(w, x, p, logscale, &psi))) return st;
+    if (it > 0 && converged(w, cont_norm_inf(n, w->fv), dn, x, p, k)) {
+      if (iters) *iters = it;
+      return CONT_SUCCESS;
+    }
+    if (it == w->par.polish_maxit) break;
+    /* grad psi by central differences in (x, p_k) */
+    for (int j = 0; j <= n; j++) {
+      double *z = j < n ? &x[j] : &p[k], z0 = *z;
+      double h = w->par.grad_step * scale1(z0), up, dw;
+      *z = z0 + h;
+      st = hopf_psi(w, x, p, logscale, &up);
+      *z = z0 - h;
+      if (!st) st = hopf_psi(w, x, p, logscale, &dw);
+      *z = z0;
+      if (st) return st;
+      w->gx[j < n ? j : 0] = 0; /* placeholder, overwritten below */
+      w->sol[j] = (up - dw) / (2 * h);
+    }
+    memcpy(w->gx, w->sol, sizeof(double) * n);
+    double gp = w->sol[n];
+    if ((st = cont_eval_jac(w->E, x, p, w->J))) return st;
+    if ((st = cont_eval_fp(w->E, x, p, k, w->fp))) return st;
+    if ((st = border_factor(w, w->fp, w->gx, gp))) return st;
+    for (int i = 0; i < n; i++) w->rhs[i] = -w->fv[i];
+    w->rhs[n] = -psi;
+    if ((st = border_solve(w, 0))) return st;
+    for (int i = 0; i < n; i++) x[i] += w->sol[i];
+    p[k] += w->sol[n];
+    dn = cont_norm_inf(n1, w->sol);
+    if (!isfinite(dn)) return CONT_EFAILED;
+  }
+  return CONT_EMAXITER;
+}
+
+/* ---- first Lyapunov coefficient ---------------------------------------- */
+
+/* <u, v> = u^H v for u = ur + i ui, v = vr + i vi. */
+static void cdot(int n, const double *ur, const double *ui, const double *vr,
+                 const double *vi, double *re, double *im) {
+  double a = 0, b = 0;
+  for (int k = 0; k < n; k++) {
+    a += ur[k] * vr[k] + ui[k] * vi[k];
+    b += ur[k] * vi[k] - ui[k] * vr[k];
+  }
+  *re = a;
+  *im = b;
+}
+
+int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
+                 double omega_hint, double *omega, double *l1) {
+  if (!w || w->sparse || w->n < 2 || !x || !p || !omega || !l1)
+    return CONT_EINVAL;
+  int n = w->n, st;
+  if ((st = cont_eval_jac(w->E, x, p, w->J))) return st;
+  if ((st = cont_eig_dense(w->eigLR, w->J, w->re, w->im))) return st;
+  double jn = fmax(1.0, cont_norm_inf(n * n, w->J));
+  int jsel = -1;
+  double best = INFINITY;
+  for (int j = 0; j < n; j++) {
+    if (!(w->im[j] > w->par.omega_min * jn)) continue;
+    double d = omega_hint > 0 ? hypot(w->re[j], w->im[j] - omega_hint)
+                              : fabs(w->re[j]);
+    if (d < best) {
+      best = d;
+      jsel = j;
+    }
+  }
+  if (jsel < 0 || jsel + 1 >= n) return CONT_EFAILED;
+  double om = w->im[jsel];
+  const double *VR = cont_eig_right(w->eigLR), *VL = cont_eig_left(w->eigLR);
+  /* scratch: 12 vectors of n from R2 (size 4n^2 >= 12n for n >= 3; n = 2
+   * needs 24 <= 16? no: use a dedicated layout below) */
+  double *buf = malloc(sizeof(double) * 16 * (size_t)n);
+  if (!buf) return CONT_ENOMEM;
+  double *qr = buf, *qi = qr + n, *pr = qi + n, *pi = pr + n, *ar = pi + n,
+         *ai = ar + n, *br = ai + n, *bi = br + n, *cr = bi + n, *ci = cr + n,
+         *mqi = ci + n, *r1 = mqi + n, *r2 = r1 + n, *zero = r2 + 2 * n,
+         *dr = zero + n;
+  double *di = w->tmp2;
+  memset(zero, 0, sizeof(double) * n);
+  memcpy(qr, &VR[(size_t)jsel * n], sizeof(double) * n);
+  memcpy(qi, &VR[(size_t)(jsel + 1) * n], sizeof(double) * n);
+  double nq = sqrt(cont_dot(n, qr, qr) + cont_dot(n, qi, qi));
+  for (int i = 0; i < n; i++) {
+    qr[i] /= nq;
+    qi[i] /= nq;
+    mqi[i] = -qi[i];
+  }
+  /* p = u / conj(u^H q) so that <p, q> = 1 */
+  const double *ur = &VL[(size_t)jsel * n], *ui = &VL[(size_t)(jsel + 1) * n];
+  double sr, si;
+  cdot(n, ur, ui, qr, qi, &sr, &si);
+  double s2 = sr * sr + si * si;
+  if (!(s2 > 0)) {
+    free(buf);
+    return CONT_ESING;
+  }
+  for (int i = 0; i < n; i++) {
+    /* u / conj(s) = u s / |s|^2 */
+    pr[i] = (ur[i] * sr - ui[i] * si) / s2;
+    pi[i] = (ur[i] * si + ui[i] * sr) / s2;
+  }
+  double c1r = 0, c1i = 0, tr, ti;
+  /* 1/2 <p, C(q, q, qbar)> */
+  st = cont_eval_C_complex(w->E, x, p, qr, qi, qr, qi, qr, mqi, ar, ai);
+  if (st) goto done;
+  cdot(n, pr, pi, ar, ai, &tr, &ti);
+  c1r += 0.5 * tr;
+  c1i += 0.5 * ti;
+  /* - <p, B(q, J^{-1} B(q, qbar))>;  B(q, qbar) is real */
+  if ((st = cont_eval_B_complex(w->E, x, p, qr, qi, qr, mqi, br, bi))) goto done;
+  memcpy(w->J2, w->J, sizeof(double) * n * n);
+  if ((st = cont_dense_lu(n, w->J2, w->ip2))) goto done;
+  memcpy(r1, br, sizeof(double) * n);
+  if ((st = cont_dense_lu_solve(n, w->J2, w->ip2, 0, 1, r1))) goto done;
+  if ((st = cont_eval_B_complex(w->E, x, p, qr, qi, r1, zero, cr, ci))) goto done;
+  cdot(n, pr, pi, cr, ci, &tr, &ti);
+  c1r -= tr;
+  c1i -= ti;
+  /* + 1/2 <p, B(qbar, (2 i w - J)^{-1} B(q, q))>: real 2n system
+   * [-J, -2w I; 2w I, -J] [zr; zi] = [br; bi] */
+  if ((st = cont_eval_B_complex(w->E, x, p, qr, qi, qr, qi, br, bi))) goto done;
+  {
+    int n2 = 2 * n;
+    memset(w->R2, 0, sizeof(double) * n2 * n2);
+    for (int j = 0; j < n; j++)
+      for (int i = 0; i < n; i++) {
+        double a = -w->J[i + (size_t)j * n];
+        w->R2[i + (size_t)j * n2] = a;
+        w->R2[(i + n) + (size_t)(j + n) * n2] = a;
+      }
+    for (int i = 0; i < n; i++) {
+      w->R2[i + (size_t)(i + n) * n2] = -2 * om;
+      w->R2[(i + n) + (size_t)i * n2] = 2 * om;
+    }
+    memcpy(r2, br, sizeof(double) * n);
+    memcpy(r2 + n, bi, sizeof(double) * n);
+    int *ip = malloc(sizeof(int) * n2);
+    if (!ip) {
+      st = CONT_ENOMEM;
+      goto done;
+    }
+    st = cont_dense_lu(n2, w->R2, ip);
+    if (!st) st = cont_dense_lu_solve(n2, w->R2, ip, 0, 1, r2);
+    free(ip);
+    if (st) goto done;
+  }
+  if ((st = cont_eval_B_complex(w->E, x, p, qr, mqi, r2, r2 + n, dr, di)))
+    goto done;
+  cdot(n, pr, pi, dr, di, &tr, &ti);
+  c1r += 0.5 * tr;
+  c1i += 0.5 * ti;
+  *omega = om;
+  *l1 = c1r / om;
+  st = isfinite(*l1) ? CONT_SUCCESS : CONT_EFAILED;
+done:
+  free(buf);
+  return st;
+}
+
+/* ---- fold coefficient ---------------------------------------------------- */
+
+int cont_fold_coefficient(cont_codim1 *w, const double *x, const double *p,
+                          const double *v0, double *a, double *q, double *pv) {
+  if (!w || !x || !p || !v0 || !a) return CONT_EINVAL;
+  int n = w->n, st;
+  double g;
+  if ((st = set_borders(w, v0))) return st;
+  if ((st = eval_J(w, x, p))) return st;
+  /* two passes: the second with borders from the first null vectors */
+  for (int pass = 0; pass < 2; pass++) {
+    if ((st = minaug_fold(w, &g))) return st;
+    if ((st = refresh_borders(w))) return st;
+  }
+  double nv = cont_norm2(n, w->v);
+  int imax = 0;
+  for (int i = 1; i < n; i++)
+    if (fabs(w->v[i]) > fabs(w->v[imax])) imax = i;
+  if (w->v[imax] < 0) nv = -nv;
+  for (int i = 0; i < n; i++) w->v[i] /= nv; /* q, |q| = 1, oriented */
+  double wq = cont_dot(n, w->w, w->v);
+  if (wq == 0.0) return CONT_ESING;
+  for (int i = 0; i < n; i++) w->w[i] /= wq; /* <p, q> = 1 */
+  if ((st = cont_eval_B(w->E, x, p, w->v, w->v, w->tmp))) return st;
+  *a = 0.5 * cont_dot(n, w->w, w->tmp);
+  if (q) memcpy(q, w->v, sizeof(double) * n);
+  if (pv) memcpy(pv, w->w, sizeof(double) * n);
+  return isfinite(*a) ? CONT_SUCCESS : CONT_EFAILED;
+}
+
+/* ---- branching direction ------------------------------------------------ */
+
+/* out = D2H(u, v) for H(y) = f(y_0..n-1, p with p_k = y_n), 4-point formula. */
+static int d2H(cont_codim1 *w, int k, const double *y, const double *p,
+               const double *u, const double *v, double *out) {
+  int n = w->n, n1 = n + 1, st;
+  double h = w->par.d2_step * scale1(cont_norm_inf(n1, y));
+  memset(out, 0, sizeof(double) * n);
+  memcpy(w->pw, p, sizeof(double) * w->np);
+  for (int s1 = -1; s1 <= 1; s1 += 2)
+    for (int s2 = -1; s2 <= 1; s2 += 2) {
+      for (int j = 0; j < n1; j++) w->y2[j] = y[j] + h * (s1 * u[j] + s2 * v[j]);
+      w->pw[k] = w->y2[n];
+      if ((st = cont_eval_f(w->E, w->y2, w->pw, w->fv))) return st;
+      for (int i = 0; i < n; i++) out[i] += s1 * s2 * w->fv[i];
+    }
+  for (int i = 0; i < n; i++) out[i] /= 4 * h * h;
+  return CONT_SUCCESS;
+}
+
+int cont_bp_direction(cont_codim1 *w, int k, const double *x, const double *p,
+                      const double *t, double *d) {
+  if (!w || w->sparse || !x || !p || !t || !d || k < 0 || k >= w->np)
+    return CONT_EINVAL;
+  int n = w->n, n1 = n + 1, st;
+  if ((st = cont_eval_jac(w->E, x, p, w->DHs))) return st;
+  if ((st = cont_eval_fp(w->E, x, p, k, w->DHs + (size_t)n * n))) return st;
+  lapack_int info = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'A', 'A', n, n1, w->DHs,
+                                   n, w->S, w->U, n, w->VT, n1, w->superb);
+  if (info != 0) return CONT_ELAPACK;
+  /* null space: right singular vectors n-1 and n (rows of VT) */
+  double *e1 = w->yw, *phi2 = d;
+  double tt[2];
+  for (int r = 0; r < 2; r++) {
+    tt[r] = 0;
+    for (int j = 0; j < n1; j++) tt[r] += w->VT[(n - 1 + r) + (size_t)j * n1] * t[j];
+  }
+  /* phi1 = projection of t on the null space (unit); phi2 its complement */
+  double nt = hypot(tt[0], tt[1]);
+  if (!(nt > 0)) return CONT_EFAILED;
+  for (int j = 0; j < n1; j++) {
+    double va = w->VT[(n - 1) + (size_t)j * n1], vb = w->VT[n + (size_t)j * n1];
+    e1[j] = (tt[0] * va + tt[1] * vb) / nt;
+    phi2[j] = (-tt[1] * va + tt[0] * vb) / nt;
+  }
+  const double *psi = &w->U[(size_t)(n - 1) * n];
+  double *bv = w->tmp;
+  double a11, a12, a22;
+  if ((st = d2H(w, k, w->yw, p, e1, e1, bv))) goto fix;
+fix:
+  /* d2H uses y = (x, p_k): build it in sol (n+1) */
+  memcpy(w->sol, x, sizeof(double) * n);
+  w->sol[n] = p[k];
+  if ((st = d2H(w, k, w->sol, p, e1, e1, bv))) return st;
+  a11 = cont_dot(n, psi, bv);
+  if ((st = d2H(w, k, w->sol, p, e1, phi2, bv))) return st;
+  a12 = cont_dot(n, psi, bv);
+  if ((st = d2H(w, k, w->sol, p, phi2, phi2, bv))) return st;
+  a22 = cont_dot(n, psi, bv);
+  /* roots of a11 al^2 + 2 a12 al be + a22 be^2 = 0 */
+  double disc = a12 * a12 - a11 * a22;
+  if (disc < 0) return CONT_EFAILED;
+  double sq = sqrt(disc), al[2], be[2];
+  if (fabs(a22) >= fabs(a11)) {
+    for (int r = 0; r < 2; r++) {
+      al[r] = a22;
+      be[r] = -a12 + (r ? sq : -sq);
+    }
+  } else {
+    for (int r = 0; r < 2; r++) {
+      be[r] = a11;
+      al[r] = -a12 + (r ? sq : -sq);
+    }
+  }
+  /* keep the root least parallel to the known tangent */
+  int rsel = 0;
+  double c0 = fabs(al[0]) / hypot(al[0], be[0]),
+         c1 = fabs(al[1]) / hypot(al[1], be[1]);
+  if (!(c0 <= c1)) rsel = 1;
+  if (!isfinite(c0 + c1) && isfinite(c1)) rsel = 1;
+  double nr = hypot(al[rsel], be[rsel]);
+  if (!(nr > 0)) return CONT_EFAILED;
+  for (int j = 0; j < n1; j++)
+    d[j] = (al[rsel] * e1[j] + be[rsel] * phi2[j]) / nr;
+  return CONT_SUCCESS;
+}

@@ -1,0 +1,616 @@
+/* cont_curve.c -- generic pseudo-arclength tracer (see cont/cont_curve.h). */
+#include "cont/cont_curve.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cont/cont_status.h"
+#include "cont_dense.h"
+
+/* Internal status: the angle between consecutive tangents was too large. */
+#define CURVE_EANGLE (-1000)
+
+struct cont_curve {
+  cont_curve_fns F;
+  cont_curve_params par;
+  int N, M;                 /* equations, unknowns = N + 1 */
+  double *block;            /* owns all double arrays below */
+  double *y, *t, *tf;       /* accepted point */
+  double *yp, *tp, *tfp;    /* previous accepted point */
+  double *yw, *tw, *tfw;    /* work point (trial step or location iterate) */
+  double *y0;               /* start point (closed-curve test) */
+  double *hres;             /* N: residual */
+  double *DH;               /* N x M dense Jacobian */
+  double *Mat;              /* M x M bordered matrix / LU */
+  int *ipiv;
+  double *rhs, *sol;        /* M */
+  double *fdy, *fh1, *fh2;  /* FD scratch */
+  int *want;
+  double *lo, *hi;          /* box per component */
+  double *reshist;          /* newton_maxit + 1 residual norms */
+  cont_curve_failure_info fail;
+  /* sparse path */
+  cont_csc *A, *Mb;
+  double *bcol;
+  cont_splu *lu;
+  /* facts about the work point */
+  double det_sign, log_abs_det;
+  int nit;
+  /* state */
+  double h, maxdist0;
+  int npoints, stop_reason, is_set;
+  /* events of the last step */
+  int nev;
+  int *ev_which, *ev_status;
+  double *ev_s, *ev_y, *ev_t, *ev_tf;
+};
+
+void cont_curve_params_default(cont_curve_params *par) {
+  par->h0 = 1e-2;
+  par->hmin = 1e-9;
+  par->hmax = 0.1;
+  par->grow = 1.5;
+  par->shrink = 0.5;
+  par->nit_fast = 3;
+  par->nit_slow = 6;
+  par->newton_maxit = 10;
+  par->tol_res = 1e-10;
+  par->tol_step = 1e-10;
+  par->max_angle = 0.35;
+  par->max_points = 2000;
+  par->fd_step = 6e-6;
+  par->loc_tol = 1e-13;
+  par->loc_maxit = 60;
+  par->closed_frac = 0.5;
+}
+
+static int params_ok(const cont_curve_params *p) {
+  return p->h0 > 0 && p->hmin > 0 && p->hmax >= p->h0 && p->h0 >= p->hmin &&
+         p->grow >= 1 && p->shrink > 0 && p->shrink < 1 && p->nit_fast >= 0 &&
+         p->nit_slow > p->nit_fast && p->newton_maxit >= 1 &&
+         p->tol_res > 0 && p->tol_step > 0 && p->max_angle > 0 &&
+         p->max_points >= 1 && p->fd_step > 0 && p->loc_tol > 0 &&
+         p->loc_maxit >= 1 && p->closed_frac > 0;
+}
+
+void cont_curve_free(cont_curve *c) {
+  if (!c) return;
+  free(c->block);
+  free(c->ipiv);
+  free(c->want);
+  free(c->ev_which);
+  free(c->ev_status);
+  if (c->A) cont_csc_free(c->A);
+  if (c->Mb) cont_csc_free(c->Mb);
+  if (c->lu) cont_splu_free(c->lu);
+  free(c);
+}
+
+cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
+                             const cont_curve_params *par) {
+  if (!fns || fns->N < 1 || !fns->H || fns->ntf < 0) return NULL;
+  if (fns->ntf > 0 && !fns->monitor) return NULL;
+  if (fns->DH_sparse && fns->nnz < 1) return NULL;
+  cont_curve *c = calloc(1, sizeof *c);
+  if (!c) return NULL;
+  c->F = *fns;
+  if (par) c->par = *par; else cont_curve_params_default(&c->par);
+  if (!params_ok(&c->par)) {
+    free(c);
+    return NULL;
+  }
+  size_t N = (size_t)fns->N, M = N + 1, T = (size_t)fns->ntf;
+  c->N = (int)N;
+  c->M = (int)M;
+  size_t nd = 12 * M + 3 * T + 3 * N + N * M + M * M +
+              (size_t)c->par.newton_maxit + 1 + T * (2 * M + T + 1) + N;
+  double *b = calloc(nd, sizeof(double));
+  c->y = c->block = b;
+  c->ipiv = calloc(M, sizeof(int));
+  c->want = calloc(T + 1, sizeof(int));
+  c->ev_which = calloc(T + 1, sizeof(int));
+  c->ev_status = calloc(T + 1, sizeof(int));
+  if (!b || !c->ipiv || !c->want || !c->ev_which || !c->ev_status) {
+    cont_curve_free(c);
+    return NULL;
+  }
+  c->t = b += M;
+  c->yp = b += M;
+  c->tp = b += M;
+  c->yw = b += M;
+  c->tw = b += M;
+  c->y0 = b += M;
+  c->rhs = b += M;
+  c->sol = b += M;
+  c->fdy = b += M;
+  c->lo = b += M;
+  c->hi = b += M;
+  c->tf = b += M;
+  c->tfp = b += T;
+  c->tfw = b += T;
+  c->hres = b += T;
+  c->fh1 = b += N;
+  c->fh2 = b += N;
+  c->DH = b += N;
+  c->Mat = b += N * M;
+  c->reshist = b += M * M;
+  c->ev_s = b += c->par.newton_maxit + 1;
+  c->ev_y = b += T;
+  c->ev_t = b += T * M;
+  c->ev_tf = b += T * M;
+  c->bcol = b += T * T;
+  for (size_t k = 0; k < M; k++) {
+    c->lo[k] = -INFINITY;
+    c->hi[k] = INFINITY;
+  }
+  if (fns->DH_sparse) {
+    c->A = cont_csc_alloc(c->N, fns->nnz);
+    c->lu = cont_splu_alloc();
+    if (!c->A || !c->lu) {
+      cont_curve_free(c);
+      return NULL;
+    }
+  }
+  c->fail.res = c->reshist;
+  c->fail.what = "";
+  return c;
+}
+
+int cont_curve_set_box(cont_curve *c, int k, double lo, double hi) {
+  if (!c || k < 0 || k >= c->M || !(lo < hi)) return CONT_EINVAL;
+  c->lo[k] = lo;
+  c->hi[k] = hi;
+  return CONT_SUCCESS;
+}
+
+static int cb_status(int rc) {
+  if (rc == 0) return CONT_SUCCESS;
+  return rc > 0 ? CONT_ERECOVER : CONT_ECALLBACK;
+}
+
+static int eval_H(cont_curve *c, const double *y, double *h) {
+  int st = cb_status(c->F.H(y, h, c->F.user));
+  if (st) return st;
+  for (int i = 0; i < c->N; i++)
+    if (!isfinite(h[i])) return CONT_EFAILED;
+  return CONT_SUCCESS;
+}
+
+/* DH by central differences: h_j = fd_step * max(1, |y_j|). */
+static int DH_fd(cont_curve *c, const double *y) {
+  int N = c->N, M = c->M, st;
+  memcpy(c->fdy, y, sizeof(double) * M);
+  for (int j = 0; j < M; j++) {
+    double hj = c->par.fd_step * (fabs(y[j]) > 1 ? fabs(y[j]) : 1.0);
+    c->fdy[j] = y[j] + hj;
+    if ((st = eval_H(c, c->fdy, c->fh1))) return st;
+    c->fdy[j] = y[j] - hj;
+    if ((st = eval_H(c, c->fdy, c->fh2))) return st;
+    c->fdy[j] = y[j];
+    for (int i = 0; i < N; i++)
+      c->DH[i + (size_t)j * N] = (c->fh1[i] - c->fh2[i]) / (2 * hj);
+  }
+  return CONT_SUCCESS;
+}
+
+static int eval_DH(cont_curve *c, const double *y) {
+  int st;
+  if (c->F.DH_sparse) {
+    st = cb_status(c->F.DH_sparse(y, c->A, c->bcol, c->F.user));
+    return st;
+  }
+  if (c->F.DH) {
+    st = cb_status(c->F.DH(y, c->DH, c->F.user));
+    if (st) return st;
+    for (int i = 0; i < c->N * c->M; i++)
+      if (!isfinite(c->DH[i])) return CONT_EFAILED;
+    return CONT_SUCCESS;
+  }
+  return DH_fd(c, y);
+}
+
+/* Solve [DH; v^T] sol = rhs with the current DH; records det (dense). */
+static int solve_bordered(cont_curve *c, const double *v) {
+  int N = c->N, M = c->M, st;
+  if (c->F.DH_sparse) {
+    st = cont_csc_border(c->A, 1, c->bcol, v, &v[N], &c->Mb);
+    if (st) return st;
+    st = cont_splu_factor(c->lu, c->Mb);
+    double mant = 0.0, ex = 0.0;
+    if (cont_splu_det(c->lu, &mant, &ex) == CONT_SUCCESS && mant != 0.0) {
+      c->det_sign = mant > 0 ? 1.0 : -1.0;
+      c->log_abs_det = log(fabs(mant)) + ex * log(10.0);
+    } else {
+      c->det_sign = 0.0;
+      c->log_abs_det = NAN;
+    }
+    if (st) return st;
+    return cont_splu_solve(c->lu, 0, c->rhs, c->sol);
+  }
+  for (int j = 0; j < M; j++) {
+    memcpy(&c->Mat[(size_t)j * M], &c->DH[(size_t)j * N], sizeof(double) * N);
+    c->Mat[N + (size_t)j * M] = v[j];
+  }
+  if ((st = cont_dense_lu(M, c->Mat, c->ipiv))) {
+    c->det_sign = 0.0;
+    c->log_abs_det = -INFINITY;
+    return st;
+  }
+  cont_dense_lu_det(M, c->Mat, c->ipiv, &c->det_sign, &c->log_abs_det);
+  memcpy(c->sol, c->rhs, sizeof(double) * M);
+  return cont_dense_lu_solve(M, c->Mat, c->ipiv, 0, 1, c->sol);
+}
+
+/* Newton on H(y) = 0, v.(y - anchor) = s.  y in/out.  Residual norms go to
+ * reshist / fail.nres. */
+static int corrector(cont_curve *c, double *y, const double *anchor,
+                     const double *v, double s, int *iters) {
+  int N = c->N, M = c->M, st;
+  double dn = INFINITY;
+  c->fail.nres = 0;
+  for (int it = 0;; it++) {
+    if ((st = eval_H(c, y, c->hres))) return st;
+    double rn = cont_norm_inf(N, c->hres);
+    c->reshist[c->fail.nres++] = rn;
+    if (it > 0 && rn <= c->par.tol_res &&
+        dn <= c->par.tol_step * (1 + cont_norm_inf(M, y))) {
+      if (iters) *iters = it;
+      return CONT_SUCCESS;
+    }
+    if (it == c->par.newton_maxit) return CONT_EMAXITER;
+    if ((st = eval_DH(c, y))) return st;
+    double gap = s;
+    for (int j = 0; j < M; j++) gap -= v[j] * (y[j] - anchor[j]);
+    for (int i = 0; i < N; i++) c->rhs[i] = -c->hres[i];
+    c->rhs[N] = gap;
+    if ((st = solve_bordered(c, v))) return st;
+    for (int j = 0; j < M; j++) y[j] += c->sol[j];
+    dn = cont_norm_inf(M, c->sol);
+    if (!isfinite(dn)) return CONT_EFAILED;
+  }
+}
+
+/* Unit tangent at y, oriented along vref: [DH(y); vref^T] tau = e_M.
+ * Leaves DH(y) in c->DH and det[DH; t^T] in det_sign/log_abs_det. */
+static int tangent(cont_curve *c, const double *y, const double *vref,
+                   double *t) {
+  int N = c->N, M = c->M, st;
+  if ((st = eval_DH(c, y))) return st;
+  memset(c->rhs, 0, sizeof(double) * M);
+  c->rhs[N] = 1.0;
+  if ((st = solve_bordered(c, vref))) return st;
+  double nr = cont_norm2(M, c->sol);
+  if (!(nr > 0) || !isfinite(nr)) return CONT_ESING;
+  for (int j = 0; j < M; j++) t[j] = c->sol[j] / nr;
+  /* tau = cof / det_M, so det [DH; t^T] = cof . t = det_M |tau| */
+  c->log_abs_det += log(nr);
+  return CONT_SUCCESS;
+}
+
+static int call_monitor(cont_curve *c, const double *y, const double *t,
+                        int index, double s, double *tf) {
+  if (c->F.ntf == 0 || !c->F.monitor) return CONT_SUCCESS;
+  cont_curve_point pt = {c->N, y, t, index, s, c->nit, c->det_sign,
+                         c->log_abs_det, NULL, NULL, NULL};
+  if (c->F.DH_sparse) {
+    pt.DHA = c->A;
+    pt.DHb = c->bcol;
+  } else {
+    pt.DH = c->DH;
+  }
+  for (int i = 0; i < c->F.ntf; i++) c->want[i] = 1;
+  return cb_status(c->F.monitor(&pt, tf, c->want, c->F.user));
+}
+
+int cont_curve_correct(cont_curve *c, double *y, const double *anchor,
+                       const double *v, double s, int *iters) {
+  if (!c || !y || !anchor || !v) return CONT_EINVAL;
+  return corrector(c, y, anchor, v, s, iters);
+}
+
+static void set_failure(cont_curve *c, int st, const char *what) {
+  c->fail.status = st;
+  c->fail.h_last = c->h;
+  c->fail.what = what;
+  c->stop_reason = CONT_CURVE_FAILED;
+}
+
+int cont_curve_set(cont_curve *c, const double *y0, const double *dir) {
+  if (!c || !y0 || !dir) return CONT_EINVAL;
+  int M = c->M, st;
+  double nd = cont_norm2(M, dir);
+  if (!(nd > 0) || !isfinite(nd)) return CONT_EINVAL;
+  for (int j = 0; j < M; j++) {
+    if (!isfinite(y0[j])) return CONT_EINVAL;
+    c->tp[j] = dir[j] / nd;
+    c->yw[j] = y0[j];
+  }
+  c->is_set = 0;
+  c->nev = 0;
+  c->h = c->par.h0;
+  c->fail.status = 0;
+  c->fail.nres = 0;
+  c->fail.what = "";
+  st = corrector(c, c->yw, y0, c->tp, 0.0, &c->nit);
+  if (st) {
+    set_failure(c, st, "start point: corrector failed");
+    return st;
+  }
+  if ((st = tangent(c, c->yw, c->tp, c->t))) {
+    set_failure(c, st, "start point: tangent failed (singular)");
+    return st;
+  }
+  memcpy(c->y, c->yw, sizeof(double) * M);
+  memcpy(c->y0, c->yw, sizeof(double) * M);
+  if ((st = call_monitor(c, c->y, c->t, 0, 0.0, c->tf))) {
+    set_failure(c, st, "start point: monitor failed");
+    return st;
+  }
+  c->npoints = 1;
+  c->maxdist0 = 0.0;
+  c->stop_reason = CONT_CURVE_RUNNING;
+  c->is_set = 1;
+  return CONT_SUCCESS;
+}
+
+/* One trial step of size h from (y, t) into (yw, tw, tfw). */
+static int try_step(cont_curve *c, double h) {
+  int M = c->M, st;
+  for (int j = 0; j < M; j++) c->yw[j] = c->y[j] + h * c->t[j];
+  if ((st = corrector(c, c->yw, c->y, c->t, h, &c->nit))) return st;
+  if ((st = tangent(c, c->yw, c->t, c->tw))) return st;
+  if (cont_dot(M, c->tw, c->t) < cos(c->par.max_angle)) return CURVE_EANGLE;
+  return call_monitor(c, c->yw, c->tw, c->npoints, h, c->tfw);
+}
+
+static int is_fatal(int st) {
+  return st == CONT_ECALLBACK || st == CONT_ENOMEM || st == CONT_EINVAL ||
+         st == CONT_ELAPACK;
+}
+
+static void swap_ptr(double **a, double **b) {
+  double *t = *a;
+  *a = *b;
+  *b = t;
+}
+
+/* Point at arclength s from (yp, tp) towards y: corrected, tangent and all
+ * test functions recomputed (into yw, tw, tfw). */
+static int point_at(cont_curve *c, double s, double s1) {
+  int M = c->M, st;
+  for (int j = 0; j < M; j++)
+    c->yw[j] = c->yp[j] + (s / s1) * (c->y[j] - c->yp[j]);
+  if ((st = corrector(c, c->yw, c->yp, c->tp, s, &c->nit))) return st;
+  if ((st = tangent(c, c->yw, c->tp, c->tw))) return st;
+  return call_monitor(c, c->yw, c->tw, -1, s, c->tfw);
+}
+
+/* Illinois regula falsi for the zero of tf[i] on s in [0, s1]. */
+static int locate(cont_curve *c, int i, double *s_out) {
+  double s1 = cont_dot(c->M, c->tp, c->y) - cont_dot(c->M, c->tp, c->yp);
+  double sa = 0.0, fa = c->tfp[i], sb = s1, fb = c->tf[i];
+  double sc = sb, sprev = NAN;
+  int side = 0, st = CONT_EMAXITER;
+  for (int it = 0; it < c->par.loc_maxit; it++) {
+    sc = (sa * fb - sb * fa) / (fb - fa);
+    if (!(sc > fmin(sa, sb) && sc < fmax(sa, sb))) sc = 0.5 * (sa + sb);
+    int pst = point_at(c, sc, s1);
+    if (pst) {
+      st = pst;
+      break;
+    }
+    double fc = c->tfw[i];
+    if (fc == 0.0 || fabs(sc - sprev) <= c->par.loc_tol * fabs(s1) ||
+        fabs(sb - sa) <= c->par.loc_tol * fabs(s1)) {
+      st = CONT_SUCCESS;
+      break;
+    }
+    sprev = sc;
+    if ((fc < 0) == (fb < 0)) {
+      sb = sc;
+      fb = fc;
+      if (side == 1) fa *= 0.5;
+      side = 1;
+    } else {
+      sa = sc;
+      fa = fc;
+      if (side == -1) fb *= 0.5;
+      side = -1;
+    }
+  }
+  *s_out = sc;
+  return st;
+}
+
+static void store_event(cont_curve *c, int which, int status, double s,
+                        const double *y, const double *t, const double *tf) {
+  int k = c->nev++, M = c->M, T = c->F.ntf;
+  c->ev_which[k] = which;
+  c->ev_status[k] = status;
+  c->ev_s[k] = s;
+  memcpy(&c->ev_y[(size_t)k * M], y, sizeof(double) * M);
+  memcpy(&c->ev_t[(size_t)k * M], t, sizeof(double) * M);
+  memcpy(&c->ev_tf[(size_t)k * T], tf, sizeof(double) * T);
+}
+
+static void sort_events(cont_curve *c) {
+  int M = c->M, T = c->F.ntf;
+  for (int a = 1; a < c->nev; a++)
+    for (int b = a; b > 0 && c->ev_s[b] < c->ev_s[b - 1]; b--) {
+      int iw = c->ev_which[b]; c->ev_which[b] = c->ev_which[b - 1]; c->ev_which[b - 1] = iw;
+      int is = c->ev_status[b]; c->ev_status[b] = c->ev_status[b - 1]; c->ev_status[b - 1] = is;
+      double ds = c->ev_s[b]; c->ev_s[b] = c->ev_s[b - 1]; c->ev_s[b - 1] = ds;
+      for (int j = 0; j < M; j++) {
+        double *u = &c->ev_y[(size_t)b * M + j], *v = u - M, tmp = *u;
+        *u = *v; *v = tmp;
+        u = &c->ev_t[(size_t)b * M + j]; v = u - M; tmp = *u; *u = *v; *v = tmp;
+      }
+      for (int j = 0; j < T; j++) {
+        double *u = &c->ev_tf[(size_t)b * T + j], *v = u - T, tmp = *u;
+        *u = *v; *v = tmp;
+      }
+    }
+}
+
+static int sign_changed(double a, double b) {
+  return a != 0.0 && ((a < 0 && b >= 0) || (a > 0 && b <= 0));
+}
+
+/* Locate every requested sign change between (yp) and (y), then report. */
+static int handle_events(cont_curve *c) {
+  int T = c->F.ntf, M = c->M, st;
+  c->nev = 0;
+  for (int i = 0; i < T; i++) {
+    if (!c->want[i] || !isfinite(c->tfp[i]) || !isfinite(c->tf[i]) ||
+        !sign_changed(c->tfp[i], c->tf[i]))
+      continue;
+    double s = 0.0;
+    if (c->tf[i] == 0.0) {
+      store_event(c, i, CONT_SUCCESS, cont_dot(M, c->tp, c->y) -
+                  cont_dot(M, c->tp, c->yp), c->y, c->t, c->tf);
+      continue;
+    }
+    st = locate(c, i, &s);
+    if (is_fatal(st)) return st;
+    if (st == CONT_SUCCESS) store_event(c, i, st, s, c->yw, c->tw, c->tfw);
+    else store_event(c, i, st, s, c->y, c->t, c->tf);
+  }
+  sort_events(c);
+  if (!c->F.event) return CONT_SUCCESS;
+  for (int k = 0; k < c->nev; k++) {
+    const double *ye = &c->ev_y[(size_t)k * M], *te = &c->ev_t[(size_t)k * M];
+    /* refresh DH (and det) at the event point for the callback */
+    memcpy(c->yw, ye, sizeof(double) * M);
+    if ((st = tangent(c, c->yw, te, c->tw))) return st;
+    cont_curve_point pt = {c->N, ye, te, -1, c->ev_s[k], 0, c->det_sign,
+                           c->log_abs_det, NULL, NULL, NULL};
+    if (c->F.DH_sparse) {
+      pt.DHA = c->A;
+      pt.DHb = c->bcol;
+    } else {
+      pt.DH = c->DH;
+    }
+    st = c->F.event(&pt, c->ev_which[k], c->ev_status[k],
+                    &c->ev_tf[(size_t)k * T], c->F.user);
+    if (st < 0) return CONT_ECALLBACK;
+  }
+  return CONT_SUCCESS;
+}
+
+int cont_curve_iterate(cont_curve *c) {
+  if (!c || !c->is_set) return CONT_EINVAL;
+  if (c->stop_reason == CONT_CURVE_FAILED) return c->fail.status;
+  int st;
+  c->nev = 0;
+  for (;;) {
+    st = try_step(c, c->h);
+    if (st == CONT_SUCCESS) break;
+    if (is_fatal(st)) {
+      set_failure(c, st, st == CONT_ECALLBACK ? "callback reported a fatal "
+                  "failure" : "fatal error in the corrector");
+      return st;
+    }
+    c->h *= c->par.shrink;
+    if (c->h < c->par.hmin) {
+      c->h /= c->par.shrink;  /* report the last step actually tried */
+      set_failure(c, CONT_ESTEP, st == CURVE_EANGLE ? "step below minimum "
+                  "(tangent angle too large)" : st == CONT_ERECOVER ?
+                  "step below minimum (callback recoverable failures)" :
+                  "step below minimum (corrector did not converge)");
+      return CONT_ESTEP;
+    }
+  }
+  swap_ptr(&c->yp, &c->y);
+  swap_ptr(&c->y, &c->yw);
+  swap_ptr(&c->tp, &c->t);
+  swap_ptr(&c->t, &c->tw);
+  swap_ptr(&c->tfp, &c->tf);
+  swap_ptr(&c->tf, &c->tfw);
+  c->npoints++;
+  double d0 = 0.0;
+  for (int j = 0; j < c->M; j++) d0 += (c->y[j] - c->y0[j]) * (c->y[j] - c->y0[j]);
+  if (sqrt(d0) > c->maxdist0) c->maxdist0 = sqrt(d0);
+  double hused = c->h;
+  if (c->nit <= c->par.nit_fast) c->h = fmin(c->h * c->par.grow, c->par.hmax);
+  else if (c->nit >= c->par.nit_slow) c->h = fmax(c->h * c->par.shrink, c->par.hmin);
+  c->fail.h_last = hused;
+  if (c->F.ntf > 0 && (st = handle_events(c))) {
+    set_failure(c, st, "event location or event callback failed");
+    return st;
+  }
+  return CONT_SUCCESS;
+}
+
+/* Distance from point q to the segment [a, b]. */
+static double dist_to_segment(int M, const double *q, const double *a,
+                              const double *b) {
+  double ab2 = 0, t = 0, d = 0;
+  for (int j = 0; j < M; j++) {
+    ab2 += (b[j] - a[j]) * (b[j] - a[j]);
+    t += (q[j] - a[j]) * (b[j] - a[j]);
+  }
+  t = ab2 > 0 ? fmin(fmax(t / ab2, 0.0), 1.0) : 0.0;
+  for (int j = 0; j < M; j++) {
+    double e = q[j] - (a[j] + t * (b[j] - a[j]));
+    d += e * e;
+  }
+  return sqrt(d);
+}
+
+int cont_curve_test(cont_curve *c) {
+  if (!c || !c->is_set) return CONT_EINVAL;
+  if (c->stop_reason == CONT_CURVE_FAILED) return CONT_EDONE;
+  if (c->npoints >= c->par.max_points) {
+    c->stop_reason = CONT_CURVE_MAXPOINTS;
+    return CONT_EDONE;
+  }
+  for (int j = 0; j < c->M; j++)
+    if (c->y[j] < c->lo[j] || c->y[j] > c->hi[j]) {
+      c->stop_reason = CONT_CURVE_BOX;
+      return CONT_EDONE;
+    }
+  if (c->npoints > 3) {
+    double len = 0;
+    for (int j = 0; j < c->M; j++) len += (c->y[j] - c->yp[j]) * (c->y[j] - c->yp[j]);
+    len = sqrt(len);
+    double seg = dist_to_segment(c->M, c->y0, c->yp, c->y);
+    if (c->maxdist0 > 3 * len && seg <= c->par.closed_frac * len) {
+      c->stop_reason = CONT_CURVE_CLOSED;
+      return CONT_EDONE;
+    }
+  }
+  return CONT_SUCCESS;
+}
+
+int cont_curve_run(cont_curve *c, const double *y0, const double *dir) {
+  int st = cont_curve_set(c, y0, dir);
+  if (st) return st;
+  while (cont_curve_test(c) == CONT_SUCCESS)
+    if ((st = cont_curve_iterate(c))) return st;
+  return CONT_SUCCESS;
+}
+
+const double *cont_curve_y(const cont_curve *c) { return c->y; }
+const double *cont_curve_tangent(const cont_curve *c) { return c->t; }
+const double *cont_curve_tf(const cont_curve *c) { return c->tf; }
+int cont_curve_npoints(const cont_curve *c) { return c->npoints; }
+double cont_curve_step(const cont_curve *c) { return c->h; }
+void cont_curve_set_step(cont_curve *c, double h) {
+  if (c && h >= c->par.hmin && h <= c->par.hmax) c->h = h;
+}
+int cont_curve_stop_reason(const cont_curve *c) { return c->stop_reason; }
+const cont_curve_failure_info *cont_curve_failure(const cont_curve *c) {
+  return &c->fail;
+}
+int cont_curve_nevents(const cont_curve *c) { return c->nev; }
+int cont_curve_event(const cont_curve *c, int k, int *which, int *status,
+                     const double **y, const double **t, const double **tf) {
+  if (!c || k < 0 || k >= c->nev) return CONT_EINVAL;
+  if (which) *which = c->ev_which[k];
+  if (status) *status = c->ev_status[k];
+  if (y) *y = &c->ev_y[(size_t)k * c->M];
+  if (t) *t = &c->ev_t[(size_t)k * c->M];
+  if (tf) *tf = &c->ev_tf[(size_t)k * c->F.ntf];
+  return CONT_SUCCESS;
+}

@@ -1,0 +1,330 @@
+/* cont_problem.c -- evaluation of f, J, f_p, B, C with finite-difference
+ * fallbacks (formulas documented in cont/cont_problem.h). */
+#include "cont/cont_problem.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cont/cont_status.h"
+#include "cont_dense.h"
+
+struct cont_eval {
+  cont_problem P;
+  cont_fd_params fd;
+  double *xt, *f1, *f2, *acc; /* n: shifted point, two values, accumulator */
+  double *u, *v, *w;          /* n: normalised directions */
+  double *t1, *t2;            /* n: complex-combination scratch */
+  double *pt;                 /* np: shifted parameters */
+  cont_csc *Jsp;              /* dense-from-sparse copy (owned, lazy) */
+};
+
+void cont_fd_params_default(cont_fd_params *fd) {
+  fd->jac_step = 6.0e-6;
+  fd->jac_central = 1;
+  fd->fp_step = 6.0e-6;
+  fd->B_step = 1.0e-4;
+  fd->C_step = 1.0e-3;
+}
+
+int cont_problem_check(const cont_problem *P) {
+  if (!P || P->n < 1 || P->np < 1 || !P->f) return CONT_EINVAL;
+  if (P->jac_sparse && P->nnz < 1) return CONT_EINVAL;
+  return CONT_SUCCESS;
+}
+
+static int fd_params_ok(const cont_fd_params *fd) {
+  return fd->jac_step > 0 && fd->fp_step > 0 && fd->B_step > 0 &&
+         fd->C_step > 0 && isfinite(fd->jac_step + fd->fp_step + fd->B_step +
+                                    fd->C_step);
+}
+
+static void free_own_csc(cont_csc *A) {
+  if (!A) return;
+  free(A->colptr);
+  free(A->rowind);
+  free(A->val);
+  free(A);
+}
+
+static cont_csc *alloc_own_csc(int n, int nnz) {
+  cont_csc *A = calloc(1, sizeof *A);
+  if (!A) return NULL;
+  A->n = n;
+  A->nnz = nnz;
+  A->colptr = calloc((size_t)n + 1, sizeof(int));
+  A->rowind = calloc((size_t)nnz, sizeof(int));
+  A->val = calloc((size_t)nnz, sizeof(double));
+  if (!A->colptr || !A->rowind || !A->val) {
+    free_own_csc(A);
+    return NULL;
+  }
+  return A;
+}
+
+cont_eval *cont_eval_alloc(const cont_problem *P, const cont_fd_params *fd) {
+  if (cont_problem_check(P) != CONT_SUCCESS) return NULL;
+  cont_eval *E = calloc(1, sizeof *E);
+  if (!E) return NULL;
+  E->P = *P;
+  if (fd) E->fd = *fd; else cont_fd_params_default(&E->fd);
+  if (!fd_params_ok(&E->fd)) {
+    free(E);
+    return NULL;
+  }
+  size_t n = (size_t)P->n;
+  double *block = calloc(9 * n + (size_t)P->np, sizeof(double));
+  if (!block) {
+    free(E);
+    return NULL;
+  }
+  E->xt = block;
+  E->f1 = block + n;
+  E->f2 = block + 2 * n;
+  E->acc = block + 3 * n;
+  E->u = block + 4 * n;
+  E->v = block + 5 * n;
+  E->w = block + 6 * n;
+  E->t1 = block + 7 * n;
+  E->t2 = block + 8 * n;
+  E->pt = block + 9 * n;
+  return E;
+}
+
+void cont_eval_free(cont_eval *E) {
+  if (!E) return;
+  free(E->xt); /* the block */
+  free_own_csc(E->Jsp);
+  free(E);
+}
+
+const cont_problem *cont_eval_problem(const cont_eval *E) { return &E->P; }
+
+/* Map a callback return to a status. */
+static int cb_status(int rc) {
+  if (rc == 0) return CONT_SUCCESS;
+  return rc > 0 ? CONT_ERECOVER : CONT_ECALLBACK;
+}
+
+static int all_finite(int n, const double *v) {
+  for (int i = 0; i < n; i++)
+    if (!isfinite(v[i])) return 0;
+  return 1;
+}
+
+int cont_eval_f(cont_eval *E, const double *x, const double *p, double *f) {
+  int st = cb_status(E->P.f(x, p, f, E->P.user));
+  if (st) return st;
+  return all_finite(E->P.n, f) ? CONT_SUCCESS : CONT_EFAILED;
+}
+
+static double scale_of(double a) { return fabs(a) > 1.0 ? fabs(a) : 1.0; }
+
+static int jac_from_sparse(cont_eval *E, const double *x, const double *p,
+                           double *J) {
+  int n = E->P.n;
+  if (!E->Jsp) {
+    E->Jsp = alloc_own_csc(n, E->P.nnz);
+    if (!E->Jsp) return CONT_ENOMEM;
+  }
+  int st = cont_eval_jac_sparse(E, x, p, E->Jsp);
+  if (st) return st;
+  memset(J, 0, sizeof(double) * (size_t)n * n);
+  const cont_csc *A = E->Jsp;
+  for (int j = 0; j < n; j++)
+    for (int k = A->colptr[j]; k < A->colptr[j + 1]; k++)
+      J[A->rowind[k] + (size_t)j * n] += A->val[k];
+  return CONT_SUCCESS;
+}
+
+/* Column j of J by central (or forward) differences of f. */
+static int jac_fd(cont_eval *E, const double *x, const double *p, double *J) {
+  int n = E->P.n, st;
+  memcpy(E->xt, x, sizeof(double) * n);
+  if (!E->fd.jac_central && (st = cont_eval_f(E, x, p, E->f2))) return st;
+  for (int j = 0; j < n; j++) {
+    double h = E->fd.jac_step * scale_of(x[j]);
+    E->xt[j] = x[j] + h;
+    if ((st = cont_eval_f(E, E->xt, p, E->f1))) return st;
+    double denom = h;
+    if (E->fd.jac_central) {
+      E->xt[j] = x[j] - h;
+      if ((st = cont_eval_f(E, E->xt, p, E->f2))) return st;
+      denom = 2 * h;
+    }
+    E->xt[j] = x[j];
+    for (int i = 0; i < n; i++)
+      J[i + (size_t)j * n] = (E->f1[i] - E->f2[i]) / denom;
+  }
+  return CONT_SUCCESS;
+}
+
+int cont_eval_jac(cont_eval *E, const double *x, const double *p, double *J) {
+  int n = E->P.n;
+  if (E->P.jac) {
+    int st = cb_status(E->P.jac(x, p, J, E->P.user));
+    if (st) return st;
+    return all_finite(n * n, J) ? CONT_SUCCESS : CONT_EFAILED;
+  }
+  if (E->P.jac_sparse) return jac_from_sparse(E, x, p, J);
+  return jac_fd(E, x, p, J);
+}
+
+int cont_eval_jac_sparse(cont_eval *E, const double *x, const double *p,
+                         cont_csc *J) {
+  if (!E->P.jac_sparse || !J || J->n != E->P.n || J->nnz < E->P.nnz)
+    return CONT_EINVAL;
+  int st = cb_status(E->P.jac_sparse(x, p, J, E->P.user));
+  if (st) return st;
+  return all_finite(J->colptr[J->n], J->val) ? CONT_SUCCESS : CONT_EFAILED;
+}
+
+int cont_eval_fp(cont_eval *E, const double *x, const double *p, int k,
+                 double *fp) {
+  int n = E->P.n, np = E->P.np, st;
+  if (k < 0 || k >= np) return CONT_EINVAL;
+  if (E->P.fp) {
+    st = cb_status(E->P.fp(x, p, k, fp, E->P.user));
+    if (st) return st;
+    return all_finite(n, fp) ? CONT_SUCCESS : CONT_EFAILED;
+  }
+  double h = E->fd.fp_step * scale_of(p[k]);
+  memcpy(E->pt, p, sizeof(double) * np);
+  E->pt[k] = p[k] + h;
+  if ((st = cont_eval_f(E, x, E->pt, E->f1))) return st;
+  E->pt[k] = p[k] - h;
+  if ((st = cont_eval_f(E, x, E->pt, E->f2))) return st;
+  for (int i = 0; i < n; i++) fp[i] = (E->f1[i] - E->f2[i]) / (2 * h);
+  return CONT_SUCCESS;
+}
+
+/* dst = src / |src|; returns |src|. */
+static double normalise(int n, const double *src, double *dst) {
+  double nr = cont_norm2(n, src);
+  for (int i = 0; i < n; i++) dst[i] = nr > 0 ? src[i] / nr : 0.0;
+  return nr;
+}
+
+/* acc += sign * f(x + h * sum_k c_k dir_k) */
+static int add_shifted(cont_eval *E, const double *x, const double *p,
+                       int ndir, const double *const *dir, const double *c,
+                       double h, double sign) {
+  int n = E->P.n;
+  for (int i = 0; i < n; i++) {
+    double s = x[i];
+    for (int k = 0; k < ndir; k++) s += h * c[k] * dir[k][i];
+    E->xt[i] = s;
+  }
+  int st = cont_eval_f(E, E->xt, p, E->f1);
+  if (st) return st;
+  for (int i = 0; i < n; i++) E->acc[i] += sign * E->f1[i];
+  return CONT_SUCCESS;
+}
+
+int cont_eval_B(cont_eval *E, const double *x, const double *p,
+                const double *q1, const double *q2, double *out) {
+  int n = E->P.n, st;
+  if (E->P.B) {
+    st = cb_status(E->P.B(x, p, q1, q2, out, E->P.user));
+    if (st) return st;
+    return all_finite(n, out) ? CONT_SUCCESS : CONT_EFAILED;
+  }
+  double n1 = normalise(n, q1, E->u), n2 = normalise(n, q2, E->v);
+  memset(E->acc, 0, sizeof(double) * n);
+  if (n1 > 0 && n2 > 0) {
+    /* B(u,v) = [f(x+hu+hv) - f(x+hu-hv) - f(x-hu+hv) + f(x-hu-hv)] / (4h^2),
+     * exact for quadratic f, error O(h^2). */
+    double h = E->fd.B_step * scale_of(cont_norm_inf(n, x));
+    const double *dir[2] = {E->u, E->v};
+    for (int s1 = -1; s1 <= 1; s1 += 2)
+      for (int s2 = -1; s2 <= 1; s2 += 2) {
+        double c[2] = {s1, s2};
+        if ((st = add_shifted(E, x, p, 2, dir, c, h, s1 * s2))) return st;
+      }
+    for (int i = 0; i < n; i++) E->acc[i] *= n1 * n2 / (4 * h * h);
+  }
+  memcpy(out, E->acc, sizeof(double) * n);
+  return CONT_SUCCESS;
+}
+
+int cont_eval_C(cont_eval *E, const double *x, const double *p,
+                const double *q1, const double *q2, const double *q3,
+                double *out) {
+  int n = E->P.n, st;
+  if (E->P.C) {
+    st = cb_status(E->P.C(x, p, q1, q2, q3, out, E->P.user));
+    if (st) return st;
+    return all_finite(n, out) ? CONT_SUCCESS : CONT_EFAILED;
+  }
+  double n1 = normalise(n, q1, E->u), n2 = normalise(n, q2, E->v),
+         n3 = normalise(n, q3, E->w);
+  memset(E->acc, 0, sizeof(double) * n);
+  if (n1 > 0 && n2 > 0 && n3 > 0) {
+    /* C(u,v,w) = sum_{s in {+-1}^3} s1 s2 s3 f(x + h(s1 u + s2 v + s3 w))
+     *            / (8 h^3): exact for cubic f, error O(h^2). */
+    double h = E->fd.C_step * scale_of(cont_norm_inf(n, x));
+    const double *dir[3] = {E->u, E->v, E->w};
+    for (int s1 = -1; s1 <= 1; s1 += 2)
+      for (int s2 = -1; s2 <= 1; s2 += 2)
+        for (int s3 = -1; s3 <= 1; s3 += 2) {
+          double c[3] = {s1, s2, s3};
+          if ((st = add_shifted(E, x, p, 3, dir, c, h, s1 * s2 * s3)))
+            return st;
+        }
+    for (int i = 0; i < n; i++) E->acc[i] *= n1 * n2 * n3 / (8 * h * h * h);
+  }
+  memcpy(out, E->acc, sizeof(double) * n);
+  return CONT_SUCCESS;
+}
+
+static void axpy(int n, double a, const double *x, double *y) {
+  for (int i = 0; i < n; i++) y[i] += a * x[i];
+}
+
+int cont_eval_B_complex(cont_eval *E, const double *x, const double *p,
+                        const double *q1r, const double *q1i,
+                        const double *q2r, const double *q2i, double *outr,
+                        double *outi) {
+  /* B(a+ib, c+id) = B(a,c) - B(b,d) + i (B(a,d) + B(b,c)) */
+  int n = E->P.n, st;
+  double *t = E->t1;
+  memset(outr, 0, sizeof(double) * n);
+  memset(outi, 0, sizeof(double) * n);
+  const double *A[2] = {q1r, q1i}, *Bv[2] = {q2r, q2i};
+  for (int a = 0; a < 2; a++)
+    for (int b = 0; b < 2; b++) {
+      if ((st = cont_eval_B(E, x, p, A[a], Bv[b], t))) return st;
+      int nimag = a + b;
+      if (nimag == 0) axpy(n, 1.0, t, outr);
+      else if (nimag == 1) axpy(n, 1.0, t, outi);
+      else axpy(n, -1.0, t, outr);
+    }
+  return CONT_SUCCESS;
+}
+
+int cont_eval_C_complex(cont_eval *E, const double *x, const double *p,
+                        const double *q1r, const double *q1i,
+                        const double *q2r, const double *q2i,
+                        const double *q3r, const double *q3i, double *outr,
+                        double *outi) {
+  /* Expand prod_k (r_k + i m_k): a term with m imaginary factors carries
+   * i^m = 1, i, -1, -i for m = 0..3. */
+  int n = E->P.n, st;
+  double *t = E->t2;
+  memset(outr, 0, sizeof(double) * n);
+  memset(outi, 0, sizeof(double) * n);
+  const double *Q[3][2] = {{q1r, q1i}, {q2r, q2i}, {q3r, q3i}};
+  for (int a = 0; a < 2; a++)
+    for (int b = 0; b < 2; b++)
+      for (int c = 0; c < 2; c++) {
+        if ((st = cont_eval_C(E, x, p, Q[0][a], Q[1][b], Q[2][c], t)))
+          return st;
+        switch (a + b + c) {
+        case 0: axpy(n, 1.0, t, outr); break;
+        case 1: axpy(n, 1.0, t, outi); break;
+        case 2: axpy(n, -1.0, t, outr); break;
+        default: axpy(n, -1.0, t, outi); break;
+        }
+      }
+  return CONT_SUCCESS;
+}

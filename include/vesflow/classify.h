@@ -1,0 +1,237 @@
+/* vesflow/classify.h -- which attractor a vesicle trajectory settles on
+ * (tank-treading, tumbling, swinging with resets, smooth swinging), decided
+ * by convergence of Poincare returns, plus coexistence from several initial
+ * conditions.  (issue 5 items 1-2; model.md sections 5-6.)
+ *
+ * Method.  The trajectory is integrated with the adaptive integrator of
+ * dynamics.h (alpha = 0 reset rule of model.md section 5 located as an
+ * event) and sampled densely; between samples every quantity is a cubic
+ * Hermite interpolant built from the state and the exact vector field.
+ * Two Poincare sections are watched at once:
+ *   (R) the rotation section theta = pi/2 (mod pi), crossed downward: it is
+ *       transversal for every shape (d theta/dt = -(shear/2)(1 + B) < 0
+ *       there), so it is the natural section of tumbling, including the
+ *       fixed-shape limit where alpha_D does not move;
+ *   (A) the shape section d alpha_D/dt = 0 at a maximum of alpha_D: crossed
+ *       once per period by every orbit that oscillates in shape (tumbling,
+ *       swinging with or without resets), and independent of the reset
+ *       times.
+ * A section sequence has CONVERGED when, for some p in 1..max_period_returns
+ * (period-p return maps are allowed), the last n_confirm return intervals
+ * t_k - t_{k-p} agree with the preceding ones to period_rtol relative and
+ * the section values (alpha_D at the return) to section_atol.  Independently,
+ * every check interval the nearest fixed point is polished by Newton; a
+ * stable one within fp_capture of the state, with the distance shrinking,
+ * means tank-treading.  The run stops at the first of these; if neither
+ * happens before the cap
+ *     t_cap = max(cap_strain / shear, cap_bending * tau_b),
+ *     tau_b = V* (32 + 23 eta_in*) / 45 = V* / (8 pi A0)   (model.md sec. 5)
+ * the result is VF_ATTR_UNDECIDED and the status VF_EUNDECIDED.  tau_b is
+ * the bending (shape relaxation) time, which sets the transients at large
+ * shear where the strain count alone would stop too early.
+ *
+ * Naming of a converged periodic orbit (over its last converged period):
+ *   resets > 0                 -> VF_ATTR_SWINGING_RESET (reaches alpha = 0)
+ *   else net rotation != 0     -> VF_ATTR_TUMBLING (theta rotates)
+ *   else                       -> VF_ATTR_SWINGING_SMOOTH (libration)
+ *
+ * Threads.  A workspace is used by one thread at a time; any number of
+ * workspaces may share one vf_shape_table (through their models). */
+#ifndef VESFLOW_CLASSIFY_H
+#define VESFLOW_CLASSIFY_H
+
+#include <stddef.h>
+#include "vesflow/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum {
+  VF_ATTR_UNDECIDED = 0,       /* cap reached before any test passed */
+  VF_ATTR_TANK_TREADING = 1,   /* stable fixed point reached */
+  VF_ATTR_TUMBLING = 2,        /* theta rotates, alpha_D never reaches 0 */
+  VF_ATTR_SWINGING_RESET = 3,  /* periodic, reaches alpha_D = 0 (resets) */
+  VF_ATTR_SWINGING_SMOOTH = 4  /* libration that never reaches alpha_D = 0 */
+} vf_attractor_kind;
+
+/* "undecided", "tank-treading", "tumbling", "swinging-reset",
+ * "swinging-smooth"; "unknown" for anything else.  Never NULL. */
+const char *vf_attractor_name(int kind);
+
+/* Every tolerance, step factor and cap of the classification. */
+typedef struct {
+  double int_rtol;        /* integrator relative tolerance; default 1e-10 */
+  double int_atol;        /* integrator absolute tolerance; default 1e-12 */
+  double sample_strain;   /* sample spacing in strain units (shear*dt);
+                             default 0.05 (also <= sample_strain * tau_b) */
+  double check_strain;    /* integration chunk between tests, strain units;
+                             default 5 (also <= check_strain * tau_b) */
+  double period_rtol;     /* successive return intervals agree; 1e-7 */
+  double section_atol;    /* successive section values of alpha_D agree;
+                             default 1e-7 */
+  int n_confirm;          /* agreeing successive periods required; 3 */
+  int max_period_returns; /* largest p of a period-p return map; 3, <= 4 */
+  double amp_min;         /* alpha_D oscillation below this is not a
+                             cycle (decaying focus, let the fixed-point
+                             test decide); default 1e-6 */
+  double fp_capture;      /* distance |y - y*| in (s, theta) below which a
+                             stable fixed point y* captures; default 1e-4 */
+  double newton_tol;      /* Newton residual for the fixed point; 1e-12 */
+  int newton_maxiter;     /* default 30 */
+  double cap_strain;      /* cap in strain units; default 5000 */
+  double cap_bending;     /* cap in bending times tau_b; default 500 */
+} vf_classify_params;
+
+/* Fill with the defaults documented above. */
+void vf_classify_params_default(vf_classify_params *p);
+/* VF_SUCCESS or VF_EINVAL (msg, if non-NULL, names the bad field). */
+int vf_classify_params_check(const vf_classify_params *p, char *msg,
+                             size_t msglen);
+
+/* The attractor reached, with the measures over one converged period. */
+typedef struct {
+  int kind;            /* vf_attractor_kind */
+  int branch;          /* tank-treading: +1 if theta* > 0, -1 if theta* < 0
+                          (theta* reduced to (-pi/2, pi/2]); 0 otherwise */
+  double alpha_min, alpha_max; /* alpha_D range over the converged period;
+                                  tank-treading: both alpha_D* */
+  double theta_min, theta_max; /* theta range over the period, shifted by a
+                                  multiple of pi so that the midpoint lies in
+                                  (-pi/2, pi/2]; tumbling: [-pi/2, pi/2];
+                                  tank-treading: both theta* */
+  double period;       /* reduced time of one period; 0 for tank-treading */
+  double frequency;    /* 1 / period (reduced); 0 for tank-treading */
+  double tumble_frequency; /* net rotations of theta by pi per unit time
+                              (= frequency for tumbling, 0 for librations) */
+  int rotations;       /* net rotations by pi per period (>= 0) */
+  int resets_per_period; /* resets in one period */
+  int returns_per_period;/* p of the period-p return map that converged */
+  double t_used;       /* reduced time integrated */
+  double t_cap;        /* the cap that applied */
+  long resets_total;   /* resets during the whole run */
+} vf_attractor;
+
+typedef struct vf_classify_workspace vf_classify_workspace;
+
+/* Allocate for a model (borrowed: it must outlive the workspace; its
+ * parameters may change between runs with vf_model_set_params).  p may be
+ * NULL (defaults).  NULL and *status = VF_EINVAL / VF_ENOMEM on failure. */
+vf_classify_workspace *vf_classify_alloc(vf_model *model,
+                                         const vf_classify_params *p,
+                                         int *status);
+void vf_classify_free(vf_classify_workspace *w);
+
+/* Replace the parameters (VF_EINVAL if they fail vf_classify_params_check). */
+int vf_classify_set_params(vf_classify_workspace *w,
+                           const vf_classify_params *p);
+
+/* Start a classification from (alpha_D, theta), alpha_D in [0, alpha_max],
+ * theta any finite angle, with the model's current parameters (shear must
+ * be > 0).  VF_EINVAL otherwise. */
+int vf_classify_set(vf_classify_workspace *w, double alpha0, double theta0);
+
+/* Integrate one check interval and update the section histories.
+ * VF_SUCCESS, or the integrator's failure status. */
+int vf_classify_iterate(vf_classify_workspace *w);
+
+/* VF_SUCCESS when decided, VF_EUNDECIDED when the cap has been reached
+ * without a decision, VF_CLASSIFY_CONTINUE otherwise (not an error: it
+ * plays the role of GSL_CONTINUE). */
+#define VF_CLASSIFY_CONTINUE (-2)
+int vf_classify_test(const vf_classify_workspace *w);
+
+/* The current result (kind VF_ATTR_UNDECIDED until decided). */
+const vf_attractor *vf_classify_result(const vf_classify_workspace *w);
+
+/* Driver: set, then iterate until test says stop.  Fills *out (also when
+ * undecided).  VF_SUCCESS, VF_EUNDECIDED, VF_EINVAL or an integrator
+ * failure. */
+int vf_classify(vf_classify_workspace *w, double alpha0, double theta0,
+                vf_attractor *out);
+
+/* ---- coexistence (issue 5 item 2) ----
+ * The documented initial-condition set, in this order (alpha_pro is the
+ * prolate rest shape of the table, alpha_max its end):
+ *   0: (alpha_pro,          +pi/4)   the rest shape at the spherical angle
+ *   1: (0.98 alpha_max,      0)      stretched, aligned with the flow
+ *   2: (0.1 alpha_max,      -pi/8)   nearly oblate, compressional quadrant
+ *   3: (0.6 alpha_max,     -3pi/8)   intermediate, close to the gradient axis
+ * Two attractors are the same if their kinds and branches agree and, for
+ * tank-treading, alpha_D* and theta* agree to same_atol, for periodic
+ * orbits the periods agree to same_rtol relative. */
+#define VF_COEXIST_NIC 4
+
+typedef struct {
+  int n_ic;            /* how many of the set to use, 1..VF_COEXIST_NIC;
+                          default VF_COEXIST_NIC */
+  double same_atol;    /* default 1e-5 */
+  double same_rtol;    /* default 1e-4 */
+} vf_coexist_params;
+
+void vf_coexist_params_default(vf_coexist_params *p);
+
+/* Initial condition i of the set (VF_EINVAL for i out of range). */
+int vf_coexist_initial(const vf_model *m, int i, double *alpha0,
+                       double *theta0);
+
+typedef struct {
+  vf_attractor attr[VF_COEXIST_NIC]; /* result from initial condition i */
+  int status[VF_COEXIST_NIC];        /* vf_classify status for each */
+  int n_used;        /* initial conditions used */
+  int n_distinct;    /* distinct decided attractors among them */
+  int bistable;      /* 1 if n_distinct >= 2 */
+  int n_undecided;   /* runs that hit the cap */
+  int primary;       /* index of the attractor reported first: that of
+                        initial condition 0 if decided, else the first
+                        decided one, else 0 */
+} vf_coexist_result;
+
+/* Classify from the first cp->n_ic initial conditions (cp may be NULL:
+ * defaults).  VF_SUCCESS when every run decided, VF_EUNDECIDED when some
+ * did not (the others are still reported), VF_EINVAL, or an integrator
+ * failure (fatal: the result is then incomplete). */
+int vf_coexist(vf_classify_workspace *w, const vf_coexist_params *cp,
+               vf_coexist_result *out);
+
+/* ---- the tumbling-to-swinging line (issue 5 item 4) ----
+ * For the model's viscosities, the shear at which the attractor reached
+ * from initial condition `ic` of the set above stops being tumbling and
+ * becomes swinging (with resets or smooth), by bisection in shear between
+ * a bracket [shear_lo, shear_hi] that must show tumbling at shear_lo and
+ * swinging at shear_hi, to (hi - lo) <= rel_tol * hi.  Convergence check:
+ * the final bracket is classified again with the integrator tolerances
+ * multiplied by tight_factor; if the bracket still shows tumbling below
+ * and swinging above, the line under the tighter tolerance lies inside
+ * the same bracket, i.e. moved by less than rel_tol. */
+typedef struct {
+  double rel_tol;      /* default 1e-4 */
+  double tight_factor; /* default 0.01 */
+  int ic;              /* initial condition of the set; default 0 */
+  int max_bisect;      /* default 60 */
+} vf_tsline_params;
+
+void vf_tsline_params_default(vf_tsline_params *p);
+
+typedef struct {
+  double shear;        /* midpoint of the final bracket */
+  double shear_lo, shear_hi; /* final bracket: tumbling / swinging */
+  int kind_hi;         /* what the swinging side is (reset or smooth) */
+  int verified;        /* 1 if the tighter-tolerance check passed */
+  int n_classify;      /* classifications spent */
+} vf_tsline_result;
+
+/* The model's shear is changed during the search and restored at the end.
+ * VF_SUCCESS; VF_EINVAL (bad bracket: shear_lo >= shear_hi, or the ends
+ * do not show tumbling / swinging: msg says which); VF_EFAILED when a
+ * midpoint is neither tumbling nor swinging (e.g. tank-treading: the
+ * line is not a single tumbling/swinging interface there) or the tight
+ * check fails; VF_EUNDECIDED when a classification hit its cap. */
+int vf_tsline(vf_classify_workspace *w, double shear_lo, double shear_hi,
+              const vf_tsline_params *tp, vf_tsline_result *out, char *msg,
+              size_t msglen);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,137 @@
+/* vesflow/dynamics.h -- trajectories of the vesicle model (model.md
+ * section 5) with the alpha_D = 0 reset rule.
+ *
+ * State and coordinate.  The integrators work in y = (s, theta),
+ * s = sqrt(alpha_max - alpha_D) (model.h); every output reports alpha_D and
+ * theta.  theta is UNWRAPPED: it is integrated as a real number and never
+ * reduced mod pi, so tumbling shows as theta decreasing without bound (by pi
+ * per period) and swinging as a bounded theta.
+ *
+ * Reset rule (model.md section 5, the paper's "when alpha_D becomes zero we
+ * set (alpha_D, theta) = (0, pi/4)").  The event is g = s_max - s = 0,
+ * located inside the step (ode.h: RK4 dense output, Heun straight line,
+ * adaptive re-stepping) to params.ode.event_ttol (default 1e-13) in t; it is
+ * not a clamp of the step end.  At the located event
+ *   theta <- pi/4 + k pi,  k = nearest integer to (theta - pi/4)/pi
+ * (the representative of pi/4 mod pi nearest to the current unwrapped theta;
+ * theta is a director angle, so this is the smallest rotation that realises
+ * the rule), and the reset counter increases by one.
+ *   alpha_D = 0 itself cannot be integrated from: B ~ 1/alpha_D there, and at
+ * theta = pi/4 the product B cos 2theta is 0 * inf.  Its limit along the
+ * flow is finite (theta relaxes onto cos 2theta = 1/B, i.e. theta ~ pi/4 -
+ * O(alpha_D)), so the integration restarts at alpha_D = params.reset_alpha
+ * (default 1e-10), theta = pi/4 + k pi: the trajectory of the limit, offset
+ * by O(reset_alpha).  test_dynamics checks that the result does not depend on
+ * this offset.
+ *
+ * Beyond alpha_D = 0.  A step can overshoot s_max before the event is seen
+ * (that is how the paper's RK4 met the rule).  Stages beyond s_max are
+ * evaluated with the exact symmetry of the ellipsoid: alpha_D < 0 is the
+ * shape |alpha_D| with a1 and a2 exchanged, i.e. (alpha_D, theta) ~
+ * (-alpha_D, theta + pi/2) (model.md section 1; F is even and B odd in
+ * alpha_D).  In s: s' = sqrt(2 alpha_max - s^2), ds/dt = -(s'/s) ds'/dt,
+ * dtheta/dt = dtheta'/dt.  A stage exactly at s_max (or beyond sqrt(2) s_max)
+ * is a recoverable failure and the step is split (ode.h).
+ *
+ * Reflection at alpha_max.  The deterministic flow never reaches s = 0
+ * (ds/dt > 0 there: the bending force pushes back), but the alpha noise can
+ * push s below 0.  alpha_D = alpha_max is a reflecting boundary: after every
+ * accepted step s < 0 is replaced by -s (same alpha_D, the model's
+ * lower-root shape family).
+ *
+ * Fixed-shape mode (params.fixed_shape = 1): alpha_D frozen at alpha0, only
+ * dtheta/dt = (shear/2)(-1 + B cos 2theta) with B = vf_model_B(alpha0)
+ * (Keller-Skalak); the tumbling period is 2 pi/(shear sqrt(1 - B^2)).
+ *
+ * Noise (method VF_ODE_HEUN): vf_model_noise with the model's kT; the seed
+ * is params.seed (same seed, same trajectory bit for bit).
+ *
+ * Ownership.  A vf_dyn borrows its model (which must outlive it and must
+ * not be modified while vf_dyn_step / vf_dyn_run run); parameter changes of
+ * the model take effect at the next vf_dyn_set.  One thread per vf_dyn. */
+#ifndef VESFLOW_DYNAMICS_H
+#define VESFLOW_DYNAMICS_H
+
+#include <stddef.h>
+
+#include "vesflow/model.h"
+#include "vesflow/ode.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct {
+  vf_ode_method method; /* VF_ODE_RK4 (default), VF_ODE_ADAPTIVE, VF_ODE_HEUN */
+  vf_ode_params ode;    /* step, tolerances, event tolerance (ode.h defaults,
+                           except h = 1e-3 and rtol = 1e-10, atol = 1e-12) */
+  double t_end;         /* end time (reduced, t/tau), > 0; default 100 */
+  double dt_out;        /* output interval, > 0; default 0.05 */
+  double reset_alpha;   /* alpha_D restarted from after a reset, in
+                           [1e-14, 1e-4]; default 1e-10 */
+  int fixed_shape;      /* 0 (default): full model; 1: alpha_D frozen */
+  unsigned long seed;   /* Heun RNG seed; default 1 */
+} vf_dyn_params;
+
+/* Fill *p with the defaults documented above. */
+void vf_dyn_params_default(vf_dyn_params *p);
+/* VF_SUCCESS or VF_EINVAL with a one-line reason in msg (if non-NULL). */
+int vf_dyn_params_check(const vf_dyn_params *p, char *msg, size_t msglen);
+
+/* One output sample. */
+typedef struct {
+  double t;              /* reduced time */
+  double alpha;          /* alpha_D in [0, alpha_max] */
+  double theta;          /* unwrapped inclination angle (radians) */
+  unsigned long resets;  /* resets so far */
+} vf_dyn_sample;
+
+/* Called at t = t_start, t_start + k dt_out and t_end.  Return 0 to
+ * continue, > 0 to stop (vf_dyn_run returns VF_SUCCESS early), < 0 fatal
+ * (VF_ECALLBACK). */
+typedef int (*vf_dyn_sample_fn)(const vf_dyn_sample *smp, void *params);
+
+/* Record of one reset, passed to the optional reset hook. */
+typedef struct {
+  double t;             /* located event time */
+  double s_located;     /* s at the located point (s_max to event_ttol) */
+  double alpha_located; /* alpha_max - s_located^2 (0 to ~1e-12) */
+  double theta_before;  /* unwrapped theta at the event */
+  double theta_after;   /* pi/4 + k pi */
+  unsigned long index;  /* 1 for the first reset */
+} vf_dyn_reset_info;
+
+typedef void (*vf_dyn_reset_fn)(const vf_dyn_reset_info *info, void *params);
+
+typedef struct vf_dyn vf_dyn;
+
+/* Allocate a trajectory workspace for model m (borrowed).  p may be NULL
+ * (defaults).  NULL and *status = VF_EINVAL / VF_ENOMEM on failure. */
+vf_dyn *vf_dyn_alloc(const vf_model *m, const vf_dyn_params *p, int *status);
+void vf_dyn_free(vf_dyn *d);
+
+/* Optional hook called at every reset (NULL to remove). */
+void vf_dyn_set_reset_hook(vf_dyn *d, vf_dyn_reset_fn fn, void *params);
+
+/* Start at t = 0 from alpha0 in (0, alpha_max] and finite theta0; resets the
+ * counter and reseeds the RNG with params.seed.  VF_EINVAL otherwise. */
+int vf_dyn_set(vf_dyn *d, double alpha0, double theta0);
+
+/* One step of the integrator, not beyond t_limit (> current t).  Status as
+ * vf_ode_solver_step (VF_SUCCESS, VF_ESTEP, VF_ECALLBACK, ...). */
+int vf_dyn_step(vf_dyn *d, double t_limit);
+
+/* The current state. */
+void vf_dyn_get(const vf_dyn *d, vf_dyn_sample *out);
+
+/* Convenience driver: from the current state to params.t_end, sampling every
+ * params.dt_out through fn (may be NULL).  Allocates nothing. */
+int vf_dyn_run(vf_dyn *d, vf_dyn_sample_fn fn, void *params);
+
+/* The underlying solver (statistics: steps, events, splits). */
+const vf_ode_solver *vf_dyn_solver(const vf_dyn *d);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,169 @@
+/* vesflow/fixed_points.h -- ALL tank-treading fixed points of the model.
+ *
+ * Method (model.md section 5).  A fixed point satisfies
+ *     cos 2theta = 1/B(alpha),   sin 2theta = c F'(alpha),
+ *     c = 3 / (16 pi V* gamma_dot*)      (A0/A1 = 3/(16 pi)).
+ * Eliminating theta and multiplying by s^2 (s = sqrt(alpha_max - alpha_D),
+ * so that s F'(alpha) = -(1/2) dF/ds stays finite at alpha_max) gives the
+ * scalar equation
+ *     h(s) = (c g(s))^2 + s^2 (1/B(s)^2 - 1) = 0,   g(s) = s F'(alpha(s)),
+ * smooth on the whole closed family s in [0, s_max].  Each root in
+ * (0, s_max) gives theta uniquely mod pi by
+ *     theta = (1/2) atan2(c g, s / B).
+ * (Where |B| < 1, h > 0: such shapes can never be roots, so the |B| >= 1
+ * condition is automatic; it is still checked.)
+ *
+ * Root finding.  h is interpolated by a Chebyshev series in s on
+ * [0, s_max] (degree doubled until the tail is below cheb_tail_tol).  The
+ * real roots of the DERIVATIVE series, from the eigenvalues of its colleague
+ * matrix (LAPACK dhseqr), split [0, s_max] into pieces on which h is
+ * monotone; every piece holds at most one root, and it is found by Brent's
+ * method on the true h when h changes sign across the piece.  Why a
+ * near-tangent pair cannot be missed: two roots about to merge straddle a
+ * minimum (or maximum) of h which is a SIMPLE, well-conditioned root of h';
+ * the colleague matrix locates it to ~1e-13 and the two roots then lie on two
+ * different monotone pieces, each with its own sign change.  Spurious
+ * eigenvalues only add split points, which cannot hide a root.  The only
+ * pairs that can be merged are those whose separation is below the
+ * resolution of h in double precision (~1e-8 relative); a critical point with
+ * |h| below that noise is reported as a (double) root.
+ *
+ * Each root is polished by 2-D Newton on the full vector field
+ * (vf_model_rhs / vf_model_jac in y = (s, theta)) to a residual below
+ * newton_tol, and classified from the closed-form 2x2 eigenvalues.
+ *
+ * Thread safety: a workspace is used by one thread at a time; the model is
+ * only read. */
+#ifndef VESFLOW_FIXED_POINTS_H
+#define VESFLOW_FIXED_POINTS_H
+
+#include <stddef.h>
+
+#include "vesflow/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Linear type of a fixed point, from trace and determinant of J. */
+typedef enum {
+  VF_FP_STABLE_NODE = 0,
+  VF_FP_UNSTABLE_NODE = 1,
+  VF_FP_STABLE_FOCUS = 2,
+  VF_FP_UNSTABLE_FOCUS = 3,
+  VF_FP_SADDLE = 4,
+  VF_FP_NONHYPERBOLIC = 5 /* det or trace zero within roundoff */
+} vf_fp_type;
+
+/* Short lowercase name ("stable-node", "saddle", ...); never NULL. */
+const char *vf_fp_type_name(vf_fp_type type);
+
+/* One fixed point.  Angles in radians. */
+typedef struct {
+  double alpha;      /* alpha_D in (0, alpha_max) */
+  double theta;      /* inclination, representative in (-pi/2, pi/2] */
+  double s;          /* regular coordinate sqrt(alpha_max - alpha_D) */
+  double residual;   /* max |dy/dt| at the polished point (reduced units) */
+  double trace;      /* tr J (J = Jacobian in y; eigenvalues are coordinate free) */
+  double det;        /* det J */
+  double eig_re[2];  /* eigenvalues, eig_re[0] + i eig_im[0] has the larger */
+  double eig_im[2];  /*   real part (complex pair: eig_im[0] > 0) */
+  double B;          /* Keller-Skalak B at alpha (>= 1 at every fixed point) */
+  int stable;        /* 1 if both eigenvalues have negative real part */
+  vf_fp_type type;
+} vf_fixed_point;
+
+/* Tolerances of the finder.  Defaults (vf_fp_params_default):
+ *   cheb_min_points  16     first Chebyshev sample count
+ *   cheb_max_points  512    cap (the series is refined by doubling)
+ *   cheb_tail_tol    1e-14  stop when the last 3 coefficients are below this
+ *                           times the largest one
+ *   crit_imag_tol    1e-3   eigenvalues of the derivative colleague matrix
+ *                           with |Im| below this (on [-1,1]) are taken as
+ *                           split points (extra ones are harmless)
+ *   root_xtol        1e-15  Brent bracket width, relative to s_max
+ *   root_maxiter     200    Brent iterations per root
+ *   double_root_tol  1e-13  |h| at a critical point below this (relative to
+ *                           max |h|) is reported as a double root
+ *   newton_tol       1e-13  residual target of the 2-D polish (max norm)
+ *   newton_maxiter   50
+ *   polish_jump_tol  1e-6   the polished s may differ from the scalar root by
+ *                           at most this times s_max (else VF_EFAILED: Newton
+ *                           jumped to another root, which is never hidden)
+ *   dedup_tol        1e-9   points closer than this in (s, theta) are one
+ *   hyperbolic_tol   1e-12  vf_fp_classify's tol_rel
+ *   b_tol            1e-9   a root is kept if B >= 1 - b_tol (B = 1 exactly
+ *                           where a fixed point crosses theta = 0) */
+typedef struct {
+  size_t cheb_min_points;
+  size_t cheb_max_points;
+  double cheb_tail_tol;
+  double crit_imag_tol;
+  double root_xtol;
+  size_t root_maxiter;
+  double double_root_tol;
+  double newton_tol;
+  size_t newton_maxiter;
+  double polish_jump_tol;
+  double dedup_tol;
+  double hyperbolic_tol;
+  double b_tol;
+} vf_fp_params;
+
+void vf_fp_params_default(vf_fp_params *p);
+
+typedef struct vf_fp_workspace vf_fp_workspace;
+
+/* A convenient out[] size for vf_fp_find (the model has at most a handful of
+ * fixed points; up to 5 are seen in the paper's parameter ranges). */
+#define VF_FP_MAX_POINTS 16
+
+/* Allocate a workspace (params copied; NULL = defaults).  All memory the
+ * finder needs is allocated here; vf_fp_find allocates nothing.  Returns
+ * NULL on bad params or out of memory. */
+vf_fp_workspace *vf_fp_alloc(const vf_fp_params *params);
+void vf_fp_free(vf_fp_workspace *w);
+
+/* Find every tank-treading fixed point of m (shear must be > 0), sorted by
+ * increasing alpha_D.  *n_found receives the number found; the first
+ * min(*n_found, max_out) of them are written to out (caller-owned; out may
+ * be NULL when max_out = 0, to count only).  VF_FP_MAX_POINTS is always
+ * enough in practice (the count is bounded by the series degree).
+ * Returns VF_SUCCESS, VF_EINVAL (shear <= 0, NULL arguments),
+ * VF_EMAXITER (the Chebyshev series did not converge within
+ * cheb_max_points, or a root failed to polish: nothing is silently
+ * dropped), VF_EFAILED (LAPACK failure), or a model status. */
+int vf_fp_find(vf_fp_workspace *w, const vf_model *m, vf_fixed_point *out,
+               size_t max_out, size_t *n_found);
+
+/* The scalar equation h(s) above (exported for tests and diagnostics).
+ * s in [0, s_max]. */
+int vf_fp_scalar(const vf_model *m, double s, double *h);
+
+/* Degree of the last Chebyshev series built by w (diagnostics). */
+size_t vf_fp_last_degree(const vf_fp_workspace *w);
+
+/* Classify a point from its Jacobian J (row-major 2x2): fills trace, det,
+ * eigenvalues, stable, type of *fp; other fields untouched.  tol_rel
+ * decides NONHYPERBOLIC: |det| <= tol_rel * |J|^2 or (focus) |tr| <= tol_rel * |J|. */
+void vf_fp_classify(const double J[4], double tol_rel, vf_fixed_point *fp);
+
+/* ---- 2-D Newton on the full vector field (set / iterate / test) -------- */
+/* The polish used by vf_fp_find, exposed for callers that have their own
+ * initial guess.  State lives in the workspace. */
+int vf_fp_newton_set(vf_fp_workspace *w, const vf_model *m, const double y0[2]);
+/* One Newton step.  VF_ESING for a singular Jacobian, VF_EDOM if the step
+ * leaves the model's domain even after halving. */
+int vf_fp_newton_iterate(vf_fp_workspace *w);
+/* VF_SUCCESS when max|f| <= tol, else VF_EMAXITER (continue iterating). */
+int vf_fp_newton_test(const vf_fp_workspace *w, double tol);
+/* Current iterate and residual. */
+void vf_fp_newton_state(const vf_fp_workspace *w, double y[2], double *residual);
+/* Driver: set, iterate until test passes or newton_maxiter. */
+int vf_fp_polish(vf_fp_workspace *w, const vf_model *m, const double y0[2],
+                 vf_fixed_point *fp);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

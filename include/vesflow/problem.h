@@ -1,0 +1,77 @@
+/* vesflow/problem.h -- the vesicle model as a cont_ engine problem.
+ *
+ * The adapter exposes the vector field of model.md section 5 as a
+ * cont_problem (continuation/include/cont/cont_problem.h):
+ *   state      x = (s, theta), n = 2, s = sqrt(alpha_max - alpha_D) (the
+ *              regular coordinate of model.h; smooth through alpha_max, so a
+ *              branch running to high shear, s -> 0, is fine);
+ *   parameters p[VF_PAR_SHEAR], p[VF_PAR_ETA_IN], p[VF_PAR_ETA_MB]
+ *              (np = VF_PROBLEM_NP = 3, index = vf_param_id), reduced units;
+ *   fixed      V* (that of the shape table), the f3 reading, kT (unused).
+ * Callbacks: f = vf_model_rhs, Jacobian = vf_model_jac (transposed to the
+ * engine's column-major layout), df/dp_k = vf_model_dparam, and the second
+ * and third directional derivatives B, C by central differences of the
+ * ANALYTIC Jacobian (error O(h^2) with one derivative order less lost to
+ * roundoff than the engine's f-based fallbacks: ~1e-10 for B, ~1e-8 for C).
+ * Callback status: 0 ok; +1 (recoverable: the engine shrinks its step) when
+ * x leaves the model's domain (s outside [-s_max, s_max)) or a parameter is
+ * out of range (e.g. a negative viscosity); -1 for anything else.
+ *
+ * Every output reports alpha_D and theta: vf_problem_physical() converts.
+ *
+ * Ownership and threads.  The adapter borrows the table (which must outlive
+ * it) and owns a private vf_model whose parameters the callbacks set, so one
+ * vf_problem serves one thread at a time; use one per thread. */
+#ifndef VESFLOW_PROBLEM_H
+#define VESFLOW_PROBLEM_H
+
+#include "cont/cont_problem.h"
+#include "vesflow/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define VF_PROBLEM_NP 3 /* shear, eta_in, eta_mb (vf_param_id order) */
+
+/* Finite-difference steps of the B and C callbacks (relative to
+ * max(1, |x|_inf); directions are normalised first).  Defaults
+ * (vf_problem_params_default): B_step 6e-6 ~ eps^(1/3), C_step 1e-4 ~
+ * eps^(1/4). */
+typedef struct {
+  double B_step;
+  double C_step;
+} vf_problem_params;
+
+void vf_problem_params_default(vf_problem_params *pp);
+
+typedef struct vf_problem vf_problem;
+
+/* Allocate on a shared table with base parameters *p (validated with
+ * vf_params_check; p->vstar must be the table's).  pp may be NULL
+ * (defaults).  NULL and *status = VF_EINVAL / VF_ENOMEM on failure. */
+vf_problem *vf_problem_alloc(const vf_shape_table *table, const vf_params *p,
+                             const vf_problem_params *pp, int *status);
+void vf_problem_free(vf_problem *pr);
+
+/* The engine view (n = 2, np = 3, f, jac, fp, B, C set; user = pr).
+ * Owned by pr. */
+const cont_problem *vf_problem_cont(const vf_problem *pr);
+
+/* The base parameters as the engine's vector: p[k] for k = vf_param_id. */
+void vf_problem_param_vector(const vf_problem *pr, double p[VF_PROBLEM_NP]);
+
+/* The adapter's model, its parameters set to the vector p (all three);
+ * for fixed-point searches and classification at a continuation point.
+ * VF_EINVAL if p is out of range (the model is then unchanged). */
+int vf_problem_model_at(vf_problem *pr, const double p[VF_PROBLEM_NP],
+                        const vf_model **m);
+
+/* x = (s, theta) -> (alpha_D, theta). */
+void vf_problem_physical(const vf_problem *pr, const double x[2],
+                         double *alpha, double *theta);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

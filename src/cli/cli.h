@@ -1,0 +1,111 @@
+/* src/cli/cli.h -- the layer shared by every `vesflow <command>`.
+ *
+ * The executable contains no numerics: a command parses and validates its
+ * options (this header), calls the vf_ library, and writes tables
+ * (cli_tsv.h) and plots (cli_plot.h).
+ *
+ * Adding a command = one file src/cli/cmd_<name>.c defining
+ *     int cli_cmd_<name>(const cli_command *self, int argc, char **argv);
+ * plus one entry in the table of src/cli/main.c.
+ *
+ * Exit status of every command (also documented in `vesflow --help`):
+ *   0  success (including --help)
+ *   1  numerical failure in the library: the message names vf_strerror and
+ *      the last good point; what was computed up to there is kept
+ *   2  bad input (unknown option, missing or non-numeric value, value out of
+ *      range, unwritable output path); nothing is written.
+ *
+ * Option tables.  A command describes its options as an array of
+ * cli_option (a local variable of the command, so nothing here is global
+ * state); cli_parse() builds the getopt_long table from it, converts and
+ * range-checks every value, reports the first error as one line naming the
+ * option and its allowed range, and generates --help from the same array. */
+#ifndef VESFLOW_CLI_H
+#define VESFLOW_CLI_H
+
+#include <stddef.h>
+
+enum {
+  CLI_EXIT_OK = 0,
+  CLI_EXIT_NUMERIC = 1, /* library reported a numerical failure */
+  CLI_EXIT_USAGE = 2    /* bad command-line input */
+};
+
+typedef struct cli_command cli_command;
+typedef int (*cli_command_fn)(const cli_command *self, int argc, char **argv);
+
+/* One entry of the command table (main.c). */
+struct cli_command {
+  const char *name;     /* "run" */
+  const char *summary;  /* one line for `vesflow --help` */
+  const char *synopsis; /* usage line after "vesflow <name> " */
+  const char *details;  /* free text printed after the option list, or NULL */
+  cli_command_fn fn;
+};
+
+/* Kinds of option value. */
+typedef enum {
+  CLI_OPT_DOUBLE, /* target: double*; range lo/hi with `bounds` */
+  CLI_OPT_LONG,   /* target: long*;   range lo/hi with `bounds` (inclusive) */
+  CLI_OPT_CHOICE, /* target: int*, index into `choices` (NULL-terminated) */
+  CLI_OPT_STRING, /* target: const char** (points into argv) */
+  CLI_OPT_FLAG    /* target: int*, set to 1; takes no value */
+} cli_opt_kind;
+
+/* Range bounds of a DOUBLE / LONG option (bitwise or). */
+enum {
+  CLI_LO_CLOSED = 1, /* value >= lo */
+  CLI_LO_OPEN = 2,   /* value >  lo */
+  CLI_HI_CLOSED = 4, /* value <= hi */
+  CLI_HI_OPEN = 8    /* value <  hi */
+};
+
+typedef struct {
+  const char *name;    /* long name without "--", e.g. "vstar" */
+  char short_name;     /* single-letter alias ('o'), or 0 */
+  cli_opt_kind kind;
+  const char *metavar; /* "V", "FILE", ...; ignored for flags */
+  const char *help;    /* one line, including the default if any */
+  double lo, hi;       /* range, used with `bounds` */
+  unsigned bounds;     /* 0 = any finite value */
+  const char *const *choices; /* CHOICE only */
+  void *target;        /* where the converted value goes */
+  int required;        /* 1: cli_parse fails if the option is absent */
+  int given;           /* output: set to 1 by cli_parse when present */
+} cli_option;
+
+/* Result of cli_parse. */
+enum {
+  CLI_PARSE_OK = 0,   /* run the command */
+  CLI_PARSE_HELP = 1, /* --help was printed; exit CLI_EXIT_OK */
+  CLI_PARSE_ERROR = 2 /* one-line message printed; exit CLI_EXIT_USAGE */
+};
+
+/* Parse argv[1..argc-1] (argv[0] is the command name) against `opts`
+ * (n entries).  --help / -h is always accepted.  Positional arguments are
+ * rejected.  On success every given option's target holds its validated
+ * value and `given` is set; targets of absent options are left untouched
+ * (so they hold the caller's defaults). */
+int cli_parse(const cli_command *cmd, cli_option *opts, size_t n, int argc,
+              char **argv);
+
+/* Print the generated help of a command to stdout. */
+void cli_print_help(const cli_command *cmd, const cli_option *opts, size_t n);
+
+/* Print "vesflow <cmd>: <message>" as one line to stderr. */
+void cli_error(const cli_command *cmd, const char *fmt, ...)
+    __attribute__((format(printf, 2, 3)));
+
+/* Format the allowed range of an option ("(0, 1)", "[0, inf)", ">= 2") into
+ * buf; returns buf. */
+const char *cli_range_text(const cli_option *opt, char *buf, size_t len);
+
+/* Look up an option of the table by long name (NULL if absent). */
+cli_option *cli_find_option(cli_option *opts, size_t n, const char *name);
+
+/* Commands (one file each). */
+int cli_cmd_shape(const cli_command *self, int argc, char **argv);
+int cli_cmd_run(const cli_command *self, int argc, char **argv);
+int cli_cmd_fig1b(const cli_command *self, int argc, char **argv);
+
+#endif

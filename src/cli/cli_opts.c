@@ -1,0 +1,270 @@
+/* src/cli/cli_opts.c -- option parsing and validation shared by all commands
+ * (see cli.h).  Every error is one line on stderr naming the option. */
+#include "cli.h"
+
+#include <errno.h>
+#include <getopt.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* getopt_long needs a table; commands have far fewer options than this. */
+#define CLI_MAX_OPTIONS 64
+
+void cli_error(const cli_command *cmd, const char *fmt, ...) {
+  va_list ap;
+  fprintf(stderr, "vesflow %s: ", cmd ? cmd->name : "");
+  va_start(ap, fmt);
+  vfprintf(stderr, fmt, ap);
+  va_end(ap);
+  fputc('\n', stderr);
+}
+
+static void format_bound(char *buf, size_t len, double v, int is_long) {
+  if (is_long) snprintf(buf, len, "%ld", (long)v);
+  else snprintf(buf, len, "%g", v);
+}
+
+const char *cli_range_text(const cli_option *opt, char *buf, size_t len) {
+  char lo[32], hi[32];
+  unsigned b = opt->bounds;
+  int is_long = opt->kind == CLI_OPT_LONG;
+  int has_lo = (b & (CLI_LO_CLOSED | CLI_LO_OPEN)) != 0;
+  int has_hi = (b & (CLI_HI_CLOSED | CLI_HI_OPEN)) != 0;
+  format_bound(lo, sizeof lo, opt->lo, is_long);
+  format_bound(hi, sizeof hi, opt->hi, is_long);
+  if (has_lo && has_hi)
+    snprintf(buf, len, "%s%s, %s%s", (b & CLI_LO_OPEN) ? "(" : "[", lo, hi,
+             (b & CLI_HI_OPEN) ? ")" : "]");
+  else if (has_lo && is_long)
+    snprintf(buf, len, "%s %s", (b & CLI_LO_OPEN) ? ">" : ">=", lo);
+  else if (has_lo)
+    snprintf(buf, len, "%s%s, inf)", (b & CLI_LO_OPEN) ? "(" : "[", lo);
+  else if (has_hi && is_long)
+    snprintf(buf, len, "%s %s", (b & CLI_HI_OPEN) ? "<" : "<=", hi);
+  else if (has_hi)
+    snprintf(buf, len, "(-inf, %s%s", hi, (b & CLI_HI_OPEN) ? ")" : "]");
+  else
+    snprintf(buf, len, "any finite value");
+  return buf;
+}
+
+static int in_range(const cli_option *opt, double v) {
+  unsigned b = opt->bounds;
+  if ((b & CLI_LO_CLOSED) && !(v >= opt->lo)) return 0;
+  if ((b & CLI_LO_OPEN) && !(v > opt->lo)) return 0;
+  if ((b & CLI_HI_CLOSED) && !(v <= opt->hi)) return 0;
+  if ((b & CLI_HI_OPEN) && !(v < opt->hi)) return 0;
+  return 1;
+}
+
+static int range_error(const cli_command *cmd, const cli_option *opt,
+                       const char *text) {
+  char range[96];
+  unsigned b = opt->bounds;
+  int two_sided = (b & (CLI_LO_CLOSED | CLI_LO_OPEN)) && (b & (CLI_HI_CLOSED | CLI_HI_OPEN));
+  /* one-sided integer ranges read ">= 2"; everything else is an interval */
+  int interval = two_sided || opt->kind == CLI_OPT_DOUBLE;
+  cli_error(cmd, "--%s must be %s%s, got %s", opt->name, interval ? "in " : "",
+            cli_range_text(opt, range, sizeof range), text);
+  return CLI_PARSE_ERROR;
+}
+
+static int convert_double(const cli_command *cmd, cli_option *opt,
+                          const char *text) {
+  char *end = NULL;
+  double v;
+  errno = 0;
+  v = strtod(text, &end);
+  /* Reject empty strings, trailing garbage, overflow and nan/inf spelled
+   * out: every accepted value is a finite number the user typed. */
+  if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+    cli_error(cmd, "--%s expects a finite number, got '%s'", opt->name, text);
+    return CLI_PARSE_ERROR;
+  }
+  if (!in_range(opt, v)) return range_error(cmd, opt, text);
+  *(double *)opt->target = v;
+  return CLI_PARSE_OK;
+}
+
+static int convert_long(const cli_command *cmd, cli_option *opt,
+                        const char *text) {
+  char *end = NULL;
+  long v;
+  errno = 0;
+  v = strtol(text, &end, 10);
+  if (end == text || *end != '\0' || errno == ERANGE) {
+    cli_error(cmd, "--%s expects an integer, got '%s'", opt->name, text);
+    return CLI_PARSE_ERROR;
+  }
+  if (!in_range(opt, (double)v)) return range_error(cmd, opt, text);
+  *(long *)opt->target = v;
+  return CLI_PARSE_OK;
+}
+
+static void choice_list(const cli_option *opt, char *buf, size_t len) {
+  size_t used = 0;
+  buf[0] = '\0';
+  for (int i = 0; opt->choices[i] && used < len; i++)
+    used += (size_t)snprintf(buf + used, len - used, "%s%s", i ? "|" : "",
+                             opt->choices[i]);
+}
+
+static int convert_choice(const cli_command *cmd, cli_option *opt,
+                          const char *text) {
+  char list[256];
+  for (int i = 0; opt->choices[i]; i++) {
+    if (strcmp(opt->choices[i], text) == 0) {
+      *(int *)opt->target = i;
+      return CLI_PARSE_OK;
+    }
+  }
+  choice_list(opt, list, sizeof list);
+  cli_error(cmd, "--%s must be one of %s, got '%s'", opt->name, list, text);
+  return CLI_PARSE_ERROR;
+}
+
+static int convert_value(const cli_command *cmd, cli_option *opt,
+                         const char *text) {
+  switch (opt->kind) {
+  case CLI_OPT_DOUBLE: return convert_double(cmd, opt, text);
+  case CLI_OPT_LONG: return convert_long(cmd, opt, text);
+  case CLI_OPT_CHOICE: return convert_choice(cmd, opt, text);
+  case CLI_OPT_STRING:
+    if (text[0] == '\0') {
+      cli_error(cmd, "--%s expects a non-empty value", opt->name);
+      return CLI_PARSE_ERROR;
+    }
+    *(const char **)opt->target = text;
+    return CLI_PARSE_OK;
+  case CLI_OPT_FLAG: *(int *)opt->target = 1; return CLI_PARSE_OK;
+  }
+  return CLI_PARSE_ERROR;
+}
+
+cli_option *cli_find_option(cli_option *opts, size_t n, const char *name) {
+  for (size_t i = 0; i < n; i++)
+    if (strcmp(opts[i].name, name) == 0) return &opts[i];
+  return NULL;
+}
+
+/* getopt_long's val for option i: its short letter if any, else 256 + i,
+ * which cannot collide with a character. */
+static int option_val(const cli_option *opts, size_t i) {
+  return opts[i].short_name ? (unsigned char)opts[i].short_name
+                            : 256 + (int)i;
+}
+
+static int index_of_val(const cli_option *opts, size_t n, int val) {
+  for (size_t i = 0; i < n; i++)
+    if (option_val(opts, i) == val) return (int)i;
+  return -1;
+}
+
+/* Build the getopt tables.  The short string starts with ':' so that a
+ * missing value is reported as ':' rather than '?'. */
+static void build_tables(const cli_option *opts, size_t n,
+                         struct option *lopts, char *shorts) {
+  size_t k = 0;
+  shorts[k++] = ':';
+  shorts[k++] = 'h';
+  for (size_t i = 0; i < n; i++) {
+    int has_arg = opts[i].kind == CLI_OPT_FLAG ? no_argument
+                                               : required_argument;
+    lopts[i] = (struct option){opts[i].name, has_arg, NULL, option_val(opts, i)};
+    if (opts[i].short_name) {
+      shorts[k++] = opts[i].short_name;
+      if (has_arg == required_argument) shorts[k++] = ':';
+    }
+  }
+  lopts[n] = (struct option){"help", no_argument, NULL, 'h'};
+  lopts[n + 1] = (struct option){NULL, 0, NULL, 0};
+  shorts[k] = '\0';
+}
+
+/* Name of the option argv[optind - 1] as the user wrote it, for messages. */
+static const char *offending_word(int argc, char **argv) {
+  int i = optind - 1;
+  if (i >= 1 && i < argc) return argv[i];
+  return "?";
+}
+
+static int check_required(const cli_command *cmd, const cli_option *opts,
+                          size_t n) {
+  for (size_t i = 0; i < n; i++) {
+    if (opts[i].required && !opts[i].given) {
+      cli_error(cmd, "--%s is required (see 'vesflow %s --help')",
+                opts[i].name, cmd->name);
+      return CLI_PARSE_ERROR;
+    }
+  }
+  return CLI_PARSE_OK;
+}
+
+int cli_parse(const cli_command *cmd, cli_option *opts, size_t n, int argc,
+              char **argv) {
+  struct option lopts[CLI_MAX_OPTIONS + 2];
+  char shorts[2 * CLI_MAX_OPTIONS + 3];
+  int c;
+  if (n > CLI_MAX_OPTIONS) {
+    cli_error(cmd, "internal error: too many options");
+    return CLI_PARSE_ERROR;
+  }
+  build_tables(opts, n, lopts, shorts);
+  opterr = 0; /* we print our own one-line messages */
+  optind = 1;
+  while ((c = getopt_long(argc, argv, shorts, lopts, NULL)) != -1) {
+    if (c == 'h') {
+      cli_print_help(cmd, opts, n);
+      return CLI_PARSE_HELP;
+    }
+    if (c == ':') {
+      cli_error(cmd, "option '%s' needs a value", offending_word(argc, argv));
+      return CLI_PARSE_ERROR;
+    }
+    int i = index_of_val(opts, n, c);
+    if (c == '?' || i < 0) {
+      if (optopt > 0 && optopt < 256)
+        cli_error(cmd, "unknown option '-%c' (see 'vesflow %s --help')",
+                  optopt, cmd->name);
+      else
+        cli_error(cmd, "unknown option '%s' (see 'vesflow %s --help')",
+                  offending_word(argc, argv), cmd->name);
+      return CLI_PARSE_ERROR;
+    }
+    if (convert_value(cmd, &opts[i], optarg ? optarg : "") != CLI_PARSE_OK)
+      return CLI_PARSE_ERROR;
+    opts[i].given = 1;
+  }
+  if (optind < argc) {
+    cli_error(cmd, "unexpected argument '%s' (see 'vesflow %s --help')",
+              argv[optind], cmd->name);
+    return CLI_PARSE_ERROR;
+  }
+  return check_required(cmd, opts, n);
+}
+
+static void print_option(const cli_option *opt) {
+  char left[64], range[96];
+  char alias[8] = "    ";
+  if (opt->short_name) snprintf(alias, sizeof alias, "-%c, ", opt->short_name);
+  if (opt->kind == CLI_OPT_FLAG) snprintf(left, sizeof left, "--%s", opt->name);
+  else snprintf(left, sizeof left, "--%s %s", opt->name, opt->metavar);
+  printf("  %s%-22s %s", alias, left, opt->help);
+  if (opt->bounds && (opt->kind == CLI_OPT_DOUBLE || opt->kind == CLI_OPT_LONG))
+    printf("; range %s", cli_range_text(opt, range, sizeof range));
+  if (opt->required) printf(" (required)");
+  printf("\n");
+}
+
+void cli_print_help(const cli_command *cmd, const cli_option *opts, size_t n) {
+  printf("usage: vesflow %s %s\n\n%s\n\noptions:\n", cmd->name, cmd->synopsis,
+         cmd->summary);
+  for (size_t i = 0; i < n; i++) print_option(&opts[i]);
+  printf("  -h, --help                 print this help and exit\n");
+  if (cmd->details) printf("\n%s", cmd->details);
+  printf("\nexit status: 0 success, 1 numerical failure (partial output kept),"
+         " 2 bad input (nothing written)\n");
+}

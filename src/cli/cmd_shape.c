@@ -1,0 +1,170 @@
+/* src/cli/cmd_shape.c -- `vesflow shape`: the fixed-V* family as a table
+ * (model.md sections 2-4), one row per point of the regular coordinate. */
+#include <math.h>
+#include <stdio.h>
+
+#include "cli.h"
+#include "cli_model.h"
+#include "cli_tsv.h"
+#include "vesflow/model.h"
+#include "vesflow/shape_table.h"
+#include "vesflow/status.h"
+
+typedef struct {
+  vf_params params;
+  long points;
+  const char *output;
+} shape_options;
+
+static const char *const shape_columns[] = {
+    "alpha_D", "a1", "a2", "a3", "F_8pi", "dF_dalpha", "P_dF_dalpha",
+    "f0", "f1", "f2", "f3", "B", "s"};
+#define SHAPE_NCOL (sizeof shape_columns / sizeof shape_columns[0])
+/* F of the sphere, 8 pi kappa: the unit of the F_8pi column */
+#define EIGHT_PI (8.0 * 3.14159265358979323846)
+
+/* Row k of n: the midpoint of cell k of [0, s_max] in s, so that neither
+ * end is sampled: F' is infinite at alpha_max (s = 0) and B at alpha_D = 0
+ * (s = s_max); the finite end values go into the header instead. */
+static double row_s(double s_max, long k, long n) {
+  return s_max * ((double)(n - 1 - k) + 0.5) / (double)n;
+}
+
+static void fill_row(const vf_model *model, const vf_shape_point *pt,
+                     vf_f3_reading f3, double row[SHAPE_NCOL]) {
+  size_t j = 0;
+  row[j++] = pt->alpha;
+  row[j++] = 1.0; /* a1 = 1: the family is scaled by the long axis */
+  row[j++] = pt->p;
+  row[j++] = pt->q;
+  row[j++] = pt->F / EIGHT_PI; /* unit conversion: sphere = 1 */
+  row[j++] = pt->dF_dalpha;
+  row[j++] = pt->PdF;
+  row[j++] = pt->f0;
+  row[j++] = pt->f1;
+  row[j++] = pt->f2;
+  row[j++] = f3 == VF_F3_FULL ? pt->f3full : pt->f3dev;
+  row[j++] = vf_model_B(model, pt->alpha);
+  row[j++] = pt->s;
+}
+
+/* Finite facts about the two ends and the prolate member (header lines). */
+static int write_end_values(cli_tsv *w, const vf_shape_table *table) {
+  vf_shape_point end, oblate, prolate;
+  int st = vf_shape_table_eval(table, 0.0, &end);
+  st |= vf_shape_table_eval(table, vf_shape_table_s_max(table), &oblate);
+  st |= vf_shape_table_eval(table, vf_shape_table_s_prolate(table), &prolate);
+  if (st != VF_SUCCESS) return -1;
+  int bad = 0;
+  bad |= cli_tsv_param(w, "alpha_max", vf_shape_table_alpha_max(table));
+  bad |= cli_tsv_param(w, "p_min", vf_shape_table_p_min(table));
+  bad |= cli_tsv_param(w, "F_8pi_at_alpha_max", end.F / EIGHT_PI);
+  bad |= cli_tsv_param(w, "F_8pi_oblate", oblate.F / EIGHT_PI);
+  bad |= cli_tsv_param(w, "alpha_prolate", prolate.alpha);
+  bad |= cli_tsv_param(w, "F_8pi_prolate", prolate.F / EIGHT_PI);
+  return bad ? -1 : 0;
+}
+
+static int write_header(cli_tsv *w, const shape_options *o,
+                        const vf_shape_table *table) {
+  int bad = cli_tsv_header(w, "shape");
+  bad |= cli_tsv_param(w, "vstar", o->params.vstar);
+  bad |= cli_tsv_param(w, "eta_in", o->params.eta_in);
+  bad |= cli_tsv_param(w, "eta_mb", o->params.eta_mb);
+  bad |= cli_tsv_param_text(w, "f3", cli_f3_names[o->params.f3]);
+  bad |= cli_tsv_param(w, "points", (double)o->points);
+  bad |= write_end_values(w, table);
+  bad |= cli_tsv_comment(w, "rows: midpoints of %ld equal cells of "
+                            "s = sqrt(alpha_max - alpha_D) in [0, s_max]",
+                         o->points);
+  bad |= cli_tsv_comment(w, "units: F_8pi = F/(8 pi kappa); dF_dalpha, "
+                            "P_dF_dalpha in kappa; a1:a2:a3 with a1 = 1");
+  bad |= cli_tsv_columns(w, shape_columns, SHAPE_NCOL);
+  return bad ? -1 : 0;
+}
+
+static int write_rows(const cli_command *cmd, cli_tsv *w,
+                      const shape_options *o, const vf_shape_table *table,
+                      const vf_model *model) {
+  double row[SHAPE_NCOL];
+  vf_shape_point pt;
+  double s_max = vf_shape_table_s_max(table);
+  for (long k = 0; k < o->points; k++) {
+    double s = row_s(s_max, k, o->points);
+    int st = vf_shape_table_eval(table, s, &pt);
+    if (st != VF_SUCCESS) {
+      cli_error(cmd, "evaluation at s = %.17g failed: %s (%zu rows written)",
+                s, vf_strerror(st), cli_tsv_rows(w));
+      return -1;
+    }
+    fill_row(model, &pt, o->params.f3, row);
+    if (cli_tsv_row(w, row) != 0) {
+      cli_error(cmd, "%s (%zu rows written)", cli_tsv_message(w),
+                cli_tsv_rows(w));
+      return -1;
+    }
+  }
+  return 0;
+}
+
+static int parse_shape(const cli_command *cmd, int argc, char **argv,
+                       shape_options *o) {
+  int f3 = VF_F3_DEVIATORIC;
+  cli_option opts[] = {
+      {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", 0, 1,
+       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &o->params.vstar, 1, 0},
+      {"f3", 0, CLI_OPT_CHOICE, "R",
+       "membrane-dissipation reading of f3: deviatoric (default) or full",
+       0, 0, 0, cli_f3_names, &f3, 0, 0},
+      {"points", 0, CLI_OPT_LONG, "N", "number of rows, default 101", 2,
+       1000000, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->points, 0, 0},
+      {"eta-in", 0, CLI_OPT_DOUBLE, "X",
+       "eta_in* for the column B, default 1", 0, 0, CLI_LO_CLOSED, NULL,
+       &o->params.eta_in, 0, 0},
+      {"eta-mb", 0, CLI_OPT_DOUBLE, "Y",
+       "eta_mb* for the column B, default 0", 0, 0, CLI_LO_CLOSED, NULL,
+       &o->params.eta_mb, 0, 0},
+      {"output", 'o', CLI_OPT_STRING, "FILE",
+       "write the table to FILE (atomically) instead of stdout", 0, 0, 0,
+       NULL, &o->output, 0, 0},
+  };
+  int r = cli_parse(cmd, opts, sizeof opts / sizeof opts[0], argc, argv);
+  o->params.f3 = (vf_f3_reading)f3;
+  return r;
+}
+
+int cli_cmd_shape(const cli_command *self, int argc, char **argv) {
+  shape_options o;
+  char err[512];
+  vf_shape_table *table = NULL;
+  vf_model *model = NULL;
+  vf_params_default(&o.params);
+  o.params.eta_in = 1.0;
+  o.params.eta_mb = 0.0;
+  o.points = 101;
+  o.output = NULL;
+  int r = parse_shape(self, argc, argv, &o);
+  if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
+
+  int code = cli_model_setup(self, &o.params, &table, &model);
+  if (code != CLI_EXIT_OK) return code;
+  cli_tsv *w = cli_tsv_open(o.output, err, sizeof err);
+  if (!w) {
+    cli_error(self, "-o: %s", err);
+    cli_model_release(table, model);
+    return CLI_EXIT_USAGE;
+  }
+  if (write_header(w, &o, table) != 0) {
+    cli_error(self, "header: %s", cli_tsv_message(w));
+    code = CLI_EXIT_NUMERIC;
+  } else if (write_rows(self, w, &o, table, model) != 0) {
+    cli_tsv_comment(w, "error: stopped after %zu rows", cli_tsv_rows(w));
+    code = CLI_EXIT_NUMERIC;
+  }
+  if (cli_tsv_commit(w, err, sizeof err) != 0) {
+    cli_error(self, "%s", err);
+    code = CLI_EXIT_NUMERIC;
+  }
+  cli_model_release(table, model);
+  return code;
+}

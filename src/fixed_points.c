@@ -1,0 +1,514 @@
+/* fixed_points.c -- every tank-treading fixed point of the model
+ * (model.md section 5); see include/vesflow/fixed_points.h for the method. */
+#include "vesflow/fixed_points.h"
+
+#include <float.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+#include <lapacke.h>
+
+#include "vesflow/status.h"
+
+#define FP_PI 3.14159265358979323846
+
+struct vf_fp_workspace {
+  vf_fp_params par;
+  size_t nmax;     /* cheb_max_points */
+  double *fval;    /* samples of h at the Chebyshev nodes (nmax) */
+  double *coef;    /* Chebyshev coefficients of h on [0, s_max] (nmax) */
+  double *dcoef;   /* coefficients of dh/dx (nmax + 1) */
+  double *costab;  /* cos(pi m / (2N)), m < 4N (4 nmax) */
+  double *H;       /* colleague matrix, nmax x nmax */
+  double *wr, *wi; /* its eigenvalues */
+  double *scale;   /* balancing factors */
+  double *work;    /* dhseqr workspace */
+  size_t lwork;
+  double *split;   /* split points in s, sorted (nmax + 2) */
+  double *hsplit;  /* h at the split points */
+  double *cand;    /* candidate roots in s (2 (nmax + 2)) */
+  vf_fixed_point *pts; /* polished, deduplicated points (nmax + 2) */
+  size_t degree;   /* degree of the last series */
+  gsl_root_fsolver *brent;
+  /* Newton state */
+  const vf_model *nm;
+  double y[2], f[2];
+  double resid;
+};
+
+void vf_fp_params_default(vf_fp_params *p) {
+  p->cheb_min_points = 16;
+  p->cheb_max_points = 512;
+  p->cheb_tail_tol = 1e-14;
+  p->crit_imag_tol = 1e-3;
+  p->root_xtol = 1e-15;
+  p->root_maxiter = 200;
+  p->double_root_tol = 1e-13;
+  p->newton_tol = 1e-13;
+  p->newton_maxiter = 50;
+  p->polish_jump_tol = 1e-6;
+  p->dedup_tol = 1e-9;
+  p->hyperbolic_tol = 1e-12;
+  p->b_tol = 1e-9;
+}
+
+static int params_valid(const vf_fp_params *p) {
+  return p->cheb_min_points >= 4 && p->cheb_max_points >= p->cheb_min_points &&
+         p->cheb_max_points <= 4096 && p->cheb_tail_tol > 0 &&
+         p->cheb_tail_tol < 1 && p->crit_imag_tol >= 0 && p->root_xtol > 0 &&
+         p->root_maxiter >= 1 && p->double_root_tol >= 0 &&
+         p->newton_tol > 0 && p->newton_maxiter >= 1 &&
+         p->polish_jump_tol > 0 && p->dedup_tol > 0 &&
+         p->hyperbolic_tol >= 0 && p->b_tol >= 0;
+}
+
+vf_fp_workspace *vf_fp_alloc(const vf_fp_params *params) {
+  vf_fp_params par;
+  if (params) par = *params; else vf_fp_params_default(&par);
+  if (!params_valid(&par)) return NULL;
+  vf_fp_workspace *w = calloc(1, sizeof *w);
+  if (!w) return NULL;
+  w->par = par;
+  /* sample counts are cheb_min_points * 2^k <= cheb_max_points */
+  size_t n = par.cheb_min_points;
+  while (2 * n <= par.cheb_max_points) n *= 2;
+  w->nmax = n;
+  w->lwork = 8 * n + 16;
+  w->fval = malloc(n * sizeof(double));
+  w->coef = malloc(n * sizeof(double));
+  w->dcoef = malloc((n + 2) * sizeof(double));
+  w->costab = malloc(4 * n * sizeof(double));
+  w->H = malloc(n * n * sizeof(double));
+  w->wr = malloc(n * sizeof(double));
+  w->wi = malloc(n * sizeof(double));
+  w->scale = malloc(n * sizeof(double));
+  w->work = malloc(w->lwork * sizeof(double));
+  w->split = malloc((n + 2) * sizeof(double));
+  w->hsplit = malloc((n + 2) * sizeof(double));
+  w->cand = malloc(2 * (n + 2) * sizeof(double));
+  w->pts = malloc((n + 2) * sizeof(vf_fixed_point));
+  w->brent = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  if (!w->fval || !w->coef || !w->dcoef || !w->costab || !w->H || !w->wr ||
+      !w->wi || !w->scale || !w->work || !w->split || !w->hsplit ||
+      !w->cand || !w->pts || !w->brent) {
+    vf_fp_free(w);
+    return NULL;
+  }
+  return w;
+}
+
+void vf_fp_free(vf_fp_workspace *w) {
+  if (!w) return;
+  free(w->fval);
+  free(w->coef);
+  free(w->dcoef);
+  free(w->costab);
+  free(w->H);
+  free(w->wr);
+  free(w->wi);
+  free(w->scale);
+  free(w->work);
+  free(w->split);
+  free(w->hsplit);
+  free(w->cand);
+  free(w->pts);
+  if (w->brent) gsl_root_fsolver_free(w->brent);
+  free(w);
+}
+
+size_t vf_fp_last_degree(const vf_fp_workspace *w) { return w ? w->degree : 0; }
+
+const char *vf_fp_type_name(vf_fp_type type) {
+  switch (type) {
+    case VF_FP_STABLE_NODE: return "stable-node";
+    case VF_FP_UNSTABLE_NODE: return "unstable-node";
+    case VF_FP_STABLE_FOCUS: return "stable-focus";
+    case VF_FP_UNSTABLE_FOCUS: return "unstable-focus";
+    case VF_FP_SADDLE: return "saddle";
+    case VF_FP_NONHYPERBOLIC: return "nonhyperbolic";
+  }
+  return "unknown";
+}
+
+/* ---- the scalar equation ----------------------------------------------- */
+
+/* c = A0 / (A1 V* gamma_dot) = 3 / (16 pi V* gamma_dot)  (model.md section 5) */
+static double sin_coefficient(const vf_model *m) {
+  const vf_params *p = vf_model_params(m);
+  return 3.0 / (16.0 * FP_PI * p->vstar * p->shear);
+}
+
+/* 1/B at alpha_D, with the limit 1/B -> 0 at the oblate end alpha_D = 0
+ * (B ~ 1/alpha_D there, model.md section 4). */
+static double inverse_B(const vf_model *m, double alpha) {
+  if (alpha <= 0.0) return 0.0;
+  double B = vf_model_B(m, alpha);
+  return isinf(B) ? 0.0 : 1.0 / B;
+}
+
+/* The two fixed-point conditions multiplied by s (model.md section 5):
+ *   s sin 2theta = c s F' = -c (dF/ds) / 2 =: u,   s cos 2theta = s / B =: v.
+ * Both are smooth on [0, s_max]; h = u^2 + v^2 - s^2. */
+static void scaled_conditions(const vf_model *m, double s, double *u,
+                              double *v) {
+  const vf_shape_table *t = vf_model_table(m);
+  double val[3];
+  vf_shape_table_eval_fast(t, s, 0, val, NULL);
+  *u = -0.5 * sin_coefficient(m) * val[0];
+  *v = s * inverse_B(m, vf_model_alpha_of_s(m, s));
+}
+
+static double scalar_h(const vf_model *m, double s) {
+  double u, v;
+  scaled_conditions(m, s, &u, &v);
+  return u * u + v * v - s * s;
+}
+
+int vf_fp_scalar(const vf_model *m, double s, double *h) {
+  if (!m || !h || !isfinite(s)) return VF_EINVAL;
+  if (vf_model_params(m)->shear <= 0.0) return VF_EINVAL;
+  if (s < 0.0 || s > vf_model_s_max(m)) return VF_EDOM;
+  *h = scalar_h(m, s);
+  return isfinite(*h) ? VF_SUCCESS : VF_EFAILED;
+}
+
+/* ---- Chebyshev series of h on [0, s_max] ------------------------------- */
+
+/* Coefficients from N samples at the Chebyshev points of the first kind,
+ * x_j = cos(pi (j + 1/2) / N); returns the largest |coefficient|. */
+static double cheb_coefficients(vf_fp_workspace *w, const vf_model *m,
+                                size_t N) {
+  double smax = vf_model_s_max(m);
+  for (size_t q = 0; q < 4 * N; q++) w->costab[q] = cos(FP_PI * q / (2.0 * N));
+  for (size_t j = 0; j < N; j++) {
+    double x = w->costab[(2 * j + 1) % (4 * N)];
+    w->fval[j] = scalar_h(m, 0.5 * smax * (1.0 + x));
+  }
+  double amax = 0.0;
+  for (size_t k = 0; k < N; k++) {
+    double sum = 0.0;
+    for (size_t j = 0; j < N; j++) sum += w->fval[j] * w->costab[(k * (2 * j + 1)) % (4 * N)];
+    w->coef[k] = (k == 0 ? 1.0 : 2.0) * sum / N;
+    if (fabs(w->coef[k]) > amax) amax = fabs(w->coef[k]);
+  }
+  return amax;
+}
+
+/* Build the series with doubling sample counts until the last three
+ * coefficients are below cheb_tail_tol * max; chop the negligible tail. */
+static int build_series(vf_fp_workspace *w, const vf_model *m) {
+  for (size_t N = w->par.cheb_min_points; N <= w->nmax; N *= 2) {
+    double amax = cheb_coefficients(w, m, N);
+    if (!isfinite(amax)) return VF_EFAILED;
+    double tail = 0.0;
+    for (size_t k = N - 3; k < N; k++) tail = fmax(tail, fabs(w->coef[k]));
+    if (tail <= w->par.cheb_tail_tol * amax || amax == 0.0) {
+      size_t deg = N - 1;
+      while (deg > 0 && fabs(w->coef[deg]) <= w->par.cheb_tail_tol * amax) deg--;
+      w->degree = deg;
+      return VF_SUCCESS;
+    }
+  }
+  return VF_EMAXITER;
+}
+
+/* Derivative series: b_{k-1} = b_{k+1} + 2 k a_k (then b_0 halved). */
+static void derivative_series(vf_fp_workspace *w) {
+  size_t n = w->degree;
+  double *b = w->dcoef;
+  b[n] = b[n + 1] = 0.0;
+  for (size_t k = n; k >= 1; k--) b[k - 1] = b[k + 1] + 2.0 * k * w->coef[k];
+  b[0] *= 0.5;
+}
+
+/* Real zeros in (-1, 1) of sum_{k<=deg} b_k T_k (x) from the eigenvalues of
+ * the colleague matrix; appends s = s_max (1 + x)/2 to split[], returns the
+ * count or -1 on LAPACK failure.  Eigenvalues with |Im| <= crit_imag_tol are
+ * kept: a near-real pair still marks a point to split at. */
+static int colleague_zeros(vf_fp_workspace *w, const double *b, size_t deg,
+                           double smax, double *split) {
+  while (deg > 0 && b[deg] == 0.0) deg--;
+  if (deg == 0) return 0;
+  int count = 0;
+  if (deg == 1) {
+    double x = -b[0] / b[1];
+    if (x > -1.0 && x < 1.0) split[count++] = 0.5 * smax * (1.0 + x);
+    return count;
+  }
+  size_t n = deg;
+  double *M = w->H; /* M row-major = the upper Hessenberg M^T column-major */
+  memset(M, 0, n * n * sizeof(double));
+  M[0 * n + 1] = 1.0;
+  for (size_t k = 1; k + 1 < n; k++) {
+    M[k * n + k - 1] = 0.5;
+    M[k * n + k + 1] = 0.5;
+  }
+  M[(n - 1) * n + n - 2] += 0.5;
+  for (size_t j = 0; j < n; j++) M[(n - 1) * n + j] -= b[j] / (2.0 * b[n]);
+  lapack_int ilo, ihi;
+  lapack_int info = LAPACKE_dgebal_work(LAPACK_COL_MAJOR, 'S', (lapack_int)n, M,
+                                        (lapack_int)n, &ilo, &ihi, w->scale);
+  if (info != 0) return -1;
+  info = LAPACKE_dhseqr_work(LAPACK_COL_MAJOR, 'E', 'N', (lapack_int)n, ilo, ihi,
+                             M, (lapack_int)n, w->wr, w->wi, NULL, 1, w->work,
+                             (lapack_int)w->lwork);
+  if (info != 0) return -1;
+  for (size_t i = 0; i < n; i++) {
+    double x = w->wr[i];
+    if (fabs(w->wi[i]) <= w->par.crit_imag_tol && x > -1.0 && x < 1.0)
+      split[count++] = 0.5 * smax * (1.0 + x);
+  }
+  return count;
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* ---- root bracketing on monotone pieces -------------------------------- */
+
+typedef struct {
+  const vf_model *m;
+} scalar_ctx;
+
+static double gsl_h(double s, void *params) {
+  const scalar_ctx *ctx = params;
+  return scalar_h(ctx->m, s);
+}
+
+static int brent_root(vf_fp_workspace *w, const vf_model *m, double lo,
+                      double hi, double *root) {
+  scalar_ctx ctx = {m};
+  gsl_function F = {gsl_h, &ctx};
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  int st = gsl_root_fsolver_set(w->brent, &F, lo, hi);
+  double xtol = w->par.root_xtol * vf_model_s_max(m);
+  for (size_t it = 0; st == GSL_SUCCESS && it < w->par.root_maxiter; it++) {
+    st = gsl_root_fsolver_iterate(w->brent);
+    if (st != GSL_SUCCESS) break;
+    double a = gsl_root_fsolver_x_lower(w->brent);
+    double b = gsl_root_fsolver_x_upper(w->brent);
+    *root = gsl_root_fsolver_root(w->brent);
+    if (gsl_root_test_interval(a, b, xtol, 4 * DBL_EPSILON) == GSL_SUCCESS ||
+        gsl_h(*root, &ctx) == 0.0) {
+      gsl_set_error_handler(old);
+      return VF_SUCCESS;
+    }
+  }
+  gsl_set_error_handler(old);
+  return VF_EMAXITER;
+}
+
+/* Candidate roots of h in (0, s_max): sign changes of the true h across the
+ * monotone pieces between consecutive critical points, plus critical points
+ * where |h| is at roundoff level (double roots). */
+static int scalar_roots(vf_fp_workspace *w, const vf_model *m, size_t *ncand) {
+  double smax = vf_model_s_max(m);
+  int st = build_series(w, m);
+  if (st != VF_SUCCESS) return st;
+  derivative_series(w);
+  w->split[0] = 0.0;
+  int nc = colleague_zeros(w, w->dcoef, w->degree > 0 ? w->degree - 1 : 0, smax,
+                           w->split + 1);
+  if (nc < 0) return VF_EFAILED;
+  size_t ns = (size_t)nc + 1;
+  qsort(w->split + 1, (size_t)nc, sizeof(double), cmp_double);
+  w->split[ns++] = smax;
+  double hscale = 0.0;
+  for (size_t i = 0; i < ns; i++) {
+    w->hsplit[i] = scalar_h(m, w->split[i]);
+    if (!isfinite(w->hsplit[i])) return VF_EFAILED;
+    hscale = fmax(hscale, fabs(w->hsplit[i]));
+  }
+  size_t n = 0;
+  for (size_t i = 0; i + 1 < ns; i++) {
+    double a = w->split[i], b = w->split[i + 1], ha = w->hsplit[i], hb = w->hsplit[i + 1];
+    if (i > 0 && fabs(ha) <= w->par.double_root_tol * hscale) w->cand[n++] = a;
+    if (ha != 0.0 && hb != 0.0 && (ha < 0.0) != (hb < 0.0)) {
+      double r;
+      st = brent_root(w, m, a, b, &r);
+      if (st != VF_SUCCESS) return st;
+      w->cand[n++] = r;
+    }
+  }
+  *ncand = n;
+  return VF_SUCCESS;
+}
+
+/* ---- classification ----------------------------------------------------- */
+
+void vf_fp_classify(const double J[4], double tol_rel, vf_fixed_point *fp) {
+  double tr = J[0] + J[3];
+  double det = J[0] * J[3] - J[1] * J[2];
+  double jmax = fmax(fmax(fabs(J[0]), fabs(J[1])), fmax(fabs(J[2]), fabs(J[3])));
+  double disc = tr * tr - 4.0 * det;
+  fp->trace = tr;
+  fp->det = det;
+  if (disc >= 0.0) {
+    /* real pair; avoid cancellation: the larger-|.| root first */
+    double r = sqrt(disc);
+    double big = tr >= 0.0 ? 0.5 * (tr + r) : 0.5 * (tr - r);
+    double other = big != 0.0 ? det / big : 0.0;
+    fp->eig_re[0] = fmax(big, other);
+    fp->eig_re[1] = fmin(big, other);
+    fp->eig_im[0] = fp->eig_im[1] = 0.0;
+  } else {
+    fp->eig_re[0] = fp->eig_re[1] = 0.5 * tr;
+    fp->eig_im[0] = 0.5 * sqrt(-disc);
+    fp->eig_im[1] = -fp->eig_im[0];
+  }
+  fp->stable = fp->eig_re[0] < 0.0;
+  if (fabs(det) <= tol_rel * jmax * jmax)
+    fp->type = VF_FP_NONHYPERBOLIC;
+  else if (det < 0.0)
+    fp->type = VF_FP_SADDLE;
+  else if (fabs(tr) <= tol_rel * jmax)
+    fp->type = VF_FP_NONHYPERBOLIC;
+  else if (disc < 0.0)
+    fp->type = tr < 0.0 ? VF_FP_STABLE_FOCUS : VF_FP_UNSTABLE_FOCUS;
+  else
+    fp->type = tr < 0.0 ? VF_FP_STABLE_NODE : VF_FP_UNSTABLE_NODE;
+}
+
+/* ---- 2-D Newton --------------------------------------------------------- */
+
+static double max_abs2(const double v[2]) { return fmax(fabs(v[0]), fabs(v[1])); }
+
+int vf_fp_newton_set(vf_fp_workspace *w, const vf_model *m, const double y0[2]) {
+  if (!w || !m || !y0) return VF_EINVAL;
+  w->nm = m;
+  w->y[0] = y0[0];
+  w->y[1] = y0[1];
+  int st = vf_model_rhs(m, w->y, w->f);
+  if (st != VF_SUCCESS) return st;
+  w->resid = max_abs2(w->f);
+  return VF_SUCCESS;
+}
+
+/* Newton step dy = -J^{-1} f, halved while it leaves the domain or does not
+ * decrease max|f| (backtracking keeps far-away starts from diverging). */
+int vf_fp_newton_iterate(vf_fp_workspace *w) {
+  double J[4];
+  int st = vf_model_jac(w->nm, w->y, J);
+  if (st != VF_SUCCESS) return st;
+  double det = J[0] * J[3] - J[1] * J[2];
+  if (det == 0.0 || !isfinite(det)) return VF_ESING;
+  double dy0 = -(J[3] * w->f[0] - J[1] * w->f[1]) / det;
+  double dy1 = -(-J[2] * w->f[0] + J[0] * w->f[1]) / det;
+  double lambda = 1.0;
+  for (int k = 0; k < 60; k++, lambda *= 0.5) {
+    double yt[2] = {w->y[0] + lambda * dy0, w->y[1] + lambda * dy1}, ft[2];
+    if (vf_model_rhs(w->nm, yt, ft) != VF_SUCCESS) continue;
+    double rt = max_abs2(ft);
+    if (rt < w->resid || (k == 0 && rt == 0.0)) {
+      w->y[0] = yt[0];
+      w->y[1] = yt[1];
+      w->f[0] = ft[0];
+      w->f[1] = ft[1];
+      w->resid = rt;
+      return VF_SUCCESS;
+    }
+  }
+  return VF_ESTEP;
+}
+
+int vf_fp_newton_test(const vf_fp_workspace *w, double tol) {
+  return w->resid <= tol ? VF_SUCCESS : VF_EMAXITER;
+}
+
+void vf_fp_newton_state(const vf_fp_workspace *w, double y[2], double *residual) {
+  if (y) {
+    y[0] = w->y[0];
+    y[1] = w->y[1];
+  }
+  if (residual) *residual = w->resid;
+}
+
+/* theta mod pi into (-pi/2, pi/2]. */
+static double wrap_theta(double th) {
+  double r = th - FP_PI * floor(th / FP_PI + 0.5);
+  if (r <= -0.5 * FP_PI) r += FP_PI;
+  return r;
+}
+
+static int fill_point(vf_fp_workspace *w, const vf_model *m, const double y[2],
+                      double resid, vf_fixed_point *fp) {
+  double J[4];
+  int st = vf_model_jac(m, y, J);
+  if (st != VF_SUCCESS) return st;
+  fp->s = y[0];
+  fp->alpha = vf_model_alpha_of_s(m, y[0]);
+  fp->theta = wrap_theta(y[1]);
+  fp->residual = resid;
+  fp->B = vf_model_B(m, fp->alpha);
+  vf_fp_classify(J, w->par.hyperbolic_tol, fp);
+  return VF_SUCCESS;
+}
+
+int vf_fp_polish(vf_fp_workspace *w, const vf_model *m, const double y0[2],
+                 vf_fixed_point *fp) {
+  int st = vf_fp_newton_set(w, m, y0);
+  if (st != VF_SUCCESS) return st;
+  for (size_t it = 0; vf_fp_newton_test(w, w->par.newton_tol) != VF_SUCCESS; it++) {
+    if (it >= w->par.newton_maxiter) return VF_EMAXITER;
+    st = vf_fp_newton_iterate(w);
+    if (st != VF_SUCCESS) return st;
+  }
+  return fp ? fill_point(w, m, w->y, w->resid, fp) : VF_SUCCESS;
+}
+
+/* ---- the driver ---------------------------------------------------------- */
+
+static int is_duplicate(const vf_fixed_point *pts, size_t n, const vf_fixed_point *q,
+                        double tol) {
+  for (size_t i = 0; i < n; i++) {
+    double dth = fabs(wrap_theta(pts[i].theta - q->theta));
+    if (fabs(pts[i].s - q->s) <= tol && dth <= tol) return 1;
+  }
+  return 0;
+}
+
+static int cmp_alpha(const void *a, const void *b) {
+  double x = ((const vf_fixed_point *)a)->alpha, y = ((const vf_fixed_point *)b)->alpha;
+  return (x > y) - (x < y);
+}
+
+/* Initial theta from the two conditions: theta = atan2(u, v) / 2. */
+static double theta_of_root(const vf_model *m, double s) {
+  double u, v;
+  scaled_conditions(m, s, &u, &v);
+  return 0.5 * atan2(u, v);
+}
+
+int vf_fp_find(vf_fp_workspace *w, const vf_model *m, vf_fixed_point *out,
+               size_t max_out, size_t *n_found) {
+  if (!w || !m || !n_found || (max_out > 0 && !out)) return VF_EINVAL;
+  *n_found = 0;
+  const vf_params *p = vf_model_params(m);
+  if (!(p->shear > 0.0) || !isfinite(p->shear)) return VF_EINVAL;
+  size_t ncand = 0;
+  int st = scalar_roots(w, m, &ncand);
+  if (st != VF_SUCCESS) return st;
+  double smax = vf_model_s_max(m);
+  size_t npts = 0;
+  for (size_t i = 0; i < ncand; i++) {
+    double s = w->cand[i];
+    if (!(s > 0.0 && s < smax)) continue;
+    double y0[2] = {s, theta_of_root(m, s)};
+    vf_fixed_point fp;
+    st = vf_fp_polish(w, m, y0, &fp);
+    if (st != VF_SUCCESS) return st;
+    if (fabs(fp.s - s) > w->par.polish_jump_tol * smax) return VF_EFAILED;
+    if (!(fp.s > 0.0 && fp.s < smax) || fp.B < 1.0 - w->par.b_tol) continue;
+    if (is_duplicate(w->pts, npts, &fp, w->par.dedup_tol)) continue;
+    w->pts[npts++] = fp;
+  }
+  if (npts > 1) qsort(w->pts, npts, sizeof *w->pts, cmp_alpha);
+  for (size_t i = 0; i < npts && i < max_out; i++) out[i] = w->pts[i];
+  *n_found = npts;
+  return VF_SUCCESS;
+}

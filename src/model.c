@@ -1,0 +1,244 @@
+/* model.c -- the two-variable vesicle model in (s, theta) (model.md
+ * section 5; contract in include/vesflow/model.h).
+ *
+ * With alpha = alpha_max - s^2 and P = s^2 (am + alpha)/am^2, the equations
+ *   d alpha/dt = P [ -(A0/V*) F'(alpha) + shear A1 sin 2theta ]
+ *   d theta/dt = (shear/2) [ -1 + B(alpha) cos 2theta ]
+ * become, with F' = -F_s/(2s) and ds/dt = -(d alpha/dt)/(2s),
+ *   ds/dt     = -c(s) [ (A0/V*) F_s / 2 + shear A1 s sin 2theta ],
+ *   c(s)      = (am + alpha)/(2 am^2) = (2 am - s^2)/(2 am^2),
+ * which is analytic through s = 0.  For s < 0 the table continues onto the
+ * upper root of the same alpha (shape_table.h), so the field stays smooth
+ * for a step that overshoots alpha_max; B is even in s through alpha only
+ * (f2, f3 are not). */
+#include "vesflow/model.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "vesflow/status.h"
+
+#define VF_PI_M 3.14159265358979323846
+
+struct vf_model {
+  const vf_shape_table *table;
+  vf_params par;
+  double am, smax; /* alpha_max, s_max */
+  double A0, A1;   /* model.md section 5, depend on eta_in only */
+};
+
+void vf_params_default(vf_params *p) {
+  p->vstar = 0.78;
+  p->eta_in = 1.0;
+  p->eta_mb = 0.0;
+  p->shear = 1.0;
+  p->kT = 0.0;
+  p->f3 = VF_F3_DEVIATORIC;
+}
+
+static int bad(char *msg, size_t len, const char *text) {
+  if (msg && len) snprintf(msg, len, "%s", text);
+  return VF_EINVAL;
+}
+
+int vf_params_check(const vf_params *p, char *msg, size_t msglen) {
+  if (!p) return bad(msg, msglen, "parameters: NULL pointer");
+  if (!isfinite(p->vstar) || p->vstar < 0.5 || p->vstar > 0.995)
+    return bad(msg, msglen, "vstar must lie in [0.5, 0.995]");
+  if (!isfinite(p->eta_in) || p->eta_in < 0 || p->eta_in > 1e6)
+    return bad(msg, msglen, "eta_in must lie in [0, 1e6]");
+  if (!isfinite(p->eta_mb) || p->eta_mb < 0 || p->eta_mb > 1e6)
+    return bad(msg, msglen, "eta_mb must lie in [0, 1e6]");
+  if (!isfinite(p->shear) || p->shear < 0 || p->shear > 1e8)
+    return bad(msg, msglen, "shear must lie in [0, 1e8]");
+  if (!isfinite(p->kT) || p->kT < 0 || p->kT > 1e8)
+    return bad(msg, msglen, "kT must lie in [0, 1e8]");
+  if (p->f3 != VF_F3_DEVIATORIC && p->f3 != VF_F3_FULL)
+    return bad(msg, msglen, "f3 must be deviatoric or full");
+  return VF_SUCCESS;
+}
+
+static void update_coefficients(vf_model *m) {
+  /* A0 = 45/[8 pi (32 + 23 eta_in)], A1 = 30/(32 + 23 eta_in) (model.md 5) */
+  double den = 32.0 + 23.0 * m->par.eta_in;
+  m->A0 = 45.0 / (8.0 * VF_PI_M * den);
+  m->A1 = 30.0 / den;
+}
+
+vf_model *vf_model_alloc(const vf_shape_table *table, const vf_params *p, int *status) {
+  int dummy;
+  if (!status) status = &dummy;
+  if (!table || vf_params_check(p, NULL, 0) != VF_SUCCESS ||
+      fabs(p->vstar - vf_shape_table_vstar(table)) > 1e-14) {
+    *status = VF_EINVAL;
+    return NULL;
+  }
+  vf_model *m = malloc(sizeof *m);
+  if (!m) { *status = VF_ENOMEM; return NULL; }
+  m->table = table;
+  m->par = *p;
+  m->am = vf_shape_table_alpha_max(table);
+  m->smax = vf_shape_table_s_max(table);
+  update_coefficients(m);
+  *status = VF_SUCCESS;
+  return m;
+}
+
+void vf_model_free(vf_model *m) { free(m); }
+
+int vf_model_set_params(vf_model *m, const vf_params *p) {
+  if (!m || vf_params_check(p, NULL, 0) != VF_SUCCESS ||
+      fabs(p->vstar - vf_shape_table_vstar(m->table)) > 1e-14)
+    return VF_EINVAL;
+  m->par = *p;
+  update_coefficients(m);
+  return VF_SUCCESS;
+}
+
+int vf_model_set_param(vf_model *m, vf_param_id which, double value) {
+  if (!m) return VF_EINVAL;
+  vf_params p = m->par;
+  switch (which) {
+  case VF_PAR_SHEAR: p.shear = value; break;
+  case VF_PAR_ETA_IN: p.eta_in = value; break;
+  case VF_PAR_ETA_MB: p.eta_mb = value; break;
+  default: return VF_EINVAL;
+  }
+  return vf_model_set_params(m, &p);
+}
+
+const vf_params *vf_model_params(const vf_model *m) { return &m->par; }
+const vf_shape_table *vf_model_table(const vf_model *m) { return m->table; }
+double vf_model_alpha_max(const vf_model *m) { return m->am; }
+double vf_model_s_max(const vf_model *m) { return m->smax; }
+double vf_model_alpha_of_s(const vf_model *m, double s) { return m->am - s * s; }
+double vf_model_s_of_alpha(const vf_model *m, double alpha) {
+  double d = m->am - alpha;
+  return d > 0 ? sqrt(d) : 0.0;
+}
+
+/* B and its pieces at alpha (model.md section 4):
+ * B = b1 + b2 / D, b1 = 2a/(1+a^2), b2 = (1-a^2)^2/(2a(1+a^2)),
+ * D = 1 + f2 (eta_in - 1) + f2 f3 eta_mb. */
+typedef struct { double b1, b2, D, B; } b_parts;
+
+static b_parts b_of(const vf_model *m, double alpha, double f2, double f3) {
+  b_parts r;
+  double a2 = alpha * alpha, one_p = 1.0 + a2, one_m = 1.0 - a2;
+  r.b1 = 2.0 * alpha / one_p;
+  r.b2 = one_m * one_m / (2.0 * alpha * one_p);
+  r.D = 1.0 + f2 * (m->par.eta_in - 1.0) + f2 * f3 * m->par.eta_mb;
+  r.B = r.b1 + r.b2 / r.D;
+  return r;
+}
+
+static int in_domain(const vf_model *m, const double y[2]) {
+  return y && isfinite(y[0]) && isfinite(y[1]) && fabs(y[0]) < m->smax;
+}
+
+int vf_model_rhs(const vf_model *m, const double y[2], double dydt[2]) {
+  if (!m || !dydt || !in_domain(m, y)) return VF_EDOM;
+  double v[3], s = y[0], g = m->par.shear;
+  vf_shape_table_eval_fast(m->table, s, m->par.f3 == VF_F3_FULL, v, NULL);
+  double alpha = m->am - s * s, c = (m->am + alpha) / (2.0 * m->am * m->am);
+  double s2t = sin(2.0 * y[1]), c2t = cos(2.0 * y[1]);
+  b_parts b = b_of(m, alpha, v[1], v[2]);
+  if (!(b.D > 0) || !(alpha > 0)) return VF_EDOM;
+  dydt[0] = -c * (m->A0 / m->par.vstar * 0.5 * v[0] + g * m->A1 * s * s2t);
+  dydt[1] = 0.5 * g * (-1.0 + b.B * c2t);
+  return VF_SUCCESS;
+}
+
+/* dB/ds at fixed parameters (chain rule through alpha = am - s^2, f2, f3). */
+static double dB_ds(const vf_model *m, double s, double alpha, const b_parts *b,
+                    double f2, double f3, double df2, double df3) {
+  double a2 = alpha * alpha, one_p = 1.0 + a2, one_m = 1.0 - a2;
+  double db1 = 2.0 * one_m / (one_p * one_p);
+  double db2 = -one_m * (1.0 + 6.0 * a2 + a2 * a2) / (2.0 * a2 * one_p * one_p);
+  double dD = df2 * (m->par.eta_in - 1.0) + m->par.eta_mb * (df2 * f3 + f2 * df3);
+  return -2.0 * s * (db1 + db2 / b->D) - b->b2 * dD / (b->D * b->D);
+}
+
+int vf_model_jac(const vf_model *m, const double y[2], double J[4]) {
+  if (!m || !J || !in_domain(m, y)) return VF_EDOM;
+  double v[3], d[3], s = y[0], g = m->par.shear;
+  vf_shape_table_eval_fast(m->table, s, m->par.f3 == VF_F3_FULL, v, d);
+  double am = m->am, alpha = am - s * s;
+  double c = (am + alpha) / (2.0 * am * am), dc = -s / (am * am);
+  double s2t = sin(2.0 * y[1]), c2t = cos(2.0 * y[1]);
+  b_parts b = b_of(m, alpha, v[1], v[2]);
+  if (!(b.D > 0) || !(alpha > 0)) return VF_EDOM;
+  double k0 = m->A0 / m->par.vstar;
+  double E = k0 * 0.5 * v[0] + g * m->A1 * s * s2t;
+  J[0] = -dc * E - c * (k0 * 0.5 * d[0] + g * m->A1 * s2t);
+  J[1] = -c * g * m->A1 * s * 2.0 * c2t;
+  J[2] = 0.5 * g * dB_ds(m, s, alpha, &b, v[1], v[2], d[1], d[2]) * c2t;
+  J[3] = -g * b.B * s2t;
+  return VF_SUCCESS;
+}
+
+int vf_model_dparam(const vf_model *m, const double y[2], vf_param_id which,
+                    double dfdp[2]) {
+  if (!m || !dfdp || !in_domain(m, y)) return VF_EDOM;
+  if (which != VF_PAR_SHEAR && which != VF_PAR_ETA_IN && which != VF_PAR_ETA_MB)
+    return VF_EINVAL;
+  double v[3], s = y[0], g = m->par.shear;
+  vf_shape_table_eval_fast(m->table, s, m->par.f3 == VF_F3_FULL, v, NULL);
+  double alpha = m->am - s * s, c = (m->am + alpha) / (2.0 * m->am * m->am);
+  double s2t = sin(2.0 * y[1]), c2t = cos(2.0 * y[1]);
+  b_parts b = b_of(m, alpha, v[1], v[2]);
+  if (!(b.D > 0) || !(alpha > 0)) return VF_EDOM;
+  double E = m->A0 / m->par.vstar * 0.5 * v[0] + g * m->A1 * s * s2t;
+  double dB_dD = -b.b2 / (b.D * b.D);
+  switch (which) {
+  case VF_PAR_SHEAR:
+    dfdp[0] = -c * m->A1 * s * s2t;
+    dfdp[1] = 0.5 * (-1.0 + b.B * c2t);
+    break;
+  case VF_PAR_ETA_IN:
+    /* A0, A1 ~ 1/(32 + 23 eta_in): d/d eta_in of both is -23/(32+23 eta_in) x itself */
+    dfdp[0] = 23.0 / (32.0 + 23.0 * m->par.eta_in) * c * E;
+    dfdp[1] = 0.5 * g * dB_dD * v[1] * c2t;
+    break;
+  default: /* VF_PAR_ETA_MB */
+    dfdp[0] = 0.0;
+    dfdp[1] = 0.5 * g * dB_dD * v[1] * v[2] * c2t;
+    break;
+  }
+  return VF_SUCCESS;
+}
+
+int vf_model_rhs_alpha(const vf_model *m, double alpha, double theta,
+                       double *dalpha_dt, double *dtheta_dt) {
+  if (!m || !dalpha_dt || !dtheta_dt || !isfinite(alpha) || !isfinite(theta) ||
+      !(alpha > 0) || alpha > m->am)
+    return VF_EDOM;
+  double v[3], am = m->am, s = sqrt(am - alpha), g = m->par.shear;
+  vf_shape_table_eval_fast(m->table, s, m->par.f3 == VF_F3_FULL, v, NULL);
+  b_parts b = b_of(m, alpha, v[1], v[2]);
+  if (!(b.D > 0)) return VF_EDOM;
+  double P = s * s * (am + alpha) / (am * am);
+  double PdF = -s * (am + alpha) * v[0] / (2.0 * am * am); /* P F', finite at am */
+  *dalpha_dt = -(m->A0 / m->par.vstar) * PdF + P * g * m->A1 * sin(2.0 * theta);
+  *dtheta_dt = 0.5 * g * (-1.0 + b.B * cos(2.0 * theta));
+  return VF_SUCCESS;
+}
+
+double vf_model_B(const vf_model *m, double alpha) {
+  if (!m || !isfinite(alpha) || !(alpha > 0) || alpha > m->am) return NAN;
+  double v[3];
+  vf_shape_table_eval_fast(m->table, sqrt(m->am - alpha), m->par.f3 == VF_F3_FULL, v, NULL);
+  return b_of(m, alpha, v[1], v[2]).B;
+}
+
+int vf_model_noise(const vf_model *m, const double y[2], double g[2]) {
+  if (!m || !g || !in_domain(m, y)) return VF_EDOM;
+  double am = m->am, alpha = am - y[0] * y[0];
+  /* g_alpha = sqrt(2 kT A0 P / V*), P = s^2 (am + alpha)/am^2; mapped by
+   * ds = -d alpha/(2s) this is sqrt(2 kT A0/V*) sqrt(am + alpha)/(2 am) in
+   * magnitude (the sign is immaterial for symmetric dW). */
+  g[0] = sqrt(2.0 * m->par.kT * m->A0 / m->par.vstar) * sqrt(am + alpha) / (2.0 * am);
+  g[1] = sqrt(m->par.kT / (4.0 * VF_PI_M)); /* model.md section 5 */
+  return VF_SUCCESS;
+}

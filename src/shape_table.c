@@ -1,0 +1,236 @@
+/* shape_table.c -- Chebyshev tables of the fixed-V* family in s
+ * (model.md sections 2-4; layout documented in shape_table.h). */
+#include "vesflow/shape_table.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+#include "chebyshev_internal.h"
+#include "vesflow/geometry.h"
+#include "vesflow/keller_skalak.h"
+#include "vesflow/status.h"
+
+/* Series of the full evaluation, interleaved [k * NS + i]. */
+enum { S_F, S_Q, S_F2, S_F3D, S_F3F, S_FS, S_FSS, S_F2S, S_F3DS, S_F3FS, NS };
+/* Fast blocks: value block (dF/ds, f2, f3) and derivative block. */
+enum { FAST_VAL = 4, FAST_ALL = 8 };
+
+struct vf_shape_table {
+  vf_family fam;
+  size_t n;          /* number of nodes = series length */
+  double tail;       /* truncation estimate of the F series */
+  double s_prolate;
+  double *all;       /* n * NS */
+  double *fast[2];   /* per reading: n * FAST_ALL, first 3 = values, 4..6 derivs */
+};
+
+void vf_table_params_default(vf_table_params *tp) {
+  tp->nodes = 0;
+  tp->tail_tol = 1e-14;
+  tp->quad_u = 96;
+  tp->quad_v = 96;
+  tp->root_tol = 1e-15;
+  tp->root_maxiter = 200;
+}
+
+static int params_ok(const vf_table_params *tp) {
+  int auto_ok = tp->nodes == 0 && tp->tail_tol >= 1e-16 && tp->tail_tol <= 1e-4;
+  int fixed_ok = tp->nodes >= 8 && tp->nodes <= 512 && tp->nodes % 2 == 0;
+  return (auto_ok || fixed_ok) &&
+         tp->quad_u >= 8 && tp->quad_u <= 512 && tp->quad_v >= 8 &&
+         tp->quad_v <= 512 && tp->root_tol >= 1e-16 && tp->root_tol <= 1e-6 &&
+         tp->root_maxiter >= 10 && tp->root_maxiter <= 100000;
+}
+
+void vf_shape_table_free(vf_shape_table *t) {
+  if (!t) return;
+  free(t->all);
+  free(t->fast[0]);
+  free(t->fast[1]);
+  free(t);
+}
+
+/* Sample the five primary quantities at the Chebyshev nodes (columns of vals,
+ * vals[i * n + j] = quantity i at node j). */
+static int sample_nodes(vf_shape_table *t, const vf_table_params *tp, double *vals) {
+  int st;
+  size_t n = t->n;
+  vf_surface_quad *w = vf_surface_quad_alloc(tp->quad_u, tp->quad_v, &st);
+  if (!w) return st;
+  double *x = malloc(n * sizeof(double));
+  if (!x) { vf_surface_quad_free(w); return VF_ENOMEM; }
+  vf__cheb_nodes(n, x);
+  for (size_t j = 0; j < n && st == VF_SUCCESS; j++) {
+    double p, q, s = t->fam.s_max * x[j];
+    vf_surface_integrals si;
+    vf_ks_coeffs ks;
+    st = vf_family_axes(&t->fam, s, &p, &q);
+    if (!st) st = vf_surface_quad_eval(w, 1.0, p, q, &si);
+    if (!st) st = vf_ks_coeffs_eval(w, 1.0, p, q, &ks);
+    if (st) break;
+    vals[0 * n + j] = si.F;
+    vals[1 * n + j] = q;
+    vals[2 * n + j] = ks.f2;
+    vals[3 * n + j] = ks.f3dev;
+    vals[4 * n + j] = ks.f3full;
+  }
+  free(x);
+  vf_surface_quad_free(w);
+  return st;
+}
+
+/* Coefficients from samples, derivative series, and the interleaved blocks. */
+static void build_series(vf_shape_table *t, const double *vals, double *work) {
+  size_t n = t->n;
+  double *a = work, *da = work + n, inv = 1.0 / t->fam.s_max;
+  const int prim[5] = {S_F, S_Q, S_F2, S_F3D, S_F3F};
+  for (int i = 0; i < 5; i++) {
+    vf__cheb_coeffs(n, vals + (size_t)i * n, a);
+    for (size_t k = 0; k < n; k++) t->all[k * NS + prim[i]] = a[k];
+  }
+  /* d/ds of F, F_s, f2, f3d, f3f (d/ds = (1/s_max) d/dx) */
+  const int from[5] = {S_F, S_FS, S_F2, S_F3D, S_F3F};
+  const int to[5] = {S_FS, S_FSS, S_F2S, S_F3DS, S_F3FS};
+  for (int i = 0; i < 5; i++) {
+    for (size_t k = 0; k < n; k++) a[k] = t->all[k * NS + from[i]];
+    vf__cheb_deriv(n, a, inv, da);
+    for (size_t k = 0; k < n; k++) t->all[k * NS + to[i]] = da[k];
+  }
+  for (int r = 0; r < 2; r++) {
+    int f3 = r ? S_F3F : S_F3D, f3s = r ? S_F3FS : S_F3DS;
+    const int src[6] = {S_FS, S_F2, f3, S_FSS, S_F2S, f3s};
+    for (size_t k = 0; k < n; k++) {
+      for (int i = 0; i < 6; i++) t->fast[r][k * FAST_ALL + i] = t->all[k * NS + src[i]];
+      t->fast[r][k * FAST_ALL + 6] = t->fast[r][k * FAST_ALL + 7] = 0;
+    }
+  }
+  double c0 = fabs(t->all[S_F]), tail = 0;
+  for (size_t k = n - 4; k < n; k++) tail = fmax(tail, fabs(t->all[k * NS + S_F]));
+  t->tail = tail / c0;
+}
+
+/* Build a table with n nodes on an initialised family. */
+static vf_shape_table *build_with_nodes(const vf_family *fam, size_t n,
+                                        const vf_table_params *tp, int *status) {
+  vf_shape_table *t = calloc(1, sizeof *t);
+  if (!t) { *status = VF_ENOMEM; return NULL; }
+  t->n = n;
+  t->fam = *fam;
+  t->s_prolate = sqrt(fam->alpha_max - fam->alpha_prolate);
+  t->all = malloc(n * NS * sizeof(double));
+  t->fast[0] = malloc(n * FAST_ALL * sizeof(double));
+  t->fast[1] = malloc(n * FAST_ALL * sizeof(double));
+  double *vals = malloc((5 + 2) * n * sizeof(double));
+  if (!t->all || !t->fast[0] || !t->fast[1] || !vals) {
+    free(vals);
+    vf_shape_table_free(t);
+    *status = VF_ENOMEM;
+    return NULL;
+  }
+  int st = sample_nodes(t, tp, vals);
+  if (st == VF_SUCCESS) build_series(t, vals, vals + 5 * n);
+  free(vals);
+  if (st) { vf_shape_table_free(t); *status = st; return NULL; }
+  *status = VF_SUCCESS;
+  return t;
+}
+
+vf_shape_table *vf_shape_table_alloc(double vstar, const vf_table_params *tp,
+                                     int *status) {
+  int dummy;
+  vf_table_params def;
+  vf_family fam;
+  if (!status) status = &dummy;
+  if (!tp) { vf_table_params_default(&def); tp = &def; }
+  if (!params_ok(tp) || !isfinite(vstar) || vstar < 0.5 || vstar > 0.995) {
+    *status = VF_EINVAL;
+    return NULL;
+  }
+  *status = vf_family_init(&fam, vstar, tp->root_tol, (int)tp->root_maxiter);
+  if (*status) return NULL;
+  if (tp->nodes) return build_with_nodes(&fam, tp->nodes, tp, status);
+  /* automatic degree: the first order whose trailing coefficients are small */
+  static const size_t orders[] = {32, 40, 48, 64, 80, 96, 128};
+  for (size_t i = 0; i < sizeof orders / sizeof orders[0]; i++) {
+    vf_shape_table *t = build_with_nodes(&fam, orders[i], tp, status);
+    if (!t || t->tail <= tp->tail_tol) return t;
+    vf_shape_table_free(t);
+  }
+  *status = VF_EFAILED;
+  return NULL;
+}
+
+double vf_shape_table_vstar(const vf_shape_table *t) { return t->fam.vstar; }
+double vf_shape_table_alpha_max(const vf_shape_table *t) { return t->fam.alpha_max; }
+double vf_shape_table_p_min(const vf_shape_table *t) { return t->fam.p_min; }
+double vf_shape_table_q_fold(const vf_shape_table *t) { return t->fam.q_fold; }
+double vf_shape_table_s_max(const vf_shape_table *t) { return t->fam.s_max; }
+double vf_shape_table_alpha_prolate(const vf_shape_table *t) { return t->fam.alpha_prolate; }
+double vf_shape_table_s_prolate(const vf_shape_table *t) { return t->s_prolate; }
+size_t vf_shape_table_nodes(const vf_shape_table *t) { return t->n; }
+double vf_shape_table_tail(const vf_shape_table *t) { return t->tail; }
+
+int vf_shape_table_eval(const vf_shape_table *t, double s, vf_shape_point *o) {
+  if (!t || !o || !isfinite(s) || fabs(s) > t->fam.s_max) return VF_EDOM;
+  double v[NS], am = t->fam.alpha_max;
+  vf__cheb_eval_multi(t->n, NS, t->all, s / t->fam.s_max, v);
+  double alpha = am - s * s;
+  o->s = s;
+  o->alpha = alpha;
+  o->p = (1.0 - alpha) / (1.0 + alpha); /* alpha = (a1-a2)/(a1+a2), a1 = 1 */
+  o->q = v[S_Q];
+  o->F = v[S_F];
+  o->dF_ds = v[S_FS];
+  o->d2F_ds2 = v[S_FSS];
+  /* F' = dF/dalpha = (dF/ds)/(d alpha/ds) = -(dF/ds)/(2s): infinite at s = 0 */
+  o->dF_dalpha = -v[S_FS] / (2.0 * s);
+  /* P = 1 - (alpha/am)^2 = s^2 (am + alpha)/am^2 (model.md section 5) */
+  o->P = s * s * (am + alpha) / (am * am);
+  o->PdF = -s * (am + alpha) * v[S_FS] / (2.0 * am * am);
+  o->f0 = (1.0 - alpha * alpha) / (1.0 + alpha * alpha);
+  o->f1 = 2.0 * alpha / (1.0 - alpha * alpha);
+  o->f2 = v[S_F2];
+  o->df2_ds = v[S_F2S];
+  o->f3dev = v[S_F3D];
+  o->df3dev_ds = v[S_F3DS];
+  o->f3full = v[S_F3F];
+  o->df3full_ds = v[S_F3FS];
+  return VF_SUCCESS;
+}
+
+int vf_shape_table_eval_alpha(const vf_shape_table *t, double alpha, vf_shape_point *o) {
+  if (!t || !o || !isfinite(alpha) || alpha < 0 || alpha > t->fam.alpha_max) return VF_EDOM;
+  return vf_shape_table_eval(t, sqrt(t->fam.alpha_max - alpha), o);
+}
+
+void vf_shape_table_eval_fast(const vf_shape_table *t, double s, int full,
+                              double val[3], double deriv[3]) {
+  const double *a = t->fast[full ? 1 : 0];
+  double x = s / t->fam.s_max;
+  if (!deriv) {
+    /* values only: Clenshaw over the first FAST_VAL lanes of each row */
+    double b1[FAST_VAL] = {0}, b2[FAST_VAL] = {0}, x2 = 2.0 * x;
+    for (size_t k = t->n - 1; k >= 1; k--) {
+      const double *ak = a + k * FAST_ALL;
+      for (int i = 0; i < FAST_VAL; i++) {
+        double b0 = ak[i] + x2 * b1[i] - b2[i];
+        b2[i] = b1[i];
+        b1[i] = b0;
+      }
+    }
+    for (int i = 0; i < 3; i++) val[i] = a[i] + x * b1[i] - b2[i];
+    return;
+  }
+  double out[FAST_ALL];
+  double b1[FAST_ALL] = {0}, b2[FAST_ALL] = {0}, x2 = 2.0 * x;
+  for (size_t k = t->n - 1; k >= 1; k--) {
+    const double *ak = a + k * FAST_ALL;
+    for (int i = 0; i < FAST_ALL; i++) {
+      double b0 = ak[i] + x2 * b1[i] - b2[i];
+      b2[i] = b1[i];
+      b1[i] = b0;
+    }
+  }
+  for (int i = 0; i < FAST_ALL; i++) out[i] = a[i] + x * b1[i] - b2[i];
+  for (int i = 0; i < 3; i++) { val[i] = out[i]; deriv[i] = out[3 + i]; }
+}

@@ -1,0 +1,161 @@
+/* test_curve.c -- the generic pseudo-arclength tracer on curves with known
+ * geometry: a circle of radius R (closed-curve stop, event location on the
+ * curve, both directions, analytic vs finite-difference DH), and a failing
+ * callback (the run says why and keeps its points). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "check.h"
+#include "cont/cont_curve.h"
+#include "cont/cont_status.h"
+
+#define R 1.7342
+#define XEV 0.9137
+
+typedef struct {
+  int nev[2];
+  double ev_y[2][4][2];
+  int npts;
+  double max_res;  /* max |H| at accepted points */
+  double fail_above;  /* H fails (recoverable) for y0 > this */
+} circ_user;
+
+static int H_circle(const double *y, double *h, void *user) {
+  circ_user *u = user;
+  if (y[0] > u->fail_above) return 1;
+  h[0] = y[0] * y[0] + y[1] * y[1] - R * R;
+  return 0;
+}
+static int DH_circle(const double *y, double *DH, void *user) {
+  (void)user;
+  DH[0] = 2 * y[0];
+  DH[1] = 2 * y[1];
+  return 0;
+}
+static int monitor(const cont_curve_point *pt, double *tf, int *want,
+                   void *user) {
+  circ_user *u = user;
+  tf[0] = pt->y[1];
+  tf[1] = pt->y[0] - XEV;
+  if (pt->index >= 0) {
+    u->npts++;
+    double r = fabs(pt->y[0] * pt->y[0] + pt->y[1] * pt->y[1] - R * R);
+    if (r > u->max_res) u->max_res = r;
+  }
+  return 0;
+}
+static int event(const cont_curve_point *pt, int which, int status,
+                 const double *tf, void *user) {
+  circ_user *u = user;
+  if (status == CONT_SUCCESS && u->nev[which] < 4) {
+    u->ev_y[which][u->nev[which]][0] = pt->y[0];
+    u->ev_y[which][u->nev[which]][1] = pt->y[1];
+  }
+  u->nev[which]++;
+  return 0;
+}
+
+static void run_circle(check_tally *T, int analytic, double dirsign) {
+  circ_user u;
+  memset(&u, 0, sizeof u);
+  u.fail_above = INFINITY;
+  cont_curve_fns F = {1, H_circle, analytic ? DH_circle : NULL, NULL, 0, 2,
+                      monitor, event, &u};
+  cont_curve_params par;
+  cont_curve_params_default(&par);
+  par.h0 = 0.05;
+  par.hmax = 0.2;
+  cont_curve *c = cont_curve_alloc(&F, &par);
+  double y0[2] = {0.3 * R, -1.1 * R}; /* off the curve: set() corrects it */
+  double dir[2] = {dirsign, 0.0};
+  int st = cont_curve_run(c, y0, dir);
+  const char *tag = analytic ? "analytic DH" : "FD DH";
+  check_true(T, st == CONT_SUCCESS, "circle %s dir %+g: run ok (%s)", tag,
+             dirsign, cont_strerror(st));
+  check_true(T, cont_curve_stop_reason(c) == CONT_CURVE_CLOSED,
+             "circle %s dir %+g: stopped as closed curve", tag, dirsign);
+  check_le(T, u.max_res, 1e-10, "circle %s: |H| at accepted points", tag);
+  /* one full turn: y1 = 0 twice (x = +-R), x = XEV twice */
+  check_true(T, u.nev[0] == 2, "circle %s dir %+g: two zeros of y1 (got %d)",
+             tag, dirsign, u.nev[0]);
+  check_true(T, u.nev[1] == 2, "circle %s dir %+g: two zeros of x-XEV (got %d)",
+             tag, dirsign, u.nev[1]);
+  for (int k = 0; k < 2 && k < u.nev[0]; k++) {
+    check_close(T, fabs(u.ev_y[0][k][0]), R, 1e-12, 0,
+                "circle %s: event y1=0 #%d at |x| = R", tag, k);
+    check_le(T, fabs(u.ev_y[0][k][1]), 1e-12, "circle %s: event #%d y1", tag,
+             k);
+  }
+  for (int k = 0; k < 2 && k < u.nev[1]; k++) {
+    check_close(T, u.ev_y[1][k][0], XEV, 1e-12, 0,
+                "circle %s: event x=XEV #%d x", tag, k);
+    check_close(T, fabs(u.ev_y[1][k][1]), sqrt(R * R - XEV * XEV), 1e-11, 0,
+                "circle %s: event x=XEV #%d |y| on the circle", tag, k);
+  }
+  /* direction of travel: dir (+1,0) from the bottom of the circle is
+   * counter-clockwise, so x = XEV is met first with y < 0 */
+  if (u.nev[1] >= 1)
+    check_true(T, (u.ev_y[1][0][1] < 0) == (dirsign > 0),
+               "circle %s dir %+g: orientation kept (first x=XEV has y %s 0)",
+               tag, dirsign, dirsign > 0 ? "<" : ">");
+  cont_curve_free(c);
+}
+
+static void run_failing(check_tally *T) {
+  circ_user u;
+  memset(&u, 0, sizeof u);
+  u.fail_above = 1.2345;
+  cont_curve_fns F = {1, H_circle, DH_circle, NULL, 0, 2, monitor, NULL, &u};
+  cont_curve *c = cont_curve_alloc(&F, NULL);
+  double y0[2] = {0.0, -R}, dir[2] = {1.0, 0.0};
+  int st = cont_curve_run(c, y0, dir);
+  check_true(T, st == CONT_ESTEP, "failing callback: run returns CONT_ESTEP (%s)",
+             cont_strerror(st));
+  check_true(T, cont_curve_stop_reason(c) == CONT_CURVE_FAILED,
+             "failing callback: stop reason FAILED");
+  const cont_curve_failure_info *fi = cont_curve_failure(c);
+  check_true(T, fi->status == CONT_ESTEP && strstr(fi->what, "minimum"),
+             "failing callback: failure says '%s'", fi->what);
+  check_le(T, fi->h_last, 2e-9, "failing callback: last step tried near hmin");
+  const double *y = cont_curve_y(c);
+  check_true(T, y[0] <= 1.2345 && y[0] > 1.2345 - 1e-6,
+             "failing callback: last kept point just below the failure x = %.9f",
+             y[0]);
+  check_true(T, u.npts == cont_curve_npoints(c) && u.npts > 10,
+             "failing callback: every accepted point was reported (%d)", u.npts);
+  cont_curve_free(c);
+}
+
+static void bad_input(check_tally *T) {
+  circ_user u;
+  memset(&u, 0, sizeof u);
+  u.fail_above = INFINITY;
+  cont_curve_fns F = {1, H_circle, DH_circle, NULL, 0, 2, NULL, NULL, &u};
+  check_true(T, cont_curve_alloc(&F, NULL) == NULL,
+             "alloc refuses ntf > 0 without monitor");
+  F.monitor = monitor;
+  cont_curve_params par;
+  cont_curve_params_default(&par);
+  par.hmin = -1;
+  check_true(T, cont_curve_alloc(&F, &par) == NULL, "alloc refuses hmin < 0");
+  cont_curve *c = cont_curve_alloc(&F, NULL);
+  double y0[2] = {0, -R}, zero[2] = {0, 0}, nan2[2] = {NAN, 0};
+  check_true(T, cont_curve_set(c, y0, zero) == CONT_EINVAL,
+             "set refuses a zero direction");
+  check_true(T, cont_curve_set(c, nan2, y0) == CONT_EINVAL,
+             "set refuses a NaN start");
+  check_true(T, cont_curve_iterate(c) == CONT_EINVAL,
+             "iterate before a successful set is refused");
+  cont_curve_free(c);
+}
+
+int main(void) {
+  check_tally T = {0, 0};
+  run_circle(&T, 1, 1.0);
+  run_circle(&T, 1, -1.0);
+  run_circle(&T, 0, 1.0);
+  run_failing(&T);
+  bad_input(&T);
+  return check_done(&T);
+}
