@@ -211,6 +211,11 @@ int vf_family_init(vf_family *fam, double vstar, double tol, int maxiter) {
 
 int vf_family_axes(const vf_family *fam, double s, double *p, double *q) {
   if (!fam || !isfinite(s) || fabs(s) > fam->s_max) return VF_EDOM;
+  return vf__family_axes_ext(fam, s, p, q);
+}
+
+int vf__family_axes_ext(const vf_family *fam, double s, double *p, double *q) {
+  if (!fam || !isfinite(s) || s * s > 2.0 * fam->alpha_max) return VF_EDOM;
   if (s == 0) { *p = fam->p_min; *q = fam->q_fold; return VF_SUCCESS; }
   double alpha = fam->alpha_max - s * s;
   double pp = (1.0 - alpha) / (1.0 + alpha);

@@ -18,4 +18,11 @@ int vf__root_brent(vf__scalar_fn f, void *data, double lo, double hi,
 /* ln V*(1, p, q) (model.md section 1). */
 int vf__log_vstar(double p, double q, double *lnv);
 
+/* vf_family_axes continued past the oblate end: |s| <= sqrt(2 alpha_max),
+ * alpha = alpha_max - s^2 down to -alpha_max (a2 > a1, the same shapes with
+ * a1 and a2 swapped).  Used to place the table's interval ends beyond
+ * s_max so that derivatives at alpha = 0 are interior. */
+#include "vesflow/geometry.h"
+int vf__family_axes_ext(const vf_family *fam, double s, double *p, double *q);
+
 #endif

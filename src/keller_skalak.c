@@ -87,14 +87,12 @@ int vf_ks_f2(double a1, double a2, double a3, double *f2) {
   return VF_SUCCESS;
 }
 
-int vf_ks_coeffs_eval(const vf_surface_quad *w, double a1, double a2,
-                      double a3, vf_ks_coeffs *c) {
-  if (!w || !c) return VF_EINVAL;
+int vf_ks_coeffs_from_integrals(double a1, double a2, double a3,
+                                const vf_surface_integrals *si, vf_ks_coeffs *c) {
+  if (!si || !c) return VF_EINVAL;
   vf_ellipsoid geo;
-  vf_surface_integrals si;
   int st = vf_ellipsoid_eval(a1, a2, a3, &geo);
   if (st) return st;
-  if ((st = vf_surface_quad_eval(w, a1, a2, a3, &si))) return st;
   double f2;
   if ((st = vf_ks_f2(a1, a2, a3, &f2))) return st;
   double alpha = geo.alpha_d;
@@ -102,9 +100,18 @@ int vf_ks_coeffs_eval(const vf_surface_quad *w, double a1, double a2,
   c->f1 = vf_ks_f1(alpha);
   c->f2 = f2;
   /* f3 = (R_S / 4V) oint phi dS (model.md section 4) */
-  c->f3dev = geo.r_s / (4.0 * geo.volume) * si.phi_dev;
-  c->f3full = geo.r_s / (4.0 * geo.volume) * si.phi_full;
+  c->f3dev = geo.r_s / (4.0 * geo.volume) * si->phi_dev;
+  c->f3full = geo.r_s / (4.0 * geo.volume) * si->phi_full;
   return VF_SUCCESS;
+}
+
+int vf_ks_coeffs_eval(const vf_surface_quad *w, double a1, double a2,
+                      double a3, vf_ks_coeffs *c) {
+  if (!w || !c) return VF_EINVAL;
+  vf_surface_integrals si;
+  int st = vf_surface_quad_eval(w, a1, a2, a3, &si);
+  if (st) return st;
+  return vf_ks_coeffs_from_integrals(a1, a2, a3, &si, c);
 }
 
 int vf_ks_B(double alpha, double f2, double f3, double eta_in, double eta_mb,

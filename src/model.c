@@ -114,8 +114,9 @@ double vf_model_alpha_max(const vf_model *m) { return m->am; }
 double vf_model_s_max(const vf_model *m) { return m->smax; }
 double vf_model_alpha_of_s(const vf_model *m, double s) { return m->am - s * s; }
 double vf_model_s_of_alpha(const vf_model *m, double alpha) {
+  if (!isfinite(alpha)) return NAN;
   double d = m->am - alpha;
-  return d > 0 ? sqrt(d) : 0.0;
+  return d > 0 ? sqrt(d) : 0.0; /* alpha >= alpha_max (rounding) maps to the fold */
 }
 
 /* B and its pieces at alpha (model.md section 4):
@@ -226,7 +227,8 @@ int vf_model_rhs_alpha(const vf_model *m, double alpha, double theta,
 }
 
 double vf_model_B(const vf_model *m, double alpha) {
-  if (!m || !isfinite(alpha) || !(alpha > 0) || alpha > m->am) return NAN;
+  if (!m || !isfinite(alpha) || alpha < 0 || alpha > m->am) return NAN;
+  if (alpha == 0) return INFINITY; /* B ~ 1/alpha (model.md section 4) */
   double v[3];
   vf_shape_table_eval_fast(m->table, sqrt(m->am - alpha), m->par.f3 == VF_F3_FULL, v, NULL);
   return b_of(m, alpha, v[1], v[2]).B;
@@ -241,4 +243,9 @@ int vf_model_noise(const vf_model *m, const double y[2], double g[2]) {
   g[0] = sqrt(2.0 * m->par.kT * m->A0 / m->par.vstar) * sqrt(am + alpha) / (2.0 * am);
   g[1] = sqrt(m->par.kT / (4.0 * VF_PI_M)); /* model.md section 5 */
   return VF_SUCCESS;
+}
+
+void vf_model_coefficients(const vf_model *m, double *A0, double *A1) {
+  *A0 = m->A0;
+  *A1 = m->A1;
 }

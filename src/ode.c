@@ -54,7 +54,7 @@ struct vf_ode_solver {
 
   double g_prev; /* event function at the current state */
   int events_this_step;
-  unsigned long nsteps, nevents, nsplits;
+  unsigned long nsteps, nevents, nsplits, nevents_unlocated;
   double last_event_t;
 };
 
@@ -214,7 +214,7 @@ int vf_ode_solver_set(vf_ode_solver *s, const vf_ode_system *sys,
   memcpy(s->y, y0, s->dim * sizeof(double));
   s->t_grid0 = t0;
   s->grid_n = 0;
-  s->nsteps = s->nevents = s->nsplits = 0;
+  s->nsteps = s->nevents = s->nsplits = s->nevents_unlocated = 0;
   s->last_event_t = NAN;
   if (s->method == VF_ODE_ADAPTIVE) {
     gsl_odeiv2_evolve_reset(s->gevo);
@@ -301,19 +301,19 @@ static int locate_event(vf_ode_solver *s, dense_fn dense, double t_a, double H,
   return VF_EMAXITER;
 }
 
-/* Apply the event at (t*, ytmp): move the state there and call apply. */
-static int fire_event(vf_ode_solver *s, double t_star) {
-  memcpy(s->y, s->ytmp, s->dim * sizeof(double));
+/* Apply the event at (t*, ystar): move the state there and call apply. */
+static int fire_event(vf_ode_solver *s, double t_star, const double *ystar) {
+  memcpy(s->y, ystar, s->dim * sizeof(double));
   s->t = t_star;
   s->nevents++;
   s->last_event_t = t_star;
-  if (++s->events_this_step > s->par.max_events_per_step) return VF_EFAILED;
+  s->events_this_step++;
   int st = s->ev.apply ? s->ev.apply(t_star, s->y, s->ev.params) : VF_ODE_STOP;
   if (st < 0) return VF_ECALLBACK;
   if (!all_finite(s->y, s->dim)) return VF_EFAILED;
   int est = event_value(s, s->t, s->y, &s->g_prev);
   if (est != VF_SUCCESS) return est;
-  return st > 0 ? VF_ODE_STOP : VF_SUCCESS;
+  return st > 0 ? VF_ODE_STOPPED : VF_SUCCESS;
 }
 
 static int project_state(vf_ode_solver *s, int *changed) {
@@ -420,12 +420,21 @@ static int fixed_accept(vf_ode_solver *s, double t_b, const double *dw, int dept
   int st, changed;
   if (s->have_event) {
     if ((st = event_value(s, t_b, s->y1, &g1)) != VF_SUCCESS) return st;
+    if (crossed(s->ev.direction, s->g_prev, g1) &&
+        s->events_this_step >= s->par.max_events_per_step) {
+      /* Budget of located events in this grid step spent (e.g. noise pushing
+       * straight back across after a reset): apply the event at the step
+       * end, the step-granular rule. */
+      s->nsteps++;
+      s->nevents_unlocated++;
+      return fire_event(s, t_b, s->y1);
+    }
     if (crossed(s->ev.direction, s->g_prev, g1)) {
       dense_fn dense = s->method == VF_ODE_RK4 ? dense_rk4 : dense_linear;
       double sig;
       if ((st = locate_event(s, dense, t_a, H, s->g_prev, g1, &sig)) != VF_SUCCESS) return st;
       s->nsteps++;
-      if ((st = fire_event(s, t_a + sig * H)) != VF_SUCCESS) return st;
+      if ((st = fire_event(s, t_a + sig * H, s->ytmp)) != VF_SUCCESS) return st;
       if (!(t_b > s->t)) { s->t = t_b; return VF_SUCCESS; }
       const double *dw_rem = NULL;
       if (dw) {
@@ -484,7 +493,7 @@ static int fixed_step(vf_ode_solver *s, double t_limit) {
   if (t_limit >= t_next - VF_ODE_GRID_SLACK * h) {
     int st = fixed_run(s, t_next);
     if (st == VF_SUCCESS) s->grid_n++;
-    else if (st == VF_ODE_STOP) { s->t_grid0 = s->t; s->grid_n = 0; }
+    else if (st == VF_ODE_STOPPED) { s->t_grid0 = s->t; s->grid_n = 0; }
     return st;
   }
   return fixed_run(s, t_limit);
@@ -526,7 +535,7 @@ static int adaptive_step(vf_ode_solver *s, double t_limit) {
     if (crossed(s->ev.direction, s->g_prev, g1)) {
       if ((st = locate_event(s, dense_restep, t_a, H, s->g_prev, g1, &sig)) != VF_SUCCESS)
         return st;
-      st = fire_event(s, t_a + sig * H);
+      st = fire_event(s, t_a + sig * H, s->ytmp);
       /* The state jumped: restart GSL's history and its step size. */
       gsl_odeiv2_evolve_reset(s->gevo);
       gsl_odeiv2_step_reset(s->gstep);
@@ -562,7 +571,7 @@ int vf_ode_solver_evolve(vf_ode_solver *s, double t_end, double dt_out,
   unsigned long steps = 0;
   int st;
   if (sample && (st = sample(s->t, s->y, sample_params)) != 0)
-    return st > 0 ? VF_ODE_STOP : VF_ECALLBACK;
+    return st > 0 ? VF_ODE_STOPPED : VF_ECALLBACK;
   for (unsigned long k = 1;; ++k) {
     double t_out = t_start + (double)k * dt_out;
     if (t_out > t_end - slack) t_out = t_end;
@@ -571,7 +580,7 @@ int vf_ode_solver_evolve(vf_ode_solver *s, double t_end, double dt_out,
       if ((st = vf_ode_solver_step(s, t_out)) != VF_SUCCESS) return st;
     }
     if (sample && (st = sample(s->t, s->y, sample_params)) != 0)
-      return st > 0 ? VF_ODE_STOP : VF_ECALLBACK;
+      return st > 0 ? VF_ODE_STOPPED : VF_ECALLBACK;
     if (t_out >= t_end) break;
   }
   return VF_SUCCESS;
@@ -584,4 +593,5 @@ vf_ode_method vf_ode_solver_method(const vf_ode_solver *s) { return s->method; }
 unsigned long vf_ode_solver_nsteps(const vf_ode_solver *s) { return s->nsteps; }
 unsigned long vf_ode_solver_nevents(const vf_ode_solver *s) { return s->nevents; }
 unsigned long vf_ode_solver_nsplits(const vf_ode_solver *s) { return s->nsplits; }
+unsigned long vf_ode_solver_nevents_unlocated(const vf_ode_solver *s) { return s->nevents_unlocated; }
 double vf_ode_solver_last_event_t(const vf_ode_solver *s) { return s->last_event_t; }

@@ -11,13 +11,15 @@ struct vf_problem {
   vf_problem_params pp;
   vf_model *model;
   double pcur[VF_PROBLEM_NP]; /* parameters currently set in model */
-  double pbase[VF_PROBLEM_NP];
+  double pbase[VF_PROBLEM_NP]; /* physical base values */
+  int is_log[VF_PROBLEM_NP];
   cont_problem cp;
 };
 
 void vf_problem_params_default(vf_problem_params *pp) {
   pp->B_step = 6.0e-6;
   pp->C_step = 1.0e-4;
+  pp->classify_tol = 1.0e-12;
 }
 
 /* Map a vf_ status to the SUNDIALS callback convention. */
@@ -27,12 +29,16 @@ static int callback_status(int vf_status) {
   return -1;
 }
 
-/* Bring the private model to the parameter vector p (only what changed). */
+static double physical_value(const vf_problem *pr, const double *p, int k) {
+  return pr->is_log[k] ? exp(p[k]) : p[k];
+}
+
+/* Bring the private model to the engine vector p (only what changed). */
 static int set_params(vf_problem *pr, const double *p) {
   for (int k = 0; k < VF_PROBLEM_NP; k++) {
     if (p[k] == pr->pcur[k]) continue;
     if (!isfinite(p[k])) return VF_EINVAL;
-    int st = vf_model_set_param(pr->model, (vf_param_id)k, p[k]);
+    int st = vf_model_set_param(pr->model, (vf_param_id)k, physical_value(pr, p, k));
     if (st != VF_SUCCESS) return st;
     pr->pcur[k] = p[k];
   }
@@ -71,6 +77,11 @@ static int cb_fp(const double *x, const double *p, int k, double *fp,
   if (k < 0 || k >= VF_PROBLEM_NP) return -1;
   int st = set_params(pr, p);
   if (st == VF_SUCCESS) st = vf_model_dparam(pr->model, x, (vf_param_id)k, fp);
+  if (st == VF_SUCCESS && pr->is_log[k]) { /* d/d ln v = v d/dv */
+    double v = exp(p[k]);
+    fp[0] *= v;
+    fp[1] *= v;
+  }
   return callback_status(st);
 }
 
@@ -148,7 +159,7 @@ vf_problem *vf_problem_alloc(const vf_shape_table *table, const vf_params *p,
   vf_problem_params par;
   if (pp) par = *pp; else vf_problem_params_default(&par);
   if (!(par.B_step > 0.0 && par.B_step < 1.0 && par.C_step > 0.0 &&
-        par.C_step < 1.0)) {
+        par.C_step < 1.0 && par.classify_tol >= 0.0)) {
     *st = VF_EINVAL;
     return NULL;
   }
@@ -188,8 +199,33 @@ void vf_problem_free(vf_problem *pr) {
 
 const cont_problem *vf_problem_cont(const vf_problem *pr) { return &pr->cp; }
 
+int vf_problem_set_log(vf_problem *pr, vf_param_id which, int on) {
+  if (!pr || which < 0 || which >= VF_PROBLEM_NP) return VF_EINVAL;
+  if (on && !(pr->pbase[which] > 0.0)) return VF_EINVAL;
+  if ((on != 0) == (pr->is_log[which] != 0)) return VF_SUCCESS;
+  /* the model keeps its value; only the engine coordinate changes */
+  double value = physical_value(pr, pr->pcur, which);
+  pr->is_log[which] = on != 0;
+  pr->pcur[which] = on ? log(value) : value;
+  return VF_SUCCESS;
+}
+
+int vf_problem_is_log(const vf_problem *pr, vf_param_id which) {
+  return pr && which >= 0 && which < VF_PROBLEM_NP && pr->is_log[which];
+}
+
+double vf_problem_param_coord(const vf_problem *pr, double value, vf_param_id which) {
+  if (!pr->is_log[which]) return value;
+  return value > 0.0 ? log(value) : -INFINITY;
+}
+
+double vf_problem_param_value(const vf_problem *pr, const double *p, vf_param_id which) {
+  return physical_value(pr, p, which);
+}
+
 void vf_problem_param_vector(const vf_problem *pr, double p[VF_PROBLEM_NP]) {
-  for (int k = 0; k < VF_PROBLEM_NP; k++) p[k] = pr->pbase[k];
+  for (int k = 0; k < VF_PROBLEM_NP; k++)
+    p[k] = vf_problem_param_coord(pr, pr->pbase[k], (vf_param_id)k);
 }
 
 int vf_problem_model_at(vf_problem *pr, const double p[VF_PROBLEM_NP],
@@ -209,4 +245,22 @@ void vf_problem_physical(const vf_problem *pr, const double x[2],
                          double *alpha, double *theta) {
   if (alpha) *alpha = vf_model_alpha_of_s(pr->model, x[0]);
   if (theta) *theta = x[1];
+}
+
+int vf_problem_classify(vf_problem *pr, const double x[2], const double *p,
+                        vf_fixed_point *out) {
+  if (!pr || !x || !p || !out) return VF_EINVAL;
+  const vf_model *m;
+  int st = vf_problem_model_at(pr, p, &m);
+  if (st != VF_SUCCESS) return st;
+  double f[2], J[4];
+  if ((st = vf_model_rhs(m, x, f)) != VF_SUCCESS) return st;
+  if ((st = vf_model_jac(m, x, J)) != VF_SUCCESS) return st;
+  out->s = x[0];
+  out->alpha = vf_model_alpha_of_s(m, x[0]);
+  out->theta = x[1];
+  out->residual = fmax(fabs(f[0]), fabs(f[1]));
+  out->B = vf_model_B(m, out->alpha);
+  vf_fp_classify(J, pr->pp.classify_tol, out);
+  return VF_SUCCESS;
 }

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "chebyshev_internal.h"
+#include "geometry_internal.h"
 #include "vesflow/geometry.h"
 #include "vesflow/keller_skalak.h"
 #include "vesflow/status.h"
@@ -15,13 +16,23 @@ enum { S_F, S_Q, S_F2, S_F3D, S_F3F, S_FS, S_FSS, S_F2S, S_F3DS, S_F3FS, NS };
 /* Fast blocks: value block (dF/ds, f2, f3) and derivative block. */
 enum { FAST_VAL = 4, FAST_ALL = 8 };
 
+/* The interpolation interval is [-s_hi, s_hi], s_hi = sqrt(1 + EXT) s_max,
+ * i.e. alpha down to -EXT alpha_max (a1 and a2 swapped, still a smooth
+ * ellipsoid family): the physical ends s = +-s_max are then interior points
+ * where differentiated Chebyshev series keep their accuracy (at an interval
+ * end the error of the derivative grows like nodes^2). */
+#define EXT 0.25
+
 struct vf_shape_table {
   vf_family fam;
+  double s_hi;       /* half-width of the interpolation interval */
   size_t n;          /* number of nodes = series length */
   double tail;       /* truncation estimate of the F series */
   double s_prolate;
   double *all;       /* n * NS */
-  double *fast[2];   /* per reading: n * FAST_ALL, first 3 = values, 4..6 derivs */
+  double *fast[2];   /* per reading (0 dev, 1 full): n * FAST_ALL, the even-
+                        coefficient rows then the odd ones; lanes dF/ds, f2,
+                        f3, d2F/ds2, df2/ds, df3/ds, 0, 0 */
 };
 
 void vf_table_params_default(vf_table_params *tp) {
@@ -61,12 +72,12 @@ static int sample_nodes(vf_shape_table *t, const vf_table_params *tp, double *va
   if (!x) { vf_surface_quad_free(w); return VF_ENOMEM; }
   vf__cheb_nodes(n, x);
   for (size_t j = 0; j < n && st == VF_SUCCESS; j++) {
-    double p, q, s = t->fam.s_max * x[j];
+    double p, q, s = t->s_hi * x[j];
     vf_surface_integrals si;
     vf_ks_coeffs ks;
-    st = vf_family_axes(&t->fam, s, &p, &q);
+    st = vf__family_axes_ext(&t->fam, s, &p, &q);
     if (!st) st = vf_surface_quad_eval(w, 1.0, p, q, &si);
-    if (!st) st = vf_ks_coeffs_eval(w, 1.0, p, q, &ks);
+    if (!st) st = vf_ks_coeffs_from_integrals(1.0, p, q, &si, &ks);
     if (st) break;
     vals[0 * n + j] = si.F;
     vals[1 * n + j] = q;
@@ -82,13 +93,13 @@ static int sample_nodes(vf_shape_table *t, const vf_table_params *tp, double *va
 /* Coefficients from samples, derivative series, and the interleaved blocks. */
 static void build_series(vf_shape_table *t, const double *vals, double *work) {
   size_t n = t->n;
-  double *a = work, *da = work + n, inv = 1.0 / t->fam.s_max;
+  double *a = work, *da = work + n, inv = 1.0 / t->s_hi;
   const int prim[5] = {S_F, S_Q, S_F2, S_F3D, S_F3F};
   for (int i = 0; i < 5; i++) {
     vf__cheb_coeffs(n, vals + (size_t)i * n, a);
     for (size_t k = 0; k < n; k++) t->all[k * NS + prim[i]] = a[k];
   }
-  /* d/ds of F, F_s, f2, f3d, f3f (d/ds = (1/s_max) d/dx) */
+  /* d/ds of F, F_s, f2, f3d, f3f (d/ds = (1/s_hi) d/dx) */
   const int from[5] = {S_F, S_FS, S_F2, S_F3D, S_F3F};
   const int to[5] = {S_FS, S_FSS, S_F2S, S_F3DS, S_F3FS};
   for (int i = 0; i < 5; i++) {
@@ -96,12 +107,20 @@ static void build_series(vf_shape_table *t, const double *vals, double *work) {
     vf__cheb_deriv(n, a, inv, da);
     for (size_t k = 0; k < n; k++) t->all[k * NS + to[i]] = da[k];
   }
+  /* Fast blocks split by parity (n is even): row j of the even block holds
+   * a_{2j}, row j of the odd block a_{2j+1}, see eval_split(). */
+  size_t half = n / 2;
   for (int r = 0; r < 2; r++) {
     int f3 = r ? S_F3F : S_F3D, f3s = r ? S_F3FS : S_F3DS;
     const int src[6] = {S_FS, S_F2, f3, S_FSS, S_F2S, f3s};
-    for (size_t k = 0; k < n; k++) {
-      for (int i = 0; i < 6; i++) t->fast[r][k * FAST_ALL + i] = t->all[k * NS + src[i]];
-      t->fast[r][k * FAST_ALL + 6] = t->fast[r][k * FAST_ALL + 7] = 0;
+    double *even = t->fast[r], *odd = t->fast[r] + half * FAST_ALL;
+    for (size_t j = 0; j < half; j++) {
+      for (int i = 0; i < 6; i++) {
+        even[j * FAST_ALL + i] = t->all[(2 * j) * NS + src[i]];
+        odd[j * FAST_ALL + i] = t->all[(2 * j + 1) * NS + src[i]];
+      }
+      even[j * FAST_ALL + 6] = even[j * FAST_ALL + 7] = 0;
+      odd[j * FAST_ALL + 6] = odd[j * FAST_ALL + 7] = 0;
     }
   }
   double c0 = fabs(t->all[S_F]), tail = 0;
@@ -116,6 +135,7 @@ static vf_shape_table *build_with_nodes(const vf_family *fam, size_t n,
   if (!t) { *status = VF_ENOMEM; return NULL; }
   t->n = n;
   t->fam = *fam;
+  t->s_hi = sqrt(1.0 + EXT) * fam->s_max;
   t->s_prolate = sqrt(fam->alpha_max - fam->alpha_prolate);
   t->all = malloc(n * NS * sizeof(double));
   t->fast[0] = malloc(n * FAST_ALL * sizeof(double));
@@ -173,7 +193,7 @@ double vf_shape_table_tail(const vf_shape_table *t) { return t->tail; }
 int vf_shape_table_eval(const vf_shape_table *t, double s, vf_shape_point *o) {
   if (!t || !o || !isfinite(s) || fabs(s) > t->fam.s_max) return VF_EDOM;
   double v[NS], am = t->fam.alpha_max;
-  vf__cheb_eval_multi(t->n, NS, t->all, s / t->fam.s_max, v);
+  vf__cheb_eval_multi(t->n, NS, t->all, s / t->s_hi, v);
   double alpha = am - s * s;
   o->s = s;
   o->alpha = alpha;
@@ -203,34 +223,44 @@ int vf_shape_table_eval_alpha(const vf_shape_table *t, double alpha, vf_shape_po
   return vf_shape_table_eval(t, sqrt(t->fam.alpha_max - alpha), o);
 }
 
+/* Parity-split Clenshaw: with y = 2x^2 - 1, T_{2j}(x) = T_j(y) and
+ * T_{2j+1}(x) = x V_j(y) (Chebyshev polynomial of the third kind, same
+ * recurrence, V_0 = 1, V_1 = 2y - 1), so f = E(y) + x O(y) is two
+ * independent recurrences of half the length (half the latency chain).
+ * b = (a - b2) + 2y b1 keeps the dependent chain at one multiply-add. */
+static inline void eval_split(const double *even, const double *odd, size_t half,
+                              int lanes, double x, double *out) {
+  double e1[FAST_ALL] = {0}, e2[FAST_ALL] = {0}, o1[FAST_ALL] = {0}, o2[FAST_ALL] = {0};
+  double y = 2.0 * x * x - 1.0, y2 = 2.0 * y;
+  for (size_t j = half - 1; j >= 1; j--) {
+    const double *ej = even + j * FAST_ALL, *oj = odd + j * FAST_ALL;
+    for (int i = 0; i < lanes; i++) {
+      double be = (ej[i] - e2[i]) + y2 * e1[i];
+      double bo = (oj[i] - o2[i]) + y2 * o1[i];
+      e2[i] = e1[i];
+      e1[i] = be;
+      o2[i] = o1[i];
+      o1[i] = bo;
+    }
+  }
+  for (int i = 0; i < lanes; i++) {
+    double E = (even[i] - e2[i]) + y * e1[i];
+    double O = (odd[i] - o2[i]) + (2.0 * y - 1.0) * o1[i];
+    out[i] = E + x * O;
+  }
+}
+
 void vf_shape_table_eval_fast(const vf_shape_table *t, double s, int full,
                               double val[3], double deriv[3]) {
-  const double *a = t->fast[full ? 1 : 0];
-  double x = s / t->fam.s_max;
+  const double *even = t->fast[full ? 1 : 0];
+  size_t half = t->n / 2;
+  const double *odd = even + half * FAST_ALL;
+  double x = s / t->s_hi, out[FAST_ALL];
   if (!deriv) {
-    /* values only: Clenshaw over the first FAST_VAL lanes of each row */
-    double b1[FAST_VAL] = {0}, b2[FAST_VAL] = {0}, x2 = 2.0 * x;
-    for (size_t k = t->n - 1; k >= 1; k--) {
-      const double *ak = a + k * FAST_ALL;
-      for (int i = 0; i < FAST_VAL; i++) {
-        double b0 = ak[i] + x2 * b1[i] - b2[i];
-        b2[i] = b1[i];
-        b1[i] = b0;
-      }
-    }
-    for (int i = 0; i < 3; i++) val[i] = a[i] + x * b1[i] - b2[i];
+    eval_split(even, odd, half, FAST_VAL, x, out);
+    for (int i = 0; i < 3; i++) val[i] = out[i];
     return;
   }
-  double out[FAST_ALL];
-  double b1[FAST_ALL] = {0}, b2[FAST_ALL] = {0}, x2 = 2.0 * x;
-  for (size_t k = t->n - 1; k >= 1; k--) {
-    const double *ak = a + k * FAST_ALL;
-    for (int i = 0; i < FAST_ALL; i++) {
-      double b0 = ak[i] + x2 * b1[i] - b2[i];
-      b2[i] = b1[i];
-      b1[i] = b0;
-    }
-  }
-  for (int i = 0; i < FAST_ALL; i++) out[i] = a[i] + x * b1[i] - b2[i];
+  eval_split(even, odd, half, FAST_ALL, x, out);
   for (int i = 0; i < 3; i++) { val[i] = out[i]; deriv[i] = out[3 + i]; }
 }

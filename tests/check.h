@@ -16,7 +16,7 @@ typedef struct {
   int failed;
 } check_tally;
 
-static void check_vreport(check_tally *t, int ok, const char *detail,
+static inline void check_vreport(check_tally *t, int ok, const char *detail,
                           const char *fmt, va_list ap) {
   printf("%s ", ok ? "ok  " : "FAIL");
   vprintf(fmt, ap);
@@ -27,7 +27,7 @@ static void check_vreport(check_tally *t, int ok, const char *detail,
 }
 
 /* Boolean assertion. */
-static int check_true(check_tally *t, int cond, const char *fmt, ...) {
+static inline int check_true(check_tally *t, int cond, const char *fmt, ...) {
   va_list ap;
   va_start(ap, fmt);
   check_vreport(t, cond != 0, "", fmt, ap);
@@ -36,7 +36,7 @@ static int check_true(check_tally *t, int cond, const char *fmt, ...) {
 }
 
 /* |got - want| <= atol + rtol*|want|, and got finite. */
-static int check_close(check_tally *t, double got, double want, double rtol,
+static inline int check_close(check_tally *t, double got, double want, double rtol,
                        double atol, const char *fmt, ...) {
   char detail[160];
   double err = fabs(got - want);
@@ -51,7 +51,7 @@ static int check_close(check_tally *t, double got, double want, double rtol,
 }
 
 /* got <= bound (e.g. an error estimate), and got finite. */
-static int check_le(check_tally *t, double got, double bound, const char *fmt,
+static inline int check_le(check_tally *t, double got, double bound, const char *fmt,
                     ...) {
   char detail[128];
   int ok = isfinite(got) && got <= bound;
@@ -63,7 +63,7 @@ static int check_le(check_tally *t, double got, double bound, const char *fmt,
   return ok;
 }
 
-static int check_done(const check_tally *t) {
+static inline int check_done(const check_tally *t) {
   printf("%d passed, %d failed\n", t->passed, t->failed);
   return t->failed == 0 ? 0 : 1;
 }

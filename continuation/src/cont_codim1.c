@@ -25,6 +25,7 @@ struct cont_codim1 {
   cont_eig *eigLR, *eigN;
   double *re, *im;
   double *R2;                          /* (2n)^2 */
+  double *l1buf;                       /* 16 n */
   int *ip2;
   double *DHs, *U, *S, *VT, *superb;   /* SVD of DH */
   double *yw, *y2;                     /* n+1 */
@@ -41,6 +42,7 @@ void cont_codim1_params_default(cont_codim1_params *par) {
   par->jdir_step = 1e-5;
   par->d2_step = 1e-4;
   par->omega_min = 1e-8;
+  par->polish_tol_res = 1e-10;
 }
 
 void cont_codim1_free(cont_codim1 *w) {
@@ -58,6 +60,7 @@ void cont_codim1_free(cont_codim1 *w) {
   free(w->R2);
   free(w->ip2);
   free(w->DHs);
+  free(w->l1buf);
   if (w->A) cont_csc_free(w->A);
   if (w->A2) cont_csc_free(w->A2);
   if (w->Mbs) cont_csc_free(w->Mbs);
@@ -77,8 +80,9 @@ static int alloc_dense(cont_codim1 *w) {
   w->R2 = malloc(4 * n * n * sizeof(double));
   w->ip2 = malloc(2 * n * sizeof(int));
   w->DHs = malloc((n * n1 + n * n + n + n1 * n1 + n) * sizeof(double));
+  w->l1buf = malloc(16 * n * sizeof(double));
   if (!w->J || !w->J2 || !w->Mb || !w->ipb || !w->eigLR || !w->eigN ||
-      !w->re || !w->R2 || !w->ip2 || !w->DHs)
+      !w->re || !w->R2 || !w->ip2 || !w->DHs || !w->l1buf)
     return CONT_ENOMEM;
   w->im = w->re + n;
   w->U = w->DHs + n * n1;
@@ -102,7 +106,7 @@ cont_codim1 *cont_codim1_alloc(cont_eval *E, const cont_codim1_params *par) {
   w->E = E;
   if (par) w->par = *par; else cont_codim1_params_default(&w->par);
   const cont_codim1_params *q = &w->par;
-  if (!(q->polish_tol > 0 && q->polish_maxit >= 1 && q->grad_step > 0 &&
+  if (!(q->polish_tol > 0 && q->polish_tol_res > 0 && q->polish_maxit >= 1 && q->grad_step > 0 &&
         q->jdir_step > 0 && q->d2_step > 0 && q->omega_min >= 0)) {
     free(w);
     return NULL;
@@ -338,7 +342,7 @@ static int refresh_borders(cont_codim1 *w) {
 static int converged(const cont_codim1 *w, double fn, double dn,
                      const double *x, const double *p, int k) {
   double zn = fmax(cont_norm_inf(w->n, x), fabs(p[k]));
-  return fn <= w->par.polish_tol && dn <= w->par.polish_tol * (1 + zn);
+  return fn <= w->par.polish_tol_res && dn <= w->par.polish_tol * (1 + zn);
 }
 
 int cont_fold_polish(cont_codim1 *w, int k, double *x, double *p,
@@ -365,7 +369,6 @@ int cont_fold_polish(cont_codim1 *w, int k, double *x, double *p,
     for (int i = 0; i < n; i++) w->gx[i] = -w->gx[i];
     gp = -gp;
     if ((st = cont_eval_fp(w->E, x, p, k, w->fp))) return st;
-    if ((st = eval_J(w, x, p))) return st; /* J was overwritten? no: J2/A2 */
     /* Newton: [J f_p; g_x^T g_p] dz = -[f; g] */
     if ((st = border_factor(w, w->fp, w->gx, gp))) return st;
     for (int i = 0; i < n; i++) w->rhs[i] = -w->fv[i];
@@ -417,7 +420,6 @@ int cont_hopf_polish(cont_codim1 *w, int k, double *x, double *p, int *iters) {
       if (!st) st = hopf_psi(w, x, p, logscale, &dw);
       *z = z0;
       if (st) return st;
-      w->gx[j < n ? j : 0] = 0; /* placeholder, overwritten below */
       w->sol[j] = (up - dw) / (2 * h);
     }
     memcpy(w->gx, w->sol, sizeof(double) * n);
@@ -472,10 +474,7 @@ int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
   if (jsel < 0 || jsel + 1 >= n) return CONT_EFAILED;
   double om = w->im[jsel];
   const double *VR = cont_eig_right(w->eigLR), *VL = cont_eig_left(w->eigLR);
-  /* scratch: 12 vectors of n from R2 (size 4n^2 >= 12n for n >= 3; n = 2
-   * needs 24 <= 16? no: use a dedicated layout below) */
-  double *buf = malloc(sizeof(double) * 16 * (size_t)n);
-  if (!buf) return CONT_ENOMEM;
+  double *buf = w->l1buf;
   double *qr = buf, *qi = qr + n, *pr = qi + n, *pi = pr + n, *ar = pi + n,
          *ai = ar + n, *br = ai + n, *bi = br + n, *cr = bi + n, *ci = cr + n,
          *mqi = ci + n, *r1 = mqi + n, *r2 = r1 + n, *zero = r2 + 2 * n,
@@ -495,10 +494,7 @@ int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
   double sr, si;
   cdot(n, ur, ui, qr, qi, &sr, &si);
   double s2 = sr * sr + si * si;
-  if (!(s2 > 0)) {
-    free(buf);
-    return CONT_ESING;
-  }
+  if (!(s2 > 0)) return CONT_ESING;
   for (int i = 0; i < n; i++) {
     /* u / conj(s) = u s / |s|^2 */
     pr[i] = (ur[i] * sr - ui[i] * si) / s2;
@@ -514,9 +510,9 @@ int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
   /* - <p, B(q, J^{-1} B(q, qbar))>;  B(q, qbar) is real */
   if ((st = cont_eval_B_complex(w->E, x, p, qr, qi, qr, mqi, br, bi))) goto done;
   memcpy(w->J2, w->J, sizeof(double) * n * n);
-  if ((st = cont_dense_lu(n, w->J2, w->ip2))) goto done;
+  if ((st = cont_dense_lu(n, w->J2, w->ipb))) goto done;
   memcpy(r1, br, sizeof(double) * n);
-  if ((st = cont_dense_lu_solve(n, w->J2, w->ip2, 0, 1, r1))) goto done;
+  if ((st = cont_dense_lu_solve(n, w->J2, w->ipb, 0, 1, r1))) goto done;
   if ((st = cont_eval_B_complex(w->E, x, p, qr, qi, r1, zero, cr, ci))) goto done;
   cdot(n, pr, pi, cr, ci, &tr, &ti);
   c1r -= tr;
@@ -539,14 +535,8 @@ int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
     }
     memcpy(r2, br, sizeof(double) * n);
     memcpy(r2 + n, bi, sizeof(double) * n);
-    int *ip = malloc(sizeof(int) * n2);
-    if (!ip) {
-      st = CONT_ENOMEM;
-      goto done;
-    }
-    st = cont_dense_lu(n2, w->R2, ip);
-    if (!st) st = cont_dense_lu_solve(n2, w->R2, ip, 0, 1, r2);
-    free(ip);
+    st = cont_dense_lu(n2, w->R2, w->ip2);
+    if (!st) st = cont_dense_lu_solve(n2, w->R2, w->ip2, 0, 1, r2);
     if (st) goto done;
   }
   if ((st = cont_eval_B_complex(w->E, x, p, qr, mqi, r2, r2 + n, dr, di)))
@@ -558,7 +548,6 @@ int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
   *l1 = c1r / om;
   st = isfinite(*l1) ? CONT_SUCCESS : CONT_EFAILED;
 done:
-  free(buf);
   return st;
 }
 
@@ -640,9 +629,7 @@ int cont_bp_direction(cont_codim1 *w, int k, const double *x, const double *p,
   const double *psi = &w->U[(size_t)(n - 1) * n];
   double *bv = w->tmp;
   double a11, a12, a22;
-  if ((st = d2H(w, k, w->yw, p, e1, e1, bv))) goto fix;
-fix:
-  /* d2H uses y = (x, p_k): build it in sol (n+1) */
+  /* y = (x, p_k) in sol (n+1) */
   memcpy(w->sol, x, sizeof(double) * n);
   w->sol[n] = p[k];
   if ((st = d2H(w, k, w->sol, p, e1, e1, bv))) return st;

@@ -48,58 +48,58 @@ typedef struct {
   int q;
   double *sv_a, *sv_u, *sv_vt, *sv_s, *sv_work;
   int sv_lwork;
-} cd2_sys;
+} cont_cd2_sys;
 
-int cd2_sys_init(cd2_sys *S, const cont_problem *P, const cont_fd_params *fd,
+int cont_cd2_sys_init(cont_cd2_sys *S, const cont_problem *P, const cont_fd_params *fd,
                  int kind, int ip1, int ip2, double jp_step);
-void cd2_sys_free(cd2_sys *S);
+void cont_cd2_sys_free(cont_cd2_sys *S);
 
 /* Copy y into S->x and the free entries of S->p. */
-void cd2_load(cd2_sys *S, const double *y);
+void cont_cd2_load(cont_cd2_sys *S, const double *y);
 /* Load y, evaluate J, build L and factor the bordered matrix; solve for v
  * (and, if want_w, w).  On success S->v[m] = g(y). */
-int cd2_factor(cd2_sys *S, const double *y, int want_w);
+int cont_cd2_factor(cont_cd2_sys *S, const double *y, int want_w);
 /* H(y) (n+1) and DH(y) ((n+1) x (n+2), column-major). */
-int cd2_H(cd2_sys *S, const double *y, double *h);
-int cd2_DH(cd2_sys *S, const double *y, double *DH);
+int cont_cd2_H(cont_cd2_sys *S, const double *y, double *h);
+int cont_cd2_DH(cont_cd2_sys *S, const double *y, double *DH);
 /* Borders from the smallest singular vectors of L at y (start points). */
-int cd2_borders_from_svd(cd2_sys *S, const double *y);
+int cont_cd2_borders_from_svd(cont_cd2_sys *S, const double *y);
 /* Borders from given vectors (m each), normalised. */
-int cd2_borders_set(cd2_sys *S, const double *bb, const double *cc);
-/* Refresh borders to the current v, w (after cd2_factor(.., 1)). */
-void cd2_borders_refresh(cd2_sys *S);
+int cont_cd2_borders_set(cont_cd2_sys *S, const double *bb, const double *cc);
+/* Refresh borders to the current v, w (after cont_cd2_factor(.., 1)). */
+void cont_cd2_borders_refresh(cont_cd2_sys *S);
 /* Unit kernel vector of an r x (r+1) matrix A (column-major), by SVD. */
-int cd2_kernel(cd2_sys *S, int r, const double *A, double *t);
+int cont_cd2_kernel(cont_cd2_sys *S, int r, const double *A, double *t);
 /* Smallest right/left singular vectors of the n x n matrix A. */
-int cd2_null_vectors(cd2_sys *S, const double *A, double *right,
+int cont_cd2_null_vectors(cont_cd2_sys *S, const double *A, double *right,
                      double *left);
 
 /* J_z u for z = state index k < n (d/dx_k) or parameter column k = n, n+1,
  * applied to the columns of U (n x ncol) -> out (n x ncol). */
-int cd2_jz_apply(cd2_sys *S, int z, int ncol, const double *U, double *out);
+int cont_cd2_jz_apply(cont_cd2_sys *S, int z, int ncol, const double *U, double *out);
 
-/* ---- fold quantities (after cd2_factor(S, y, 1) with kind FOLD) ---- */
+/* ---- fold quantities (after cont_cd2_factor(S, y, 1) with kind FOLD) ---- */
 /* Test functions: bt = <w,v>/(|w||v|), cusp = w^T B(v,v)/(|w||v|^2), and
  * the normal-form coefficient a = <p, B(q,q)>/2 (|q| = 1, <p,q> = 1; NaN
  * when <p,q> ~ 0). */
-int cd2_fold_tests(cd2_sys *S, double *bt, double *cusp, double *a);
-/* Cusp coefficient c = <p, C(q,q,q) + 3 B(q,h2)>/6 (Kuznetsov (8.?)). */
-int cd2_cusp_coef(cd2_sys *S, double *c);
+int cont_cd2_fold_tests(cont_cd2_sys *S, double *bt, double *cusp, double *a);
+/* Cusp coefficient c = <p, C(q,q,q) + 3 B(q,h2)>/6 (Kuznetsov sec. 8.2). */
+int cont_cd2_cusp_coef(cont_cd2_sys *S, double *c);
 
-/* ---- Hopf quantities (after cd2_factor(S, y, 1) with kind HOPF) ---- */
+/* ---- Hopf quantities (after cont_cd2_factor(S, y, 1) with kind HOPF) ---- */
 /* kappa = det of J restricted to the invariant plane of the eigenvalue pair
  * with lambda_i + lambda_j = 0 (omega^2 for a Hopf point, -k^2 for a
  * neutral saddle).  Q (n x 2) receives an orthonormal basis of the plane
  * and R (2 x 2) = Q^T J Q. */
-int cd2_hopf_kappa(cd2_sys *S, double *kappa, double *Q, double *R);
+int cont_cd2_hopf_kappa(cont_cd2_sys *S, double *kappa, double *Q, double *R);
 /* omega = sqrt(kappa) and l1 (Kuznetsov normalisation) at a Hopf point
  * (kappa > 0).  Returns CONT_ESING where J is singular (BT). */
-int cd2_hopf_l1(cd2_sys *S, double kappa, const double *Q, const double *R,
+int cont_cd2_hopf_l1(cont_cd2_sys *S, double kappa, const double *Q, const double *R,
                 double *omega, double *l1);
 
 /* ---- BT normal form at (x, p) = S->x, S->p (J already in S->J) ---- */
 /* a = <p1, B(q0,q0)>/2, b = <p0, B(q0,q0)> + <p1, B(q0,q1)> with |q0| = 1
  * (Kuznetsov sec. 8.4); also returns q0 (n). */
-int cd2_bt_coefs(cd2_sys *S, double *a, double *b, double *q0);
+int cont_cd2_bt_coefs(cont_cd2_sys *S, double *a, double *b, double *q0);
 
 #endif

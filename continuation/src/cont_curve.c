@@ -264,7 +264,16 @@ static int corrector(cont_curve *c, double *y, const double *anchor,
     for (int j = 0; j < M; j++) gap -= v[j] * (y[j] - anchor[j]);
     for (int i = 0; i < N; i++) c->rhs[i] = -c->hres[i];
     c->rhs[N] = gap;
-    if ((st = solve_bordered(c, v))) return st;
+    if ((st = solve_bordered(c, v))) {
+      /* exactly singular bordered matrix (a branch point hit exactly) at a
+       * point that already satisfies both equations: accept it */
+      if (st == CONT_ESING && rn <= c->par.tol_res &&
+          fabs(gap) <= c->par.tol_step * (1 + cont_norm_inf(M, y))) {
+        if (iters) *iters = it;
+        return CONT_SUCCESS;
+      }
+      return st;
+    }
     for (int j = 0; j < M; j++) y[j] += c->sol[j];
     dn = cont_norm_inf(M, c->sol);
     if (!isfinite(dn)) return CONT_EFAILED;
@@ -382,7 +391,15 @@ static int point_at(cont_curve *c, double s, double s1) {
   for (int j = 0; j < M; j++)
     c->yw[j] = c->yp[j] + (s / s1) * (c->y[j] - c->yp[j]);
   if ((st = corrector(c, c->yw, c->yp, c->tp, s, &c->nit))) return st;
-  if ((st = tangent(c, c->yw, c->tp, c->tw))) return st;
+  if ((st = tangent(c, c->yw, c->tp, c->tw)) == CONT_ESING) {
+    /* exactly singular [DH; t^T]: we sit on a branch point; the previous
+     * tangent stands in and the determinant is reported as exactly 0 */
+    memcpy(c->tw, c->tp, sizeof(double) * M);
+    c->det_sign = 0.0;
+    c->log_abs_det = -INFINITY;
+  } else if (st) {
+    return st;
+  }
   return call_monitor(c, c->yw, c->tw, -1, s, c->tfw);
 }
 
@@ -482,7 +499,13 @@ static int handle_events(cont_curve *c) {
     const double *ye = &c->ev_y[(size_t)k * M], *te = &c->ev_t[(size_t)k * M];
     /* refresh DH (and det) at the event point for the callback */
     memcpy(c->yw, ye, sizeof(double) * M);
-    if ((st = tangent(c, c->yw, te, c->tw))) return st;
+    st = tangent(c, c->yw, te, c->tw);
+    if (st == CONT_ESING) { /* exactly at a branch point: DH is still fresh */
+      c->det_sign = 0.0;
+      c->log_abs_det = -INFINITY;
+    } else if (st) {
+      return st;
+    }
     cont_curve_point pt = {c->N, ye, te, -1, c->ev_s[k], 0, c->det_sign,
                            c->log_abs_det, NULL, NULL, NULL};
     if (c->F.DH_sparse) {

@@ -123,8 +123,10 @@ int cont_newton_iterate(cont_newton *s) {
     if (st == CONT_ECALLBACK) return st;
     if (st) continue; /* recoverable or non-finite: shorter step */
     /* Armijo condition on phi = |f|^2 / 2 along the Newton direction */
+    /* (or the trial residual already meets the tolerance: near the root
+     * rounding can defeat the decrease test) */
     if (cont_dot(n, s->ft, s->ft) <= (1 - 2 * s->par.armijo * lam) * f2 ||
-        f2 == 0.0) {
+        f2 == 0.0 || cont_norm_inf(n, s->ft) <= s->par.tol_res) {
       memcpy(s->x, s->xt, sizeof(double) * n);
       memcpy(s->f, s->ft, sizeof(double) * n);
       s->fnorm = cont_norm_inf(n, s->f);

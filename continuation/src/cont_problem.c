@@ -24,7 +24,7 @@ void cont_fd_params_default(cont_fd_params *fd) {
   fd->jac_central = 1;
   fd->fp_step = 6.0e-6;
   fd->B_step = 1.0e-4;
-  fd->C_step = 1.0e-3;
+  fd->C_step = 3.0e-3;
 }
 
 int cont_problem_check(const cont_problem *P) {
@@ -260,18 +260,24 @@ int cont_eval_C(cont_eval *E, const double *x, const double *p,
          n3 = normalise(n, q3, E->w);
   memset(E->acc, 0, sizeof(double) * n);
   if (n1 > 0 && n2 > 0 && n3 > 0) {
-    /* C(u,v,w) = sum_{s in {+-1}^3} s1 s2 s3 f(x + h(s1 u + s2 v + s3 w))
-     *            / (8 h^3): exact for cubic f, error O(h^2). */
+    /* C_h(u,v,w) = sum_{s in {+-1}^3} s1 s2 s3 f(x + h(s1 u + s2 v + s3 w))
+     *              / (8 h^3): exact for cubic f, error O(h^2); then
+     * Richardson: C = (4 C_h - C_2h) / 3, error O(h^4). */
     double h = E->fd.C_step * scale_of(cont_norm_inf(n, x));
     const double *dir[3] = {E->u, E->v, E->w};
-    for (int s1 = -1; s1 <= 1; s1 += 2)
-      for (int s2 = -1; s2 <= 1; s2 += 2)
-        for (int s3 = -1; s3 <= 1; s3 += 2) {
-          double c[3] = {s1, s2, s3};
-          if ((st = add_shifted(E, x, p, 3, dir, c, h, s1 * s2 * s3)))
-            return st;
-        }
-    for (int i = 0; i < n; i++) E->acc[i] *= n1 * n2 * n3 / (8 * h * h * h);
+    for (int level = 0; level < 2; level++) {
+      double hl = level ? 2 * h : h;
+      double wgt = (level ? -1.0 : 4.0) / (3.0 * 8 * hl * hl * hl);
+      for (int s1 = -1; s1 <= 1; s1 += 2)
+        for (int s2 = -1; s2 <= 1; s2 += 2)
+          for (int s3 = -1; s3 <= 1; s3 += 2) {
+            double c[3] = {s1, s2, s3};
+            if ((st = add_shifted(E, x, p, 3, dir, c, hl,
+                                  wgt * s1 * s2 * s3)))
+              return st;
+          }
+    }
+    for (int i = 0; i < n; i++) E->acc[i] *= n1 * n2 * n3;
   }
   memcpy(out, E->acc, sizeof(double) * n);
   return CONT_SUCCESS;

@@ -4,9 +4,12 @@
  * conditions.  (issue 5 items 1-2; model.md sections 5-6.)
  *
  * Method.  The trajectory is integrated with the adaptive integrator of
- * dynamics.h (alpha = 0 reset rule of model.md section 5 located as an
- * event) and sampled densely; between samples every quantity is a cubic
- * Hermite interpolant built from the state and the exact vector field.
+ * ode.h (rk8pd) with the reset rule of model.md section 5 located as an
+ * event, and sampled densely.  A sign change between samples (of theta -
+ * level, of d alpha_D/dt, of d theta/dt, all from the exact vector field)
+ * is located exactly by re-integrating that sample interval with the
+ * event machinery of ode.h (to 1e-13 in t), so every return time and
+ * extreme is as accurate as the integration itself.
  * Two Poincare sections are watched at once:
  *   (R) the rotation section theta = pi/2 (mod pi), crossed downward: it is
  *       transversal for every shape (d theta/dt = -(shear/2)(1 + B) < 0
@@ -31,9 +34,28 @@
  * shear where the strain count alone would stop too early.
  *
  * Naming of a converged periodic orbit (over its last converged period):
- *   resets > 0                 -> VF_ATTR_SWINGING_RESET (reaches alpha = 0)
- *   else net rotation != 0     -> VF_ATTR_TUMBLING (theta rotates)
+ *   net rotation != 0          -> VF_ATTR_TUMBLING (theta rotates; a reset
+ *                                 on the way keeps it rotating, see below)
+ *   else resets > 0            -> VF_ATTR_SWINGING_RESET (reaches alpha = 0)
  *   else                       -> VF_ATTR_SWINGING_SMOOTH (libration)
+ *
+ * Reset resolution.  Near alpha_D = 0, B ~ 1/alpha_D and theta is slaved to
+ * cos 2theta = 1/B: the branch theta ~ +pi/4 attracts (alpha_D grows
+ * again), the branch theta ~ -pi/4 repels with rate ~ shear * B.  An orbit
+ * arriving on one side of it flips to +pi/4 (swinging) or to -3pi/4
+ * (tumbling on); only the orbit exactly on it reaches alpha_D = 0.  Near
+ * the tumbling-to-swinging transition orbits therefore come arbitrarily
+ * close to alpha_D = 0, where the flip is too stiff and too ill-conditioned
+ * for an explicit integrator (dynamics.h's exact-zero event then ends in a
+ * step underflow).  The classification applies the reset rule at
+ * alpha_D = alpha_reset (default 1e-9): theta goes to the pi/4 + k pi
+ * nearest to it, which is the side the flow itself would take up to
+ * O(alpha_reset), and the integration restarts at (alpha_reset, pi/4 + k pi).
+ * Orbits whose minimum alpha_D lies in (0, alpha_reset) are thereby counted
+ * as reaching alpha_D = 0; for all others the trajectory is that of the
+ * exact flow.  With this rule, resets occur only within a narrow shear
+ * window at the transition (the smooth flip does the paper's "jump" on
+ * either side of it, with alpha_D min > alpha_reset).
  *
  * Threads.  A workspace is used by one thread at a time; any number of
  * workspaces may share one vf_shape_table (through their models). */
@@ -81,6 +103,14 @@ typedef struct {
   int newton_maxiter;     /* default 30 */
   double cap_strain;      /* cap in strain units; default 5000 */
   double cap_bending;     /* cap in bending times tau_b; default 500 */
+  int fixed_shape;        /* 1: alpha_D frozen at alpha0 (dynamics.h
+                             fixed-shape mode, the Keller-Skalak limit);
+                             default 0 */
+  double alpha_reset;     /* the reset rule (model.md section 5) is applied
+                             when alpha_D falls to alpha_reset, and the
+                             integration restarts there at theta = pi/4 +
+                             k pi; default 1e-9, in [1e-14, 1e-6].  See
+                             "Reset resolution" above. */
 } vf_classify_params;
 
 /* Fill with the defaults documented above. */
@@ -121,6 +151,15 @@ vf_classify_workspace *vf_classify_alloc(vf_model *model,
                                          const vf_classify_params *p,
                                          int *status);
 void vf_classify_free(vf_classify_workspace *w);
+
+/* The parameters in use (owned by the workspace). */
+const vf_classify_params *vf_classify_get_params(
+    const vf_classify_workspace *w);
+
+/* The bending (shape relaxation) time tau_b = V* (32 + 23 eta_in*) / 45 =
+ * V* / (8 pi A0) (A0 of model.md section 5), in reduced time units: the
+ * scale of the shape transients that sets the cap at large shear. */
+double vf_bending_time(const vf_params *p);
 
 /* Replace the parameters (VF_EINVAL if they fail vf_classify_params_check). */
 int vf_classify_set_params(vf_classify_workspace *w,

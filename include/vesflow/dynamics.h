@@ -12,10 +12,14 @@
  * located inside the step (ode.h: RK4 dense output, Heun straight line,
  * adaptive re-stepping) to params.ode.event_ttol (default 1e-13) in t; it is
  * not a clamp of the step end.  At the located event
- *   theta <- pi/4 + k pi,  k = nearest integer to (theta - pi/4)/pi
- * (the representative of pi/4 mod pi nearest to the current unwrapped theta;
- * theta is a director angle, so this is the smallest rotation that realises
- * the rule), and the reset counter increases by one.
+ *   theta <- pi/4 + k pi,  k = floor((theta + pi/2)/pi)
+ * i.e. pi/4 in the paper's branch theta in [-pi/2, pi/2), shifted by the
+ * whole turns the unwrapped theta has made.  alpha_D decreases only where
+ * sin 2theta < 0, so the event is met with theta in (-pi/2, 0) + k pi and the
+ * jump is always upward (the swinging-with-jumps of the paper's Fig. 1b).
+ * A "nearest representative" rule would be ill-posed here: theta ~ -pi/4 is
+ * equidistant from pi/4 and -3pi/4, and the unwrapped angle (tumbling versus
+ * swinging) would depend on round-off.  The reset counter increases by one.
  *   alpha_D = 0 itself cannot be integrated from: B ~ 1/alpha_D there, and at
  * theta = pi/4 the product B cos 2theta is 0 * inf.  Its limit along the
  * flow is finite (theta relaxes onto cos 2theta = 1/B, i.e. theta ~ pi/4 -
@@ -32,6 +36,14 @@
  * alpha_D).  In s: s' = sqrt(2 alpha_max - s^2), ds/dt = -(s'/s) ds'/dt,
  * dtheta/dt = dtheta'/dt.  A stage exactly at s_max (or beyond sqrt(2) s_max)
  * is a recoverable failure and the step is split (ode.h).
+ *
+ * Noise at alpha_D = 0.  The alpha noise makes alpha_D = 0 a point the
+ * diffusion can hit again right after a reset (the restart point is 1e-10
+ * from it), so a fixed step allows one located reset
+ * (params.ode.max_events_per_step = 1 by default); a second crossing within
+ * the same step is reset at the step end (the paper's step-granular rule,
+ * counted by vf_ode_solver_nevents_unlocated).  Deterministic runs never
+ * need this.
  *
  * Reflection at alpha_max.  The deterministic flow never reaches s = 0
  * (ds/dt > 0 there: the bending force pushes back), but the alpha noise can
@@ -64,7 +76,8 @@ extern "C" {
 typedef struct {
   vf_ode_method method; /* VF_ODE_RK4 (default), VF_ODE_ADAPTIVE, VF_ODE_HEUN */
   vf_ode_params ode;    /* step, tolerances, event tolerance (ode.h defaults,
-                           except h = 1e-3 and rtol = 1e-10, atol = 1e-12) */
+                           except h = 1e-3, rtol = 1e-10, atol = 1e-12,
+                           max_events_per_step = 1) */
   double t_end;         /* end time (reduced, t/tau), > 0; default 100 */
   double dt_out;        /* output interval, > 0; default 0.05 */
   double reset_alpha;   /* alpha_D restarted from after a reset, in
@@ -94,8 +107,9 @@ typedef int (*vf_dyn_sample_fn)(const vf_dyn_sample *smp, void *params);
 /* Record of one reset, passed to the optional reset hook. */
 typedef struct {
   double t;             /* located event time */
-  double s_located;     /* s at the located point (s_max to event_ttol) */
-  double alpha_located; /* alpha_max - s_located^2 (0 to ~1e-12) */
+  double s_located;     /* s at the event (s_max to ~1e-13 when located) */
+  double alpha_located; /* alpha_max - s_located^2: 0 to ~1e-12 when located;
+                           < 0 for a step-end reset (see Noise above) */
   double theta_before;  /* unwrapped theta at the event */
   double theta_after;   /* pi/4 + k pi */
   unsigned long index;  /* 1 for the first reset */

@@ -42,6 +42,11 @@ typedef struct {
 int vf_ks_coeffs_eval(const vf_surface_quad *w, double a1, double a2,
                       double a3, vf_ks_coeffs *c);
 
+/* Same from surface integrals already computed at these axes (saves the
+ * second quadrature when F is needed too). */
+int vf_ks_coeffs_from_integrals(double a1, double a2, double a3,
+                                const vf_surface_integrals *si, vf_ks_coeffs *c);
+
 /* B = f0 { f1 + 1/[f1 (1 + f2 (eta_in - 1) + f2 f3 eta_mb)] } written as
  * B = 2a/(1+a^2) + (1-a^2)^2 / [2a (1+a^2) D], D = 1 + f2(eta_in-1) + f2 f3 eta_mb
  * (model.md section 4).  alpha in (0, 1), eta_in >= 0, eta_mb >= 0, f2 > 0,

@@ -108,6 +108,32 @@ double vf_model_B(const vf_model *m, double alpha);
  * ds = -d alpha / (2 s) (finite at s = 0), g_theta = sqrt(kT / (4 pi)). */
 int vf_model_noise(const vf_model *m, const double y[2], double g[2]);
 
+/* ---- Notes added by the implementation (src/model.c) --------------------
+ *
+ * Domain.  vf_model_rhs, _jac, _dparam and _noise accept |s| < s_max; both
+ * s = s_max and s = -s_max are alpha_D = 0, where B ~ 1/alpha_D diverges,
+ * so both return VF_EDOM (as does any non-finite y).  s in (-s_max, 0) is the
+ * upper-root continuation of the family (shape_table.h): same alpha_D,
+ * smooth field, reached only by a step overshooting alpha_max (at s = 0
+ * ds/dt = -(A0/V*) F_s(0) / (2 alpha_max) > 0 points back into s > 0).
+ *
+ * vf_model_B returns +inf at alpha = 0 and NaN only for alpha outside
+ * [0, alpha_max] or non-finite (invalid input).
+ *
+ * vf_model_s_of_alpha returns sqrt(max(0, alpha_max - alpha)) (an alpha a
+ * rounding error above alpha_max maps to the fold s = 0), NaN only for a
+ * non-finite alpha.
+ *
+ * vf_model_noise returns |g_s| (the sign of the mapped amplitude is
+ * immaterial for symmetric dW).
+ *
+ * vf_params_check accepts vstar in [0.5, 0.995] (the range of
+ * vf_shape_table_alloc), viscosities, shear and kT in [0, 1e6 / 1e8]. */
+
+/* Coefficients of model.md section 5 for the model's eta_in:
+ * A0 = 45/[8 pi (32 + 23 eta_in)], A1 = 30/(32 + 23 eta_in). */
+void vf_model_coefficients(const vf_model *m, double *A0, double *A1);
+
 #ifdef __cplusplus
 }
 #endif

@@ -74,12 +74,16 @@ typedef struct {
 /* Scalar event function; must be finite. */
 typedef double (*vf_ode_event_fn)(double t, const double y[], void *params);
 /* Called at the located event with the state on the crossed side; may modify
- * y in place.  Return VF_ODE_CONTINUE (0), VF_ODE_STOP (stop the
- * integration at the event; vf_ode_solver_step returns VF_ODE_STOP), or < 0
- * (fatal). */
+ * y in place.  Return VF_ODE_CONTINUE (0), VF_ODE_STOP (1: stop the
+ * integration at the event), or < 0 (fatal). */
 typedef int (*vf_ode_apply_fn)(double t, double y[], void *params);
 
 enum { VF_ODE_CONTINUE = 0, VF_ODE_STOP = 1 };
+
+/* Informational return of vf_ode_solver_step / vf_ode_solver_evolve: the
+ * integration was stopped on request (event apply or sample callback); not
+ * an error.  Distinct from every VF_* code of status.h. */
+enum { VF_ODE_STOPPED = 64 };
 
 typedef struct {
   vf_ode_event_fn g;       /* required */
@@ -104,7 +108,12 @@ typedef struct {
                                recoverable failures, [0, 60], default 30 */
   double event_ttol;        /* event bracket width in t, > 0, default 1e-13 */
   int event_maxiter;        /* root-finder iterations per event, default 200 */
-  int max_events_per_step;  /* guard against chattering, >= 1, default 16 */
+  int max_events_per_step;  /* fixed step: located events per grid step,
+                               [1, 1000], default 16; a further crossing in
+                               the same step (chattering, e.g. noise pushing
+                               straight back after a reset) is applied at the
+                               step end without location (counted by
+                               vf_ode_solver_nevents_unlocated) */
   unsigned long max_steps;  /* accepted steps per vf_ode_solver_evolve call,
                                default 1e9 (then VF_EMAXITER) */
 } vf_ode_params;
@@ -136,8 +145,10 @@ int vf_ode_solver_set(vf_ode_solver *s, const vf_ode_system *sys,
 void vf_ode_solver_reseed(vf_ode_solver *s, unsigned long seed);
 
 /* Advance by one step, never beyond t_limit (> current t).  Fixed step:
- * to the next grid point or t_limit, whichever comes first.  Adaptive: one
- * accepted step.  Returns VF_SUCCESS, VF_ODE_STOP (an event stopped the
+ * to the next grid point or t_limit, whichever comes first (a t_limit
+ * within 1e-9 h below a grid point counts as that grid point, so output
+ * times computed as t0 + k dt_out do not leave 1e-16-long steps).  Adaptive: one
+ * accepted step.  Returns VF_SUCCESS, VF_ODE_STOPPED (an event stopped the
  * integration; the state is at the event), VF_ESTEP (step halving exhausted
  * or GSL step underflow), VF_ECALLBACK (a callback failed fatally),
  * VF_EMAXITER (event location did not converge), VF_EFAILED, VF_EINVAL. */
@@ -149,7 +160,7 @@ int vf_ode_solver_step(vf_ode_solver *s, double t_limit);
 int vf_ode_solver_step_dw(vf_ode_solver *s, double h, const double dw[]);
 
 /* Sample callback: called at every output time with the current state.
- * Return 0 to continue, > 0 to stop (the driver returns VF_ODE_STOP),
+ * Return 0 to continue, > 0 to stop (the driver returns VF_ODE_STOPPED),
  * < 0 fatal (VF_ECALLBACK). */
 typedef int (*vf_ode_sample_fn)(double t, const double y[], void *params);
 
@@ -168,6 +179,9 @@ vf_ode_method vf_ode_solver_method(const vf_ode_solver *s);
 unsigned long vf_ode_solver_nsteps(const vf_ode_solver *s);  /* accepted (sub)steps */
 unsigned long vf_ode_solver_nevents(const vf_ode_solver *s); /* located events */
 unsigned long vf_ode_solver_nsplits(const vf_ode_solver *s); /* fixed-step halvings */
+/* Events applied at a step end because the per-step budget was spent
+ * (included in nevents). */
+unsigned long vf_ode_solver_nevents_unlocated(const vf_ode_solver *s);
 /* Time of the last located event (NAN if none). */
 double vf_ode_solver_last_event_t(const vf_ode_solver *s);
 

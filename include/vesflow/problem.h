@@ -26,6 +26,7 @@
 #define VESFLOW_PROBLEM_H
 
 #include "cont/cont_problem.h"
+#include "vesflow/fixed_points.h"
 #include "vesflow/model.h"
 
 #ifdef __cplusplus
@@ -35,12 +36,14 @@ extern "C" {
 #define VF_PROBLEM_NP 3 /* shear, eta_in, eta_mb (vf_param_id order) */
 
 /* Finite-difference steps of the B and C callbacks (relative to
- * max(1, |x|_inf); directions are normalised first).  Defaults
- * (vf_problem_params_default): B_step 6e-6 ~ eps^(1/3), C_step 1e-4 ~
- * eps^(1/4). */
+ * max(1, |x|_inf); directions are normalised first) and the tolerance of
+ * vf_problem_classify.  Defaults (vf_problem_params_default): B_step 6e-6
+ * ~ eps^(1/3), C_step 1e-4 ~ eps^(1/4), classify_tol 1e-12 (as
+ * vf_fp_params.hyperbolic_tol). */
 typedef struct {
   double B_step;
   double C_step;
+  double classify_tol;
 } vf_problem_params;
 
 void vf_problem_params_default(vf_problem_params *pp);
@@ -58,14 +61,39 @@ void vf_problem_free(vf_problem *pr);
  * Owned by pr. */
 const cont_problem *vf_problem_cont(const vf_problem *pr);
 
-/* The base parameters as the engine's vector: p[k] for k = vf_param_id. */
+/* Logarithmic parameter: with on = 1 the engine's p[which] is ln(value)
+ * (value > 0) in every callback, so a continuation takes steps uniform in
+ * decades (shear from 0.1 to 100); df/dp is chain-ruled (x value).  Default
+ * off for all three.  VF_EINVAL if the base value is not > 0. */
+int vf_problem_set_log(vf_problem *pr, vf_param_id which, int on);
+int vf_problem_is_log(const vf_problem *pr, vf_param_id which);
+
+/* The base parameters as the engine's vector: p[k] for k = vf_param_id
+ * (ln of the value for a logarithmic parameter). */
 void vf_problem_param_vector(const vf_problem *pr, double p[VF_PROBLEM_NP]);
 
-/* The adapter's model, its parameters set to the vector p (all three);
+/* Physical value of parameter which from an engine vector p (undoes the
+ * log), and the engine coordinate of a physical value (ln if log; -inf
+ * for value <= 0 under log). */
+double vf_problem_param_value(const vf_problem *pr, const double *p,
+                              vf_param_id which);
+double vf_problem_param_coord(const vf_problem *pr, double value,
+                              vf_param_id which);
+
+/* The adapter's model, its parameters set to the ENGINE vector p (all
+ * three; ln of the value for a logarithmic parameter);
  * for fixed-point searches and classification at a continuation point.
  * VF_EINVAL if p is out of range (the model is then unchanged). */
 int vf_problem_model_at(vf_problem *pr, const double p[VF_PROBLEM_NP],
                         const vf_model **m);
+
+/* Describe the state x at the engine parameters p as a vf_fixed_point
+ * (alpha_D, theta as given, s, residual max|f|, trace, det, eigenvalues,
+ * stability, type from the analytic Jacobian; vf_fp_classify with
+ * tol_rel = classify_tol): for the rows of a continuation.  VF_EINVAL for p out of
+ * range, VF_EDOM for x outside the domain. */
+int vf_problem_classify(vf_problem *pr, const double x[2], const double *p,
+                        vf_fixed_point *out);
 
 /* x = (s, theta) -> (alpha_D, theta). */
 void vf_problem_physical(const vf_problem *pr, const double x[2],

@@ -8,16 +8,30 @@
  * s = 0 is the fold alpha_D = alpha_max (where the two roots merge), s = s_max
  * the oblate end alpha_D = 0.  q is an analytic function of s through the
  * fold; its continuation to s < 0 is the UPPER root q_hi of the same alpha_D
- * (alpha_D = alpha_max - s^2 is even in s).  The table is built on the whole
+ * (alpha_D = alpha_max - s^2 is even in s).  The table covers the whole
  * interval [-s_max, s_max], so s in [-s_max, 0) is a genuine, accurately
  * tabulated shape (same alpha_D, thicker along the vorticity axis), not an
  * extrapolation: a step that overshoots alpha_max lands on a smooth
  * continuation of the family.
  *
- * Representation.  Chebyshev interpolants in s on [-s_max, s_max] (nodes of
- * the first kind) of F/kappa, q, f2, f3 (deviatoric) and f3 (full), plus the
- * derivative series dF/ds, d2F/ds2, df2/ds, df3/ds.  Every series is
- * evaluated by Clenshaw's recurrence; an evaluation allocates nothing.
+ * Representation.  Chebyshev interpolants (nodes of the first kind) of
+ * F/kappa, q, f2, f3 (deviatoric) and f3 (full) in s on [-s_hi, s_hi],
+ * s_hi = sqrt(1.25) s_max, i.e. continued past the oblate end to alpha_D =
+ * -alpha_max/4 (a1 and a2 swapped), so that both physical ends are interior
+ * points of the interpolation interval; plus the derivative series dF/ds,
+ * d2F/ds2, df2/ds, df3/ds.  Every series is evaluated by Clenshaw's
+ * recurrence; an evaluation allocates nothing.  The node count is chosen
+ * automatically (trailing coefficients below 1e-14 relative; 48 nodes at
+ * V* = 0.78, 40 at 0.85 and 0.9).
+ *
+ * Accuracy (tests/vf/test_shape_table.c, against direct quadrature at
+ * V* = 0.78 and 0.9): F, f2, f3 to 1e-10 relative (observed ~1e-12);
+ * F' = dF/dalpha and P F' to 1e-10 relative/absolute on [0, alpha_max]
+ * wherever alpha_max - alpha > 1e-5.  Closer to the fold F' ~ 1/s is
+ * conditioned by the double-precision position of the fold itself (relative
+ * error ~1e-16/(alpha_max - alpha) in any double computation); P F' stays
+ * accurate to 1e-10 absolute there (tested down to s = 1e-4 s_max) and is 0
+ * at alpha_max.
  *
  * Ownership and threads.  A table is immutable after vf_shape_table_alloc()
  * and may be shared read-only by any number of models and threads. */
@@ -32,7 +46,7 @@ extern "C" {
 
 /* Build parameters (see vf_table_params_default for the defaults). */
 typedef struct {
-  size_t nodes;        /* Chebyshev nodes on [-s_max, s_max] (series degree
+  size_t nodes;        /* Chebyshev nodes on [-s_hi, s_hi] (series degree
                           nodes - 1), even, in [8, 512]; or 0 (default) =
                           automatic: the first of 32, 40, 48, 64, 80, 96, 128
                           whose F series tail is below tail_tol */

@@ -72,6 +72,9 @@ typedef struct {
   void *target;        /* where the converted value goes */
   int required;        /* 1: cli_parse fails if the option is absent */
   int given;           /* output: set to 1 by cli_parse when present */
+  const char *default_text; /* --help: NULL prints the target's value
+                               before parsing (the default), "" nothing,
+                               else this text */
 } cli_option;
 
 /* Result of cli_parse. */
@@ -107,5 +110,7 @@ cli_option *cli_find_option(cli_option *opts, size_t n, const char *name);
 int cli_cmd_shape(const cli_command *self, int argc, char **argv);
 int cli_cmd_run(const cli_command *self, int argc, char **argv);
 int cli_cmd_fig1b(const cli_command *self, int argc, char **argv);
+int cli_cmd_fixed_points(const cli_command *self, int argc, char **argv);
+int cli_cmd_continue(const cli_command *self, int argc, char **argv);
 
 #endif

@@ -1,9 +1,30 @@
 /* src/cli/cli_model.c -- shared model set-up of the commands (cli_model.h). */
 #include "cli_model.h"
 
+#include <string.h>
+
 #include "vesflow/status.h"
 
 const char *const cli_f3_names[] = {"deviatoric", "full", NULL};
+
+/* The option behind each vf_params field, so that a message of
+ * vf_params_check ("vstar must lie in ...") can name what the user typed. */
+static const struct {
+  const char *field;
+  const char *option;
+} param_options[] = {{"vstar", "--vstar"}, {"eta_in", "--eta-in"},
+                     {"eta_mb", "--eta-mb"}, {"shear", "--shear"},
+                     {"kT", "--kT"}};
+
+static const char *option_of_message(const char *msg) {
+  for (size_t i = 0; i < sizeof param_options / sizeof param_options[0]; i++) {
+    size_t n = strlen(param_options[i].field);
+    if (strncmp(msg, param_options[i].field, n) == 0 &&
+        (msg[n] == ' ' || msg[n] == '*' || msg[n] == ':'))
+      return param_options[i].option;
+  }
+  return NULL;
+}
 
 int cli_model_setup(const cli_command *cmd, const vf_params *p,
                     vf_shape_table **table, vf_model **model) {
@@ -14,12 +35,14 @@ int cli_model_setup(const cli_command *cmd, const vf_params *p,
   /* the CLI ranges are checked by cli_parse; the library has the last word
    * (e.g. the V* range the shape table supports) */
   if (vf_params_check(p, msg, sizeof msg) != VF_SUCCESS) {
-    cli_error(cmd, "%s", msg[0] ? msg : "invalid parameters");
+    const char *opt = option_of_message(msg);
+    cli_error(cmd, "%s rejected by the model: %s", opt ? opt : "parameters",
+              msg[0] ? msg : "invalid");
     return CLI_EXIT_USAGE;
   }
   *table = vf_shape_table_alloc(p->vstar, NULL, &status);
   if (!*table) {
-    cli_error(cmd, "shape table for V* = %g: %s", p->vstar,
+    cli_error(cmd, "--vstar %g: shape table: %s", p->vstar,
               vf_strerror(status));
     return status == VF_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_NUMERIC;
   }

@@ -246,6 +246,31 @@ int cli_parse(const cli_command *cmd, cli_option *opts, size_t n, int argc,
   return check_required(cmd, opts, n);
 }
 
+/* The default shown by --help: the target's value before parsing. */
+static void print_default(const cli_option *opt) {
+  char num[40];
+  if (opt->required || opt->kind == CLI_OPT_FLAG) return;
+  if (opt->default_text) {
+    if (opt->default_text[0]) printf("; default %s", opt->default_text);
+    return;
+  }
+  switch (opt->kind) {
+  case CLI_OPT_DOUBLE:
+    snprintf(num, sizeof num, "%.10g", *(const double *)opt->target);
+    printf("; default %s", num);
+    break;
+  case CLI_OPT_LONG: printf("; default %ld", *(const long *)opt->target); break;
+  case CLI_OPT_CHOICE:
+    printf("; default %s", opt->choices[*(const int *)opt->target]);
+    break;
+  case CLI_OPT_STRING:
+    if (*(const char *const *)opt->target)
+      printf("; default %s", *(const char *const *)opt->target);
+    break;
+  default: break;
+  }
+}
+
 static void print_option(const cli_option *opt) {
   char left[64], range[96];
   char alias[8] = "    ";
@@ -253,6 +278,7 @@ static void print_option(const cli_option *opt) {
   if (opt->kind == CLI_OPT_FLAG) snprintf(left, sizeof left, "--%s", opt->name);
   else snprintf(left, sizeof left, "--%s %s", opt->name, opt->metavar);
   printf("  %s%-22s %s", alias, left, opt->help);
+  print_default(opt);
   if (opt->bounds && (opt->kind == CLI_OPT_DOUBLE || opt->kind == CLI_OPT_LONG))
     printf("; range %s", cli_range_text(opt, range, sizeof range));
   if (opt->required) printf(" (required)");

@@ -76,8 +76,10 @@ static void write_script(FILE *fp, const cli_plot_spec *spec,
   fprintf(fp, "# written by vesflow; `cd` here and run `gnuplot <this file>`"
               " to redraw\n");
   fprintf(fp, "set encoding utf8\n");
-  fprintf(fp, "set terminal %s size %d,%d%s\n", cairo ? "pngcairo" : "png",
-          width, height, cairo ? " font 'Sans,13'" : "");
+  /* enhanced text: labels may use _{sub} and ^{sup} (cli_plot.h) */
+  fprintf(fp, "set terminal %s enhanced size %d,%d%s\n",
+          cairo ? "pngcairo" : "png", width, height,
+          cairo ? " font 'Sans,13'" : "");
   /* vesflow passes -e "outfile='<temporary>'" and renames the image on
    * success; run by hand the script writes the final name. */
   fprintf(fp, "if (!exists('outfile')) outfile = ");

@@ -6,7 +6,11 @@
  * pngcairo if this gnuplot has it (anti-aliased, UTF-8 labels), else png.
  * Fails with a clear message (and status -1) if gnuplot is not installed or
  * reports an error; the PNG is written to a temporary name and renamed, so
- * a failed plot leaves no partial image. */
+ * a failed plot leaves no partial image.
+ *
+ * Text (title, labels, legend) is UTF-8 in gnuplot's enhanced syntax:
+ * "η_{in}" is a subscript, "x^{2}" a superscript; a literal _ or ^ must be
+ * written \\_ or \\^. */
 #ifndef VESFLOW_CLI_PLOT_H
 #define VESFLOW_CLI_PLOT_H
 

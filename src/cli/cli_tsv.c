@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "vesflow/version.h"
@@ -95,6 +96,13 @@ cli_tsv *cli_tsv_open(const char *path, char *err, size_t errlen) {
     return NULL;
   }
   snprintf(w->target, sizeof w->target, "%s", path);
+  /* the final rename would fail: say so now, before anything is computed */
+  struct stat st;
+  if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+    snprintf(err, errlen, "cannot write '%s': is a directory", path);
+    free(w);
+    return NULL;
+  }
   w->fp = create_temp(w);
   if (!w->fp) {
     snprintf(err, errlen, "cannot write '%s': %s", path, strerror(errno));

@@ -112,21 +112,21 @@ static int parse_shape(const cli_command *cmd, int argc, char **argv,
   int f3 = VF_F3_DEVIATORIC;
   cli_option opts[] = {
       {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", 0, 1,
-       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &o->params.vstar, 1, 0},
+       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &o->params.vstar, 1, 0, NULL},
       {"f3", 0, CLI_OPT_CHOICE, "R",
-       "membrane-dissipation reading of f3: deviatoric (default) or full",
-       0, 0, 0, cli_f3_names, &f3, 0, 0},
-      {"points", 0, CLI_OPT_LONG, "N", "number of rows, default 101", 2,
-       1000000, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->points, 0, 0},
+       "membrane-dissipation reading of f3: deviatoric or full",
+       0, 0, 0, cli_f3_names, &f3, 0, 0, NULL},
+      {"points", 0, CLI_OPT_LONG, "N", "number of rows", 2,
+       1000000, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->points, 0, 0, NULL},
       {"eta-in", 0, CLI_OPT_DOUBLE, "X",
-       "eta_in* for the column B, default 1", 0, 0, CLI_LO_CLOSED, NULL,
-       &o->params.eta_in, 0, 0},
+       "eta_in* for the column B", 0, 0, CLI_LO_CLOSED, NULL,
+       &o->params.eta_in, 0, 0, NULL},
       {"eta-mb", 0, CLI_OPT_DOUBLE, "Y",
-       "eta_mb* for the column B, default 0", 0, 0, CLI_LO_CLOSED, NULL,
-       &o->params.eta_mb, 0, 0},
+       "eta_mb* for the column B", 0, 0, CLI_LO_CLOSED, NULL,
+       &o->params.eta_mb, 0, 0, NULL},
       {"output", 'o', CLI_OPT_STRING, "FILE",
-       "write the table to FILE (atomically) instead of stdout", 0, 0, 0,
-       NULL, &o->output, 0, 0},
+       "write the table to FILE (atomically)", 0, 0, 0, NULL,
+       &o->output, 0, 0, "stdout"},
   };
   int r = cli_parse(cmd, opts, sizeof opts / sizeof opts[0], argc, argv);
   o->params.f3 = (vf_f3_reading)f3;
@@ -161,7 +161,8 @@ int cli_cmd_shape(const cli_command *self, int argc, char **argv) {
     cli_tsv_comment(w, "error: stopped after %zu rows", cli_tsv_rows(w));
     code = CLI_EXIT_NUMERIC;
   }
-  if (cli_tsv_commit(w, err, sizeof err) != 0) {
+  /* a failure already reported above usually explains a failed commit */
+  if (cli_tsv_commit(w, err, sizeof err) != 0 && code == CLI_EXIT_OK) {
     cli_error(self, "%s", err);
     code = CLI_EXIT_NUMERIC;
   }

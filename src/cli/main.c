@@ -12,7 +12,39 @@ static const cli_command commands[] = {
               "Keller-Skalak factors",
      "--vstar V [--f3 deviatoric|full] [--points N] [--eta-in X] "
      "[--eta-mb Y] [-o FILE]",
-     NULL, cli_cmd_shape},
+     "Output: TSV, one row per point of the regular coordinate\n"
+     "s = sqrt(alpha_max - alpha_D) (cell midpoints, so neither singular end\n"
+     "is sampled: dF/dalpha_D is infinite at alpha_max, B at alpha_D = 0).\n"
+     "Columns: alpha_D, a1 a2 a3 (a1 = 1), F_8pi = F/(8 pi kappa), dF_dalpha\n"
+     "and P_dF_dalpha (kappa; P = 1 - (alpha_D/alpha_max)^2), f0 f1 f2 f3 and B\n"
+     "(Keller-Skalak, model.md section 4, at --eta-in/--eta-mb), s.  The header\n"
+     "gives alpha_max, p_min, the prolate member and F at both ends.\n",
+     cli_cmd_shape},
+    {"run", "integrate one trajectory (t, alpha_D, theta, resets) of the "
+            "two-variable model",
+     "--vstar V --eta-in X --eta-mb Y --shear G [--t-end T] [--dt H] "
+     "[--method rk4|adaptive|heun] [--rtol R] [--atol A] [--kT K] [--seed S] "
+     "[--alpha0 A] [--theta0 T0] [--output-every DT] [--f3 deviatoric|full] "
+     "[-o FILE]",
+     "Output: TSV with columns t (in tau = eta0 R_S^3/kappa), alpha_D, theta\n"
+     "(radians, unwrapped: tumbling decreases without bound, swinging stays\n"
+     "bounded) and resets (how often alpha_D reached 0 and (alpha_D, theta)\n"
+     "was reset to (0, pi/4 mod pi), model.md section 5), every\n"
+     "--output-every from t = 0 to --t-end.  Default start: the prolate rest\n"
+     "shape of this V* at theta = pi/4.  --kT > 0 adds thermal noise and\n"
+     "needs --method heun; the same --seed gives the same table.\n",
+     cli_cmd_run},
+    {"fig1b", "the three trajectories of the paper's Fig. 1b and their plot",
+     "[--outdir DIR] [--strain-end X] [--strain-every DX] [--dt H] "
+     "[--method rk4|adaptive]",
+     "Writes DIR/fig1b_shear1.8.tsv, fig1b_shear3.tsv, fig1b_shear10.tsv\n"
+     "(each byte-identical to the `vesflow run` recorded in its header:\n"
+     "V* 0.78, eta_in* 1, eta_mb* 2.9, no noise, default start) and\n"
+     "DIR/fig1b.png (theta/pi against the strain gamma_dot* t) with its\n"
+     "gnuplot script DIR/fig1b.gp.  Needs gnuplot.\n",
+     cli_cmd_fig1b},
+    {"fixed-points", "all tank-treading fixed points with eigenvalues and type", "--vstar V --eta-in X --eta-mb Y --shear G [--f3 deviatoric|full] [-o FILE]", "Output: TSV, one row per fixed point (sorted by alpha_D): alpha_D, theta\n(radians, (-pi/2, pi/2]), s = sqrt(alpha_max - alpha_D), trace and det of\nthe Jacobian, eigenvalues ev1 (larger real part) and ev2, stable (0/1),\ntype (0 stable node, 1 unstable node, 2 stable focus, 3 unstable focus,\n4 saddle, 5 nonhyperbolic), B and the residual max|dy/dt|.\n", cli_cmd_fixed_points},
+    {"continue", "equilibrium branches in one parameter with folds and Hopf points (l1)", "--vstar V --vary shear|eta-in|eta-mb --from A --to B [--eta-in X] [--eta-mb Y] [--shear G] [--f3 R] [--log] [--max-points N] [--step-max H] [-o FILE] [--special FILE]", "Starts from every fixed point at --from and continues each (pseudo-\narclength, in (s, theta, parameter)) until the parameter leaves [from, to].\nBranch table (-o): branch, point, the parameter, alpha_D, theta, s,\nn_unstable, trace, det, type (as fixed-points), label (0 regular, 1 fold LP,\n2 branch point BP, 3 Hopf HB, 4/5 start/end EP).  Special points\n(--special): branch, point, label, status, parameter, alpha_D, theta, s,\nomega, coef (LP: fold coefficient a; HB: first Lyapunov coefficient l1),\neigenvalues.  A branch that fails is reported with its reason and last\ngood point (exit 1); the rows computed are kept.\n", cli_cmd_continue},
 };
 static const size_t ncommands = sizeof commands / sizeof commands[0];
 

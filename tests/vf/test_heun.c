@@ -13,6 +13,9 @@
  *   E[X_h(T)] = X0 (1 + a h + (a^2 h^2 + b^2 h)/2)^(T/h)
  * which follows from the Heun step X1 = X (1 + z + z^2/2), z = a h + b dW.
  *
+ * Non-commutative noise (dX1 = sig o dW1, dX2 = c X1 o dW2): strong order
+ * 1/2 against a fine-step reference on the same path.
+ *
  * Reproducibility: same seed -> bit-identical trajectory; different seeds
  * differ; reseed restarts the stream. */
 #include <math.h>
@@ -129,6 +132,53 @@ static void test_orders(check_tally *T) {
               "h = 1/64: measured weak error equals closed-form bias (4 sd)");
 }
 
+/* Non-commutative diagonal noise: dX1 = sig o dW1, dX2 = c X1 o dW2 (the
+ * noise of X2 depends on X1, so L^1 g2 != L^2 g1).  X2(T) contains the Levy
+ * area of (W1, W2), which no increment-only scheme resolves: Heun is strong
+ * order 1/2 here.  Reference: Heun on the same path with h = T/2048. */
+typedef struct { double sig, c; } lev_par;
+static int lev_rhs(double t, const double y[], double f[], void *p) {
+  f[0] = f[1] = 0.0;
+  return 0;
+}
+static int lev_noise(double t, const double y[], double g[], void *p) {
+  const lev_par *q = p;
+  g[0] = q->sig;
+  g[1] = q->c * y[0];
+  return 0;
+}
+#define LFINE 2048
+static void test_noncommutative(check_tally *T) {
+  lev_par q = {0.917, 1.283};
+  vf_ode_system sys = {lev_rhs, lev_noise, NULL, 2, &q};
+  vf_ode_solver *s = vf_ode_solver_alloc(VF_ODE_HEUN, 2, NULL, 1, NULL);
+  gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, 31415UL);
+  static double dw[LFINE][2];
+  double y0[2] = {0.613, -0.27}, tend = 1.0, hf = tend / LFINE, err[NLEV] = {0};
+  int npaths = 1500, coarse[NLEV] = {128, 64, 32, 16};
+  for (int path = 0; path < npaths; ++path) {
+    for (int i = 0; i < LFINE; ++i)
+      for (int c = 0; c < 2; ++c) dw[i][c] = gsl_ran_gaussian_ziggurat(rng, sqrt(hf));
+    vf_ode_solver_set(s, &sys, NULL, 0.0, y0);
+    for (int i = 0; i < LFINE; ++i) vf_ode_solver_step_dw(s, hf, dw[i]);
+    double ref = vf_ode_solver_y(s)[1];
+    for (int lev = 0; lev < NLEV; ++lev) {
+      int n = coarse[lev], m = LFINE / n;
+      vf_ode_solver_set(s, &sys, NULL, 0.0, y0);
+      for (int j = 0; j < n; ++j) {
+        double inc[2] = {0.0, 0.0};
+        for (int i = 0; i < m; ++i) { inc[0] += dw[j * m + i][0]; inc[1] += dw[j * m + i][1]; }
+        vf_ode_solver_step_dw(s, hf * m, inc);
+      }
+      err[lev] += fabs(vf_ode_solver_y(s)[1] - ref) / npaths;
+    }
+  }
+  check_close(T, fit_order(err), 0.5, 0.0, 0.08, "heun strong order on non-commutative noise (Levy area): 1/2");
+  vf_ode_solver_free(s);
+  gsl_rng_free(rng);
+}
+
 typedef struct { double buf[2 * 201]; int n; } traj;
 static int rec(double t, const double y[], void *p) {
   traj *tr = p;
@@ -197,6 +247,7 @@ static void test_deterministic_order(check_tally *T) {
 int main(void) {
   check_tally T = {0, 0};
   test_orders(&T);
+  test_noncommutative(&T);
   test_reproducible(&T);
   test_deterministic_order(&T);
   return check_done(&T);

@@ -59,10 +59,17 @@ int main(void) {
   for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
     double g, r = g3_reference(ws, cases[i][0], cases[i][1], cases[i][2]);
     vf_ks_g3prime(cases[i][0], cases[i][1], cases[i][2], &g);
-    check_close(&t, g, r, 2e-12, 0, "g3' vs QAGIU at %g:%.8g:%.8g", cases[i][0], cases[i][1],
+    check_close(&t, g, r, 1e-12, 0, "g3' vs QAGIU at %g:%.8g:%.8g", cases[i][0], cases[i][1],
                 cases[i][2]);
   }
   gsl_integration_workspace_free(ws);
+  /* no jump where the a1 ~ a2 branch switches (|a1^2 - a2^2| = 1e-3 mean):
+   * (a2^2 = (1-x)/(1+x) gives |a1^2 - a2^2|/mean = 2x); a 1e-15 step in x
+   * moves f2 by ~1e-16, so a difference above 1e-12 would be a jump */
+  double below, above;
+  vf_ks_f2(1, sqrt((1 - 5e-4 * (1 - 1e-12)) / (1 + 5e-4 * (1 - 1e-12))), 0.6173, &below);
+  vf_ks_f2(1, sqrt((1 - 5e-4 * (1 + 1e-12)) / (1 + 5e-4 * (1 + 1e-12))), 0.6173, &above);
+  check_le(&t, fabs(above - below), 1e-12 * below, "f2 continuous across the a1 ~ a2 switch");
   /* exact identity B = (1 + alpha^2)/(2 alpha) at eta_in = 1, eta_mb = 0 */
   const double shapes[3][3] = {{1, 0.4127, 0.6173}, {1, 0.7, 2.385}, {1, 0.55, 0.3}};
   for (int i = 0; i < 3; i++) {

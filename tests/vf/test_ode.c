@@ -145,7 +145,7 @@ static void test_event_oscillator(check_tally *T) {
     vf_ode_solver_set(s, &sys, &ev, 0.0, y0);
     int st = vf_ode_solver_evolve(s, 5.0, 0.5, NULL, NULL);
     const char *name = vf_ode_method_name(methods[i]);
-    check_true(T, st == VF_ODE_STOP, "%s: event without apply stops the integration", name);
+    check_true(T, st == VF_ODE_STOPPED, "%s: event without apply stops the integration", name);
     check_close(T, vf_ode_solver_t(s), t_star, 0.0, tol[i], "%s: crossing time of y = 0.4", name);
     check_close(T, vf_ode_solver_last_event_t(s), t_star, 0.0, tol[i], "%s: recorded event time", name);
     check_close(T, vf_ode_solver_y(s)[0], 0.4, 0.0, 2.0 * tol[i], "%s: state at the event", name);
@@ -202,6 +202,16 @@ static void test_halving(check_tally *T) {
   check_close(T, vf_ode_solver_y(s)[0], 1.0 - exp(-lam * tend), 0.0, 2e-3,
               "halving: result close to the exact 1 - exp(-lam t)");
   check_true(T, fabs(vf_ode_solver_t(s) - tend) == 0.0, "halving: ends exactly at t_end");
+  vf_ode_solver_free(s);
+  /* Adaptive: GSL retries a refused step with a smaller one. */
+  p.rtol = 1e-10;
+  p.atol = 1e-12;
+  s = vf_ode_solver_alloc(VF_ODE_ADAPTIVE, 1, &p, 0, NULL);
+  vf_ode_solver_set(s, &sys, NULL, 0.0, &y0);
+  st = vf_ode_solver_evolve(s, tend, 0.9, NULL, NULL);
+  check_true(T, st == VF_SUCCESS, "adaptive with refused stages: evolve succeeds");
+  check_close(T, vf_ode_solver_y(s)[0], 1.0 - exp(-lam * tend), 0.0, 1e-9,
+              "adaptive with refused stages: result matches 1 - exp(-lam t)");
   vf_ode_solver_free(s);
 }
 

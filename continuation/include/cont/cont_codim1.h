@@ -42,8 +42,7 @@ extern "C" {
 typedef struct {
   int bialt_max_n;     /* bialternate matrix up to this n, else eigenvalue
                           product [30] */
-  double polish_tol;   /* |f|_inf <= tol and |dz|_inf <= tol (1 + |z|_inf)
-                          [1e-10] */
+  double polish_tol;   /* step test |dz|_inf <= tol (1 + |z|_inf) [1e-10] */
   int polish_maxit;    /* [20] */
   double grad_step;    /* central-difference step of grad psi, relative to
                           max(1, |z_k|) [1e-5] */
@@ -52,6 +51,9 @@ typedef struct {
   double d2_step;      /* step of D2H in the branching equation [1e-4] */
   double omega_min;    /* Hopf candidates need w > omega_min max(1, |J|_inf)
                           [1e-8] */
+  double polish_tol_res; /* residual test |f|_inf <= polish_tol_res, absolute,
+                          in the units of f (raise it for badly scaled f
+                          whose rounding floor is above it) [1e-10] */
 } cont_codim1_params;
 
 void cont_codim1_params_default(cont_codim1_params *par);

@@ -70,8 +70,10 @@ typedef struct {
   double fp_step;    /* df/dp, central; default 6.0e-6 */
   double B_step;     /* B(q1,q2) by a 4-point central formula on f;
                         default 1.0e-4 ~ eps^(1/4), error ~1e-8 */
-  double C_step;     /* C(q1,q2,q3) by an 8-point central formula on f;
-                        default 1.0e-3 ~ eps^(1/5), error ~1e-6 */
+  double C_step;     /* C(q1,q2,q3) by an 8-point central formula on f at
+                        steps h and 2h, combined by Richardson extrapolation
+                        (16 f calls, error O(h^4) + rounding eps/h^3);
+                        default 3.0e-3 ~ eps^(1/7), error ~1e-9 relative */
 } cont_fd_params;
 
 void cont_fd_params_default(cont_fd_params *fd);

@@ -1,0 +1,87 @@
+/* bench_cont.c -- speed of the cont_ engine (engine API only).
+ *
+ * Prints continuation points per second on the ab problem (benchmarks.md),
+ * B = 17, Da in [0.01, 0.6]: the full branch (two folds, two Hopf points,
+ * located and polished, eigenvalues at every point), repeated for at least
+ * one second; with analytic and with finite-difference Jacobian, and with
+ * detection off (bare tracer + stability).
+ *
+ * Usage: bench_cont [min_seconds]   (default 1.0) */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <time.h>
+
+#include "cont/cont_equilibrium.h"
+#include "cont/cont_status.h"
+
+static int ab_f(const double *x, const double *p, double *f, void *u) {
+  double E = exp(x[1]), g = p[0] * (1 - x[0]) * E;
+  f[0] = -x[0] + g;
+  f[1] = -x[1] + p[1] * g - p[2] * x[1];
+  return 0;
+}
+static int ab_jac(const double *x, const double *p, double *J, void *u) {
+  double E = exp(x[1]), Da = p[0], B = p[1];
+  J[0] = -1 - Da * E;
+  J[1] = -Da * B * E;
+  J[2] = Da * (1 - x[0]) * E;
+  J[3] = -1 + Da * B * (1 - x[0]) * E - p[2];
+  return 0;
+}
+
+static double now(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static void bench_branch(const char *what, int analytic, int detect,
+                         double min_sec) {
+  cont_problem P = {2, 3, ab_f, analytic ? ab_jac : NULL, NULL, NULL, 0, NULL,
+                    NULL, NULL};
+  cont_eval *E = cont_eval_alloc(&P, NULL);
+  cont_eq_params par;
+  cont_eq_params_default(&par);
+  par.curve.hmax = 0.05;
+  par.detect_fold = par.detect_bp = par.detect_hopf = detect;
+  cont_eq *b = cont_eq_alloc(E, 0, &par);
+  cont_eq_set_pbox(b, 0.01, 0.6);
+  double u1 = 0.0523, u2 = 17 * u1 / 4, x0[2] = {u1, u2},
+         p0[3] = {u1 * exp(-u2) / (1 - u1), 17, 3};
+  long points = 0, runs = 0;
+  int nsp = 0, st = 0;
+  double t0 = now(), t = 0;
+  do {
+    st = cont_eq_run(b, x0, p0, 1.0);
+    if (st) break;
+    points += cont_eq_nrows(b);
+    nsp = cont_eq_nspecial(b);
+    runs++;
+    t = now() - t0;
+  } while (t < min_sec);
+  if (st)
+    printf("%-44s FAILED: %s\n", what, cont_strerror(st));
+  else
+    printf("%-44s %9.0f points/s  (%ld runs, %ld points, %d special points"
+           " per run, %.3f ms per run)\n",
+           what, points / t, runs, points, nsp, 1e3 * t / runs);
+  cont_eq_free(b);
+  cont_eval_free(E);
+}
+
+int main(int argc, char **argv) {
+  double min_sec = argc > 1 ? atof(argv[1]) : 1.0;
+  if (!(min_sec > 0) || min_sec > 600) {
+    fprintf(stderr, "usage: bench_cont [min_seconds in (0, 600]]\n");
+    return 2;
+  }
+  printf("# bench_cont: ab problem, B = 17, Da in [0.01, 0.6], tolerances "
+         "1e-10 (defaults)\n");
+  bench_branch("ab one-parameter, exact J, LP/BP/HB on", 1, 1, min_sec);
+  bench_branch("ab one-parameter, FD J, LP/BP/HB on", 0, 1, min_sec);
+  bench_branch("ab one-parameter, exact J, detection off", 1, 0, min_sec);
+  /* ---- two-parameter timings (fold and Hopf curves in (Da, B)): c3 ------ */
+  /* (c3 adds them here, or in bench/bench_cont2.c) */
+  return 0;
+}

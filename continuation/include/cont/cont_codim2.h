@@ -1,0 +1,193 @@
+/* cont/cont_codim2.h -- two-parameter continuation of fold and Hopf curves of
+ * equilibria, and the codimension-2 points on them.
+ *
+ * A curve lives in y = (x, p[ip1], p[ip2]) in R^{n+2}; the other parameters
+ * stay at the values given to cont_curve2_set.  It is traced by the generic
+ * pseudo-arclength tracer (cont/cont_curve.h) on a minimally augmented
+ * system (Govaerts 2000, ch. 4; Kuznetsov, Elements of Applied Bifurcation
+ * Theory, 3rd ed., sec. 10.2.2):
+ *
+ *   fold curve:  f(x, p) = 0,  g(x, p) = 0,  [J b; c^T 0][v; g] = [0; 1],
+ *                J = f_x (n x n);
+ *   Hopf curve:  the same with J replaced by the bialternate product
+ *                L = 2 J (.) I  (size n(n-1)/2; det L = prod_{i<j}
+ *                (lambda_i + lambda_j), so L is singular at a Hopf point and
+ *                at a neutral saddle).
+ *
+ * The borders b, c are reset to the current left/right null vectors after
+ * every accepted point (this changes g off the curve, never the curve).
+ * Derivatives of g by the adjoint formula g_z = -w^T L_z v, where
+ * [L^T c; b^T 0][w; g] = [0; 1]; the x-derivatives use the problem's second
+ * derivative B (finite differences of f if not given), the parameter
+ * derivatives central differences of J (or of f, if J is not given).
+ *
+ * Along a Hopf curve kappa = det(Q^T J Q), Q an orthonormal basis of the
+ * invariant plane of the pair lambda_i + lambda_j = 0 (read off the null
+ * vector of L): kappa = omega^2 > 0 at Hopf points, kappa = -k^2 < 0 at
+ * neutral saddles (real pair +-k), so those points are labelled
+ * CONT_CD2_NS, never Hopf.  omega = sqrt(kappa) and the first Lyapunov
+ * coefficient l1 (Kuznetsov normalisation <q,q> = 1, <p,q> = 1,
+ * l1 = Re c1 / omega) are recomputed at every Hopf point.
+ *
+ * Codim-2 test functions (zeros located along the curve by the tracer):
+ *   fold curve:  BT    psi = <w, v> / (|w||v|)        (double zero eigenvalue)
+ *                cusp  psi = w^T B(v, v) / (|w||v|^2)  (normal-form a = 0)
+ *   Hopf curve:  BT    psi = kappa                     (omega -> 0)
+ *                GH    psi = l1                        (only where kappa > 0)
+ *   both:        TURN1 / TURN2: the tangent component of p[ip1] / p[ip2]
+ *                (extremum of that parameter along the curve).
+ * A Hopf curve reaching BT stops there (default, stop reason
+ * CONT_CURVE2_STOP_BT) so that the fold curve can be started at the BT
+ * point with cont_curve2_handover; with stop_at_bt = 0 it goes on, and its
+ * points past BT are labelled neutral saddles.
+ *
+ * Dense linear algebra (LAPACK) only: every evaluation factors (m+1)^2
+ * matrices and the Hopf derivatives cost O(n^2) B evaluations, so this is
+ * meant for small n (tens).  No global state; one workspace per thread.
+ * Nothing allocates after cont_curve2_alloc. */
+#ifndef CONT_CODIM2_H
+#define CONT_CODIM2_H
+
+#include <stdio.h>
+
+#include "cont/cont_curve.h"
+#include "cont/cont_problem.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Kind of curve. */
+enum { CONT_CURVE2_FOLD = 1, CONT_CURVE2_HOPF = 2 };
+
+/* Point labels.  Regular points of a curve are LP (fold curve), H (Hopf
+ * point, kappa > 0) or NS (neutral saddle, kappa <= 0, on a Hopf curve);
+ * located special points carry one of the other labels. */
+enum {
+  CONT_CD2_LP = 1,    /* fold point */
+  CONT_CD2_H = 2,     /* Hopf point */
+  CONT_CD2_NS = 3,    /* neutral saddle (on the Hopf defining system) */
+  CONT_CD2_BT = 4,    /* Bogdanov-Takens */
+  CONT_CD2_CUSP = 5,  /* cusp */
+  CONT_CD2_GH = 6,    /* generalised Hopf (Bautin), l1 = 0 */
+  CONT_CD2_TURN1 = 7, /* extremum of p[ip1] along the curve */
+  CONT_CD2_TURN2 = 8  /* extremum of p[ip2] along the curve */
+};
+
+/* Short name of a label ("LP", "H", "NS", "BT", "CP", "GH", "TURN1",
+ * "TURN2"); "?" for anything else.  Never NULL. */
+const char *cont_curve2_label_name(int label);
+
+/* Extra stop reason (besides CONT_CURVE_* of cont_curve.h). */
+enum { CONT_CURVE2_STOP_BT = 10, /* Hopf curve reached BT: hand over */
+       CONT_CURVE2_STOP_FULL = 11 /* point store full (max_special hit) */ };
+
+typedef struct {
+  cont_curve_params curve; /* tracer steps and Newton tolerances
+                              [cont_curve_params_default: tol_res 1e-10,
+                              h0 1e-2, hmax 0.1, max_points 2000] */
+  cont_fd_params fd;       /* finite-difference steps for J, f_p, B, C
+                              [cont_fd_params_default] */
+  double jp_step;          /* relative central-difference step for the
+                              parameter derivatives of J:
+                              h = jp_step * max(1, |p_k|) [1e-4] */
+  int stop_at_bt;          /* Hopf curve: 1 = stop at a BT point (hand over
+                              to the fold curve) [1]; 0 = continue into
+                              the neutral saddles */
+  double zero_tol;         /* a test function with |psi| <= zero_tol at the
+                              start point (a curve started at a codim-2
+                              point) is not located on the first step
+                              [1e-7] */
+  int max_special;         /* capacity for located points per run [64] */
+} cont_curve2_params;
+
+void cont_curve2_params_default(cont_curve2_params *par);
+
+/* One stored point of a curve (accessor copy; x owned by the workspace,
+ * valid until the next cont_curve2_set).  NaN marks "not defined here". */
+typedef struct {
+  int label;       /* CONT_CD2_* */
+  int status;      /* located points: CONT_SUCCESS, or the error of a failed
+                      location (point = accepted end of the step) */
+  double p1, p2;   /* p[ip1], p[ip2] */
+  const double *x; /* state, n entries */
+  double tf[4];    /* test functions: fold (bt, cusp, t_p1, t_p2);
+                      Hopf (kappa, l1, t_p1, t_p2) */
+  double kappa;    /* Hopf curve: omega^2 (Hopf) or -k^2 (neutral saddle) */
+  double omega;    /* Hopf curve, kappa > 0: sqrt(kappa) */
+  double l1;       /* Hopf curve, kappa > 0: first Lyapunov coefficient */
+  double a;        /* fold curve: fold normal-form coefficient <p,B(q,q)>/2,
+                      |q| = 1, <p,q> = 1 (diverges at BT) */
+  double nf1, nf2; /* BT: normal-form a and b (Kuznetsov sec. 8.4, |q0| = 1,
+                      only sign(a b) and a/b are invariant); cusp: nf1 = c =
+                      <p, C(q,q,q) + 3 B(q,h2)>/6; else NaN */
+} cont_curve2_record;
+
+typedef struct cont_curve2 cont_curve2;
+
+/* Workspace for one curve of the given kind of problem P in the free
+ * parameters ip1 != ip2 (0 <= ip < P->np).  The problem is copied; its
+ * user data must outlive the workspace.  Hopf curves need n >= 2.  par may
+ * be NULL (defaults).  NULL on bad input or no memory. */
+cont_curve2 *cont_curve2_alloc(const cont_problem *P, int kind, int ip1,
+                               int ip2, const cont_curve2_params *par);
+void cont_curve2_free(cont_curve2 *W);
+
+/* Stop the run when component k of y = (x, p1, p2) (k = n: p[ip1],
+ * k = n+1: p[ip2]) leaves [lo, hi]. */
+int cont_curve2_set_box(cont_curve2 *W, int k, double lo, double hi);
+
+/* Start at an approximate fold / Hopf point (x, p) (p: all np parameters).
+ * vec (optional, may be NULL) is the right null vector of J (fold, n) or the
+ * real and imaginary parts (q_r, q_i) of the Hopf eigenvector (2n); it is
+ * used as the initial right border; otherwise both borders come from the
+ * singular vectors of L.  The point is first Newton-corrected onto the curve
+ * (in the hyperplane through it normal to the estimated tangent), so a
+ * point near the curve suffices.  direction = +1 / -1: initially p[ip1]
+ * increases / decreases (p[ip2] where the curve is vertical in p[ip1],
+ * |t_p1| < 1e-3).  Stored points and located points are cleared. */
+int cont_curve2_set(cont_curve2 *W, const double *x, const double *p,
+                    const double *vec, int direction);
+
+/* Start a fold curve at the last BT point located on the Hopf curve hopf
+ * (same problem, same ip1, ip2).  CONT_EINVAL if there is none. */
+int cont_curve2_handover(cont_curve2 *fold, const cont_curve2 *hopf,
+                         int direction);
+
+/* One accepted point (with the located special points before it). */
+int cont_curve2_iterate(cont_curve2 *W);
+/* CONT_SUCCESS to go on, CONT_EDONE when a stop condition holds. */
+int cont_curve2_test(cont_curve2 *W);
+/* set + iterate while test; returns CONT_SUCCESS when a stop condition
+ * ended the run, else the error (points computed so far are kept). */
+int cont_curve2_run(cont_curve2 *W, const double *x, const double *p,
+                    const double *vec, int direction);
+
+/* CONT_CURVE_* or CONT_CURVE2_STOP_*; and the tracer's failure record. */
+int cont_curve2_stop_reason(const cont_curve2 *W);
+const cont_curve_failure_info *cont_curve2_failure(const cont_curve2 *W);
+
+/* Stored points in order along the curve: every accepted point and every
+ * located special point (in the position where it was found). */
+int cont_curve2_npoints(const cont_curve2 *W);
+int cont_curve2_point(const cont_curve2 *W, int i, cont_curve2_record *pt);
+/* Located special points only (BT, CUSP, GH, TURN1, TURN2). */
+int cont_curve2_nspecial(const cont_curve2 *W);
+int cont_curve2_special(const cont_curve2 *W, int i, cont_curve2_record *pt);
+
+/* TSV tables in the conventions of cont_io.h ('#' lines naming the format
+ * and the columns, one column-header line, %.15g, "nan" for undefined, '#'
+ * lines at the end saying why the run stopped and, on failure, the corrector
+ * residual history).  Formats "cont-curve2 1" (every stored point) and
+ * "cont-special2 1" (located points); columns in the README.  xnames (n) and
+ * pnames (np) may be NULL ("x0".., "p0"..).  CONT_EIO on a write error. */
+int cont_curve2_write_tsv(FILE *fp, const cont_curve2 *W,
+                          const char *const *xnames, const char *const *pnames);
+int cont_curve2_write_special_tsv(FILE *fp, const cont_curve2 *W,
+                                  const char *const *xnames,
+                                  const char *const *pnames);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

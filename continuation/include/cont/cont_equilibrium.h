@@ -1,0 +1,137 @@
+/* cont/cont_equilibrium.h -- one-parameter continuation of equilibria
+ * f(x, p) = 0 in (x, p_k), with stability, detection and location of folds
+ * (LP), branch points (BP) and Hopf points (HB), and branch switching.
+ *
+ * Built on the generic tracer (cont_curve.h) with H(y) = f(y_0..n-1, p),
+ * p_k = y_n, DH = [f_x | f_p_k].  Test functions at every point:
+ *   tf[0] fold   t_n, the parameter component of the unit tangent;
+ *   tf[1] BP     det [DH; t^T] (scaled by its value at the start point);
+ *   tf[2] Hopf   det(2J (.) I) (scaled likewise; for n = 2 it is tr J and a
+ *                sign change is only located where det J > 0); n = 1 and
+ *                sparse problems: no Hopf test (tf[2] = NAN).
+ * A located Hopf zero whose eigenvalue pair with lambda_i + lambda_j ~ 0 is
+ * real (lambda, -lambda) is a neutral saddle: it is discarded, not reported.
+ * Located folds are polished on the minimally augmented system, Hopf points
+ * on (f, det(2J (.) I)) (cont_codim1.h), then eigenvalues, omega, l1 and the
+ * fold coefficient a are computed.
+ *
+ * Every accepted point and every special point is kept (rows of the branch
+ * table, in order of arclength); when the run fails the rows so far stay and
+ * cont_eq_failure() says why (cont_io.h writes both). */
+#ifndef CONT_EQUILIBRIUM_H
+#define CONT_EQUILIBRIUM_H
+
+#include <stdio.h>
+
+#include "cont/cont_codim1.h"
+#include "cont/cont_curve.h"
+#include "cont/cont_eig.h"
+#include "cont/cont_newton.h"
+#include "cont/cont_problem.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Special-point types (also the row labels of the branch table). */
+enum {
+  CONT_SP_NONE = 0,
+  CONT_SP_FOLD = 1,   /* "LP" */
+  CONT_SP_BP = 2,     /* "BP" */
+  CONT_SP_HOPF = 3,   /* "HB" */
+  CONT_SP_START = 4,  /* "EP" first point */
+  CONT_SP_END = 5     /* "EP" last point (after the run ended) */
+};
+/* Two-letter label of a type ("", "LP", "BP", "HB", "EP"). */
+const char *cont_sp_label(int type);
+
+enum { CONT_EQ_NTF = 3 }; /* number of test functions per row */
+
+typedef struct {
+  cont_curve_params curve;     /* tracer (cont_curve_params_default) */
+  cont_newton_params newton;   /* initial fixed point at p0 */
+  cont_eig_params eig;         /* stability count */
+  cont_codim1_params codim1;   /* polishing, l1 */
+  int detect_fold;             /* [1] */
+  int detect_bp;               /* [1] */
+  int detect_hopf;             /* [1] */
+  int stability;               /* eigenvalues at every row [1] */
+  int polish;                  /* polish located LP / HB [1] */
+} cont_eq_params;
+
+void cont_eq_params_default(cont_eq_params *par);
+
+/* One row of the branch table (pointers owned by the branch). */
+typedef struct {
+  const double *x;   /* n */
+  const double *p;   /* np */
+  int nunstable;     /* -1 if not computed */
+  double tf[CONT_EQ_NTF];
+  int type;          /* CONT_SP_* (NONE for regular points) */
+  int special;       /* index into the special points, -1 if none */
+} cont_eq_row;
+
+/* One special point. */
+typedef struct {
+  int type;          /* CONT_SP_FOLD / BP / HOPF */
+  int status;        /* CONT_SUCCESS, or why location/polish failed (the
+                        point is then the located/accepted approximation) */
+  int row;           /* its row in the branch table */
+  const double *x;   /* n */
+  const double *p;   /* np */
+  const double *t;   /* n + 1: branch tangent at the point */
+  int neig;          /* eigenvalues stored (n dense, nev sparse) */
+  const double *ev_re, *ev_im;
+  double omega;      /* HB: imaginary part; else NAN */
+  double l1;         /* HB: first Lyapunov coefficient; else NAN */
+  double a;          /* LP: fold coefficient; else NAN */
+  int polish_iters;  /* -1 if not polished */
+} cont_eq_special;
+
+typedef struct cont_eq cont_eq;
+
+/* Continue in parameter k (0 <= k < np).  E borrowed; par copied (NULL =
+ * defaults).  NULL on bad input. */
+cont_eq *cont_eq_alloc(cont_eval *E, int k, const cont_eq_params *par);
+void cont_eq_free(cont_eq *b);
+
+/* Stop when p_k leaves [lo, hi]. */
+int cont_eq_set_pbox(cont_eq *b, double lo, double hi);
+
+/* Start: Newton at fixed p0 from the guess x0, then travel so that p_k
+ * increases (dir = +1) or decreases (dir = -1).  Clears previous rows. */
+int cont_eq_set(cont_eq *b, const double *x0, const double *p0, double dir);
+/* Start on the curve through (x0, p0) travelling along the vector d (n+1,
+ * in (x, p_k)), from the point (x0, p0) + offset d (corrected onto the curve
+ * with d . (y - y_start) = 0).  This is how branch switching starts:
+ * d from cont_eq_switch_direction. */
+int cont_eq_set_along(cont_eq *b, const double *x0, const double *p0,
+                      const double *d, double offset);
+/* The other branch's direction at special point s (a BP of this branch). */
+int cont_eq_switch_direction(cont_eq *b, int s, double *d);
+
+int cont_eq_iterate(cont_eq *b);
+int cont_eq_test(cont_eq *b);    /* CONT_SUCCESS go on, CONT_EDONE stop */
+/* Driver: set + iterate until a stop condition or an error. */
+int cont_eq_run(cont_eq *b, const double *x0, const double *p0, double dir);
+
+int cont_eq_nrows(const cont_eq *b);
+int cont_eq_get_row(const cont_eq *b, int i, cont_eq_row *row);
+int cont_eq_nspecial(const cont_eq *b);
+int cont_eq_get_special(const cont_eq *b, int s, cont_eq_special *sp);
+/* Neutral saddles found and discarded (diagnostics). */
+int cont_eq_nneutral(const cont_eq *b);
+
+int cont_eq_dim(const cont_eq *b);        /* n */
+int cont_eq_nparams(const cont_eq *b);    /* np */
+int cont_eq_param_index(const cont_eq *b);/* k */
+/* Why the last run stopped (CONT_CURVE_* of cont_curve.h) and diagnostics. */
+int cont_eq_stop_reason(const cont_eq *b);
+const cont_curve_failure_info *cont_eq_failure(const cont_eq *b);
+/* The underlying tracer (e.g. to change its step). */
+cont_curve *cont_eq_curve(cont_eq *b);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

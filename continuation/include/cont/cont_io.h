@@ -1,0 +1,43 @@
+/* cont/cont_io.h -- tab-separated writers for equilibrium branches and their
+ * special points.  Both files start with '#' comment lines that describe
+ * the format (format name and version, dimensions, the free parameter, one
+ * line naming the columns); the first non-comment line is the column header
+ * itself, then one line per row.  Numbers are printed with %.15g; missing
+ * values are "nan".
+ *
+ * Branch table (format "cont-branch 1"), one row per accepted point and per
+ * special point in order of arclength:
+ *   row  <p names>  <x names>  n_unstable  tf_fold  tf_bp  tf_hopf  label
+ * label is "-" for a regular point, EP (first/last), LP, BP or HB.
+ * The last lines (comments) say why the run stopped and, if it failed, the
+ * status, the last step tried and the corrector residual history.
+ *
+ * Special points (format "cont-special 1"):
+ *   type  row  status  <p names>  <x names>  omega  l1  criticality  a
+ *   n_unstable  ev0_re  ev0_im  ev1_re ...
+ * criticality is "supercritical" (l1 < 0), "subcritical" (l1 > 0) for HB,
+ * "-" otherwise; status is 0 for a located and polished point, else the
+ * CONT_ code of the failed stage.  At most max_ev eigenvalues per row. */
+#ifndef CONT_IO_H
+#define CONT_IO_H
+
+#include <stdio.h>
+
+#include "cont/cont_equilibrium.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* xnames (n) and pnames (np) may be NULL: "x0", "x1", ... / "p0", ...
+ * Return CONT_SUCCESS or CONT_EIO. */
+int cont_eq_write_branch(FILE *fp, const cont_eq *b, const char *const *xnames,
+                         const char *const *pnames);
+int cont_eq_write_special(FILE *fp, const cont_eq *b,
+                          const char *const *xnames, const char *const *pnames,
+                          int max_ev);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

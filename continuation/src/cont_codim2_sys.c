@@ -1,0 +1,321 @@
+/* cont_codim2_sys.c -- the minimally augmented fold / Hopf defining system
+ * shared by both curve kinds (see cont_codim2_impl.h): loading a point,
+ * building L, the bordered solves for v, w, H, DH by the adjoint formula,
+ * and SVD helpers for start points. */
+#include "cont_codim2_impl.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cont/cont_status.h"
+#include "cont_dense.h"
+
+static double scale1(double a) { return fabs(a) > 1.0 ? fabs(a) : 1.0; }
+
+int cont_cd2_sys_init(cont_cd2_sys *S, const cont_problem *P, const cont_fd_params *fd,
+                 int kind, int ip1, int ip2, double jp_step) {
+  memset(S, 0, sizeof *S);
+  int n = P->n;
+  S->kind = kind;
+  S->n = n;
+  S->np = P->np;
+  S->m = kind == CONT_CURVE2_FOLD ? n : n * (n - 1) / 2;
+  S->ip1 = ip1;
+  S->ip2 = ip2;
+  S->jp_step = jp_step;
+  S->q = S->m > n + 2 ? S->m : n + 2;
+  int m = S->m, q = S->q;
+  size_t nn = (size_t)n * n, mm = (size_t)m * m, m1 = (size_t)(m + 1);
+  S->E = cont_eval_alloc(P, fd);
+  S->x = calloc(n, sizeof(double));
+  S->p = calloc(P->np, sizeof(double));
+  S->J = calloc(nn, sizeof(double));
+  S->Jz = calloc(2 * nn, sizeof(double));
+  S->L = calloc(mm, sizeof(double));
+  S->LU = calloc(m1 * m1, sizeof(double));
+  S->ipiv = calloc(m1, sizeof(int));
+  S->b = calloc(m, sizeof(double));
+  S->c = calloc(m, sizeof(double));
+  S->v = calloc(m1, sizeof(double));
+  S->w = calloc(m1, sizeof(double));
+  S->Vm = calloc(nn, sizeof(double));
+  S->Wm = calloc(nn, sizeof(double));
+  S->s1 = calloc(6 * (size_t)n, sizeof(double));
+  S->big = calloc(4 * nn, sizeof(double));
+  S->ipiv2 = calloc(2 * (size_t)n, sizeof(int));
+  S->rhs2 = calloc(2 * (size_t)n, sizeof(double));
+  S->sv_a = calloc((size_t)q * q, sizeof(double));
+  S->sv_u = calloc((size_t)q * q, sizeof(double));
+  S->sv_vt = calloc((size_t)q * q, sizeof(double));
+  S->sv_s = calloc(q, sizeof(double));
+  if (!S->E || !S->x || !S->p || !S->J || !S->Jz || !S->L || !S->LU ||
+      !S->ipiv || !S->b || !S->c || !S->v || !S->w || !S->Vm || !S->Wm ||
+      !S->s1 || !S->big || !S->ipiv2 || !S->rhs2 || !S->sv_a || !S->sv_u ||
+      !S->sv_vt || !S->sv_s)
+    return CONT_ENOMEM;
+  S->s2 = S->s1 + n;
+  S->s3 = S->s2 + n;
+  S->s4 = S->s3 + n;
+  S->s5 = S->s4 + n;
+  S->s6 = S->s5 + n;
+  /* dgesvd workspace: query for the largest shape used (q x q, all vectors) */
+  double wq = 0.0;
+  lapack_int info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'A', 'A', q, q,
+                                        S->sv_a, q, S->sv_s, S->sv_u, q,
+                                        S->sv_vt, q, &wq, -1);
+  if (info != 0) return CONT_ELAPACK;
+  S->sv_lwork = (int)wq > 10 * q ? (int)wq : 10 * q;
+  S->sv_work = calloc((size_t)S->sv_lwork, sizeof(double));
+  if (!S->sv_work) return CONT_ENOMEM;
+  return CONT_SUCCESS;
+}
+
+void cont_cd2_sys_free(cont_cd2_sys *S) {
+  cont_eval_free(S->E);
+  free(S->x); free(S->p); free(S->J); free(S->Jz); free(S->L); free(S->LU);
+  free(S->ipiv); free(S->b); free(S->c); free(S->v); free(S->w);
+  free(S->Vm); free(S->Wm); free(S->s1); free(S->big); free(S->ipiv2);
+  free(S->rhs2); free(S->sv_a); free(S->sv_u); free(S->sv_vt); free(S->sv_s);
+  free(S->sv_work);
+  memset(S, 0, sizeof *S);
+}
+
+void cont_cd2_load(cont_cd2_sys *S, const double *y) {
+  memcpy(S->x, y, sizeof(double) * S->n);
+  S->p[S->ip1] = y[S->n];
+  S->p[S->ip2] = y[S->n + 1];
+}
+
+/* Index of the pair (r, s), r > s, in the bialternate basis: pairs ordered
+ * (1,0), (2,0), (2,1), (3,0), ... */
+static int pair_index(int r, int s) { return r * (r - 1) / 2 + s; }
+
+/* L = 2 A (.) I: the matrix of X -> A X + X A^T on antisymmetric X in the
+ * basis E_rs = e_r e_s^T - e_s e_r^T (r > s), entry ((p,q),(r,s)) =
+ * A_pr d_qs - A_ps d_qr + d_pr A_qs - d_ps A_qr  (Govaerts 2000, sec. 4.4.4;
+ * Kuznetsov sec. 10.2.2). */
+static void bialternate(int n, const double *A, double *L, int m) {
+  memset(L, 0, sizeof(double) * (size_t)m * m);
+  for (int p = 1; p < n; p++)
+    for (int q = 0; q < p; q++) {
+      int row = pair_index(p, q);
+      for (int r = 1; r < n; r++)
+        for (int s = 0; s < r; s++) {
+          double e = 0.0;
+          if (q == s) e += A[p + (size_t)r * n];
+          if (q == r) e -= A[p + (size_t)s * n];
+          if (p == r) e += A[q + (size_t)s * n];
+          if (p == s) e -= A[q + (size_t)r * n];
+          L[row + (size_t)pair_index(r, s) * m] = e;
+        }
+    }
+}
+
+/* Antisymmetric n x n matrix of the bialternate vector u. */
+static void antisym(int n, const double *u, double *U) {
+  memset(U, 0, sizeof(double) * (size_t)n * n);
+  for (int r = 1; r < n; r++)
+    for (int s = 0; s < r; s++) {
+      double a = u[pair_index(r, s)];
+      U[r + (size_t)s * n] = a;
+      U[s + (size_t)r * n] = -a;
+    }
+}
+
+static void build_L(cont_cd2_sys *S) {
+  if (S->kind == CONT_CURVE2_FOLD)
+    memcpy(S->L, S->J, sizeof(double) * (size_t)S->n * S->n);
+  else
+    bialternate(S->n, S->J, S->L, S->m);
+}
+
+int cont_cd2_factor(cont_cd2_sys *S, const double *y, int want_w) {
+  int n = S->n, m = S->m, m1 = m + 1, st;
+  cont_cd2_load(S, y);
+  if ((st = cont_eval_jac(S->E, S->x, S->p, S->J))) return st;
+  build_L(S);
+  /* bordered matrix [L b; c^T 0] */
+  for (int j = 0; j < m; j++) {
+    memcpy(&S->LU[(size_t)j * m1], &S->L[(size_t)j * m], sizeof(double) * m);
+    S->LU[m + (size_t)j * m1] = S->c[j];
+  }
+  memcpy(&S->LU[(size_t)m * m1], S->b, sizeof(double) * m);
+  S->LU[m + (size_t)m * m1] = 0.0;
+  if ((st = cont_dense_lu(m1, S->LU, S->ipiv))) return st;
+  memset(S->v, 0, sizeof(double) * m1);
+  S->v[m] = 1.0;
+  if ((st = cont_dense_lu_solve(m1, S->LU, S->ipiv, 0, 1, S->v))) return st;
+  if (want_w) {
+    memset(S->w, 0, sizeof(double) * m1);
+    S->w[m] = 1.0;
+    if ((st = cont_dense_lu_solve(m1, S->LU, S->ipiv, 1, 1, S->w))) return st;
+  }
+  if (S->kind == CONT_CURVE2_HOPF) {
+    antisym(n, S->v, S->Vm);
+    if (want_w) antisym(n, S->w, S->Wm);
+  }
+  for (int i = 0; i <= m; i++)
+    if (!isfinite(S->v[i]) || (want_w && !isfinite(S->w[i])))
+      return CONT_ESING;
+  return CONT_SUCCESS;
+}
+
+int cont_cd2_H(cont_cd2_sys *S, const double *y, double *h) {
+  int st = cont_cd2_factor(S, y, 0);
+  if (st) return st;
+  if ((st = cont_eval_f(S->E, S->x, S->p, h))) return st;
+  h[S->n] = S->v[S->m];
+  return CONT_SUCCESS;
+}
+
+/* J_z u: z < n by the second derivative B(u, e_z); z = n, n+1 (the free
+ * parameters) by central differences of J (analytic J) or a 4-point mixed
+ * difference of f (no J), step h = jp_step max(1, |p|), error O(h^2). */
+int cont_cd2_jz_apply(cont_cd2_sys *S, int z, int ncol, const double *U, double *out) {
+  int n = S->n, st;
+  const cont_problem *P = cont_eval_problem(S->E);
+  if (z < n) {
+    double *e = S->s6;
+    memset(e, 0, sizeof(double) * n);
+    e[z] = 1.0;
+    for (int k = 0; k < ncol; k++)
+      if ((st = cont_eval_B(S->E, S->x, S->p, &U[(size_t)k * n], e,
+                            &out[(size_t)k * n])))
+        return st;
+    return CONT_SUCCESS;
+  }
+  int ip = z == n ? S->ip1 : S->ip2;
+  double p0 = S->p[ip], h = S->jp_step * scale1(p0);
+  if (P->jac || P->jac_sparse) {
+    double *Jp = S->Jz, *Jm = S->Jz + (size_t)n * n;
+    S->p[ip] = p0 + h;
+    st = cont_eval_jac(S->E, S->x, S->p, Jp);
+    S->p[ip] = p0 - h;
+    if (!st) st = cont_eval_jac(S->E, S->x, S->p, Jm);
+    S->p[ip] = p0;
+    if (st) return st;
+    for (size_t k = 0; k < (size_t)n * n; k++) Jp[k] = (Jp[k] - Jm[k]) / (2 * h);
+    for (int k = 0; k < ncol; k++) {
+      const double *u = &U[(size_t)k * n];
+      double *o = &out[(size_t)k * n];
+      for (int i = 0; i < n; i++) {
+        double s = 0.0;
+        for (int j = 0; j < n; j++) s += Jp[i + (size_t)j * n] * u[j];
+        o[i] = s;
+      }
+    }
+    return CONT_SUCCESS;
+  }
+  /* no Jacobian: d2f/(dp du) = [f(x+du,p+h) - f(x-du,p+h) - f(x+du,p-h)
+   * + f(x-du,p-h)] / (4 d h), u normalised, d = h in units of max(1,|x|) */
+  double *xt = S->s4, *f1 = S->s5, *acc = S->s3;
+  double d = S->jp_step * scale1(cont_norm_inf(n, S->x));
+  for (int k = 0; k < ncol; k++) {
+    const double *u = &U[(size_t)k * n];
+    double *o = &out[(size_t)k * n], nu = cont_norm2(n, u);
+    memset(acc, 0, sizeof(double) * n);
+    for (int sp = -1; sp <= 1 && nu > 0; sp += 2)
+      for (int sx = -1; sx <= 1; sx += 2) {
+        for (int i = 0; i < n; i++) xt[i] = S->x[i] + sx * d * u[i] / nu;
+        S->p[ip] = p0 + sp * h;
+        st = cont_eval_f(S->E, xt, S->p, f1);
+        S->p[ip] = p0;
+        if (st) return st;
+        for (int i = 0; i < n; i++) acc[i] += sp * sx * f1[i];
+      }
+    for (int i = 0; i < n; i++) o[i] = nu > 0 ? acc[i] * nu / (4 * d * h) : 0.0;
+  }
+  return CONT_SUCCESS;
+}
+
+/* -w^T L_z v: fold  -w^T J_z v;  Hopf  -<Wm, J_z Vm>_F, since for
+ * antisymmetric V, W  W^T (2 A (.) I) V = <W, A V + V A^T>/2 = <W, A V>. */
+static int g_derivative(cont_cd2_sys *S, int z, double *gz) {
+  int n = S->n, st;
+  double *tmp = S->big; /* n x n scratch (big is free here) */
+  if (S->kind == CONT_CURVE2_FOLD) {
+    if ((st = cont_cd2_jz_apply(S, z, 1, S->v, tmp))) return st;
+    *gz = -cont_dot(n, S->w, tmp);
+    return CONT_SUCCESS;
+  }
+  if ((st = cont_cd2_jz_apply(S, z, n, S->Vm, tmp))) return st;
+  *gz = -cont_dot(n * n, S->Wm, tmp);
+  return CONT_SUCCESS;
+}
+
+int cont_cd2_DH(cont_cd2_sys *S, const double *y, double *DH) {
+  int n = S->n, N = n + 1, st;
+  if ((st = cont_cd2_factor(S, y, 1))) return st;
+  for (int j = 0; j < n; j++) {
+    memcpy(&DH[(size_t)j * N], &S->J[(size_t)j * n], sizeof(double) * n);
+  }
+  if ((st = cont_eval_fp(S->E, S->x, S->p, S->ip1, &DH[(size_t)n * N])))
+    return st;
+  if ((st = cont_eval_fp(S->E, S->x, S->p, S->ip2, &DH[(size_t)(n + 1) * N])))
+    return st;
+  for (int z = 0; z < n + 2; z++)
+    if ((st = g_derivative(S, z, &DH[n + (size_t)z * N]))) return st;
+  return CONT_SUCCESS;
+}
+
+/* SVD of the r x k matrix A (copied): singular values in sv_s, U, V^T. */
+static int svd(cont_cd2_sys *S, int r, int k, const double *A) {
+  memcpy(S->sv_a, A, sizeof(double) * (size_t)r * k);
+  lapack_int info = LAPACKE_dgesvd_work(LAPACK_COL_MAJOR, 'A', 'A', r, k,
+                                        S->sv_a, r, S->sv_s, S->sv_u, r,
+                                        S->sv_vt, k, S->sv_work, S->sv_lwork);
+  return info == 0 ? CONT_SUCCESS : CONT_ELAPACK;
+}
+
+int cont_cd2_kernel(cont_cd2_sys *S, int r, const double *A, double *t) {
+  int k = r + 1, st = svd(S, r, k, A);
+  if (st) return st;
+  for (int j = 0; j < k; j++) t[j] = S->sv_vt[r + (size_t)j * k];
+  return CONT_SUCCESS;
+}
+
+int cont_cd2_null_vectors(cont_cd2_sys *S, const double *A, double *right,
+                     double *left) {
+  int n = S->n, st = svd(S, n, n, A);
+  if (st) return st;
+  for (int j = 0; j < n; j++) {
+    right[j] = S->sv_vt[(n - 1) + (size_t)j * n];
+    left[j] = S->sv_u[j + (size_t)(n - 1) * n];
+  }
+  return CONT_SUCCESS;
+}
+
+int cont_cd2_borders_from_svd(cont_cd2_sys *S, const double *y) {
+  int m = S->m, st;
+  cont_cd2_load(S, y);
+  if ((st = cont_eval_jac(S->E, S->x, S->p, S->J))) return st;
+  build_L(S);
+  if ((st = svd(S, m, m, S->L))) return st;
+  for (int j = 0; j < m; j++) {
+    S->c[j] = S->sv_vt[(m - 1) + (size_t)j * m];
+    S->b[j] = S->sv_u[j + (size_t)(m - 1) * m];
+  }
+  return CONT_SUCCESS;
+}
+
+static int unit(int m, const double *src, double *dst) {
+  double nr = cont_norm2(m, src);
+  if (!(nr > 0) || !isfinite(nr)) return CONT_EINVAL;
+  for (int i = 0; i < m; i++) dst[i] = src[i] / nr;
+  return CONT_SUCCESS;
+}
+
+int cont_cd2_borders_set(cont_cd2_sys *S, const double *bb, const double *cc) {
+  int st = unit(S->m, bb, S->b);
+  if (!st) st = unit(S->m, cc, S->c);
+  return st;
+}
+
+void cont_cd2_borders_refresh(cont_cd2_sys *S) {
+  /* unit() leaves the old border in place where the new vector is
+   * degenerate */
+  if (cont_norm2(S->m, S->v) > 0) unit(S->m, S->v, S->c);
+  if (cont_norm2(S->m, S->w) > 0) unit(S->m, S->w, S->b);
+}

@@ -1,0 +1,117 @@
+/* cont_io.c -- TSV writers (format in cont/cont_io.h). */
+#include "cont/cont_io.h"
+
+#include <math.h>
+
+#include "cont/cont_status.h"
+
+static void put_name(FILE *fp, const char *const *names, const char *pre,
+                     int i) {
+  if (names && names[i]) fprintf(fp, "\t%s", names[i]);
+  else fprintf(fp, "\t%s%d", pre, i);
+}
+
+static void put_num(FILE *fp, double v) {
+  if (isnan(v)) fputs("\tnan", fp);
+  else fprintf(fp, "\t%.15g", v);
+}
+
+static const char *stop_text(int reason) {
+  switch (reason) {
+  case CONT_CURVE_RUNNING: return "still running (not stopped)";
+  case CONT_CURVE_MAXPOINTS: return "maximum number of points";
+  case CONT_CURVE_BOX: return "left the parameter box";
+  case CONT_CURVE_CLOSED: return "closed curve";
+  case CONT_CURVE_FAILED: return "FAILED";
+  default: return "unknown";
+  }
+}
+
+static void describe(FILE *fp, const cont_eq *b, const char *fmt_name) {
+  fprintf(fp, "# %s 1\n", fmt_name);
+  fprintf(fp, "# n=%d np=%d free_parameter_index=%d\n", cont_eq_dim(b),
+          cont_eq_nparams(b), cont_eq_param_index(b));
+}
+
+int cont_eq_write_branch(FILE *fp, const cont_eq *b, const char *const *xnames,
+                         const char *const *pnames) {
+  if (!fp || !b) return CONT_EINVAL;
+  int n = cont_eq_dim(b), np = cont_eq_nparams(b);
+  describe(fp, b, "cont-branch");
+  fprintf(fp, "# columns: row, parameters, state, n_unstable (eigenvalues "
+              "with Re > tol; -1 = not computed), test functions (fold: "
+              "tangent parameter component; bp: det of the bordered "
+              "Jacobian, scaled; hopf: det of the bialternate product, "
+              "scaled), label (-, EP, LP, BP, HB)\n");
+  fputs("row", fp);
+  for (int k = 0; k < np; k++) put_name(fp, pnames, "p", k);
+  for (int i = 0; i < n; i++) put_name(fp, xnames, "x", i);
+  fputs("\tn_unstable\ttf_fold\ttf_bp\ttf_hopf\tlabel\n", fp);
+  for (int r = 0; r < cont_eq_nrows(b); r++) {
+    cont_eq_row row;
+    cont_eq_get_row(b, r, &row);
+    fprintf(fp, "%d", r);
+    for (int k = 0; k < np; k++) put_num(fp, row.p[k]);
+    for (int i = 0; i < n; i++) put_num(fp, row.x[i]);
+    fprintf(fp, "\t%d", row.nunstable);
+    for (int j = 0; j < CONT_EQ_NTF; j++) put_num(fp, row.tf[j]);
+    const char *lab = cont_sp_label(row.type);
+    fprintf(fp, "\t%s\n", lab[0] ? lab : "-");
+  }
+  int reason = cont_eq_stop_reason(b);
+  fprintf(fp, "# stopped: %s\n", stop_text(reason));
+  if (reason == CONT_CURVE_FAILED) {
+    const cont_curve_failure_info *fi = cont_eq_failure(b);
+    fprintf(fp, "# failure: %s (%s); last step tried %.6g\n",
+            cont_strerror(fi->status), fi->what, fi->h_last);
+    fputs("# corrector residuals |H|_inf of the last attempt:", fp);
+    for (int i = 0; i < fi->nres; i++) fprintf(fp, " %.3e", fi->res[i]);
+    fputc('\n', fp);
+  }
+  return ferror(fp) ? CONT_EIO : CONT_SUCCESS;
+}
+
+int cont_eq_write_special(FILE *fp, const cont_eq *b,
+                          const char *const *xnames, const char *const *pnames,
+                          int max_ev) {
+  if (!fp || !b || max_ev < 0) return CONT_EINVAL;
+  int n = cont_eq_dim(b), np = cont_eq_nparams(b), nev = 0;
+  for (int s = 0; s < cont_eq_nspecial(b); s++) {
+    cont_eq_special sp;
+    cont_eq_get_special(b, s, &sp);
+    if (sp.neig > nev) nev = sp.neig;
+  }
+  if (nev > max_ev) nev = max_ev;
+  describe(fp, b, "cont-special");
+  fprintf(fp, "# columns: type (LP, BP, HB), row in the branch table, status "
+              "(0 = located and polished), parameters, state, omega (HB), l1 "
+              "(HB, Kuznetsov normalisation), criticality, a (LP normal-form "
+              "coefficient), n_unstable, eigenvalues (re, im)\n");
+  fputs("type\trow\tstatus", fp);
+  for (int k = 0; k < np; k++) put_name(fp, pnames, "p", k);
+  for (int i = 0; i < n; i++) put_name(fp, xnames, "x", i);
+  fputs("\tomega\tl1\tcriticality\ta\tn_unstable", fp);
+  for (int e = 0; e < nev; e++) fprintf(fp, "\tev%d_re\tev%d_im", e, e);
+  fputc('\n', fp);
+  for (int s = 0; s < cont_eq_nspecial(b); s++) {
+    cont_eq_special sp;
+    cont_eq_row row;
+    cont_eq_get_special(b, s, &sp);
+    cont_eq_get_row(b, sp.row, &row);
+    fprintf(fp, "%s\t%d\t%d", cont_sp_label(sp.type), sp.row, sp.status);
+    for (int k = 0; k < np; k++) put_num(fp, sp.p[k]);
+    for (int i = 0; i < n; i++) put_num(fp, sp.x[i]);
+    put_num(fp, sp.omega);
+    put_num(fp, sp.l1);
+    fprintf(fp, "\t%s", sp.type != CONT_SP_HOPF || isnan(sp.l1) ? "-"
+                        : sp.l1 < 0 ? "supercritical" : "subcritical");
+    put_num(fp, sp.a);
+    fprintf(fp, "\t%d", row.nunstable);
+    for (int e = 0; e < nev; e++) {
+      put_num(fp, e < sp.neig ? sp.ev_re[e] : NAN);
+      put_num(fp, e < sp.neig ? sp.ev_im[e] : NAN);
+    }
+    fputc('\n', fp);
+  }
+  return ferror(fp) ? CONT_EIO : CONT_SUCCESS;
+}

@@ -1,0 +1,249 @@
+/* vesflow/boundary.h -- the curves that bound the tank-treading region in a
+ * parameter plane, by two-parameter continuation (issue 4 item 5; model.md
+ * sections 5-6; the paper's "linear stability analysis" paragraph, Fig. 4).
+ *
+ * Planes.  VF_BD_PLANE_ETA_IN: (eta_in*, shear) at the base eta_mb*;
+ * VF_BD_PLANE_ETA_MB: (eta_mb*, shear) at the base eta_in*.  Below, "visc"
+ * is the plane's viscosity and u = ln(shear) is the second coordinate (the
+ * curves are traced in ln shear, the paper's log axis).
+ *
+ * Defining systems (state x = (s, theta), s = sqrt(alpha_max - alpha_D), the
+ * regular coordinate of model.h; n = 2, so the test functions are closed
+ * forms of the 2x2 Jacobian J):
+ *   fold (saddle-node) curve:  f(x)/shear = 0,  det J / shear^2 = 0;
+ *   Hopf curve:                f(x)/shear = 0,  tr J / shear = 0.
+ * (Dividing by the shear makes the system scale free: f and J grow like
+ * shear.)  Each is a curve in y = (s, theta, visc, u) in R^4, traced by the
+ * engine's pseudo-arclength tracer (cont/cont_curve.h) with the analytic
+ * Jacobian of the model in the f rows and central differences of the
+ * analytic J in the test-function row.  The tr J = 0 curve also contains
+ * neutral saddles (det J < 0: real eigenvalues +-k); those points are kept
+ * and labelled VF_BD_LABEL_NEUTRAL, never Hopf.
+ *
+ * Codim-2 points located along the curves (zeros of test functions, by the
+ * tracer's regula falsi, each corrected onto the curve):
+ *   fold curve: BT   tr J = 0 (double zero eigenvalue)
+ *               cusp a = w^T B(v,v) / (|w| |v|^2) = 0 (fold normal-form
+ *                    coefficient; v, w right / left null vectors of J,
+ *                    B(v,v) by central differences of the analytic J)
+ *   Hopf curve: BT   det J = 0
+ *               GH   l1 = 0 where det J > 0 (first Lyapunov coefficient,
+ *                    cont_hopf_l1 of cont/cont_codim1.h on the model's
+ *                    cont_problem, vesflow/problem.h)
+ * Crossings: two curves (or two branches of one curve) that cross in the
+ * parameter plane at two DIFFERENT fixed points are located as a polyline
+ * intersection and polished by Newton on the 6x6 system
+ *   f(x1) = 0, T_A(x1) = 0, f(x2) = 0, T_B(x2) = 0   in (x1, x2, visc, u).
+ *
+ * Seeds.  Curves are started from codim-1 points found independently of the
+ * continuation: on seed_lines shear values (log-spaced over the range,
+ * both ends included) the viscosity range is sampled at seed_samples points
+ * with the all-fixed-points finder (fixed_points.h); a change of the number
+ * of fixed points brackets a fold, a change of the trace sign of a fixed
+ * point with det J > 0 a Hopf point; each is bisected to bisect_tol and
+ * continued in both directions until it leaves the box (it is then ended
+ * exactly on the box edge), closes, or fails.  A seed lying on a curve
+ * already traced (it is met as a located crossing of that seed line) is not
+ * traced again.  A closed curve that crosses none of the seed lines and lies
+ * wholly between two of them is not found: the number of seed lines is a
+ * parameter.
+ *
+ * Classification.  Each curve is cut at its codim-2 points and crossings
+ * into segments; on each segment the all-fixed-points finder is called at
+ * one interior point to count the OTHER stable fixed points (those farther
+ * than own_tol from the bifurcating one).  A segment bounds the
+ * tank-treading region (boundary = 1) when the bifurcating fixed point is
+ * stable on one side (fold: tr J < 0, a stable node merges with a saddle;
+ * Hopf: det J > 0) and no other stable fixed point exists; it bounds the
+ * region of two coexisting stable fixed points (bistable_edge = 1) when the
+ * bifurcating fixed point is stable on one side and exactly one other
+ * stable fixed point exists.  Fold segments on the boundary are split by
+ * the inclination of the merging pair: theta >= -theta0_tol is the
+ * saddle-node at theta ~ 0 (towards tumbling), theta < -theta0_tol the one
+ * at theta < 0 (towards swinging).  A special point at which the boundary
+ * flag of a curve changes is marked as a boundary switch.
+ *
+ * Failures.  A curve whose continuation fails keeps its points; its stop
+ * reason is VF_BD_STOP_FAILED with the engine's status and message and the
+ * last good point is the curve's last point.  Nothing non-finite is stored.
+ *
+ * Ownership and threads.  The workspace borrows the shape table (which must
+ * outlive it), owns its model, finder, problem adapter and tracers, and
+ * allocates everything in vf_bd_alloc.  One thread per workspace. */
+#ifndef VESFLOW_BOUNDARY_H
+#define VESFLOW_BOUNDARY_H
+
+#include <stddef.h>
+
+#include "cont/cont_curve.h"
+#include "vesflow/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum {
+  VF_BD_PLANE_ETA_IN = 0, /* (eta_in*, shear) at fixed eta_mb* */
+  VF_BD_PLANE_ETA_MB = 1  /* (eta_mb*, shear) at fixed eta_in* */
+} vf_bd_plane;
+
+typedef enum { VF_BD_FOLD = 1, VF_BD_HOPF = 2 } vf_bd_kind;
+
+/* Segment labels of curve points. */
+typedef enum {
+  VF_BD_LABEL_SN_THETA0 = 1,   /* fold on the TT boundary, theta ~ 0 */
+  VF_BD_LABEL_SN_THETANEG = 2, /* fold on the TT boundary, theta < 0 */
+  VF_BD_LABEL_SN_INNER = 3,    /* fold not bounding the TT region */
+  VF_BD_LABEL_HOPF_SUPER = 4,  /* Hopf on the TT boundary, l1 < 0 */
+  VF_BD_LABEL_HOPF_SUB = 5,    /* Hopf on the TT boundary, l1 > 0 */
+  VF_BD_LABEL_HOPF_INNER = 6,  /* Hopf not bounding the TT region */
+  VF_BD_LABEL_NEUTRAL = 7      /* tr J = 0 with det J < 0: neutral saddle */
+} vf_bd_label;
+
+/* "sn-theta0", "sn-theta-neg", "sn-inner", "hopf-super", "hopf-sub",
+ * "hopf-inner", "neutral-saddle"; "?" otherwise.  Never NULL. */
+const char *vf_bd_label_name(int label);
+
+typedef enum {
+  VF_BD_SP_BT = 1,    /* Bogdanov-Takens (fold curve meets Hopf curve) */
+  VF_BD_SP_CUSP = 2,  /* cusp of a fold curve */
+  VF_BD_SP_GH = 3,    /* generalised Hopf (l1 = 0) */
+  VF_BD_SP_CROSS = 4, /* two curves cross at different fixed points */
+  VF_BD_SP_END = 5    /* end of a curve (box edge, closed, or failure) */
+} vf_bd_sp_type;
+
+/* "BT", "CP", "GH", "X", "END"; "?" otherwise. */
+const char *vf_bd_sp_name(int type);
+
+typedef enum {
+  VF_BD_STOP_BOX = 1,    /* left the box (last point on its edge) */
+  VF_BD_STOP_CLOSED = 2, /* returned to its start */
+  VF_BD_STOP_MAXPTS = 3, /* max_curve_points reached */
+  VF_BD_STOP_FAILED = 4  /* continuation failed (status, message) */
+} vf_bd_stop;
+
+/* Every tolerance, count and step of the computation.  Defaults
+ * (vf_bd_params_default) in brackets. */
+typedef struct {
+  double shear_lo, shear_hi; /* shear range, 0 < lo < hi [0.1, 100] */
+  double visc_lo, visc_hi;   /* viscosity range, 0 <= lo < hi [0, 10] */
+  size_t seed_lines;         /* shear lines searched for seeds, >= 2 [7] */
+  size_t seed_samples;       /* viscosity samples per line, >= 3 [60] */
+  double bisect_tol;         /* seed bracket width in visc [1e-9] */
+  double own_tol;            /* fixed points within this distance in
+                                (s, theta) of the bifurcating one are it
+                                [1e-4] */
+  double theta0_tol;         /* fold on the boundary with theta >=
+                                -theta0_tol is "theta ~ 0" [0.05] */
+  double s_edge_frac;        /* curves stop at s = s_edge_frac s_max (the
+                                oblate end alpha_D -> 0, where B diverges)
+                                [0.98] */
+  double jac_step;           /* central-difference step of J along a
+                                direction (test-function row, B(v,v)) [1e-6] */
+  double cross_tol;          /* Newton tolerance of crossings [1e-12] */
+  int cross_maxit;           /* [30] */
+  size_t max_curves;         /* [32] */
+  size_t max_curve_points;   /* per curve, both directions together [4000] */
+  size_t max_special;        /* [256] */
+  cont_curve_params curve;   /* tracer; defaults of cont_curve_params_default
+                                except h0 = 0.02, hmax = 0.08, tol_res =
+                                1e-12, max_points = 2000 per direction */
+} vf_bd_params;
+
+void vf_bd_params_default(vf_bd_params *p);
+/* VF_SUCCESS or VF_EINVAL (msg names the field). */
+int vf_bd_params_check(const vf_bd_params *p, char *msg, size_t msglen);
+
+/* One point of a curve. */
+typedef struct {
+  int curve;          /* curve index */
+  vf_bd_kind kind;
+  int label;          /* vf_bd_label */
+  int boundary;       /* 1 if this segment bounds the tank-treading region */
+  int bistable_edge;  /* 1 if it bounds the region of two stable fixed pts */
+  int n_other_stable; /* stable fixed points other than the bifurcating one */
+  int special;        /* index into the special points, -1 for regular */
+  double visc, shear; /* plane coordinates */
+  double alpha, theta, s; /* the bifurcating fixed point */
+  double trace, det;  /* of J (unscaled, reduced time units) */
+  double eig_re[2], eig_im[2]; /* eigenvalues (eig_im[0] >= 0) */
+  double l1;          /* Hopf (det > 0): first Lyapunov coefficient; else 0 */
+  double a;           /* fold: normal-form coefficient (normalised); else 0 */
+} vf_bd_point;
+
+/* One special point.  For a crossing, curve2 and (alpha2, theta2) describe
+ * the other curve's fixed point; otherwise curve2 = -1 and alpha2 = alpha,
+ * theta2 = theta. */
+typedef struct {
+  int type;           /* vf_bd_sp_type */
+  int curve, curve2;
+  int point;          /* index of the point on `curve` */
+  int status;         /* VF_SUCCESS, or why location / polish failed */
+  int boundary_switch;/* 1 if the TT boundary passes from one curve (or
+                         segment kind) to another here */
+  double visc, shear;
+  double alpha, theta, alpha2, theta2;
+} vf_bd_special;
+
+/* Summary of one curve. */
+typedef struct {
+  vf_bd_kind kind;
+  size_t first, npoints; /* its points: vf_bd_point(w, c, 0..npoints-1) */
+  int stop[2];           /* vf_bd_stop at the two ends (backward, forward) */
+  int status[2];         /* VF_SUCCESS or the failure status at each end */
+  char message[2][96];   /* failure reason ("" if none) */
+} vf_bd_curve;
+
+typedef struct vf_bd_workspace vf_bd_workspace;
+
+/* Allocate for a table (borrowed) with base parameters *base (vstar, f3 and
+ * the viscosity that is fixed in the plane are used; validated with
+ * vf_params_check), the plane, and params p (NULL = defaults).  NULL and
+ * *status = VF_EINVAL / VF_ENOMEM on failure (msg, if non-NULL, says why). */
+vf_bd_workspace *vf_bd_alloc(const vf_shape_table *table,
+                             const vf_params *base, vf_bd_plane plane,
+                             const vf_bd_params *p, int *status, char *msg,
+                             size_t msglen);
+void vf_bd_free(vf_bd_workspace *w);
+
+/* set / iterate / test.  vf_bd_set clears previous results and finds the
+ * seeds; vf_bd_iterate traces the next untraced seed (both directions);
+ * vf_bd_test returns VF_SUCCESS while seeds remain, else -1 (done).
+ * vf_bd_finish locates crossings and classifies the segments.
+ * Each returns VF_SUCCESS or a status (VF_ENOMEM if a capacity was hit:
+ * VF_EFAILED with the message in vf_bd_message).  A failing curve is not an
+ * error of vf_bd_iterate: it is recorded in the curve's stop reason. */
+int vf_bd_set(vf_bd_workspace *w);
+int vf_bd_iterate(vf_bd_workspace *w);
+int vf_bd_test(const vf_bd_workspace *w);
+int vf_bd_finish(vf_bd_workspace *w);
+/* Driver: set, iterate while test, finish. */
+int vf_bd_run(vf_bd_workspace *w);
+
+/* Results (valid until the next vf_bd_set). */
+size_t vf_bd_nseeds(const vf_bd_workspace *w);
+size_t vf_bd_ncurves(const vf_bd_workspace *w);
+const vf_bd_curve *vf_bd_get_curve(const vf_bd_workspace *w, size_t c);
+/* Point i of curve c (NULL if out of range). */
+const vf_bd_point *vf_bd_get_point(const vf_bd_workspace *w, size_t c,
+                                   size_t i);
+size_t vf_bd_nspecial(const vf_bd_workspace *w);
+const vf_bd_special *vf_bd_get_special(const vf_bd_workspace *w, size_t k);
+/* Last error message ("" if none). */
+const char *vf_bd_message(const vf_bd_workspace *w);
+const vf_bd_params *vf_bd_get_params(const vf_bd_workspace *w);
+
+/* The plane's viscosity parameter id (VF_PAR_ETA_IN or VF_PAR_ETA_MB). */
+vf_param_id vf_bd_visc_param(vf_bd_plane plane);
+
+/* Classify the bifurcating fixed point (s, theta) of a curve of the given
+ * kind at (visc, shear): n_other_stable, boundary and bistable_edge as
+ * above (the other fields of *pt are untouched).  Exposed for tests. */
+int vf_bd_classify_point(vf_bd_workspace *w, vf_bd_kind kind, double visc,
+                         double shear, double s, double theta,
+                         vf_bd_point *pt);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,121 @@
+/* src/cli/cmd_fig1b.c -- `vesflow fig1b`: the noise-free theta(t) curves of
+ * the paper's Fig. 1b (V* = 0.78, eta_in* = 1, eta_mb* = 2.9, shear 1.8, 3,
+ * 10: two tumbling, the last swinging) and their plot.
+ *
+ * Each table is exactly what `vesflow run` writes for the options recorded
+ * in its header (same code path, cli_run_write), so every curve can be
+ * regenerated or extended with `vesflow run` alone.  Time is scaled per
+ * curve so that the figure's axis is the strain gamma_dot* t, like the
+ * paper's: t_end and the output interval are given in strain units and
+ * divided by the shear rate. */
+#include <errno.h>
+#include <stdio.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "cli.h"
+#include "cli_plot.h"
+#include "cli_run.h"
+
+#define FIG1B_NCURVES 3
+#define FIG1B_PATH_MAX 4096
+
+/* The paper's parameters (Fig. 1 caption; model.md section 6). */
+static const double fig1b_shear[FIG1B_NCURVES] = {1.8, 3.0, 10.0};
+static const double fig1b_vstar = 0.78;
+static const double fig1b_eta_in = 1.0;
+static const double fig1b_eta_mb = 2.9;
+
+typedef struct {
+  const char *outdir;
+  double strain_end;   /* gamma_dot* t_end */
+  double strain_out;   /* output interval in gamma_dot* t */
+  double dt;           /* RK4 step in tau */
+  int method;
+} fig1b_options;
+
+static const char *const fig1b_methods[] = {"rk4", "adaptive", NULL};
+
+static int ensure_dir(const cli_command *cmd, const char *dir) {
+  struct stat st;
+  if (stat(dir, &st) == 0 && S_ISDIR(st.st_mode)) return CLI_EXIT_OK;
+  if (mkdir(dir, 0777) == 0) return CLI_EXIT_OK;
+  cli_error(cmd, "--outdir: cannot create '%s': %s", dir, strerror(errno));
+  return CLI_EXIT_USAGE;
+}
+
+static void curve_path(char *buf, size_t len, const char *dir, double shear) {
+  snprintf(buf, len, "%s/fig1b_shear%g.tsv", dir, shear);
+}
+
+static int run_curves(const cli_command *self, const fig1b_options *o,
+                      char paths[FIG1B_NCURVES][FIG1B_PATH_MAX]) {
+  for (int i = 0; i < FIG1B_NCURVES; i++) {
+    cli_run_config c;
+    cli_run_config_default(&c);
+    c.model.vstar = fig1b_vstar;
+    c.model.eta_in = fig1b_eta_in;
+    c.model.eta_mb = fig1b_eta_mb;
+    c.model.shear = fig1b_shear[i];
+    c.dyn.method = (vf_ode_method)o->method;
+    c.dyn.ode.h = o->dt;
+    c.dyn.t_end = o->strain_end / fig1b_shear[i];
+    c.dyn.dt_out = o->strain_out / fig1b_shear[i];
+    curve_path(paths[i], FIG1B_PATH_MAX, o->outdir, fig1b_shear[i]);
+    int code = cli_run_write(self, &c, paths[i]);
+    if (code != CLI_EXIT_OK) return code;
+  }
+  return CLI_EXIT_OK;
+}
+
+static int plot_curves(const cli_command *self, const fig1b_options *o,
+                       char paths[FIG1B_NCURVES][FIG1B_PATH_MAX]) {
+  char png[FIG1B_PATH_MAX], err[512];
+  char xexpr[FIG1B_NCURVES][64], title[FIG1B_NCURVES][64];
+  cli_plot_series series[FIG1B_NCURVES];
+  for (int i = 0; i < FIG1B_NCURVES; i++) {
+    /* x = gamma_dot* t (column 1 times the shear), y = theta/pi (column 3) */
+    snprintf(xexpr[i], sizeof xexpr[i], "($1*%.17g)", fig1b_shear[i]);
+    snprintf(title[i], sizeof title[i], "γ̇* = %g", fig1b_shear[i]);
+    series[i] = (cli_plot_series){paths[i], xexpr[i], "($3/pi)", title[i]};
+  }
+  snprintf(png, sizeof png, "%s/fig1b.png", o->outdir);
+  cli_plot_spec spec = {png,
+                        "Fig. 1b: V* = 0.78, η_{in}* = 1, η_{mb}* = 2.9, no noise",
+                        "γ̇* t", "θ / π", 900, 600};
+  if (cli_plot_png(&spec, series, FIG1B_NCURVES, err, sizeof err) != 0) {
+    cli_error(self, "plot: %s", err);
+    return CLI_EXIT_NUMERIC;
+  }
+  return CLI_EXIT_OK;
+}
+
+int cli_cmd_fig1b(const cli_command *self, int argc, char **argv) {
+  fig1b_options o = {"results", 40.0, 0.02, 1e-3, 0};
+  char paths[FIG1B_NCURVES][FIG1B_PATH_MAX];
+  cli_option opts[] = {
+      {"outdir", 0, CLI_OPT_STRING, "DIR",
+       "directory for fig1b_shear{1.8,3,10}.tsv, fig1b.png, fig1b.gp", 0, 0,
+       0, NULL, &o.outdir, 0, 0, NULL},
+      {"strain-end", 0, CLI_OPT_DOUBLE, "X",
+       "end of each run in strain units gamma_dot* t", 0, 1e6,
+       CLI_LO_OPEN | CLI_HI_CLOSED, NULL, &o.strain_end, 0, 0, NULL},
+      {"strain-every", 0, CLI_OPT_DOUBLE, "DX",
+       "output interval in strain units", 0, 0, CLI_LO_OPEN, NULL,
+       &o.strain_out, 0, 0, NULL},
+      {"dt", 0, CLI_OPT_DOUBLE, "H", "integrator step in tau (first step "
+       "for adaptive)", 0, 0, CLI_LO_OPEN, NULL, &o.dt, 0, 0, NULL},
+      {"method", 0, CLI_OPT_CHOICE, "M", "rk4 (the paper's) or adaptive", 0,
+       0, 0, fig1b_methods, &o.method, 0, 0, NULL},
+  };
+  int r = cli_parse(self, opts, sizeof opts / sizeof opts[0], argc, argv);
+  if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
+  if (strlen(o.outdir) + 64 > FIG1B_PATH_MAX) {
+    cli_error(self, "--outdir: path too long");
+    return CLI_EXIT_USAGE;
+  }
+  int code = ensure_dir(self, o.outdir);
+  if (code == CLI_EXIT_OK) code = run_curves(self, &o, paths);
+  if (code == CLI_EXIT_OK) code = plot_curves(self, &o, paths);
+  return code;
+}

@@ -1,0 +1,218 @@
+/* src/cli/cmd_run.c -- `vesflow run`: one trajectory (t, alpha_D, theta,
+ * resets) of the two-variable model (model.md section 5) through the
+ * dynamics driver (dynamics.h). */
+#include <stdio.h>
+
+#include "cli.h"
+#include "cli_model.h"
+#include "cli_run.h"
+#include "cli_tsv.h"
+#include "vesflow/dynamics.h"
+#include "vesflow/shape_table.h"
+#include "vesflow/status.h"
+
+/* Guard against requests that would print absurdly many rows (a typo in
+ * --output-every should be an error, not a disk full of output). */
+#define CLI_RUN_MAX_ROWS 1e8
+
+static const char *const method_names[] = {"rk4", "adaptive", "heun", NULL};
+static const char *const run_columns[] = {"t", "alpha_D", "theta", "resets"};
+
+void cli_run_config_default(cli_run_config *c) {
+  vf_params_default(&c->model);
+  vf_dyn_params_default(&c->dyn);
+  c->alpha0 = 0.0;
+  c->alpha0_given = 0;
+  c->theta0 = CLI_RUN_THETA0_DEFAULT;
+}
+
+static int write_header(cli_tsv *w, const cli_run_config *c, double alpha0) {
+  const vf_dyn_params *d = &c->dyn;
+  int bad = cli_tsv_header(w, "run");
+  bad |= cli_tsv_model_params(w, &c->model);
+  bad |= cli_tsv_param_text(w, "method", vf_ode_method_name(d->method));
+  bad |= cli_tsv_param(w, "dt", d->ode.h);
+  if (d->method == VF_ODE_ADAPTIVE) {
+    bad |= cli_tsv_param(w, "rtol", d->ode.rtol);
+    bad |= cli_tsv_param(w, "atol", d->ode.atol);
+  }
+  if (d->method == VF_ODE_HEUN) bad |= cli_tsv_param(w, "seed", (double)d->seed);
+  bad |= cli_tsv_param(w, "t_end", d->t_end);
+  bad |= cli_tsv_param(w, "output_every", d->dt_out);
+  bad |= cli_tsv_param(w, "alpha0", alpha0);
+  bad |= cli_tsv_param(w, "theta0", c->theta0);
+  bad |= cli_tsv_param(w, "reset_alpha", d->reset_alpha);
+  bad |= cli_tsv_comment(w, "t in units of tau = eta0 R_S^3/kappa; theta in "
+                            "radians, unwrapped; resets = number of "
+                            "alpha_D = 0 resets so far");
+  bad |= cli_tsv_columns(w, run_columns, 4);
+  return bad ? -1 : 0;
+}
+
+static int write_sample(const vf_dyn_sample *smp, void *params) {
+  cli_tsv *w = params;
+  double row[4] = {smp->t, smp->alpha, smp->theta, (double)smp->resets};
+  return cli_tsv_row(w, row) == 0 ? 0 : -1;
+}
+
+/* Initial alpha_D: the given one, checked against this V*'s alpha_max
+ * (known only once the table exists), or the prolate rest shape. */
+static int initial_alpha(const cli_command *cmd, const cli_run_config *c,
+                         const vf_shape_table *t, double *alpha0) {
+  double amax = vf_shape_table_alpha_max(t);
+  if (!c->alpha0_given) {
+    *alpha0 = vf_shape_table_alpha_prolate(t);
+    return CLI_EXIT_OK;
+  }
+  if (!(c->alpha0 > 0.0 && c->alpha0 <= amax)) {
+    cli_error(cmd, "--alpha0 must be in (0, %.10g] (alpha_max at V* = %g), "
+                   "got %.10g", amax, c->model.vstar, c->alpha0);
+    return CLI_EXIT_USAGE;
+  }
+  *alpha0 = c->alpha0;
+  return CLI_EXIT_OK;
+}
+
+/* Integrate into w; on failure report the last good point. */
+static int integrate(const cli_command *cmd, vf_dyn *d, cli_tsv *w) {
+  int st = vf_dyn_run(d, write_sample, w);
+  if (st == VF_SUCCESS) return CLI_EXIT_OK;
+  vf_dyn_sample last;
+  vf_dyn_get(d, &last);
+  const char *why = st == VF_ECALLBACK && cli_tsv_message(w)[0]
+                        ? cli_tsv_message(w)
+                        : vf_strerror(st);
+  cli_error(cmd, "integration stopped: %s; last good point t = %.10g, "
+                 "alpha_D = %.10g, theta = %.10g (%zu rows written to %s)",
+            why, last.t, last.alpha, last.theta, cli_tsv_rows(w),
+            cli_tsv_path(w));
+  cli_tsv_comment(w, "error: %s at t = %.17g (alpha_D = %.17g, theta = %.17g)",
+                  why, last.t, last.alpha, last.theta);
+  return CLI_EXIT_NUMERIC;
+}
+
+static int run_with_model(const cli_command *cmd, const cli_run_config *c,
+                          const vf_shape_table *table, const vf_model *model,
+                          const char *path) {
+  char err[512];
+  double alpha0;
+  int status, code = initial_alpha(cmd, c, table, &alpha0);
+  if (code != CLI_EXIT_OK) return code;
+  vf_dyn *d = vf_dyn_alloc(model, &c->dyn, &status);
+  if (!d) {
+    cli_error(cmd, "trajectory set-up: %s", vf_strerror(status));
+    return status == VF_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_NUMERIC;
+  }
+  if ((status = vf_dyn_set(d, alpha0, c->theta0)) != VF_SUCCESS) {
+    cli_error(cmd, "initial state (alpha_D %.10g, theta %.10g): %s", alpha0,
+              c->theta0, vf_strerror(status));
+    vf_dyn_free(d);
+    return CLI_EXIT_USAGE;
+  }
+  cli_tsv *w = cli_tsv_open(path, err, sizeof err);
+  if (!w) {
+    cli_error(cmd, "-o: %s", err);
+    vf_dyn_free(d);
+    return CLI_EXIT_USAGE;
+  }
+  if (write_header(w, c, alpha0) != 0) {
+    cli_error(cmd, "%s", cli_tsv_message(w));
+    code = CLI_EXIT_NUMERIC;
+  } else {
+    code = integrate(cmd, d, w);
+  }
+  /* a failure already reported above usually explains a failed commit */
+  if (cli_tsv_commit(w, err, sizeof err) != 0 && code == CLI_EXIT_OK) {
+    cli_error(cmd, "%s", err);
+    code = CLI_EXIT_NUMERIC;
+  }
+  vf_dyn_free(d);
+  return code;
+}
+
+int cli_run_write(const cli_command *cmd, const cli_run_config *c,
+                  const char *path) {
+  char msg[256] = "";
+  vf_shape_table *table = NULL;
+  vf_model *model = NULL;
+  if (vf_dyn_params_check(&c->dyn, msg, sizeof msg) != VF_SUCCESS) {
+    cli_error(cmd, "%s", msg[0] ? msg : "invalid integration parameters");
+    return CLI_EXIT_USAGE;
+  }
+  int code = cli_model_setup(cmd, &c->model, &table, &model);
+  if (code != CLI_EXIT_OK) return code;
+  code = run_with_model(cmd, c, table, model, path);
+  cli_model_release(table, model);
+  return code;
+}
+
+/* Cross-option rules that a single option's range cannot express. */
+static int check_combinations(const cli_command *cmd, const cli_run_config *c) {
+  if (c->model.kT > 0.0 && c->dyn.method != VF_ODE_HEUN) {
+    cli_error(cmd, "--kT > 0 needs --method heun (rk4 and adaptive are "
+                   "deterministic)");
+    return CLI_EXIT_USAGE;
+  }
+  if (c->dyn.t_end / c->dyn.dt_out > CLI_RUN_MAX_ROWS) {
+    cli_error(cmd, "--output-every %g gives more than %.0e rows up to "
+                   "--t-end %g", c->dyn.dt_out, CLI_RUN_MAX_ROWS, c->dyn.t_end);
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
+}
+
+int cli_cmd_run(const cli_command *self, int argc, char **argv) {
+  cli_run_config c;
+  const char *output = NULL;
+  int method = VF_ODE_RK4, f3 = VF_F3_DEVIATORIC;
+  long seed;
+  cli_run_config_default(&c);
+  seed = (long)c.dyn.seed;
+  cli_option opts[] = {
+      {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", 0, 1,
+       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.model.vstar, 1, 0, NULL},
+      {"eta-in", 0, CLI_OPT_DOUBLE, "X", "inner viscosity eta_in*", 0, 0,
+       CLI_LO_CLOSED, NULL, &c.model.eta_in, 1, 0, NULL},
+      {"eta-mb", 0, CLI_OPT_DOUBLE, "Y", "membrane viscosity eta_mb*", 0, 0,
+       CLI_LO_CLOSED, NULL, &c.model.eta_mb, 1, 0, NULL},
+      {"shear", 0, CLI_OPT_DOUBLE, "G", "reduced shear rate gamma_dot*", 0, 0,
+       CLI_LO_CLOSED, NULL, &c.model.shear, 1, 0, NULL},
+      {"t-end", 0, CLI_OPT_DOUBLE, "T", "end time in tau", 0, 0,
+       CLI_LO_OPEN, NULL, &c.dyn.t_end, 0, 0, NULL},
+      {"dt", 0, CLI_OPT_DOUBLE, "H",
+       "step (rk4, heun) or first step (adaptive) in tau", 0,
+       0, CLI_LO_OPEN, NULL, &c.dyn.ode.h, 0, 0, NULL},
+      {"method", 0, CLI_OPT_CHOICE, "M",
+       "rk4 (the paper's), adaptive (GSL rk8pd) or heun "
+       "(stochastic, needed for --kT > 0)", 0, 0, 0, method_names, &method,
+       0, 0, NULL},
+      {"rtol", 0, CLI_OPT_DOUBLE, "R", "adaptive: relative tolerance", 0, 1,
+       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.dyn.ode.rtol, 0, 0, NULL},
+      {"atol", 0, CLI_OPT_DOUBLE, "A", "adaptive: absolute tolerance", 0, 1,
+       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.dyn.ode.atol, 0, 0, NULL},
+      {"kT", 0, CLI_OPT_DOUBLE, "K", "thermal energy k_B T/kappa (heun only)",
+       0, 0, CLI_LO_CLOSED, NULL, &c.model.kT, 0, 0, NULL},
+      {"seed", 0, CLI_OPT_LONG, "S", "heun: random seed", 0,
+       4294967295.0, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &seed, 0, 0, NULL},
+      {"alpha0", 0, CLI_OPT_DOUBLE, "A", "initial alpha_D, at most alpha_max(V*)",
+       0, 1, CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.alpha0, 0, 0,
+       "the prolate rest shape"},
+      {"theta0", 0, CLI_OPT_DOUBLE, "T0", "initial theta in radians", 0, 0,
+       0, NULL, &c.theta0, 0, 0, "pi/4 (the spherical-limit angle)"},
+      {"output-every", 0, CLI_OPT_DOUBLE, "DT", "output interval in tau", 0, 0, CLI_LO_OPEN, NULL, &c.dyn.dt_out, 0, 0, NULL},
+      {"f3", 0, CLI_OPT_CHOICE, "R", "f3 reading: deviatoric or full", 0, 0, 0, cli_f3_names, &f3, 0, 0, NULL},
+      {"output", 'o', CLI_OPT_STRING, "FILE",
+       "write the table to FILE (atomically)", 0, 0, 0, NULL,
+       &output, 0, 0, "stdout"},
+  };
+  size_t n = sizeof opts / sizeof opts[0];
+  int r = cli_parse(self, opts, n, argc, argv);
+  if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
+  c.dyn.method = (vf_ode_method)method;
+  c.dyn.seed = (unsigned long)seed;
+  c.model.f3 = (vf_f3_reading)f3;
+  c.alpha0_given = cli_find_option(opts, n, "alpha0")->given;
+  int code = check_combinations(self, &c);
+  if (code != CLI_EXIT_OK) return code;
+  return cli_run_write(self, &c, output);
+}

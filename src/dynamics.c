@@ -1,0 +1,242 @@
+/* dynamics.c -- vesicle trajectories with the alpha_D = 0 reset rule (see
+ * include/vesflow/dynamics.h for the rules and their justification). */
+#include "vesflow/dynamics.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "vesflow/status.h"
+
+#define VF_DYN_PI 3.14159265358979323846
+
+struct vf_dyn {
+  const vf_model *m;
+  vf_dyn_params par;
+  vf_ode_solver *solver;
+  vf_ode_system sys;
+  vf_ode_event ev;
+  double am, smax;       /* alpha_max, s_max */
+  double s_reset;        /* s of reset_alpha */
+  double B_fixed;        /* fixed-shape mode: B(alpha0) */
+  double shear;          /* fixed-shape mode: shear at vf_dyn_set */
+  double g_theta_fixed;  /* fixed-shape mode: theta noise amplitude */
+  unsigned long resets;
+  vf_dyn_reset_fn hook;
+  void *hook_params;
+};
+
+void vf_dyn_params_default(vf_dyn_params *p) {
+  p->method = VF_ODE_RK4;
+  vf_ode_params_default(&p->ode);
+  p->ode.h = 1e-3;
+  p->ode.rtol = 1e-10;
+  p->ode.atol = 1e-12;
+  p->ode.max_events_per_step = 1; /* one located reset per step (dynamics.h) */
+  p->t_end = 100.0;
+  p->dt_out = 0.05;
+  p->reset_alpha = 1e-10;
+  p->fixed_shape = 0;
+  p->seed = 1;
+}
+
+static int bad(char *msg, size_t n, const char *text) {
+  if (msg && n) snprintf(msg, n, "%s", text);
+  return VF_EINVAL;
+}
+
+int vf_dyn_params_check(const vf_dyn_params *p, char *msg, size_t n) {
+  if (!p) return bad(msg, n, "dynamics params: NULL");
+  if (p->method != VF_ODE_RK4 && p->method != VF_ODE_ADAPTIVE && p->method != VF_ODE_HEUN)
+    return bad(msg, n, "method must be rk4, adaptive or heun");
+  if (!isfinite(p->t_end) || !(p->t_end > 0)) return bad(msg, n, "t_end must be finite and > 0");
+  if (!isfinite(p->dt_out) || !(p->dt_out > 0)) return bad(msg, n, "dt_out must be finite and > 0");
+  if (!(p->reset_alpha >= 1e-14 && p->reset_alpha <= 1e-4))
+    return bad(msg, n, "reset_alpha must lie in [1e-14, 1e-4]");
+  if (p->fixed_shape != 0 && p->fixed_shape != 1) return bad(msg, n, "fixed_shape must be 0 or 1");
+  return vf_ode_params_check(&p->ode, msg, n);
+}
+
+/* ---- the vector field in (s, theta), extended beyond s_max ------------- */
+
+/* Beyond the oblate end (s_max < s < sqrt(2) s_max, i.e. alpha_D < 0) the
+ * state is the ellipsoid (-alpha_D, theta + pi/2) (axes a1, a2 exchanged):
+ * its mirror point s' = sqrt(2 alpha_max - s^2) in [0, s_max).  Returns 0
+ * and the mirror point, or 1 (recoverable) at or beyond the limits. */
+static int mirror(const vf_dyn *d, const double y[2], double ym[2]) {
+  double s2 = 2.0 * d->am - y[0] * y[0];
+  if (!(s2 >= 0)) return 1;
+  ym[0] = sqrt(s2);
+  ym[1] = y[1] + 0.5 * VF_DYN_PI;
+  return ym[0] < d->smax ? 0 : 1;
+}
+
+static int dyn_rhs(double t, const double y[], double f[], void *p) {
+  const vf_dyn *d = p;
+  if (!isfinite(y[0]) || !isfinite(y[1])) return 1;
+  if (d->par.fixed_shape) {
+    f[0] = 0.0; /* alpha_D frozen */
+    f[1] = 0.5 * d->shear * (-1.0 + d->B_fixed * cos(2.0 * y[1])); /* model.md 5 */
+    return 0;
+  }
+  if (y[0] < d->smax) return vf_model_rhs(d->m, y, f) == VF_SUCCESS ? 0 : 1;
+  double ym[2], fm[2];
+  if (mirror(d, y, ym) || vf_model_rhs(d->m, ym, fm) != VF_SUCCESS) return 1;
+  /* alpha = -alpha' => -2 s ds/dt = 2 s' ds'/dt */
+  f[0] = -(ym[0] / y[0]) * fm[0];
+  f[1] = fm[1];
+  return 0;
+}
+
+static int dyn_noise(double t, const double y[], double g[], void *p) {
+  const vf_dyn *d = p;
+  if (!isfinite(y[0]) || !isfinite(y[1])) return 1;
+  if (d->par.fixed_shape) {
+    g[0] = 0.0;
+    g[1] = d->g_theta_fixed;
+    return 0;
+  }
+  if (y[0] < d->smax) return vf_model_noise(d->m, y, g) == VF_SUCCESS ? 0 : 1;
+  double ym[2], gm[2];
+  if (mirror(d, y, ym) || vf_model_noise(d->m, ym, gm) != VF_SUCCESS) return 1;
+  g[0] = (ym[0] / y[0]) * gm[0];
+  g[1] = gm[1];
+  return 0;
+}
+
+/* alpha_D = alpha_max is a reflecting boundary for the noise. */
+static int dyn_project(double t, double y[], void *p) {
+  if (y[0] >= 0) return 0;
+  y[0] = -y[0];
+  return 1;
+}
+
+/* ---- the reset event --------------------------------------------------- */
+
+static double dyn_event(double t, const double y[], void *p) {
+  const vf_dyn *d = p;
+  return d->smax - y[0]; /* > 0 while alpha_D > 0 */
+}
+
+static int dyn_reset(double t, double y[], void *p) {
+  vf_dyn *d = p;
+  vf_dyn_reset_info info;
+  info.t = t;
+  info.s_located = y[0];
+  info.alpha_located = d->am - y[0] * y[0];
+  info.theta_before = y[1];
+  /* theta <- pi/4 (model.md 5), read in the paper's branch theta in
+   * [-pi/2, pi/2) shifted by the whole turns k pi the unwrapped theta has
+   * made.  alpha_D decreases only where sin 2 theta < 0, so the orbit reaches
+   * alpha_D = 0 with theta in (-pi/2, 0) + k pi and the jump is always upward
+   * (+pi/4 .. +3pi/4): the swinging-with-jumps of the paper's Fig. 1b.  (A
+   * "nearest representative" rule would be ambiguous here: theta ~ -pi/4 is
+   * equidistant from pi/4 and -3pi/4.) */
+  double k = floor((y[1] + 0.5 * VF_DYN_PI) / VF_DYN_PI);
+  y[1] = 0.25 * VF_DYN_PI + k * VF_DYN_PI;
+  y[0] = d->s_reset;
+  info.theta_after = y[1];
+  info.index = ++d->resets;
+  if (d->hook) d->hook(&info, d->hook_params);
+  return VF_ODE_CONTINUE;
+}
+
+/* ---- workspace ---------------------------------------------------------- */
+
+vf_dyn *vf_dyn_alloc(const vf_model *m, const vf_dyn_params *p, int *status) {
+  int dummy;
+  if (!status) status = &dummy;
+  vf_dyn_params par;
+  if (p) par = *p; else vf_dyn_params_default(&par);
+  if (!m || vf_dyn_params_check(&par, NULL, 0) != VF_SUCCESS) {
+    *status = VF_EINVAL;
+    return NULL;
+  }
+  vf_dyn *d = calloc(1, sizeof *d);
+  if (!d) { *status = VF_ENOMEM; return NULL; }
+  d->m = m;
+  d->par = par;
+  d->solver = vf_ode_solver_alloc(par.method, 2, &par.ode, par.seed, status);
+  if (!d->solver) {
+    free(d);
+    return NULL;
+  }
+  d->sys.rhs = dyn_rhs;
+  d->sys.noise = par.method == VF_ODE_HEUN ? dyn_noise : NULL;
+  d->sys.project = par.fixed_shape ? NULL : dyn_project;
+  d->sys.dim = 2;
+  d->sys.params = d;
+  d->ev.g = dyn_event;
+  d->ev.apply = dyn_reset;
+  d->ev.direction = -1;
+  d->ev.params = d;
+  *status = VF_SUCCESS;
+  return d;
+}
+
+void vf_dyn_free(vf_dyn *d) {
+  if (!d) return;
+  vf_ode_solver_free(d->solver);
+  free(d);
+}
+
+void vf_dyn_set_reset_hook(vf_dyn *d, vf_dyn_reset_fn fn, void *params) {
+  if (!d) return;
+  d->hook = fn;
+  d->hook_params = params;
+}
+
+int vf_dyn_set(vf_dyn *d, double alpha0, double theta0) {
+  if (!d) return VF_EINVAL;
+  d->am = vf_model_alpha_max(d->m);
+  d->smax = vf_model_s_max(d->m);
+  if (!isfinite(alpha0) || !(alpha0 > 0) || alpha0 > d->am || !isfinite(theta0)) return VF_EINVAL;
+  d->s_reset = vf_model_s_of_alpha(d->m, d->par.reset_alpha);
+  d->resets = 0;
+  double y0[2] = {vf_model_s_of_alpha(d->m, alpha0), theta0};
+  if (d->par.fixed_shape) {
+    const vf_params *mp = vf_model_params(d->m);
+    d->B_fixed = vf_model_B(d->m, alpha0);
+    d->shear = mp->shear;
+    d->g_theta_fixed = sqrt(mp->kT / (4.0 * VF_DYN_PI)); /* model.md 5 */
+    if (!isfinite(d->B_fixed)) return VF_EDOM;
+  }
+  vf_ode_solver_reseed(d->solver, d->par.seed);
+  return vf_ode_solver_set(d->solver, &d->sys, d->par.fixed_shape ? NULL : &d->ev, 0.0, y0);
+}
+
+int vf_dyn_step(vf_dyn *d, double t_limit) {
+  if (!d) return VF_EINVAL;
+  return vf_ode_solver_step(d->solver, t_limit);
+}
+
+void vf_dyn_get(const vf_dyn *d, vf_dyn_sample *out) {
+  if (!d || !out) return;
+  const double *y = vf_ode_solver_y(d->solver);
+  out->t = vf_ode_solver_t(d->solver);
+  out->alpha = d->am - y[0] * y[0];
+  out->theta = y[1];
+  out->resets = d->resets;
+}
+
+typedef struct {
+  vf_dyn *d;
+  vf_dyn_sample_fn fn;
+  void *params;
+} run_ctx;
+
+static int run_sample(double t, const double y[], void *p) {
+  run_ctx *c = p;
+  vf_dyn_sample smp;
+  vf_dyn_get(c->d, &smp);
+  return c->fn(&smp, c->params);
+}
+
+int vf_dyn_run(vf_dyn *d, vf_dyn_sample_fn fn, void *params) {
+  if (!d) return VF_EINVAL;
+  run_ctx ctx = {d, fn, params};
+  int st = vf_ode_solver_evolve(d->solver, d->par.t_end, d->par.dt_out, fn ? run_sample : NULL, &ctx);
+  return st == VF_ODE_STOPPED ? VF_SUCCESS : st;
+}
+
+const vf_ode_solver *vf_dyn_solver(const vf_dyn *d) { return d ? d->solver : NULL; }

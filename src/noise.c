@@ -1,0 +1,208 @@
+/* noise.c -- thermal-noise ensembles of the tumbling frequency (noise.h;
+ * issue 5 item 5; model.md section 5). */
+#include "vesflow/noise.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "vesflow/dynamics.h"
+#include "vesflow/status.h"
+
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
+
+void vf_noise_params_default(vf_noise_params *p) {
+  p->n_runs = 32;
+  p->base_seed = 1;
+  p->dt = 1e-3;
+  p->t_transient = 20.0;
+  p->t_measure = 200.0;
+  p->alpha0 = 0.0;
+  p->theta0 = M_PI / 4;
+  p->n_threads = 0;
+}
+
+static int bad(char *msg, size_t len, const char *what) {
+  if (msg && len) snprintf(msg, len, "noise: %s", what);
+  return VF_EINVAL;
+}
+
+int vf_noise_params_check(const vf_noise_params *p, char *msg, size_t len) {
+  if (!p) return bad(msg, len, "params is NULL");
+  if (p->n_runs < 2 || p->n_runs > 100000000)
+    return bad(msg, len, "n_runs must be in [2, 1e8]");
+  if (!(p->dt > 0 && p->dt <= 0.1)) return bad(msg, len, "dt must be in (0, 0.1]");
+  if (!(p->t_transient >= 0 && isfinite(p->t_transient)))
+    return bad(msg, len, "t_transient must be finite and >= 0");
+  if (!(p->t_measure > 0 && isfinite(p->t_measure)))
+    return bad(msg, len, "t_measure must be finite and > 0");
+  if ((p->t_transient + p->t_measure) / p->dt > 1e10)
+    return bad(msg, len, "more than 1e10 steps per member");
+  if (!isfinite(p->alpha0) || !isfinite(p->theta0))
+    return bad(msg, len, "alpha0 and theta0 must be finite");
+  if (p->n_threads < 0 || p->n_threads > 1024)
+    return bad(msg, len, "n_threads must be in [0, 1024]");
+  return VF_SUCCESS;
+}
+
+double vf_noise_kT_paper(double shear) { return shear / 36.8; }
+
+/* Level index of theta = pi/2 (mod pi): theta in [pi/2 + L pi, ...). */
+static double level(double theta) { return floor((theta - M_PI / 2) / M_PI); }
+
+/* One member's counting state: first passages of theta (unwrapped, reset
+ * jumps included, as in classify.h's rotation count) below the successive
+ * levels pi/2 + L pi. */
+typedef struct {
+  int counting;          /* inside the measuring window */
+  double record;         /* lowest level index reached in the window */
+  long n_pass;           /* first passages counted */
+  double t_first, t_last;/* times of the first and the last of them */
+  double t_prev, theta_prev; /* previous step end */
+  unsigned long resets;  /* resets in the window */
+} member;
+
+static void on_reset(const vf_dyn_reset_info *info, void *params) {
+  member *mb = params;
+  if (mb->counting) mb->resets++;
+}
+
+/* New records of the level index between the previous step end and the
+ * current one; each passage time by linear interpolation in the step. */
+static void count_passages(member *mb, double t, double theta) {
+  double L = level(theta);
+  while (L < mb->record) {
+    double c = M_PI / 2 + mb->record * M_PI; /* the level just crossed */
+    double dth = mb->theta_prev - theta;
+    double frac = dth > 0 ? (mb->theta_prev - c) / dth : 1.0;
+    if (frac < 0) frac = 0;
+    if (frac > 1) frac = 1;
+    double tc = mb->t_prev + frac * (t - mb->t_prev);
+    if (mb->n_pass == 0) mb->t_first = tc;
+    mb->t_last = tc;
+    mb->n_pass++;
+    mb->record -= 1.0;
+  }
+}
+
+/* Step to t_stop, counting passages when mb->counting. */
+static int member_advance(vf_dyn *d, member *mb, double t_stop) {
+  vf_dyn_sample smp;
+  vf_dyn_get(d, &smp);
+  while (smp.t < t_stop) {
+    int st = vf_dyn_step(d, t_stop);
+    if (st != VF_SUCCESS) return st;
+    vf_dyn_get(d, &smp);
+    if (mb->counting) count_passages(mb, smp.t, smp.theta);
+    mb->t_prev = smp.t;
+    mb->theta_prev = smp.theta;
+  }
+  return VF_SUCCESS;
+}
+
+/* Frequency of one member: (N - 1) / (t_last - t_first) from N >= 2 first
+ * passages (exact for a periodic orbit, whatever the window phase), else
+ * N / t_measure. */
+static int run_member(vf_dyn *d, const vf_noise_params *np, double alpha0,
+                      double *f, double *resets) {
+  member mb = {0};
+  vf_dyn_set_reset_hook(d, on_reset, &mb);
+  int st = vf_dyn_set(d, alpha0, np->theta0);
+  mb.t_prev = 0.0;
+  mb.theta_prev = np->theta0;
+  if (st == VF_SUCCESS) st = member_advance(d, &mb, np->t_transient);
+  mb.counting = 1;
+  mb.record = level(mb.theta_prev);
+  if (st == VF_SUCCESS)
+    st = member_advance(d, &mb, np->t_transient + np->t_measure);
+  vf_dyn_set_reset_hook(d, NULL, NULL);
+  *f = mb.n_pass >= 2 ? (double)(mb.n_pass - 1) / (mb.t_last - mb.t_first)
+                      : (double)mb.n_pass / np->t_measure;
+  *resets = (double)mb.resets;
+  return st;
+}
+
+int vf_ks_frequency(const vf_model *m, double *f) {
+  double B = vf_model_B(m, vf_shape_table_alpha_prolate(vf_model_table(m)));
+  double shear = vf_model_params(m)->shear;
+  *f = 0.0;
+  if (!(B < 1) || !isfinite(B)) return VF_EDOM;
+  *f = shear * sqrt(1.0 - B * B) / (2.0 * M_PI); /* model.md section 5 */
+  return VF_SUCCESS;
+}
+
+/* Ensemble statistics in member order (deterministic). */
+static void reduce(const double *freq, const double *resets, size_t n,
+                   vf_noise_result *out) {
+  double sum = 0.0, sr = 0.0, ss = 0.0;
+  for (size_t i = 0; i < n; i++) { sum += freq[i]; sr += resets[i]; }
+  double mean = sum / (double)n;
+  for (size_t i = 0; i < n; i++) ss += (freq[i] - mean) * (freq[i] - mean);
+  out->n = n;
+  out->mean = mean;
+  out->std = sqrt(ss / (double)(n - 1));
+  out->stderr_mean = out->std / sqrt((double)n);
+  out->mean_resets = sr / (double)n;
+}
+
+int vf_noise_ensemble(const vf_shape_table *table, const vf_params *p,
+                      const vf_noise_params *np, double *freq,
+                      vf_noise_result *out) {
+  if (!table || !p || !out || vf_noise_params_check(np, NULL, 0) != VF_SUCCESS ||
+      vf_params_check(p, NULL, 0) != VF_SUCCESS || !(p->shear > 0))
+    return VF_EINVAL;
+  double alpha0 = np->alpha0 > 0 ? np->alpha0
+                                 : vf_shape_table_alpha_prolate(table);
+  if (!(alpha0 <= vf_shape_table_alpha_max(table))) return VF_EINVAL;
+  const size_t n = np->n_runs;
+  double *f = malloc(2 * n * sizeof *f);
+  int *status = malloc(n * sizeof *status);
+  if (!f || !status) { free(f); free(status); return VF_ENOMEM; }
+  double *resets = f + n;
+  int nthreads = np->n_threads;
+#ifdef _OPENMP
+  if (nthreads <= 0) nthreads = omp_get_max_threads();
+#else
+  nthreads = 1;
+#endif
+  (void)nthreads;
+#pragma omp parallel num_threads(nthreads)
+  {
+    int st = VF_SUCCESS;
+    vf_dyn_params dp;
+    vf_dyn_params_default(&dp);
+    dp.method = VF_ODE_HEUN;
+    dp.ode.h = np->dt;
+    dp.t_end = np->t_transient + np->t_measure;
+    vf_model *m = vf_model_alloc(table, p, &st);
+    long i;
+#pragma omp for schedule(dynamic, 1)
+    for (i = 0; i < (long)n; i++) {
+      /* member i has seed base_seed + i (noise.h); the seed is fixed when
+       * the trajectory workspace is made, one per member (not per step) */
+      dp.seed = np->base_seed + (unsigned long)i;
+      vf_dyn *d = m ? vf_dyn_alloc(m, &dp, &st) : NULL;
+      status[i] = d ? run_member(d, np, alpha0, &f[i], &resets[i])
+                    : (st != VF_SUCCESS ? st : VF_ENOMEM);
+      vf_dyn_free(d);
+    }
+    vf_model_free(m);
+  }
+  int result = VF_SUCCESS;
+  for (size_t i = 0; i < n && result == VF_SUCCESS; i++) result = status[i];
+  if (result == VF_SUCCESS) {
+    reduce(f, resets, n, out);
+    out->base_seed = np->base_seed;
+    if (freq)
+      for (size_t i = 0; i < n; i++) freq[i] = f[i];
+  }
+  free(f);
+  free(status);
+  return result;
+}

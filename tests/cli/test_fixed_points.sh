@@ -1,0 +1,127 @@
+#!/usr/bin/env bash
+# tests/cli/test_fixed_points.sh -- `vesflow fixed-points` and `vesflow continue`:
+# table shape and header, no nan/inf, cross-checks between the commands
+# (the stable fixed point is where `vesflow run` ends up; the fold of `continue`
+# is where `fixed-points` goes from 3 points to 1), bad input (exit 2, nothing
+# written) and a numerical failure (exit 1, reason + last good point, rows kept).
+# Usage: bash test_fixed_points.sh <path-to-vesflow>
+set -u
+bin=${1:?usage: test_fixed_points.sh <path-to-vesflow>}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+pass=0 fail=0
+ok()   { echo "ok   $*"; pass=$((pass + 1)); }
+bad()  { echo "FAIL $*"; fail=$((fail + 1)); }
+check() { local what=$1; shift; if "$@"; then ok "$what"; else bad "$what"; fi; }
+
+rows()   { grep -v '^#' "$1" | grep -c .; }
+ncols()  { grep '^# columns:' "$1" | awk -F'\t' '{print NF - 1}'; }
+no_nan() { ! grep -v '^#' "$1" | grep -qiE 'nan|inf'; }
+fields_ok() { # every data row has the column count
+  local n; n=$(ncols "$1")
+  grep -v '^#' "$1" | awk -F'\t' -v n="$n" 'NF != n {bad = 1} END {exit bad}'
+}
+# |a - b| <= tol
+near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN {d = a - b; if (d < 0) d = -d; exit !(d <= t)}'; }
+
+# --- fixed-points ------------------------------------------------------------
+check "fixed-points --help exits 0" "$bin" fixed-points --help >/dev/null
+fp="$work/fp.tsv"
+"$bin" fixed-points --vstar 0.78 --eta-in 2.385 --eta-mb 0 --shear 0.37 -o "$fp"
+check "fixed-points: exit 0" test $? -eq 0
+check "fixed-points: 3 rows" test "$(rows "$fp")" -eq 3
+check "fixed-points: header count = 3" grep -q '^# count = 3$' "$fp"
+check "fixed-points: 13 columns" test "$(ncols "$fp")" -eq 13
+check "fixed-points: every row has 13 fields" fields_ok "$fp"
+check "fixed-points: no nan/inf" no_nan "$fp"
+nstable=$(grep -v '^#' "$fp" | awk -F'\t' '$10 == 1' | wc -l)
+check "fixed-points: exactly one stable point ($nstable)" test "$nstable" -eq 1
+check "fixed-points: residuals < 1e-12" \
+  awk -F'\t' '!/^#/ && ($13 < 0 || $13 >= 1e-12) {bad = 1} END {exit bad}' "$fp"
+# the stable point is where a trajectory from the default start settles
+read -r a_fp th_fp < <(grep -v '^#' "$fp" | awk -F'\t' '$10 == 1 {print $1, $2}')
+"$bin" run --vstar 0.78 --eta-in 2.385 --eta-mb 0 --shear 0.37 --t-end 300 \
+  --output-every 300 --method adaptive -o "$work/run.tsv"
+read -r a_run th_run < <(grep -v '^#' "$work/run.tsv" | tail -1 |
+  awk -F'\t' '{pi = 3.14159265358979; t = $3 - pi * int($3 / pi); if (t > pi / 2) t -= pi; if (t <= -pi / 2) t += pi; print $2, t}')
+check "fixed-points: stable alpha_D = end of vesflow run ($a_fp vs $a_run)" near "$a_fp" "$a_run" 1e-6
+check "fixed-points: stable theta = end of vesflow run mod pi ($th_fp vs $th_run)" near "$th_fp" "$th_run" 1e-6
+
+# --- continue -----------------------------------------------------------------
+check "continue --help exits 0" "$bin" continue --help >/dev/null
+br="$work/br.tsv" sp="$work/sp.tsv"
+"$bin" continue --vstar 0.78 --eta-in 2.385 --vary shear --from 0.37 --to 50 --log \
+  -o "$br" --special "$sp"
+check "continue: exit 0" test $? -eq 0
+check "continue: branch table has rows ($(rows "$br"))" test "$(rows "$br")" -gt 50
+check "continue: branch table 11 columns" test "$(ncols "$br")" -eq 11
+check "continue: every branch row has 11 fields" fields_ok "$br"
+check "continue: special table 14 columns" test "$(ncols "$sp")" -eq 14
+check "continue: every special row has 14 fields" fields_ok "$sp"
+check "continue: no nan/inf in the branch table" no_nan "$br"
+check "continue: no nan/inf in the special table" no_nan "$sp"
+nlp=$(grep -v '^#' "$br" | awk -F'\t' '$11 == 1' | wc -l)
+check "continue: two rows labelled LP in the branch table ($nlp)" test "$nlp" -eq 2
+mapfile -t folds < <(grep -v '^#' "$sp" | awk -F'\t' '$3 == 1 {printf "%.17g\n", $5}')
+check "continue: two LP special points (${#folds[@]})" test "${#folds[@]}" -eq 2
+check "continue: LP from both branches agree (${folds[0]:-?} ${folds[1]:-?})" \
+  near "${folds[0]:-0}" "${folds[1]:-1}" 1e-10
+below=$(awk -v f="${folds[0]:-1}" 'BEGIN {printf "%.17g", f * (1 - 1e-7)}')
+above=$(awk -v f="${folds[0]:-1}" 'BEGIN {printf "%.17g", f * (1 + 1e-7)}')
+n_below=$("$bin" fixed-points --vstar 0.78 --eta-in 2.385 --eta-mb 0 --shear "$below" | rows /dev/stdin)
+n_above=$("$bin" fixed-points --vstar 0.78 --eta-in 2.385 --eta-mb 0 --shear "$above" | rows /dev/stdin)
+check "continue: fixed-points has 3 points just below the LP ($n_below)" test "$n_below" -eq 3
+check "continue: fixed-points has 1 point just above the LP ($n_above)" test "$n_above" -eq 1
+"$bin" continue --vstar 0.78 --eta-in 1 --shear 10 --vary eta-mb --from 0 --to 3 \
+  -o "$work/brh.tsv" --special "$work/sph.tsv"
+check "continue in eta-mb: exit 0" test $? -eq 0
+nhb=$(grep -v '^#' "$work/sph.tsv" | awk -F'\t' '$3 == 3 && $10 < 0' | wc -l)
+check "continue in eta-mb: a supercritical HB (l1 < 0) in the special table ($nhb)" test "$nhb" -ge 1
+check "continue in eta-mb: no nan/inf" no_nan "$work/brh.tsv"
+
+# --- bad input: exit 2, one line naming the option, nothing written --------------
+expect_usage() {
+  local word=$1; shift
+  local dir="$work/case$((pass + fail))"
+  mkdir -p "$dir"
+  "$bin" "$@" -o "$dir/out.tsv" >"$dir.stdout" 2>"$dir.stderr"
+  local rc=$? lines left
+  lines=$(wc -l <"$dir.stderr")
+  left=$(ls -A "$dir")
+  if [ "$rc" -eq 2 ] && [ "$lines" -eq 1 ] && grep -qF -- "$word" "$dir.stderr" && [ -z "$left" ]; then
+    ok "vesflow $* -> exit 2 naming '$word'"
+  else
+    bad "vesflow $* -> exit $rc, $lines line(s), files '$left': $(cat "$dir.stderr")"
+  fi
+}
+expect_usage "--shear"  fixed-points --vstar 0.78 --eta-in 1 --eta-mb 0 --shear 0
+expect_usage "--vstar"  fixed-points --vstar 1.3 --eta-in 1 --eta-mb 0 --shear 1
+expect_usage "--eta-mb" fixed-points --vstar 0.78 --eta-in 1 --shear 1
+expect_usage "--eta-in" fixed-points --vstar 0.78 --eta-in -2 --eta-mb 0 --shear 1
+expect_usage "--vary"   continue --vstar 0.78 --vary bogus --from 1 --to 2
+expect_usage "--from"   continue --vstar 0.78 --vary shear --from 2 --to 2
+expect_usage "--log"    continue --vstar 0.78 --vary eta-mb --from 0 --to 2 --log
+expect_usage "--from"   continue --vstar 0.78 --vary shear --from 0 --to 2
+expect_usage "--shear"  continue --vstar 0.78 --vary shear --shear 3 --from 1 --to 2
+expect_usage "--to"     continue --vstar 0.78 --vary eta-in --from 1
+mkdir -p "$work/same"
+"$bin" continue --vstar 0.78 --vary shear --from 1 --to 2 --special "$work/same/t.tsv" \
+  -o "$work/same/t.tsv" 2>"$work/same.err"
+rc=$?
+check "continue: --special = -o -> exit 2, nothing written" test "$rc" -eq 2 -a -z "$(ls -A "$work/same")"
+check "continue: --special = -o message names --special" grep -qF -- "--special" "$work/same.err"
+"$bin" fixed-points --vstar 0.78 --eta-in 1 --eta-mb 0 --shear 1 -o "$work/no/such/dir/x.tsv" 2>/dev/null
+check "fixed-points: unwritable -o -> exit 2" test $? -eq 2
+
+# --- a numerical failure: exit 1, reason and last good point, rows kept -----------
+"$bin" continue --vstar 0.78 --eta-in 2.385 --vary shear --from 0.5 --to 1e-300 --log \
+  -o "$work/fail.tsv" 2>"$work/fail.err"
+check "continue into the oblate singularity: exit 1" test $? -eq 1
+check "continue failure: stderr names the reason and the last good point" \
+  grep -q "stopped: .*last good point shear = " "$work/fail.err"
+check "continue failure: '# error:' line in the table" grep -q '^# error: branch 0 stopped' "$work/fail.tsv"
+check "continue failure: rows kept ($(rows "$work/fail.tsv"))" test "$(rows "$work/fail.tsv")" -gt 100
+check "continue failure: no nan/inf" no_nan "$work/fail.tsv"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,405 @@
+/* test_fixed_points.c -- vf_fp_find: every tank-treading fixed point.
+ *
+ * Checks (model.md section 5):
+ *  - every point: residual < 1e-12, a root of the scalar equation h(s), the
+ *    two conditions cos 2theta = 1/B and sin 2theta = 3 F'/(16 pi V* shear)
+ *    (F' from the shape table, independent of h), B >= 1;
+ *  - the set equals a brute-force scan (grid in (s, theta) + a plain Newton
+ *    written here from every grid point, deduplicated) at several parameter
+ *    sets, one with 3 fixed points;
+ *  - eigenvalues: closed form vs the Jacobian of the (alpha, theta) field
+ *    by central differences (a different coordinate: eigenvalues at a fixed
+ *    point are coordinate free);
+ *  - a near-tangent pair (two roots ~1e-6 apart just before a fold, located
+ *    by bisection on the count) is found, while a 200-point sign-change
+ *    scan of h misses it;
+ *  - stability by direct integration (local RK4): a perturbation of a stable
+ *    point decays, one of a saddle grows;
+ *  - the fixed-shape property: on the theta > 0 branch (eta_mb = 0) theta = 0
+ *    exactly where B(prolate) = 1, for every shear;
+ *  - bad input gives a status, not a crash. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "check.h"
+#include "vesflow/fixed_points.h"
+#include "vesflow/status.h"
+
+#define PI 3.14159265358979323846
+#define MAXP 64
+
+typedef struct {
+  double s, theta;
+} pt2;
+
+static double wrap(double th) { return th - PI * floor(th / PI + 0.5); }
+
+/* Plain damped Newton on the vector field, written independently of the
+ * library's polish.  Returns 1 on convergence to max|f| < 1e-13. */
+static int plain_newton(const vf_model *m, double y[2]) {
+  double f[2], J[4];
+  if (vf_model_rhs(m, y, f) != VF_SUCCESS) return 0;
+  for (int it = 0; it < 80; it++) {
+    double r = fmax(fabs(f[0]), fabs(f[1]));
+    if (r < 1e-13) return 1;
+    if (vf_model_jac(m, y, J) != VF_SUCCESS) return 0;
+    double det = J[0] * J[3] - J[1] * J[2];
+    if (det == 0.0) return 0;
+    double d0 = -(J[3] * f[0] - J[1] * f[1]) / det;
+    double d1 = -(J[0] * f[1] - J[2] * f[0]) / det;
+    double lam = 1.0;
+    int moved = 0;
+    for (int k = 0; k < 40 && !moved; k++, lam *= 0.5) {
+      double yt[2] = {y[0] + lam * d0, y[1] + lam * d1}, ft[2];
+      if (vf_model_rhs(m, yt, ft) != VF_SUCCESS) continue;
+      if (fmax(fabs(ft[0]), fabs(ft[1])) < r) {
+        y[0] = yt[0]; y[1] = yt[1]; f[0] = ft[0]; f[1] = ft[1];
+        moved = 1;
+      }
+    }
+    if (!moved) return 0;
+  }
+  return 0;
+}
+
+/* Brute force: Newton from every point of an ns x nt grid on
+ * (0, s_max) x (-pi/2, pi/2], deduplicated. */
+static int brute_force(const vf_model *m, pt2 *pts, int ns, int nt) {
+  int n = 0;
+  double smax = vf_model_s_max(m);
+  for (int i = 0; i < ns; i++)
+    for (int j = 0; j < nt; j++) {
+      double y[2] = {smax * (i + 0.5) / ns, -0.5 * PI + PI * (j + 0.5) / nt};
+      if (!plain_newton(m, y)) continue;
+      if (!(y[0] > 0.0 && y[0] < smax)) continue;
+      int dup = 0;
+      for (int k = 0; k < n && !dup; k++)
+        dup = fabs(pts[k].s - y[0]) < 1e-8 && fabs(wrap(pts[k].theta - y[1])) < 1e-8;
+      if (!dup && n < MAXP) pts[n++] = (pt2){y[0], wrap(y[1])};
+    }
+  return n;
+}
+
+/* Eigenvalues of the (alpha, theta) Jacobian by central differences of
+ * vf_model_rhs_alpha: real parts sum and product (tr, det). */
+static void alpha_jacobian_trdet(const vf_model *m, double alpha, double theta,
+                                 double *tr, double *det) {
+  /* the (alpha, theta) field is singular at alpha_max (sqrt): keep the
+   * alpha step well inside the distance to it */
+  double gap = vf_model_alpha_max(m) - alpha, J[4];
+  double hs[2] = {fmin(1e-6, 1e-3 * gap), 1e-6};
+  double x[2] = {alpha, theta};
+  for (int j = 0; j < 2; j++) {
+    double h = hs[j], xp[2] = {x[0], x[1]}, xm[2] = {x[0], x[1]}, fp[2], fm[2];
+    xp[j] += h;
+    xm[j] -= h;
+    vf_model_rhs_alpha(m, xp[0], xp[1], &fp[0], &fp[1]);
+    vf_model_rhs_alpha(m, xm[0], xm[1], &fm[0], &fm[1]);
+    for (int i = 0; i < 2; i++) J[2 * i + j] = (fp[i] - fm[i]) / (2 * h);
+  }
+  *tr = J[0] + J[3];
+  *det = J[0] * J[3] - J[1] * J[2];
+}
+
+static void check_point(check_tally *T, const vf_model *m, const vf_fixed_point *fp,
+                        const char *tag) {
+  const vf_params *p = vf_model_params(m);
+  check_le(T, fp->residual, 1e-12, "%s: residual < 1e-12 at alpha %.6f", tag, fp->alpha);
+  double y[2] = {fp->s, fp->theta}, f[2];
+  vf_model_rhs(m, y, f);
+  check_le(T, fmax(fabs(f[0]), fabs(f[1])), 1e-12, "%s: rhs re-evaluated < 1e-12", tag);
+  double h;
+  vf_fp_scalar(m, fp->s, &h);
+  check_le(T, fabs(h), 1e-12, "%s: |h(s)| (scalar equation)", tag);
+  vf_shape_point sp;
+  vf_shape_table_eval(vf_model_table(m), fp->s, &sp);
+  double c = 3.0 / (16.0 * PI * p->vstar * p->shear);
+  check_close(T, cos(2 * fp->theta), 1.0 / vf_model_B(m, fp->alpha), 0, 1e-11,
+              "%s: cos 2theta = 1/B", tag);
+  check_close(T, sin(2 * fp->theta), c * sp.dF_dalpha, 0, 1e-10,
+              "%s: sin 2theta = 3 F'/(16 pi V* shear)", tag);
+  check_true(T, fp->B >= 1.0 - 1e-12, "%s: B >= 1 (B = %.12g)", tag, fp->B);
+  check_close(T, fp->eig_re[0] + fp->eig_re[1], fp->trace, 1e-12, 1e-12,
+              "%s: eigenvalue sum = trace", tag);
+  double prod = fp->eig_re[0] * fp->eig_re[1] + fp->eig_im[0] * fp->eig_im[0];
+  if (fp->eig_im[0] == 0.0) prod = fp->eig_re[0] * fp->eig_re[1];
+  check_close(T, prod, fp->det, 1e-10, 1e-12, "%s: eigenvalue product = det", tag);
+  double tra, deta;
+  alpha_jacobian_trdet(m, fp->alpha, fp->theta, &tra, &deta);
+  check_close(T, fp->trace, tra, 1e-6, 1e-7 * fabs(p->shear),
+              "%s: trace = trace of the FD (alpha, theta) Jacobian", tag);
+  check_close(T, fp->det, deta, 1e-6, 1e-7 * p->shear * p->shear,
+              "%s: det = det of the FD (alpha, theta) Jacobian", tag);
+}
+
+/* Compare with the brute-force scan; returns the number of points. */
+static size_t check_set(check_tally *T, vf_fp_workspace *w, vf_shape_table *tab,
+                        double vstar, double eta_in, double eta_mb, double shear) {
+  vf_params p;
+  vf_params_default(&p);
+  p.vstar = vstar;
+  p.eta_in = eta_in;
+  p.eta_mb = eta_mb;
+  p.shear = shear;
+  int st;
+  vf_model *m = vf_model_alloc(tab, &p, &st);
+  char tag[96];
+  snprintf(tag, sizeof tag, "V* %.2f eta_in %.4g eta_mb %.4g shear %.4g", vstar, eta_in,
+           eta_mb, shear);
+  vf_fixed_point fp[VF_FP_MAX_POINTS];
+  size_t n = 0;
+  st = vf_fp_find(w, m, fp, VF_FP_MAX_POINTS, &n);
+  check_true(T, st == VF_SUCCESS && n >= 1, "%s: find ok, %zu points", tag, n);
+  for (size_t i = 0; i < n; i++) check_point(T, m, &fp[i], tag);
+  for (size_t i = 1; i < n; i++)
+    check_true(T, fp[i].alpha > fp[i - 1].alpha, "%s: sorted by alpha", tag);
+  pt2 bf[MAXP];
+  int nb = brute_force(m, bf, 48, 48);
+  check_true(T, (size_t)nb == n, "%s: brute force finds %d points, finder %zu", tag, nb, n);
+  int matched = 0;
+  for (int k = 0; k < nb; k++)
+    for (size_t i = 0; i < n; i++)
+      if (fabs(bf[k].s - fp[i].s) < 1e-9 && fabs(wrap(bf[k].theta - fp[i].theta)) < 1e-9) {
+        matched++;
+        break;
+      }
+  check_true(T, matched == nb, "%s: every brute-force point matched to 1e-9 (%d of %d)", tag,
+             matched, nb);
+  vf_model_free(m);
+  return n;
+}
+
+static size_t count_at(vf_fp_workspace *w, vf_model *m, double shear, vf_fixed_point *fp) {
+  size_t n = 0;
+  vf_model_set_param(m, VF_PAR_SHEAR, shear);
+  if (vf_fp_find(w, m, fp, VF_FP_MAX_POINTS, &n) != VF_SUCCESS) return 0;
+  return n;
+}
+
+/* Smallest s-distance between two points of the set. */
+static double min_sep(const vf_fixed_point *fp, size_t n, size_t *ia) {
+  double best = INFINITY;
+  for (size_t i = 0; i + 1 < n; i++)
+    for (size_t j = i + 1; j < n; j++)
+      if (fabs(fp[i].s - fp[j].s) < best) {
+        best = fabs(fp[i].s - fp[j].s);
+        *ia = i;
+      }
+  return best;
+}
+
+/* A fold in shear (3 -> 1 points), located by bisection on the count; then
+ * parameters just before it where the merging pair is ~1e-6 apart. */
+static void check_near_tangent(check_tally *T, vf_fp_workspace *w, vf_shape_table *tab) {
+  vf_params p;
+  vf_params_default(&p);
+  p.vstar = 0.78;
+  p.eta_in = 2.385;
+  p.shear = 1.0;
+  int st;
+  vf_model *m = vf_model_alloc(tab, &p, &st);
+  vf_fixed_point fp[VF_FP_MAX_POINTS];
+  double lo = 0.5, hi = 2.0;
+  check_true(T, count_at(w, m, lo, fp) == 3 && count_at(w, m, hi, fp) == 1,
+             "near-tangent: 3 points at shear %.3g, 1 at %.3g", lo, hi);
+  while (hi - lo > 1e-14 * hi) {
+    double mid = 0.5 * (lo + hi);
+    if (count_at(w, m, mid, fp) == 3) lo = mid; else hi = mid;
+  }
+  printf("     fold by bisection on the count: shear = %.15g\n", lo);
+  size_t ia = 0;
+  double d1 = 1e-6 * lo;
+  count_at(w, m, lo - d1, fp);
+  double sep1 = min_sep(fp, 3, &ia);
+  double delta = d1 * (1e-6 / sep1) * (1e-6 / sep1); /* sep ~ sqrt(delta) */
+  double shear = lo - delta;
+  size_t n = count_at(w, m, shear, fp);
+  check_true(T, n == 3, "near-tangent: 3 points at shear_fold - %.3g", delta);
+  double sep = min_sep(fp, n, &ia);
+  check_true(T, sep > 2e-7 && sep < 5e-6, "near-tangent: the merging pair is %.3g apart in s", sep);
+  for (size_t i = 0; i < n; i++) check_point(T, m, &fp[i], "near-tangent");
+  /* h has opposite signs between and outside the pair: two genuine roots */
+  double a = fp[ia].s, b = fp[ia + 1].s, ha, hm, hb;
+  double lo_s = fmin(a, b), hi_s = fmax(a, b);
+  vf_fp_scalar(m, lo_s - (hi_s - lo_s), &ha);
+  vf_fp_scalar(m, 0.5 * (lo_s + hi_s), &hm);
+  vf_fp_scalar(m, hi_s + (hi_s - lo_s), &hb);
+  check_true(T, (ha > 0) == (hb > 0) && (hm > 0) != (ha > 0),
+             "near-tangent: h changes sign twice (%.3g, %.3g, %.3g)", ha, hm, hb);
+  /* a uniform 200-point sign-change scan of h sees only the isolated root */
+  double smax = vf_model_s_max(m), hprev;
+  int changes = 0;
+  vf_fp_scalar(m, 0.0, &hprev);
+  for (int i = 1; i <= 200; i++) {
+    double hv;
+    vf_fp_scalar(m, smax * i / 200.0, &hv);
+    if ((hv > 0) != (hprev > 0)) changes++;
+    hprev = hv;
+  }
+  check_true(T, changes == 1, "near-tangent: a 200-point sign scan sees %d sign change(s)",
+             changes);
+  check_true(T, count_at(w, m, lo + 2 * (hi - lo) + 1e-9, fp) == 1,
+             "near-tangent: 1 point just past the fold");
+  vf_model_free(m);
+}
+
+/* Local RK4 integration of the (s, theta) field. */
+static void rk4(const vf_model *m, double y[2], double dt, int nsteps) {
+  for (int k = 0; k < nsteps; k++) {
+    double k1[2], k2[2], k3[2], k4[2], t[2];
+    vf_model_rhs(m, y, k1);
+    for (int i = 0; i < 2; i++) t[i] = y[i] + 0.5 * dt * k1[i];
+    vf_model_rhs(m, t, k2);
+    for (int i = 0; i < 2; i++) t[i] = y[i] + 0.5 * dt * k2[i];
+    vf_model_rhs(m, t, k3);
+    for (int i = 0; i < 2; i++) t[i] = y[i] + dt * k3[i];
+    vf_model_rhs(m, t, k4);
+    for (int i = 0; i < 2; i++) y[i] += dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  }
+}
+
+static void check_integration(check_tally *T, vf_fp_workspace *w, vf_shape_table *tab) {
+  vf_params p;
+  vf_params_default(&p);
+  p.vstar = 0.78;
+  p.eta_in = 2.385;
+  p.shear = 0.37;
+  int st;
+  vf_model *m = vf_model_alloc(tab, &p, &st);
+  vf_fixed_point fp[VF_FP_MAX_POINTS];
+  size_t n;
+  vf_fp_find(w, m, fp, VF_FP_MAX_POINTS, &n);
+  int nstable = 0, nsaddle = 0;
+  for (size_t i = 0; i < n; i++) {
+    double rate = fabs(fp[i].eig_re[0]);
+    double tend = 12.0 / fmax(rate, 1e-3), dt = fmin(1e-2, 0.05 / fabs(fp[i].eig_re[1]));
+    int steps = (int)ceil(tend / dt);
+    double y[2] = {fp[i].s + 1.3e-4, fp[i].theta - 0.7e-4};
+    double d0 = hypot(1.3e-4, 0.7e-4);
+    rk4(m, y, tend / steps, steps);
+    double d1 = hypot(y[0] - fp[i].s, y[1] - fp[i].theta);
+    if (fp[i].stable) {
+      nstable++;
+      check_le(T, d1 / d0, 1e-3, "integration: perturbation of the stable %s at alpha %.4f decays",
+               vf_fp_type_name(fp[i].type), fp[i].alpha);
+    } else if (fp[i].type == VF_FP_SADDLE) {
+      nsaddle++;
+      check_true(T, d1 / d0 > 10.0, "integration: perturbation of the saddle at alpha %.4f grows (x%.3g)",
+                 fp[i].alpha, d1 / d0);
+    }
+  }
+  check_true(T, nstable >= 1 && nsaddle >= 1, "integration: tested %d stable, %d saddle", nstable,
+             nsaddle);
+  vf_model_free(m);
+}
+
+/* theta of the stable fixed point with the largest theta (the tank-treading
+ * branch), NAN if none. */
+static double branch_theta(vf_fp_workspace *w, vf_model *m, double eta_in) {
+  vf_model_set_param(m, VF_PAR_ETA_IN, eta_in);
+  vf_fixed_point fp[VF_FP_MAX_POINTS];
+  size_t n;
+  if (vf_fp_find(w, m, fp, VF_FP_MAX_POINTS, &n) != VF_SUCCESS) return NAN;
+  double best = NAN;
+  for (size_t i = 0; i < n; i++)
+    if (fp[i].stable && !(fp[i].theta <= best)) best = fp[i].theta;
+  return best;
+}
+
+/* eta_in where B(prolate) = 1 at eta_mb = 0, by bisection on vf_model_B. */
+static double eta_c_from_B(vf_model *m, double alpha_p) {
+  double lo = 1.0, hi = 20.0;
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * hi; it++) {
+    double mid = 0.5 * (lo + hi);
+    vf_model_set_param(m, VF_PAR_ETA_IN, mid);
+    if (vf_model_B(m, alpha_p) > 1.0) lo = mid; else hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+static void check_fixed_shape(check_tally *T, vf_fp_workspace *w, double vstar, double quoted) {
+  int st;
+  vf_shape_table *tab = vf_shape_table_alloc(vstar, NULL, &st);
+  vf_params p;
+  vf_params_default(&p);
+  p.vstar = vstar;
+  vf_model *m = vf_model_alloc(tab, &p, &st);
+  double eta_c = eta_c_from_B(m, vf_shape_table_alpha_prolate(tab));
+  check_close(T, eta_c, quoted, 0, 5e-4, "fixed shape V* %.2f: eta_in where B(prolate) = 1", vstar);
+  const double shears[3] = {0.37, 2.385, 17.3};
+  for (int k = 0; k < 3; k++) {
+    vf_model_set_param(m, VF_PAR_SHEAR, shears[k]);
+    double lo = eta_c - 0.05, hi = eta_c + 1e-5;
+    double tlo = branch_theta(w, m, lo), thi = branch_theta(w, m, hi);
+    check_true(T, tlo > 0 && thi < 0, "fixed shape V* %.2f shear %.4g: theta %.3g at eta %.5f, %.3g at %.5f",
+               vstar, shears[k], tlo, lo, thi, hi);
+    for (int it = 0; it < 100 && hi - lo > 1e-13; it++) {
+      double mid = 0.5 * (lo + hi), tm = branch_theta(w, m, mid);
+      if (tm > 0) lo = mid; else hi = mid;
+    }
+    double root = 0.5 * (lo + hi);
+    check_close(T, root, eta_c, 0, 1e-8,
+                "fixed shape V* %.2f shear %.4g: theta = 0 on the branch at eta_in^c", vstar, shears[k]);
+    check_close(T, root, quoted, 0, 5e-4, "fixed shape V* %.2f shear %.4g: eta_in^c = %.3f (4 digits)",
+                vstar, shears[k], quoted);
+  }
+  vf_model_free(m);
+  vf_shape_table_free(tab);
+}
+
+static void check_bad_input(check_tally *T, vf_fp_workspace *w, vf_shape_table *tab) {
+  vf_params p;
+  vf_params_default(&p);
+  p.shear = 0.0;
+  int st;
+  vf_model *m = vf_model_alloc(tab, &p, &st);
+  vf_fixed_point fp[4];
+  size_t n = 99;
+  check_true(T, vf_fp_find(w, m, fp, 4, &n) == VF_EINVAL && n == 0, "bad input: shear 0 -> VF_EINVAL");
+  check_true(T, vf_fp_find(NULL, m, fp, 4, &n) == VF_EINVAL, "bad input: NULL workspace");
+  check_true(T, vf_fp_find(w, m, NULL, 4, &n) == VF_EINVAL, "bad input: NULL out with max_out 4");
+  vf_model_set_param(m, VF_PAR_SHEAR, 0.37);
+  check_true(T, vf_fp_find(w, m, NULL, 0, &n) == VF_SUCCESS && n == 3,
+             "count only (out NULL, max_out 0): %zu points", n);
+  check_true(T, vf_fp_find(w, m, fp, 1, &n) == VF_SUCCESS && n == 3,
+             "max_out 1: still counts %zu", n);
+  double h;
+  check_true(T, vf_fp_scalar(m, -0.1, &h) == VF_EDOM, "bad input: h at s < 0 -> VF_EDOM");
+  check_true(T, vf_fp_scalar(m, NAN, &h) == VF_EINVAL, "bad input: h at NaN -> VF_EINVAL");
+  vf_fp_params bad;
+  vf_fp_params_default(&bad);
+  bad.cheb_tail_tol = -1;
+  check_true(T, vf_fp_alloc(&bad) == NULL, "bad params -> NULL workspace");
+  check_true(T, vf_fp_newton_set(w, m, (double[2]){5.0, 0.0}) == VF_EDOM,
+             "bad input: Newton start outside the domain -> VF_EDOM");
+  vf_model_free(m);
+}
+
+int main(void) {
+  check_tally T = {0, 0};
+  int st;
+  vf_fp_workspace *w = vf_fp_alloc(NULL);
+  check_true(&T, w != NULL, "workspace allocated");
+  vf_shape_table *t78 = vf_shape_table_alloc(0.78, NULL, &st);
+  vf_shape_table *t85 = vf_shape_table_alloc(0.85, NULL, &st);
+  vf_shape_table *t90 = vf_shape_table_alloc(0.90, NULL, &st);
+  size_t n3 = check_set(&T, w, t78, 0.78, 2.385, 0.0, 0.37);
+  check_true(&T, n3 >= 3, "a parameter set with 3+ fixed points (%zu)", n3);
+  check_set(&T, w, t78, 0.78, 3.9, 0.0, 2.385);
+  check_set(&T, w, t78, 0.78, 1.0, 2.9, 1.8);
+  check_set(&T, w, t85, 0.85, 1.37, 0.53, 0.61);
+  check_set(&T, w, t90, 0.90, 6.0, 0.0, 17.3);
+  check_set(&T, w, t78, 0.78, 1.0, 0.0, 93.7);
+  check_near_tangent(&T, w, t78);
+  check_integration(&T, w, t78);
+  check_fixed_shape(&T, w, 0.78, 3.978);
+  check_fixed_shape(&T, w, 0.85, 4.535);
+  check_fixed_shape(&T, w, 0.90, 5.269);
+  check_bad_input(&T, w, t78);
+  vf_shape_table_free(t78);
+  vf_shape_table_free(t85);
+  vf_shape_table_free(t90);
+  vf_fp_free(w);
+  return check_done(&T);
+}
