@@ -549,6 +549,7 @@ double vf_bending_time(const vf_params *p) {
 
 int vf_classify_set(vf_classify_workspace *w, double alpha0, double theta0) {
   if (!w) return VF_EINVAL;
+  w->started = 0;
   const vf_params *mp = vf_model_params(w->model);
   double amax = vf_model_alpha_max(w->model);
   if (!(mp->shear > 0) || !isfinite(mp->shear)) return VF_EINVAL;

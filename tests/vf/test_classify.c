@@ -67,10 +67,10 @@ static void test_fixed_shape(check_tally *T) {
     check_true(T, st == VF_SUCCESS && B < 1 && a.kind == VF_ATTR_TUMBLING,
                "fixed shape alpha %.5f (B = %.6f < 1): tumbling (%s)",
                a_tum[k], B, vf_attractor_name(a.kind));
-    check_close(T, a.tumble_frequency, f_exact, 1e-6, 0,
+    check_close(T, a.tumble_frequency, f_exact, 1e-9, 0,
                 "fixed shape alpha %.5f: f = shear sqrt(1-B^2)/(2 pi)",
                 a_tum[k]);
-    check_close(T, a.period, 1 / f_exact, 1e-6, 0,
+    check_close(T, a.period, 1 / f_exact, 1e-9, 0,
                 "fixed shape alpha %.5f: period 2 pi/(shear sqrt(1-B^2))",
                 a_tum[k]);
     check_true(T, a.rotations == 1 && a.resets_per_period == 0 &&
@@ -222,7 +222,7 @@ static void test_fig1b(check_tally *T) {
   vf_dyn_set(d, a0, th0);
   st = vf_dyn_run(d, rk4_sample, &c);
   double T_rk4 = c.n > 1 ? (c.t_last - c.t_first) / (c.n - 1) : 0;
-  check_close(T, a[0].period, T_rk4, 2e-6, 0,
+  check_close(T, a[0].period, T_rk4, 1e-8, 0,
               "Fig. 1b shear 1.8: period equals RK4 crossings (%d)", c.n);
   vf_dyn_free(d);
   /* refinement of the integration: tighter tolerances move the period of

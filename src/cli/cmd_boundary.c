@@ -1,0 +1,332 @@
+/* src/cli/cmd_boundary.c -- `vesflow boundary`: the fold and Hopf curves
+ * that bound the tank-treading region in the (eta_in*, shear) or
+ * (eta_mb*, shear) plane, with their codim-2 points (vesflow/boundary.h). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "cli_model.h"
+#include "cli_tsv.h"
+#include "vesflow/boundary.h"
+#include "vesflow/model.h"
+#include "vesflow/status.h"
+
+static const char *const plane_names[] = {"eta-in:shear", "eta-mb:shear",
+                                          NULL};
+
+static const char *const curve_columns[] = {
+    "curve", "kind", "label", "boundary", "bistable_edge", "n_other_stable",
+    "special", "visc", "shear", "alpha_D", "theta", "s", "trace", "det",
+    "ev1_re", "ev1_im", "ev2_re", "ev2_im", "l1", "a"};
+#define CURVE_NCOL (sizeof curve_columns / sizeof curve_columns[0])
+
+static const char *const special_columns[] = {
+    "index", "type", "curve", "curve2", "point", "status", "boundary_switch",
+    "visc", "shear", "alpha_D", "theta", "alpha_D2", "theta2"};
+#define SPECIAL_NCOL (sizeof special_columns / sizeof special_columns[0])
+
+typedef struct {
+  vf_params params;
+  int plane;
+  const char *shear_range, *visc_range, *prefix;
+  vf_bd_params bd;
+} bd_options;
+
+/* "A:B" with finite A < B into lo, hi; -1 on a bad string. */
+static int parse_range(const char *text, double *lo, double *hi) {
+  char *end;
+  double a = strtod(text, &end);
+  if (end == text || *end != ':') return -1;
+  const char *rest = end + 1;
+  double b = strtod(rest, &end);
+  if (end == rest || *end != 0 || !isfinite(a) || !isfinite(b) || !(a < b))
+    return -1;
+  *lo = a;
+  *hi = b;
+  return 0;
+}
+
+static int parse_boundary(const cli_command *cmd, int argc, char **argv,
+                          bd_options *o, cli_option **eta_in_opt,
+                          cli_option **eta_mb_opt, cli_option *opts,
+                          size_t nopts) {
+  int r = cli_parse(cmd, opts, nopts, argc, argv);
+  *eta_in_opt = cli_find_option(opts, nopts, "eta-in");
+  *eta_mb_opt = cli_find_option(opts, nopts, "eta-mb");
+  (void)o;
+  return r;
+}
+
+static int validate(const cli_command *cmd, bd_options *o, int eta_in_given,
+                    int eta_mb_given) {
+  if (o->plane == VF_BD_PLANE_ETA_IN && eta_in_given) {
+    cli_error(cmd, "--eta-in is the varied parameter of the plane "
+                   "eta-in:shear; fix --eta-mb instead");
+    return -1;
+  }
+  if (o->plane == VF_BD_PLANE_ETA_MB && eta_mb_given) {
+    cli_error(cmd, "--eta-mb is the varied parameter of the plane "
+                   "eta-mb:shear; fix --eta-in instead");
+    return -1;
+  }
+  if (o->shear_range && parse_range(o->shear_range, &o->bd.shear_lo,
+                                    &o->bd.shear_hi)) {
+    cli_error(cmd, "--shear-range: expected A:B with A < B, got '%s'",
+              o->shear_range);
+    return -1;
+  }
+  if (o->visc_range && parse_range(o->visc_range, &o->bd.visc_lo,
+                                   &o->bd.visc_hi)) {
+    cli_error(cmd, "--visc-range: expected A:B with A < B, got '%s'",
+              o->visc_range);
+    return -1;
+  }
+  char msg[256];
+  if (vf_bd_params_check(&o->bd, msg, sizeof msg)) {
+    cli_error(cmd, "%s", msg);
+    return -1;
+  }
+  return 0;
+}
+
+static const char *stop_name(int stop) {
+  switch (stop) {
+  case VF_BD_STOP_BOX: return "box edge";
+  case VF_BD_STOP_CLOSED: return "closed";
+  case VF_BD_STOP_MAXPTS: return "max points";
+  case VF_BD_STOP_FAILED: return "FAILED";
+  default: return "?";
+  }
+}
+
+static int write_common_header(cli_tsv *w, const bd_options *o,
+                               const char *what) {
+  int bad = cli_tsv_header(w, "boundary");
+  bad |= cli_tsv_param_text(w, "table", what);
+  bad |= cli_tsv_param(w, "vstar", o->params.vstar);
+  bad |= cli_tsv_param_text(w, "plane", plane_names[o->plane]);
+  if (o->plane == VF_BD_PLANE_ETA_IN)
+    bad |= cli_tsv_param(w, "eta_mb", o->params.eta_mb);
+  else
+    bad |= cli_tsv_param(w, "eta_in", o->params.eta_in);
+  bad |= cli_tsv_param_text(w, "f3", cli_f3_names[o->params.f3]);
+  bad |= cli_tsv_param(w, "shear_lo", o->bd.shear_lo);
+  bad |= cli_tsv_param(w, "shear_hi", o->bd.shear_hi);
+  bad |= cli_tsv_param(w, "visc_lo", o->bd.visc_lo);
+  bad |= cli_tsv_param(w, "visc_hi", o->bd.visc_hi);
+  bad |= cli_tsv_comment(w, "visc = %s", o->plane == VF_BD_PLANE_ETA_IN
+                                            ? "eta_in*" : "eta_mb*");
+  return bad;
+}
+
+static int write_curves(cli_tsv *w, const bd_options *o,
+                        const vf_bd_workspace *bw) {
+  int bad = write_common_header(w, o, "curves");
+  for (size_t c = 0; c < vf_bd_ncurves(bw); c++) {
+    const vf_bd_curve *cv = vf_bd_get_curve(bw, c);
+    bad |= cli_tsv_comment(
+        w, "curve %zu: %s, %zu points, first end: %s%s%s, last end: %s%s%s", c,
+        cv->kind == VF_BD_FOLD ? "fold" : "Hopf", cv->npoints,
+        stop_name(cv->stop[0]), cv->message[0][0] ? ": " : "",
+        cv->message[0], stop_name(cv->stop[1]),
+        cv->message[1][0] ? ": " : "", cv->message[1]);
+  }
+  bad |= cli_tsv_comment(w, "kind: 1 fold (det J = 0), 2 Hopf (tr J = 0)");
+  bad |= cli_tsv_comment(
+      w, "label: 1 sn-theta0 (fold on the TT boundary, theta >= -%g: towards "
+         "tumbling), 2 sn-theta-neg (towards swinging), 3 sn-inner, "
+         "4 hopf-super (l1 < 0), 5 hopf-sub (l1 > 0), 6 hopf-inner, "
+         "7 neutral-saddle (tr J = 0, det J < 0)",
+      o->bd.theta0_tol);
+  bad |= cli_tsv_comment(
+      w, "boundary: 1 if the segment bounds the tank-treading region; "
+         "bistable_edge: 1 if it bounds the region of two stable fixed points");
+  bad |= cli_tsv_comment(
+      w, "special: row of the special-points table, -1 regular; trace, det, "
+         "ev* of J in reduced time; l1 first Lyapunov coefficient (Hopf, "
+         "det > 0, else 0); a fold coefficient (normalised, fold, else 0)");
+  bad |= cli_tsv_columns(w, curve_columns, CURVE_NCOL);
+  if (bad) return -1;
+  for (size_t c = 0; c < vf_bd_ncurves(bw); c++) {
+    const vf_bd_curve *cv = vf_bd_get_curve(bw, c);
+    for (size_t i = 0; i < cv->npoints; i++) {
+      const vf_bd_point *p = vf_bd_get_point(bw, c, i);
+      double row[CURVE_NCOL] = {
+          (double)c, (double)p->kind, (double)p->label, (double)p->boundary,
+          (double)p->bistable_edge, (double)p->n_other_stable, -1.0, p->visc,
+          p->shear, p->alpha, p->theta, p->s, p->trace, p->det, p->eig_re[0],
+          p->eig_im[0], p->eig_re[1], p->eig_im[1], p->l1, p->a};
+      for (size_t k = 0; k < vf_bd_nspecial(bw); k++) {
+        const vf_bd_special *s = vf_bd_get_special(bw, k);
+        if (s->type != VF_BD_SP_CROSS && s->type != VF_BD_SP_END &&
+            s->curve == (int)c && s->point == (int)i)
+          row[6] = (double)k;
+      }
+      if (cli_tsv_row(w, row)) return -1;
+    }
+  }
+  return 0;
+}
+
+static int write_specials(cli_tsv *w, const bd_options *o,
+                          const vf_bd_workspace *bw) {
+  int bad = write_common_header(w, o, "special points");
+  bad |= cli_tsv_comment(
+      w, "type: 1 BT (Bogdanov-Takens), 2 CP (cusp), 3 GH (generalised "
+         "Hopf), 4 X (two curves cross at different fixed points), 5 END "
+         "(curve end: box edge or failure, see status)");
+  bad |= cli_tsv_comment(
+      w, "curve2: the other curve (BT: the Hopf curve, X: the crossing "
+         "curve; -1 none); point: index on `curve` (X: the point before)");
+  bad |= cli_tsv_comment(
+      w, "boundary_switch: 1 if the tank-treading boundary passes from one "
+         "curve or segment to another here; status: 0 ok, else vf_strerror "
+         "code");
+  bad |= cli_tsv_columns(w, special_columns, SPECIAL_NCOL);
+  if (bad) return -1;
+  for (size_t k = 0; k < vf_bd_nspecial(bw); k++) {
+    const vf_bd_special *s = vf_bd_get_special(bw, k);
+    double row[SPECIAL_NCOL] = {
+        (double)k, (double)s->type, (double)s->curve, (double)s->curve2,
+        (double)s->point, (double)s->status, (double)s->boundary_switch,
+        s->visc, s->shear, s->alpha, s->theta, s->alpha2, s->theta2};
+    if (cli_tsv_row(w, row)) return -1;
+  }
+  return 0;
+}
+
+/* Open both outputs before computing (an unwritable prefix is bad input). */
+static int open_outputs(const cli_command *cmd, const char *prefix,
+                        cli_tsv **wc, cli_tsv **ws) {
+  char path[1024], err[512];
+  if (prefix && strcmp(prefix, "-") != 0) {
+    snprintf(path, sizeof path, "%s_curves.tsv", prefix);
+    *wc = cli_tsv_open(path, err, sizeof err);
+    if (*wc) {
+      snprintf(path, sizeof path, "%s_special.tsv", prefix);
+      *ws = cli_tsv_open(path, err, sizeof err);
+    }
+  } else {
+    *wc = cli_tsv_open(NULL, err, sizeof err);
+    *ws = *wc ? cli_tsv_open(NULL, err, sizeof err) : NULL;
+  }
+  if (!*wc || !*ws) {
+    cli_error(cmd, "-o: %s", err);
+    cli_tsv_discard(*wc);
+    *wc = NULL;
+    return -1;
+  }
+  return 0;
+}
+
+static int report_failures(const cli_command *cmd, const vf_bd_workspace *bw) {
+  int failed = 0;
+  for (size_t c = 0; c < vf_bd_ncurves(bw); c++) {
+    const vf_bd_curve *cv = vf_bd_get_curve(bw, c);
+    for (int e = 0; e < 2; e++) {
+      if (cv->stop[e] != VF_BD_STOP_FAILED && cv->status[e] == VF_SUCCESS)
+        continue;
+      const vf_bd_point *p =
+          vf_bd_get_point(bw, c, e == 0 ? 0 : cv->npoints - 1);
+      cli_error(cmd, "curve %zu: continuation stopped: %s; last good point "
+                     "visc = %.10g, shear = %.10g, alpha_D = %.10g, "
+                     "theta = %.10g", c, cv->message[e][0] ? cv->message[e]
+                     : "unknown reason", p->visc, p->shear, p->alpha,
+                p->theta);
+      failed = 1;
+    }
+  }
+  return failed;
+}
+
+int cli_cmd_boundary(const cli_command *self, int argc, char **argv) {
+  bd_options o;
+  memset(&o, 0, sizeof o);
+  vf_params_default(&o.params);
+  o.params.eta_in = 1.0;
+  o.params.eta_mb = 0.0;
+  o.plane = VF_BD_PLANE_ETA_IN;
+  vf_bd_params_default(&o.bd);
+  int f3 = VF_F3_DEVIATORIC;
+  cli_option opts[] = {
+      {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", 0, 1,
+       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &o.params.vstar, 1, 0, ""},
+      {"plane", 0, CLI_OPT_CHOICE, "P",
+       "parameter plane: eta-in:shear (at fixed --eta-mb) or eta-mb:shear "
+       "(at fixed --eta-in)", 0, 0, 0, plane_names, &o.plane, 0, 0,
+       "eta-in:shear"},
+      {"shear-range", 0, CLI_OPT_STRING, "A:B",
+       "shear range of the box (log axis)", 0, 0, 0, NULL, &o.shear_range, 0,
+       0, "0.1:100"},
+      {"visc-range", 0, CLI_OPT_STRING, "A:B",
+       "viscosity range of the box (eta_in* or eta_mb*)", 0, 0, 0, NULL,
+       &o.visc_range, 0, 0, "1:10 (eta-in), 0:10 (eta-mb)"},
+      {"eta-in", 0, CLI_OPT_DOUBLE, "X",
+       "fixed eta_in* of the plane eta-mb:shear", 0, 0, CLI_LO_CLOSED, NULL,
+       &o.params.eta_in, 0, 0, NULL},
+      {"eta-mb", 0, CLI_OPT_DOUBLE, "Y",
+       "fixed eta_mb* of the plane eta-in:shear", 0, 0, CLI_LO_CLOSED, NULL,
+       &o.params.eta_mb, 0, 0, NULL},
+      {"f3", 0, CLI_OPT_CHOICE, "R",
+       "membrane-dissipation reading of f3: deviatoric or full", 0, 0, 0,
+       cli_f3_names, &f3, 0, 0, "deviatoric"},
+      {"output", 'o', CLI_OPT_STRING, "PREFIX",
+       "write PREFIX_curves.tsv and PREFIX_special.tsv (atomically)", 0, 0, 0,
+       NULL, &o.prefix, 0, 0, "both tables to stdout"},
+  };
+  size_t nopts = sizeof opts / sizeof opts[0];
+  cli_option *ein, *emb;
+  int r = parse_boundary(self, argc, argv, &o, &ein, &emb, opts, nopts);
+  if (r != CLI_PARSE_OK)
+    return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
+  o.params.f3 = (vf_f3_reading)f3;
+  if (o.plane == VF_BD_PLANE_ETA_IN) o.bd.visc_lo = 1.0;
+  if (validate(self, &o, ein->given, emb->given)) return CLI_EXIT_USAGE;
+
+  vf_shape_table *table = NULL;
+  vf_model *model = NULL;
+  int code = cli_model_setup(self, &o.params, &table, &model);
+  if (code != CLI_EXIT_OK) return code;
+  cli_tsv *wc = NULL, *ws = NULL;
+  if (open_outputs(self, o.prefix, &wc, &ws)) {
+    cli_model_release(table, model);
+    return CLI_EXIT_USAGE;
+  }
+  char msg[256];
+  int st;
+  vf_bd_workspace *bw = vf_bd_alloc(table, &o.params, (vf_bd_plane)o.plane,
+                                    &o.bd, &st, msg, sizeof msg);
+  if (!bw) {
+    cli_error(self, "%s", msg);
+    cli_tsv_discard(wc);
+    cli_tsv_discard(ws);
+    cli_model_release(table, model);
+    return st == VF_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_NUMERIC;
+  }
+  st = vf_bd_run(bw);
+  if (st) {
+    cli_error(self, "%s (%s); the curves traced so far are written",
+              vf_strerror(st), vf_bd_message(bw));
+    code = CLI_EXIT_NUMERIC;
+  }
+  if (report_failures(self, bw)) code = CLI_EXIT_NUMERIC;
+  if (write_curves(wc, &o, bw) || write_specials(ws, &o, bw)) {
+    cli_error(self, "writing: %s%s", cli_tsv_message(wc),
+              cli_tsv_message(ws));
+    code = CLI_EXIT_NUMERIC;
+  }
+  char err[512];
+  if (cli_tsv_commit(wc, err, sizeof err) && code == CLI_EXIT_OK) {
+    cli_error(self, "%s", err);
+    code = CLI_EXIT_NUMERIC;
+  }
+  if (cli_tsv_commit(ws, err, sizeof err) && code == CLI_EXIT_OK) {
+    cli_error(self, "%s", err);
+    code = CLI_EXIT_NUMERIC;
+  }
+  vf_bd_free(bw);
+  cli_model_release(table, model);
+  return code;
+}
