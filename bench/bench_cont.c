@@ -4,7 +4,9 @@
  * B = 17, Da in [0.01, 0.6]: the full branch (two folds, two Hopf points,
  * located and polished, eigenvalues at every point), repeated for at least
  * one second; with analytic and with finite-difference Jacobian, and with
- * detection off (bare tracer + stability).
+ * detection off (bare tracer + stability).  Then the sparse path: Bratu
+ * with N = 2000 (tridiagonal, UMFPACK), from lambda = 0.5 through the fold,
+ * with and without ARPACK stability at every point.
  *
  * Usage: bench_cont [min_seconds]   (default 1.0) */
 #include <math.h>
@@ -27,6 +29,35 @@ static int ab_jac(const double *x, const double *p, double *J, void *u) {
   J[1] = -Da * B * E;
   J[2] = Da * (1 - x[0]) * E;
   J[3] = -1 + Da * B * (1 - x[0]) * E - p[2];
+  return 0;
+}
+
+typedef struct {
+  int N;
+} bratu;
+static int br_f(const double *u, const double *p, double *f, void *v) {
+  int N = ((const bratu *)v)->N;
+  double ih2 = (N + 1.0) * (N + 1.0);
+  for (int i = 0; i < N; i++) {
+    double ul = i > 0 ? u[i - 1] : 0.0, ur = i < N - 1 ? u[i + 1] : 0.0;
+    f[i] = (ul - 2 * u[i] + ur) * ih2 + p[0] * exp(u[i]);
+  }
+  return 0;
+}
+static int br_fp(const double *u, const double *p, int k, double *fp, void *v) {
+  for (int i = 0; i < ((const bratu *)v)->N; i++) fp[i] = exp(u[i]);
+  return 0;
+}
+static int br_jac(const double *u, const double *p, cont_csc *J, void *v) {
+  int N = ((const bratu *)v)->N, k = 0;
+  double ih2 = (N + 1.0) * (N + 1.0);
+  for (int j = 0; j < N; j++) {
+    J->colptr[j] = k;
+    if (j > 0) { J->rowind[k] = j - 1; J->val[k++] = ih2; }
+    J->rowind[k] = j; J->val[k++] = -2 * ih2 + p[0] * exp(u[j]);
+    if (j < N - 1) { J->rowind[k] = j + 1; J->val[k++] = ih2; }
+  }
+  J->colptr[N] = k;
   return 0;
 }
 
@@ -70,6 +101,47 @@ static void bench_branch(const char *what, int analytic, int detect,
   cont_eval_free(E);
 }
 
+static void bench_bratu(int N, int stability, double min_sec) {
+  bratu B = {N};
+  cont_problem P = {N, 1, br_f, NULL, br_fp, br_jac, 3 * N - 2, NULL, NULL, &B};
+  cont_eval *E = cont_eval_alloc(&P, NULL);
+  cont_eq_params par;
+  cont_eq_params_default(&par);
+  double ih2 = (N + 1.0) * (N + 1.0);
+  par.curve.h0 = 0.5;
+  par.curve.hmax = 0.05 * sqrt((double)N);
+  par.curve.max_points = 60;
+  par.curve.tol_res = par.newton.tol_res = par.codim1.polish_tol_res =
+      1e-13 * ih2;
+  par.stability = stability;
+  cont_eq *b = cont_eq_alloc(E, 0, &par);
+  cont_eq_set_pbox(b, 0.0, 4.0);
+  double *u0 = calloc(N, sizeof(double)), p0[1] = {0.5};
+  long points = 0, runs = 0;
+  int st = 0, nsp = 0;
+  double t0 = now(), t = 0;
+  do {
+    st = cont_eq_run(b, u0, p0, 1.0);
+    if (st) break;
+    points += cont_eq_nrows(b);
+    nsp = cont_eq_nspecial(b);
+    runs++;
+    t = now() - t0;
+  } while (t < min_sec);
+  char what[96];
+  snprintf(what, sizeof what, "Bratu N=%d sparse, %s", N,
+           stability ? "ARPACK stability" : "no stability");
+  if (st)
+    printf("%-44s FAILED: %s\n", what, cont_strerror(st));
+  else
+    printf("%-44s %9.0f points/s  (%ld runs of %ld points, %d special "
+           "points, %.1f ms per run)\n", what, points / t, runs,
+           points / runs, nsp, 1e3 * t / runs);
+  free(u0);
+  cont_eq_free(b);
+  cont_eval_free(E);
+}
+
 int main(int argc, char **argv) {
   double min_sec = argc > 1 ? atof(argv[1]) : 1.0;
   if (!(min_sec > 0) || min_sec > 600) {
@@ -81,6 +153,8 @@ int main(int argc, char **argv) {
   bench_branch("ab one-parameter, exact J, LP/BP/HB on", 1, 1, min_sec);
   bench_branch("ab one-parameter, FD J, LP/BP/HB on", 0, 1, min_sec);
   bench_branch("ab one-parameter, exact J, detection off", 1, 0, min_sec);
+  bench_bratu(2000, 0, min_sec);
+  bench_bratu(2000, 1, min_sec);
   /* ---- two-parameter timings (fold and Hopf curves in (Da, B)): c3 ------ */
   /* (c3 adds them here, or in bench/bench_cont2.c) */
   return 0;

@@ -5,7 +5,7 @@ if (!exists('outfile')) outfile = 'fig1b.png'
 set output outfile
 set datafile commentschars '#'
 set datafile separator '\t'
-set title 'Fig. 1b: V* = 0.78, η_{in}* = 1, η_{mb}* = 2.9, no noise'
+set title 'Fig. 1b: V* = 0.78, η_{in}* = 1, η_{mb}* = 2.9, no noise (adaptive)'
 set xlabel 'γ̇* t'
 set ylabel 'θ / π'
 set key top right box opaque

@@ -10,6 +10,7 @@
 #include "cont/cont_codim1.h"
 #include "cont/cont_problem.h"
 #include "cont/cont_status.h"
+#include "vesflow/classify.h"
 #include "vesflow/fixed_points.h"
 #include "vesflow/problem.h"
 #include "vesflow/status.h"
@@ -46,6 +47,14 @@ typedef struct {
   double pos, pos2;
 } bd_special;
 
+/* One sample of the fixed-point manifold of a seed line (seed_method
+ * VF_BD_SEED_MANIFOLD): the fixed point at shape s and its viscosity. */
+typedef struct {
+  double s, th, v, tr, det;
+  int ok; /* 0 no fixed point at this s; 1 fixed point with J; 2 fixed
+             point at a viscosity outside the model's domain (no J) */
+} bd_msample;
+
 typedef struct {
   vf_bd_workspace *w;
   vf_bd_kind kind;
@@ -64,6 +73,7 @@ struct vf_bd_workspace {
   double s_max, u_lo, u_hi;
   vf_model *model;
   vf_fp_workspace *fpw;
+  vf_classify_workspace *cw; /* classify_outside only */
   vf_fixed_point fp[VF_FP_MAX_POINTS], fp2[VF_FP_MAX_POINTS];
   vf_problem *prob;
   cont_eval *E;
@@ -85,7 +95,8 @@ struct vf_bd_workspace {
   size_t ndir[2];
   bd_special *sps;
   size_t nsp;
-  vf_bd_special *out_sp; /* public copies */
+  bd_msample *ms; /* manifold samples of one seed line */
+  size_t nms, cap_ms;
   char msg[256];
 };
 
@@ -110,6 +121,7 @@ const char *vf_bd_sp_name(int type) {
   case VF_BD_SP_GH: return "GH";
   case VF_BD_SP_CROSS: return "X";
   case VF_BD_SP_END: return "END";
+  case VF_BD_SP_TS: return "TS";
   default: return "?";
   }
 }
@@ -125,7 +137,11 @@ void vf_bd_params_default(vf_bd_params *p) {
   p->visc_hi = 10.0;
   p->seed_lines = 7;
   p->seed_samples = 60;
-  p->bisect_tol = 1e-9;
+  p->seed_method = VF_BD_SEED_MANIFOLD;
+  p->manifold_dtheta = 0.02;
+  p->manifold_dvisc = 0.01;
+  p->manifold_max_samples = 20000;
+  p->bisect_tol = 1e-6;
   p->own_tol = 1e-4;
   p->theta0_tol = 0.05;
   p->s_edge_frac = 0.98;
@@ -135,6 +151,10 @@ void vf_bd_params_default(vf_bd_params *p) {
   p->max_curves = 32;
   p->max_curve_points = 4000;
   p->max_special = 256;
+  p->classify_outside = 0;
+  p->outside_dvisc = 5e-3;
+  p->outside_stride = 8;
+  p->ts_tol = 1e-3;
   cont_curve_params_default(&p->curve);
   p->curve.h0 = 0.02;
   p->curve.hmax = 0.08;
@@ -161,9 +181,19 @@ int vf_bd_params_check(const vf_bd_params *p, char *msg, size_t len) {
     return bad_param(msg, len, "seed_lines must lie in [2, 1000]");
   if (p->seed_samples < 3 || p->seed_samples > 100000)
     return bad_param(msg, len, "seed_samples must lie in [3, 100000]");
+  if (p->seed_method != VF_BD_SEED_MANIFOLD && p->seed_method != VF_BD_SEED_FINDER)
+    return bad_param(msg, len, "seed_method must be manifold or finder");
+  if (!(p->manifold_dtheta > 0) || !(p->manifold_dvisc > 0) ||
+      p->manifold_max_samples < p->seed_samples + 2)
+    return bad_param(msg, len, "manifold_dtheta, manifold_dvisc must be > 0 "
+                               "and manifold_max_samples > seed_samples + 1");
   if (!(p->bisect_tol > 0) || !(p->own_tol > 0) || !(p->theta0_tol >= 0) ||
       !(p->jac_step > 0) || !(p->cross_tol > 0) || p->cross_maxit < 1)
     return bad_param(msg, len, "tolerances must be positive");
+  if (!(p->outside_dvisc > 0) || p->outside_dvisc > 0.5 ||
+      p->outside_stride < 1 || !(p->ts_tol > 0))
+    return bad_param(msg, len, "outside_dvisc must lie in (0, 0.5], "
+                               "outside_stride >= 1, ts_tol > 0");
   if (!(p->s_edge_frac > 0.5 && p->s_edge_frac < 1.0))
     return bad_param(msg, len, "s_edge_frac must lie in (0.5, 1)");
   if (p->max_curves < 1 || p->max_curve_points < 8 || p->max_special < 4)
@@ -417,11 +447,13 @@ vf_bd_workspace *vf_bd_alloc(const vf_shape_table *table,
   int st;
   w->model = vf_model_alloc(table, &w->base, &st);
   w->fpw = vf_fp_alloc(NULL);
+  if (w->model && par.classify_outside)
+    w->cw = vf_classify_alloc(w->model, NULL, &st);
   w->prob = vf_problem_alloc(table, &w->base, NULL, &st);
   if (w->prob) w->E = cont_eval_alloc(vf_problem_cont(w->prob), NULL);
   if (w->E) w->cd1 = cont_codim1_alloc(w->E, NULL);
   w->lines = calloc(par.seed_lines, sizeof(double));
-  w->cap_seeds = par.seed_lines * par.seed_samples * 2 + 16;
+  w->cap_seeds = par.seed_lines * (par.seed_samples + 64) * 2 + 16;
   w->seeds = calloc(w->cap_seeds, sizeof(bd_seed));
   w->cap_hits = par.max_curves * par.seed_lines * 16 + 16;
   w->hits = calloc(w->cap_hits, sizeof(bd_hit));
@@ -434,10 +466,12 @@ vf_bd_workspace *vf_bd_alloc(const vf_shape_table *table,
     w->dirtag[d] = calloc(par.max_curve_points, sizeof(int));
   }
   w->sps = calloc(par.max_special, sizeof(bd_special));
-  w->out_sp = calloc(par.max_special, sizeof(vf_bd_special));
+  w->cap_ms = par.manifold_max_samples;
+  w->ms = calloc(w->cap_ms, sizeof(bd_msample));
   if (w->model && w->fpw && w->cd1 && w->lines && w->seeds && w->hits &&
       w->curves && w->pts && w->tags && w->dirbuf[0] && w->dirbuf[1] &&
-      w->dirtag[0] && w->dirtag[1] && w->sps && w->out_sp) {
+      w->dirtag[0] && w->dirtag[1] && w->sps && w->ms &&
+      (w->cw || !par.classify_outside)) {
     w->tracer[0] = make_tracer(w, VF_BD_FOLD);
     w->tracer[1] = make_tracer(w, VF_BD_HOPF);
   }
@@ -464,6 +498,7 @@ void vf_bd_free(vf_bd_workspace *w) {
   cont_codim1_free(w->cd1);
   cont_eval_free(w->E);
   vf_problem_free(w->prob);
+  vf_classify_free(w->cw);
   vf_fp_free(w->fpw);
   vf_model_free(w->model);
   free(w->lines);
@@ -473,7 +508,7 @@ void vf_bd_free(vf_bd_workspace *w) {
   free(w->pts);
   free(w->tags);
   free(w->sps);
-  free(w->out_sp);
+  free(w->ms);
   free(w);
 }
 
@@ -581,12 +616,118 @@ static int scan_line(vf_bd_workspace *w, int line) {
   return VF_SUCCESS;
 }
 
+/* The fixed point at shape s on the shear line u, if any (model.md section
+ * 5): sin 2theta = c F'(alpha) / shear with c = 3 / (16 pi V*) does not
+ * involve the viscosities, and cos 2theta = 1/B with B = b1 + b2 / D
+ * (model.md section 4, b1 = f0 f1, b2 = f0 / f1) fixes
+ * D = 1 + f2 (eta_in - 1) + f2 f3 eta_mb, hence the plane's viscosity. */
+static void manifold_sample(vf_bd_workspace *w, double s, double u,
+                            bd_msample *m) {
+  vf_shape_point sp;
+  memset(m, 0, sizeof *m);
+  m->s = s;
+  if (vf_shape_table_eval(w->table, s, &sp)) return;
+  double c = 3.0 / (16.0 * BD_PI * w->base.vstar);
+  double sin2t = c * sp.dF_dalpha / exp(u);
+  double a = sp.alpha;
+  if (!(fabs(sin2t) < 1.0) || !(a > 0)) return;
+  double th = 0.5 * asin(sin2t), B = 1.0 / cos(2.0 * th);
+  double b1 = 2.0 * a / (1.0 + a * a);
+  double b2 = (1.0 - a * a) * (1.0 - a * a) / (2.0 * a * (1.0 + a * a));
+  if (!(B > b1)) return;
+  double D = b2 / (B - b1);
+  double f3 = w->base.f3 == VF_F3_FULL ? sp.f3full : sp.f3dev;
+  double v = w->plane == VF_BD_PLANE_ETA_IN
+                 ? 1.0 + (D - 1.0 - sp.f2 * f3 * w->base.eta_mb) / sp.f2
+                 : (D - 1.0 - sp.f2 * (w->base.eta_in - 1.0)) / (sp.f2 * f3);
+  if (!isfinite(v)) return;
+  m->th = th;
+  m->v = v;
+  m->ok = 2;
+  double J[4], x[2] = {s, th};
+  if (set_vu(w, v, u) || vf_model_jac(w->model, x, J)) return;
+  m->tr = J[0] + J[3];
+  m->det = det2(J);
+  m->ok = 1;
+}
+
+/* Is the change between two neighbouring samples too large to resolve a
+ * fold or Hopf point between them? */
+static int needs_refine(const vf_bd_workspace *w, const bd_msample *a,
+                        const bd_msample *b) {
+  if (a->ok != b->ok) return 1; /* edge of the manifold or of the domain */
+  if (a->ok == 0) return 0;
+  double range = w->par.visc_hi - w->par.visc_lo;
+  double lo = w->par.visc_lo - range, hi = w->par.visc_hi + range;
+  int near = (a->v >= lo && a->v <= hi) || (b->v >= lo && b->v <= hi);
+  if (fabs(a->th - b->th) > w->par.manifold_dtheta) return 1;
+  return near && fabs(a->v - b->v) > w->par.manifold_dvisc * range;
+}
+
+/* Append samples strictly between a and b (bisection where needed), then
+ * b itself.  Depth-limited: intervals narrower than 1e-12 s_max stop. */
+static void refine(vf_bd_workspace *w, double u, const bd_msample *a,
+                   const bd_msample *b, int depth) {
+  if (depth < 48 && b->s - a->s > 1e-12 * w->s_max && needs_refine(w, a, b) &&
+      w->nms + 2 < w->cap_ms) {
+    bd_msample m;
+    manifold_sample(w, 0.5 * (a->s + b->s), u, &m);
+    refine(w, u, a, &m, depth + 1);
+    bd_msample mm = w->ms[w->nms - 1]; /* == m (copied: ms may be reused) */
+    refine(w, u, &mm, b, depth + 1);
+    return;
+  }
+  if (w->nms < w->cap_ms) w->ms[w->nms++] = *b;
+}
+
+static int in_box(const vf_bd_workspace *w, double v) {
+  return v >= w->par.visc_lo && v <= w->par.visc_hi;
+}
+
+/* Seeds of one shear line from the manifold: folds at the extrema of the
+ * viscosity along s (det J = 0 there: J x'(s) = -f_visc visc'(s)), Hopf
+ * points at sign changes of tr J with det J > 0. */
+static int scan_line_manifold(vf_bd_workspace *w, int line) {
+  double u = w->lines[line], s_hi = w->par.s_edge_frac * w->s_max;
+  size_t N = w->par.seed_samples;
+  bd_msample prev, cur;
+  w->nms = 0;
+  manifold_sample(w, 1e-9 * w->s_max, u, &prev);
+  w->ms[w->nms++] = prev;
+  for (size_t k = 1; k <= N; k++) {
+    manifold_sample(w, s_hi * (double)k / (double)N, u, &cur);
+    bd_msample a = w->ms[w->nms - 1];
+    refine(w, u, &a, &cur, 0);
+  }
+  int st;
+  for (size_t i = 1; i < w->nms; i++) {
+    const bd_msample *a = &w->ms[i - 1], *b = &w->ms[i];
+    if (a->ok != 1 || b->ok != 1) continue;
+    if (i + 1 < w->nms && w->ms[i + 1].ok == 1) {
+      const bd_msample *c = &w->ms[i + 1];
+      if ((b->v - a->v) * (c->v - b->v) < 0 && in_box(w, b->v))
+        if ((st = add_seed(w, VF_BD_FOLD, line, b->s, b->th, b->v))) return st;
+    }
+    if ((a->tr > 0) != (b->tr > 0) && a->det > 0 && b->det > 0) {
+      double f = a->tr / (a->tr - b->tr);
+      double v = a->v + f * (b->v - a->v);
+      if (in_box(w, v) &&
+          (st = add_seed(w, VF_BD_HOPF, line, a->s + f * (b->s - a->s),
+                         a->th + f * (b->th - a->th), v)))
+        return st;
+    }
+  }
+  return VF_SUCCESS;
+}
+
 int vf_bd_set(vf_bd_workspace *w) {
   if (!w) return VF_EINVAL;
   w->nseeds = w->next_seed = w->nhits = w->ncurves = w->npts = w->nsp = 0;
   w->msg[0] = 0;
   for (size_t i = 0; i < w->par.seed_lines; i++) {
-    int st = scan_line(w, (int)i);
+    int st = w->par.seed_method == VF_BD_SEED_FINDER
+                 ? scan_line(w, (int)i)
+                 : scan_line_manifold(w, (int)i);
     if (st) {
       snprintf(w->msg, sizeof w->msg, "seed search on shear line %g: %s",
                exp(w->lines[i]), vf_strerror(st));
@@ -659,13 +800,15 @@ static int fill_point(vf_bd_workspace *w, vf_bd_kind kind, const double *y,
   double J[4];
   if ((st = vf_model_jac(w->model, y, J))) return st;
   memset(pt, 0, sizeof *pt);
+  pt->outside = -1;
   pt->kind = kind;
   pt->special = -1;
   pt->s = y[Y_S];
   pt->theta = y[Y_TH];
   pt->alpha = vf_model_alpha_of_s(w->model, y[Y_S]);
   pt->visc = y[Y_V];
-  pt->shear = exp(y[Y_U]);
+  pt->shear = y[Y_U] == w->u_lo ? w->par.shear_lo
+              : y[Y_U] == w->u_hi ? w->par.shear_hi : exp(y[Y_U]);
   vf_fixed_point fp;
   vf_fp_classify(J, 1e-12, &fp);
   pt->trace = fp.trace;
@@ -718,6 +861,9 @@ static int edge_stop(vf_bd_workspace *w, cont_curve *c, int d,
   }
   if (kbest < 0 || (!force && sbest > h)) return 0;
   if (force && sbest > 10.0 * h + 1e-3) return 0;
+  /* already on the edge and heading out (a seed on the box edge): the
+   * point is stored, nothing to add */
+  if (sbest <= 1e-12 * (1.0 + fabs(edge))) return 1;
   double ye[BD_M], anchor[BD_M] = {0, 0, 0, 0}, ek[BD_M] = {0, 0, 0, 0};
   for (int k = 0; k < BD_M; k++) ye[k] = y[k] + sbest * t[k];
   ek[kbest] = 1.0;
@@ -727,6 +873,9 @@ static int edge_stop(vf_bd_workspace *w, cont_curve *c, int d,
   for (int k = 0; k < BD_M; k++) dist += (ye[k] - y[k]) * (ye[k] - y[k]);
   if (sqrt(dist) > 2.0 * sbest + 1e-6) return 0; /* jumped elsewhere */
   if (store_dir(w, d, kind, ye, TAG_REGULAR, tu)) return 0;
+  if (kbest == Y_U) /* exactly the requested end, not exp(log(.)) */
+    w->dirbuf[d][w->ndir[d] - 1].shear =
+        t[Y_U] > 0 ? w->par.shear_hi : w->par.shear_lo;
   /* seed lines crossed on the way to the edge: record them (dedup) */
   double eu[BD_M] = {0, 0, 0, 1.0};
   for (size_t i = 0; i < w->par.seed_lines; i++) {
@@ -819,10 +968,24 @@ static void trace_dir(vf_bd_workspace *w, const bd_seed *sd, int d, double sgn,
   }
 }
 
+/* Newton-correct a seed onto its curve at fixed ln shear (the seed
+ * methods give approximate points); 0 if that fails. */
+static int polish_seed(vf_bd_workspace *w, bd_seed *sd) {
+  cont_curve *c = w->tracer[sd->kind == VF_BD_FOLD ? 0 : 1];
+  double eu[BD_M] = {0, 0, 0, 1.0}, y[BD_M];
+  memcpy(y, sd->y, sizeof y);
+  int iters;
+  if (cont_curve_correct(c, y, sd->y, eu, 0.0, &iters) != CONT_SUCCESS)
+    return 0;
+  memcpy(sd->y, y, sizeof y);
+  return 1;
+}
+
 int vf_bd_iterate(vf_bd_workspace *w) {
   if (!w) return VF_EINVAL;
   while (w->next_seed < w->nseeds &&
          (w->seeds[w->next_seed].traced ||
+          !polish_seed(w, &w->seeds[w->next_seed]) ||
           seed_is_known(w, &w->seeds[w->next_seed])))
     w->seeds[w->next_seed++].traced = 1;
   if (w->next_seed >= w->nseeds) return VF_SUCCESS;
@@ -1220,6 +1383,117 @@ static int end_specials(vf_bd_workspace *w) {
   return VF_SUCCESS;
 }
 
+/* ---- the attractor just outside a fold of the boundary ----------------- */
+/* Tumbling (1), swinging (2) or anything else (0). */
+static int ts_class(int kind) {
+  if (kind == VF_ATTR_TUMBLING) return 1;
+  if (kind == VF_ATTR_SWINGING_RESET || kind == VF_ATTR_SWINGING_SMOOTH) return 2;
+  return 0;
+}
+
+/* Integrate from the fold point (the ghost of the vanished pair) at the
+ * viscosity just outside: the side where the finder sees fewer fixed
+ * points.  Returns the attractor kind (VF_ATTR_UNDECIDED on failure). */
+static int outside_kind(vf_bd_workspace *w, double v, double g, double s,
+                        double th) {
+  double dv = w->par.outside_dvisc * fmax(1.0, fabs(v));
+  size_t np, nm;
+  if (find_all(w, v + dv, log(g), w->fp2, &np) ||
+      find_all(w, fmax(v - dv, 0.0), log(g), w->fp2, &nm) || np == nm)
+    return VF_ATTR_UNDECIDED;
+  double vout = np < nm ? v + dv : fmax(v - dv, 0.0);
+  if (set_vu(w, vout, log(g))) return VF_ATTR_UNDECIDED;
+  vf_attractor a;
+  if (vf_classify(w->cw, vf_model_alpha_of_s(w->model, s), th, &a) != VF_SUCCESS)
+    return VF_ATTR_UNDECIDED;
+  return a.kind;
+}
+
+static int point_outside(vf_bd_workspace *w, size_t c, size_t i) {
+  vf_bd_point *p = &w->pts[w->curves[c].first + i];
+  if (p->outside < 0) p->outside = outside_kind(w, p->visc, p->shear, p->s, p->theta);
+  return p->outside;
+}
+
+/* Between neighbouring points i, i+1 whose outside classes differ: bisect
+ * along the chord (points corrected onto the fold curve) to ts_tol in
+ * ln shear and record a TS point. */
+static int locate_ts(vf_bd_workspace *w, size_t c, size_t i) {
+  const vf_bd_point *p0 = cpt(w, c, i), *p1 = cpt(w, c, i + 1);
+  double y0[BD_M] = {p0->s, p0->theta, p0->visc, log(p0->shear)};
+  double y1[BD_M] = {p1->s, p1->theta, p1->visc, log(p1->shear)};
+  double d[BD_M], len = 0;
+  for (int k = 0; k < BD_M; k++) { d[k] = y1[k] - y0[k]; len += d[k] * d[k]; }
+  len = sqrt(len);
+  if (!(len > 0)) return VF_SUCCESS;
+  for (int k = 0; k < BD_M; k++) d[k] /= len;
+  int c0 = ts_class(p0->outside);
+  double flo = 0, fhi = 1, y[BD_M];
+  memcpy(y, y0, sizeof y);
+  while (fabs(y1[Y_U] - y0[Y_U]) * (fhi - flo) > w->par.ts_tol) {
+    double fm = 0.5 * (flo + fhi), ym[BD_M];
+    int iters;
+    for (int k = 0; k < BD_M; k++) ym[k] = y0[k] + fm * (y1[k] - y0[k]);
+    if (cont_curve_correct(w->tracer[0], ym, y0, d, fm * len, &iters)) break;
+    int cm = ts_class(outside_kind(w, ym[Y_V], exp(ym[Y_U]), ym[Y_S], ym[Y_TH]));
+    if (cm == 0) break; /* undecided: keep the bracket found so far */
+    if (cm == c0) flo = fm;
+    else fhi = fm;
+    memcpy(y, ym, sizeof y);
+  }
+  double f = 0.5 * (flo + fhi);
+  bd_special sp;
+  memset(&sp, 0, sizeof sp);
+  sp.sp.type = VF_BD_SP_TS;
+  sp.sp.curve = (int)c;
+  sp.sp.curve2 = -1;
+  sp.sp.point = (int)i;
+  sp.sp.visc = p0->visc + f * (p1->visc - p0->visc);
+  sp.sp.shear = exp(log(p0->shear) + f * (log(p1->shear) - log(p0->shear)));
+  sp.sp.alpha = sp.sp.alpha2 = p0->alpha + f * (p1->alpha - p0->alpha);
+  sp.sp.theta = sp.sp.theta2 = p0->theta + f * (p1->theta - p0->theta);
+  sp.pos = sp.pos2 = (double)i + f;
+  return add_special(w, &sp);
+}
+
+/* Outside classes on [ia, ib] (boundary fold points), by integration at
+ * the ends and bisection in the index where they differ. */
+static int outside_range(vf_bd_workspace *w, size_t c, size_t ia, size_t ib) {
+  int ka = ts_class(point_outside(w, c, ia)), kb = ts_class(point_outside(w, c, ib));
+  if (ib <= ia) return VF_SUCCESS;
+  if (ka == kb && ka != 0) { /* same class at both ends: fill in */
+    for (size_t i = ia + 1; i < ib; i++)
+      w->pts[w->curves[c].first + i].outside = w->pts[w->curves[c].first + ia].outside;
+    return VF_SUCCESS;
+  }
+  if (ib == ia + 1) return (ka && kb) ? locate_ts(w, c, ia) : VF_SUCCESS;
+  size_t im = (ia + ib) / 2;
+  int st = outside_range(w, c, ia, im);
+  if (st) return st;
+  return outside_range(w, c, im, ib);
+}
+
+static int classify_outside_curve(vf_bd_workspace *w, size_t c) {
+  const vf_bd_curve *cv = &w->curves[c];
+  if (cv->kind != VF_BD_FOLD) return VF_SUCCESS;
+  size_t i = 0, n = cv->npoints, stride = w->par.outside_stride;
+  while (i < n) {
+    if (!cpt(w, c, i)->boundary) { i++; continue; }
+    size_t j = i;
+    while (j + 1 < n && cpt(w, c, j + 1)->boundary) j++;
+    /* run [i, j] of boundary points: samples every stride, bisection
+     * between samples of different class */
+    for (size_t a = i; a < j; a += stride) {
+      size_t b = a + stride < j ? a + stride : j;
+      int st = outside_range(w, c, a, b);
+      if (st) return st;
+    }
+    if (i == j) point_outside(w, c, i);
+    i = j + 1;
+  }
+  return VF_SUCCESS;
+}
+
 int vf_bd_finish(vf_bd_workspace *w) {
   if (!w) return VF_EINVAL;
   int st;
@@ -1235,8 +1509,10 @@ int vf_bd_finish(vf_bd_workspace *w) {
     s->sp.boundary_switch = flag_changes(w, s->sp.curve, s->pos) ||
                             flag_changes(w, s->sp.curve2, s->pos2);
   }
+  if (w->par.classify_outside)
+    for (size_t c = 0; c < w->ncurves; c++)
+      if ((st = classify_outside_curve(w, c))) return st;
   if ((st = end_specials(w))) return st;
-  for (size_t k = 0; k < w->nsp; k++) w->out_sp[k] = w->sps[k].sp;
   return VF_SUCCESS;
 }
 
@@ -1261,7 +1537,7 @@ const vf_bd_point *vf_bd_get_point(const vf_bd_workspace *w, size_t c,
 }
 size_t vf_bd_nspecial(const vf_bd_workspace *w) { return w ? w->nsp : 0; }
 const vf_bd_special *vf_bd_get_special(const vf_bd_workspace *w, size_t k) {
-  return w && k < w->nsp ? &w->out_sp[k] : NULL;
+  return w && k < w->nsp ? &w->sps[k].sp : NULL;
 }
 const char *vf_bd_message(const vf_bd_workspace *w) { return w ? w->msg : ""; }
 const vf_bd_params *vf_bd_get_params(const vf_bd_workspace *w) {

@@ -113,8 +113,9 @@ int vf_classify_params_check(const vf_classify_params *p, char *msg,
   if (!(p->period_rtol > 0 && p->period_rtol < 1)) return bad(msg, len, "period_rtol must be in (0,1)");
   if (!(p->section_atol > 0 && p->section_atol < 1)) return bad(msg, len, "section_atol must be in (0,1)");
   if (p->n_confirm < 1 || p->max_period_returns < 1 ||
+      p->max_period_returns > 4 ||
       p->n_confirm + 2 * p->max_period_returns + 1 > HIST)
-    return bad(msg, len, "n_confirm >= 1, max_period_returns >= 1, n_confirm + 2*max_period_returns <= 15");
+    return bad(msg, len, "need n_confirm >= 1, 1 <= max_period_returns <= 4, n_confirm + 2*max_period_returns <= 15");
   if (!(p->amp_min >= 0 && p->amp_min < 1)) return bad(msg, len, "amp_min must be in [0,1)");
   if (!(p->fp_capture > 0 && p->fp_capture < 1)) return bad(msg, len, "fp_capture must be in (0,1)");
   if (!(p->newton_tol > 0 && p->newton_tol < 1e-3)) return bad(msg, len, "newton_tol must be in (0,1e-3)");
@@ -173,6 +174,7 @@ static void section_push(section *sec, double t, double alpha, double theta,
 static int section_converged(const section *sec, int p,
                              const vf_classify_params *cp) {
   long need = cp->n_confirm + 2 * p;
+  if (need < 3 * p) need = 3 * p; /* three periods for the amplitude test */
   if (sec->count < need) return 0;
   for (int j = 0; j < cp->n_confirm; j++) {
     const ret_rec *r0 = section_back(sec, j);
@@ -601,24 +603,47 @@ static int advance(vf_classify_workspace *w, double t_target) {
   return VF_SUCCESS;
 }
 
+/* Oscillation amplitude of alpha_D over the p returns ending j periods
+ * back. */
+static double period_amplitude(const section *sec, int p, int j) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (int q = 0; q < p; q++) {
+    const ret_rec *r = section_back(sec, j * p + q);
+    if (r->amin < lo) lo = r->amin;
+    if (r->amax > hi) hi = r->amax;
+  }
+  return hi - lo;
+}
+
+/* Is the converged shape-section sequence a genuine cycle rather than a
+ * focus spiralling in too slowly for the return test to notice?  The
+ * amplitude must exceed amp_min, and so must its limit extrapolated from
+ * the last three periods by Aitken's delta^2 (a geometric decay A r^k
+ * extrapolates to 0; a cycle approached geometrically to its amplitude).
+ * The extrapolation is used only when the decrements are clearly above
+ * round-off and contracting. */
+static int shape_cycle_genuine(const section *sec, int p, double amp_min) {
+  double a0 = period_amplitude(sec, p, 0), a1 = period_amplitude(sec, p, 1),
+         a2 = period_amplitude(sec, p, 2);
+  if (!(a0 >= amp_min)) return 0;
+  double d1 = a0 - a1, d0 = a1 - a2;
+  if (fabs(d1) > 1e-13 && d0 * d1 > 0 && fabs(d1) < fabs(d0)) {
+    double limit = a0 - d1 * d1 / (d1 - d0);
+    if (!(limit >= amp_min)) return 0;
+  }
+  return 1;
+}
+
 static int try_sections(vf_classify_workspace *w) {
   for (int p = 1; p <= w->p.max_period_returns; p++) {
     if (section_converged(&w->rot, p, &w->p)) {
       result_from_section(w, &w->rot, p);
       return 1;
     }
-    if (section_converged(&w->shp, p, &w->p)) {
-      const ret_rec *r = section_back(&w->shp, 0);
-      int ok = 1;
-      for (int j = 0; j < p; j++) {
-        const ret_rec *q = section_back(&w->shp, j);
-        if (q->amax - q->amin < w->p.amp_min) ok = 0; /* decaying focus */
-      }
-      (void)r;
-      if (ok) {
-        result_from_section(w, &w->shp, p);
-        return 1;
-      }
+    if (section_converged(&w->shp, p, &w->p) &&
+        shape_cycle_genuine(&w->shp, p, w->p.amp_min)) {
+      result_from_section(w, &w->shp, p);
+      return 1;
     }
   }
   return 0;

@@ -7,8 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include <gsl/gsl_errno.h>
-#include <gsl/gsl_roots.h>
 #include <lapacke.h>
 
 #include "vesflow/status.h"
@@ -27,12 +25,13 @@ struct vf_fp_workspace {
   double *scale;   /* balancing factors */
   double *work;    /* dhseqr workspace */
   size_t lwork;
-  double *split;   /* split points in s, sorted (nmax + 2) */
+  double *split;   /* split points in s, sorted (nsplit_max) */
   double *hsplit;  /* h at the split points */
-  double *cand;    /* candidate roots in s (2 (nmax + 2)) */
-  vf_fixed_point *pts; /* polished, deduplicated points (nmax + 2) */
-  size_t degree;   /* degree of the last series */
-  gsl_root_fsolver *brent;
+  double *cand;    /* candidate roots in s (2 nsplit_max) */
+  vf_fixed_point *pts; /* polished, deduplicated points (2 nsplit_max) */
+  size_t nsplit_max;
+  size_t degree;   /* largest degree of the series of the last call */
+  size_t degree_piece; /* degree of the series being processed */
   /* Newton state */
   const vf_model *nm;
   double y[2], f[2];
@@ -40,6 +39,7 @@ struct vf_fp_workspace {
 };
 
 void vf_fp_params_default(vf_fp_params *p) {
+  p->pieces = 2;
   p->cheb_min_points = 16;
   p->cheb_max_points = 512;
   p->cheb_tail_tol = 1e-14;
@@ -49,6 +49,7 @@ void vf_fp_params_default(vf_fp_params *p) {
   p->double_root_tol = 1e-13;
   p->newton_tol = 1e-13;
   p->newton_maxiter = 50;
+  p->roundoff_rel = 1e-13;
   p->polish_jump_tol = 1e-6;
   p->dedup_tol = 1e-9;
   p->hyperbolic_tol = 1e-12;
@@ -56,11 +57,11 @@ void vf_fp_params_default(vf_fp_params *p) {
 }
 
 static int params_valid(const vf_fp_params *p) {
-  return p->cheb_min_points >= 4 && p->cheb_max_points >= p->cheb_min_points &&
+  return p->pieces >= 1 && p->pieces <= 64 && p->cheb_min_points >= 4 && p->cheb_max_points >= p->cheb_min_points &&
          p->cheb_max_points <= 4096 && p->cheb_tail_tol > 0 &&
          p->cheb_tail_tol < 1 && p->crit_imag_tol >= 0 && p->root_xtol > 0 &&
          p->root_maxiter >= 1 && p->double_root_tol >= 0 &&
-         p->newton_tol > 0 && p->newton_maxiter >= 1 &&
+         p->newton_tol > 0 && p->newton_maxiter >= 1 && p->roundoff_rel >= 0 &&
          p->polish_jump_tol > 0 && p->dedup_tol > 0 &&
          p->hyperbolic_tol >= 0 && p->b_tol >= 0;
 }
@@ -86,14 +87,15 @@ vf_fp_workspace *vf_fp_alloc(const vf_fp_params *params) {
   w->wi = malloc(n * sizeof(double));
   w->scale = malloc(n * sizeof(double));
   w->work = malloc(w->lwork * sizeof(double));
-  w->split = malloc((n + 2) * sizeof(double));
-  w->hsplit = malloc((n + 2) * sizeof(double));
-  w->cand = malloc(2 * (n + 2) * sizeof(double));
-  w->pts = malloc((n + 2) * sizeof(vf_fixed_point));
-  w->brent = gsl_root_fsolver_alloc(gsl_root_fsolver_brent);
+  size_t nsplit = par.pieces * (n + 1) + 1; /* zeros + piece ends */
+  w->nsplit_max = nsplit;
+  w->split = malloc(nsplit * sizeof(double));
+  w->hsplit = malloc(nsplit * sizeof(double));
+  w->cand = malloc(2 * nsplit * sizeof(double));
+  w->pts = malloc(2 * nsplit * sizeof(vf_fixed_point));
   if (!w->fval || !w->coef || !w->dcoef || !w->costab || !w->H || !w->wr ||
       !w->wi || !w->scale || !w->work || !w->split || !w->hsplit ||
-      !w->cand || !w->pts || !w->brent) {
+      !w->cand || !w->pts) {
     vf_fp_free(w);
     return NULL;
   }
@@ -115,7 +117,6 @@ void vf_fp_free(vf_fp_workspace *w) {
   free(w->hsplit);
   free(w->cand);
   free(w->pts);
-  if (w->brent) gsl_root_fsolver_free(w->brent);
   free(w);
 }
 
@@ -180,12 +181,11 @@ int vf_fp_scalar(const vf_model *m, double s, double *h) {
 /* Coefficients from N samples at the Chebyshev points of the first kind,
  * x_j = cos(pi (j + 1/2) / N); returns the largest |coefficient|. */
 static double cheb_coefficients(vf_fp_workspace *w, const vf_model *m,
-                                size_t N) {
-  double smax = vf_model_s_max(m);
+                                size_t N, double a, double b) {
   for (size_t q = 0; q < 4 * N; q++) w->costab[q] = cos(FP_PI * q / (2.0 * N));
   for (size_t j = 0; j < N; j++) {
     double x = w->costab[(2 * j + 1) % (4 * N)];
-    w->fval[j] = scalar_h(m, 0.5 * smax * (1.0 + x));
+    w->fval[j] = scalar_h(m, a + 0.5 * (b - a) * (1.0 + x));
   }
   double amax = 0.0;
   for (size_t k = 0; k < N; k++) {
@@ -199,16 +199,16 @@ static double cheb_coefficients(vf_fp_workspace *w, const vf_model *m,
 
 /* Build the series with doubling sample counts until the last three
  * coefficients are below cheb_tail_tol * max; chop the negligible tail. */
-static int build_series(vf_fp_workspace *w, const vf_model *m) {
+static int build_series(vf_fp_workspace *w, const vf_model *m, double a, double b) {
   for (size_t N = w->par.cheb_min_points; N <= w->nmax; N *= 2) {
-    double amax = cheb_coefficients(w, m, N);
+    double amax = cheb_coefficients(w, m, N, a, b);
     if (!isfinite(amax)) return VF_EFAILED;
     double tail = 0.0;
     for (size_t k = N - 3; k < N; k++) tail = fmax(tail, fabs(w->coef[k]));
     if (tail <= w->par.cheb_tail_tol * amax || amax == 0.0) {
       size_t deg = N - 1;
       while (deg > 0 && fabs(w->coef[deg]) <= w->par.cheb_tail_tol * amax) deg--;
-      w->degree = deg;
+      w->degree_piece = deg;
       return VF_SUCCESS;
     }
   }
@@ -217,7 +217,7 @@ static int build_series(vf_fp_workspace *w, const vf_model *m) {
 
 /* Derivative series: b_{k-1} = b_{k+1} + 2 k a_k (then b_0 halved). */
 static void derivative_series(vf_fp_workspace *w) {
-  size_t n = w->degree;
+  size_t n = w->degree_piece;
   double *b = w->dcoef;
   b[n] = b[n + 1] = 0.0;
   for (size_t k = n; k >= 1; k--) b[k - 1] = b[k + 1] + 2.0 * k * w->coef[k];
@@ -225,17 +225,17 @@ static void derivative_series(vf_fp_workspace *w) {
 }
 
 /* Real zeros in (-1, 1) of sum_{k<=deg} b_k T_k (x) from the eigenvalues of
- * the colleague matrix; appends s = s_max (1 + x)/2 to split[], returns the
- * count or -1 on LAPACK failure.  Eigenvalues with |Im| <= crit_imag_tol are
+ * the colleague matrix; appends s = a + (b - a)(1 + x)/2 to split[], returns
+ * the count or -1 on LAPACK failure.  Eigenvalues with |Im| <= crit_imag_tol are
  * kept: a near-real pair still marks a point to split at. */
 static int colleague_zeros(vf_fp_workspace *w, const double *b, size_t deg,
-                           double smax, double *split) {
+                           double lo, double hi, double *split) {
   while (deg > 0 && b[deg] == 0.0) deg--;
   if (deg == 0) return 0;
   int count = 0;
   if (deg == 1) {
     double x = -b[0] / b[1];
-    if (x > -1.0 && x < 1.0) split[count++] = 0.5 * smax * (1.0 + x);
+    if (x > -1.0 && x < 1.0) split[count++] = lo + 0.5 * (hi - lo) * (1.0 + x);
     return count;
   }
   size_t n = deg;
@@ -259,7 +259,7 @@ static int colleague_zeros(vf_fp_workspace *w, const double *b, size_t deg,
   for (size_t i = 0; i < n; i++) {
     double x = w->wr[i];
     if (fabs(w->wi[i]) <= w->par.crit_imag_tol && x > -1.0 && x < 1.0)
-      split[count++] = 0.5 * smax * (1.0 + x);
+      split[count++] = lo + 0.5 * (hi - lo) * (1.0 + x);
   }
   return count;
 }
@@ -271,35 +271,43 @@ static int cmp_double(const void *a, const void *b) {
 
 /* ---- root bracketing on monotone pieces -------------------------------- */
 
-typedef struct {
-  const vf_model *m;
-} scalar_ctx;
-
-static double gsl_h(double s, void *params) {
-  const scalar_ctx *ctx = params;
-  return scalar_h(ctx->m, s);
-}
-
-static int brent_root(vf_fp_workspace *w, const vf_model *m, double lo,
-                      double hi, double *root) {
-  scalar_ctx ctx = {m};
-  gsl_function F = {gsl_h, &ctx};
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
-  int st = gsl_root_fsolver_set(w->brent, &F, lo, hi);
+/* The root of h in the bracket [lo, hi] (h(lo) h(hi) < 0) by the Illinois
+ * variant of regula falsi with a bisection step whenever the bracket did not
+ * at least halve over two steps (so it converges at worst like bisection).
+ * Written here rather than with gsl_root_fsolver so that no global GSL
+ * error handler has to be touched. */
+static int bracket_root(const vf_fp_workspace *w, const vf_model *m, double lo,
+                        double hi, double flo, double fhi, double *root) {
   double xtol = w->par.root_xtol * vf_model_s_max(m);
-  for (size_t it = 0; st == GSL_SUCCESS && it < w->par.root_maxiter; it++) {
-    st = gsl_root_fsolver_iterate(w->brent);
-    if (st != GSL_SUCCESS) break;
-    double a = gsl_root_fsolver_x_lower(w->brent);
-    double b = gsl_root_fsolver_x_upper(w->brent);
-    *root = gsl_root_fsolver_root(w->brent);
-    if (gsl_root_test_interval(a, b, xtol, 4 * DBL_EPSILON) == GSL_SUCCESS ||
-        gsl_h(*root, &ctx) == 0.0) {
-      gsl_set_error_handler(old);
+  double width_prev = hi - lo;
+  int side = 0; /* which end was kept last time (Illinois halving) */
+  for (size_t it = 0; it < w->par.root_maxiter; it++) {
+    double x = (lo * fhi - hi * flo) / (fhi - flo);
+    if (!(x > lo && x < hi) || (it % 2 == 1 && hi - lo > 0.5 * width_prev))
+      x = 0.5 * (lo + hi);
+    if (it % 2 == 1) width_prev = hi - lo;
+    double fx = scalar_h(m, x);
+    if (!isfinite(fx)) return VF_EFAILED;
+    if (fx == 0.0) {
+      *root = x;
+      return VF_SUCCESS;
+    }
+    if ((fx < 0.0) == (flo < 0.0)) {
+      lo = x;
+      flo = fx;
+      if (side == -1) fhi *= 0.5;
+      side = -1;
+    } else {
+      hi = x;
+      fhi = fx;
+      if (side == 1) flo *= 0.5;
+      side = 1;
+    }
+    if (hi - lo <= xtol + 4.0 * DBL_EPSILON * fabs(x)) {
+      *root = fabs(flo) < fabs(fhi) ? lo : hi;
       return VF_SUCCESS;
     }
   }
-  gsl_set_error_handler(old);
   return VF_EMAXITER;
 }
 
@@ -308,16 +316,26 @@ static int brent_root(vf_fp_workspace *w, const vf_model *m, double lo,
  * where |h| is at roundoff level (double roots). */
 static int scalar_roots(vf_fp_workspace *w, const vf_model *m, size_t *ncand) {
   double smax = vf_model_s_max(m);
-  int st = build_series(w, m);
-  if (st != VF_SUCCESS) return st;
-  derivative_series(w);
-  w->split[0] = 0.0;
-  int nc = colleague_zeros(w, w->dcoef, w->degree > 0 ? w->degree - 1 : 0, smax,
-                           w->split + 1);
-  if (nc < 0) return VF_EFAILED;
-  size_t ns = (size_t)nc + 1;
-  qsort(w->split + 1, (size_t)nc, sizeof(double), cmp_double);
+  size_t ns = 0;
+  w->degree = 0;
+  /* [0, s_max] in `pieces` equal parts, one series each: the colleague
+   * matrices are smaller (the cost is cubic in the degree); the piece ends
+   * are split points too */
+  for (size_t k = 0; k < w->par.pieces; k++) {
+    double a = smax * k / w->par.pieces, b = smax * (k + 1) / w->par.pieces;
+    int st = build_series(w, m, a, b);
+    if (st != VF_SUCCESS) return st;
+    derivative_series(w);
+    w->split[ns++] = a;
+    int nc = colleague_zeros(w, w->dcoef, w->degree_piece > 0 ? w->degree_piece - 1 : 0,
+                             a, b, w->split + ns);
+    if (nc < 0) return VF_EFAILED;
+    ns += (size_t)nc;
+    if (w->degree_piece > w->degree) w->degree = w->degree_piece;
+  }
   w->split[ns++] = smax;
+  qsort(w->split, ns, sizeof(double), cmp_double);
+  int st;
   double hscale = 0.0;
   for (size_t i = 0; i < ns; i++) {
     w->hsplit[i] = scalar_h(m, w->split[i]);
@@ -330,7 +348,7 @@ static int scalar_roots(vf_fp_workspace *w, const vf_model *m, size_t *ncand) {
     if (i > 0 && fabs(ha) <= w->par.double_root_tol * hscale) w->cand[n++] = a;
     if (ha != 0.0 && hb != 0.0 && (ha < 0.0) != (hb < 0.0)) {
       double r;
-      st = brent_root(w, m, a, b, &r);
+      st = bracket_root(w, m, a, b, ha, hb, &r);
       if (st != VF_SUCCESS) return st;
       w->cand[n++] = r;
     }
@@ -449,6 +467,25 @@ static int fill_point(vf_fp_workspace *w, const vf_model *m, const double y[2],
   return VF_SUCCESS;
 }
 
+/* Size of the terms of the vector field at y, for its roundoff floor:
+ * d theta/dt is a difference of terms of size shear * max(1, B) (model.md
+ * section 5; B ~ 1/alpha_D grows near the oblate end), and both components
+ * vary on the scale of the Jacobian: max(1, shear max(1, B), max|J|). */
+static double field_scale(const vf_model *m, const double y[2]) {
+  double alpha = vf_model_alpha_of_s(m, y[0]), J[4];
+  double B = alpha > 0.0 ? vf_model_B(m, alpha) : INFINITY;
+  double g = vf_model_params(m)->shear;
+  double scale = fmax(1.0, g * fmax(1.0, isfinite(B) ? B : 1.0));
+  if (vf_model_jac(m, y, J) == VF_SUCCESS)
+    for (int i = 0; i < 4; i++) scale = fmax(scale, fabs(J[i]));
+  return scale;
+}
+
+/* Newton until max|f| <= newton_tol; a point where no step decreases the
+ * residual any more is also accepted if the residual is at the roundoff
+ * floor, max|f| <= roundoff_rel * field_scale (extreme viscosities or
+ * shear, where newton_tol is below what double precision can resolve; the
+ * residual is reported either way). */
 int vf_fp_polish(vf_fp_workspace *w, const vf_model *m, const double y0[2],
                  vf_fixed_point *fp) {
   int st = vf_fp_newton_set(w, m, y0);
@@ -456,6 +493,7 @@ int vf_fp_polish(vf_fp_workspace *w, const vf_model *m, const double y0[2],
   for (size_t it = 0; vf_fp_newton_test(w, w->par.newton_tol) != VF_SUCCESS; it++) {
     if (it >= w->par.newton_maxiter) return VF_EMAXITER;
     st = vf_fp_newton_iterate(w);
+    if (st == VF_ESTEP && w->resid <= w->par.roundoff_rel * field_scale(m, w->y)) break;
     if (st != VF_SUCCESS) return st;
   }
   return fp ? fill_point(w, m, w->y, w->resid, fp) : VF_SUCCESS;

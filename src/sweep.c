@@ -58,6 +58,7 @@ double vf_sweep_x(const vf_sweep_grid *g, size_t i) {
 
 double vf_sweep_y(const vf_sweep_grid *g, size_t j) {
   if (!g->log_y) return lin(g->y_min, g->y_max, j, g->ny);
+  if (g->ny > 1 && j == g->ny - 1) return g->y_max; /* exact end point */
   return exp(lin(log(g->y_min), log(g->y_max), j, g->ny));
 }
 

@@ -26,7 +26,7 @@ struct cont_curve {
   int *ipiv;
   double *rhs, *sol;        /* M */
   double *fdy, *fh1, *fh2;  /* FD scratch */
-  int *want;
+  int *want, *want_acc;      /* monitor flags; copy for the accepted point */
   double *lo, *hi;          /* box per component */
   double *reshist;          /* newton_maxit + 1 residual norms */
   cont_curve_failure_info fail;
@@ -108,13 +108,14 @@ cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
   double *b = calloc(nd, sizeof(double));
   c->y = c->block = b;
   c->ipiv = calloc(M, sizeof(int));
-  c->want = calloc(T + 1, sizeof(int));
+  c->want = calloc(2 * (T + 1), sizeof(int));
   c->ev_which = calloc(T + 1, sizeof(int));
   c->ev_status = calloc(T + 1, sizeof(int));
   if (!b || !c->ipiv || !c->want || !c->ev_which || !c->ev_status) {
     cont_curve_free(c);
     return NULL;
   }
+  c->want_acc = c->want + T + 1;
   c->t = b += M;
   c->yp = b += M;
   c->tp = b += M;
@@ -478,8 +479,10 @@ static int sign_changed(double a, double b) {
 static int handle_events(cont_curve *c) {
   int T = c->F.ntf, M = c->M, st;
   c->nev = 0;
+  /* locating calls the monitor again, which rewrites want[] */
+  memcpy(c->want_acc, c->want, sizeof(int) * T);
   for (int i = 0; i < T; i++) {
-    if (!c->want[i] || !isfinite(c->tfp[i]) || !isfinite(c->tf[i]) ||
+    if (!c->want_acc[i] || !isfinite(c->tfp[i]) || !isfinite(c->tf[i]) ||
         !sign_changed(c->tfp[i], c->tf[i]))
       continue;
     double s = 0.0;

@@ -285,7 +285,8 @@ static int eq_event(const cont_curve_point *pt, int which, int status,
     if (st == CONT_SUCCESS && b->par.polish)
       st = cont_fold_polish(b->cd, b->k, b->xs, b->ps, pt->t, &piters);
     if (st == CONT_SUCCESS &&
-        cont_fold_coefficient(b->cd, b->xs, b->ps, pt->t, &a, NULL, NULL))
+        (st = cont_fold_coefficient(b->cd, b->xs, b->ps, pt->t, &a, NULL,
+                                    NULL)))
       a = NAN;
     return add_special(b, CONT_SP_FOLD, st, pt->t, tf, omega, l1, a, piters)
                ? -1 : 0;
@@ -301,9 +302,8 @@ static int eq_event(const cont_curve_point *pt, int which, int status,
   if (st == CONT_SUCCESS && b->par.polish)
     st = cont_hopf_polish(b->cd, b->k, b->xs, b->ps, &piters);
   if (st == CONT_SUCCESS &&
-      cont_hopf_l1(b->cd, b->xs, b->ps, wguess, &omega, &l1)) {
+      (st = cont_hopf_l1(b->cd, b->xs, b->ps, wguess, &omega, &l1)))
     omega = l1 = NAN;
-  }
   return add_special(b, CONT_SP_HOPF, st, pt->t, tf, omega, l1, a, piters)
              ? -1 : 0;
 }
@@ -338,6 +338,8 @@ cont_eq *cont_eq_alloc(cont_eval *E, int k, const cont_eq_params *par) {
   b->np = P->np;
   b->sparse = P->jac_sparse != NULL;
   if (par) b->par = *par; else cont_eq_params_default(&b->par);
+  /* ARPACK needs nev <= n - 2 */
+  if (b->sparse && b->par.eig.nev > P->n - 2) b->par.eig.nev = P->n - 2;
   cont_curve_fns F = {P->n, eq_H, b->sparse ? NULL : eq_DH,
                       b->sparse ? eq_DHsp : NULL, b->sparse ? P->nnz : 0,
                       CONT_EQ_NTF, eq_monitor, eq_event, b};

@@ -16,7 +16,9 @@ struct cont_eval {
   double *u, *v, *w;          /* n: normalised directions */
   double *t1, *t2;            /* n: complex-combination scratch */
   double *pt;                 /* np: shifted parameters */
-  cont_csc *Jsp;              /* dense-from-sparse copy (owned, lazy) */
+  cont_csc *Jsp;              /* sparse Jacobian scratch (owned) */
+  double *Jd;                 /* dense Jacobian scratch (n*n, with jac) */
+  double *jv;                 /* n: J v */
 };
 
 void cont_fd_params_default(cont_fd_params *fd) {
@@ -25,6 +27,7 @@ void cont_fd_params_default(cont_fd_params *fd) {
   fd->fp_step = 6.0e-6;
   fd->B_step = 1.0e-4;
   fd->C_step = 3.0e-3;
+  fd->BC_from_jac = 1;
 }
 
 int cont_problem_check(const cont_problem *P) {
@@ -73,8 +76,18 @@ cont_eval *cont_eval_alloc(const cont_problem *P, const cont_fd_params *fd) {
     return NULL;
   }
   size_t n = (size_t)P->n;
-  double *block = calloc(9 * n + (size_t)P->np, sizeof(double));
+  double *block = calloc(10 * n + (size_t)P->np, sizeof(double));
   if (!block) {
+    free(E);
+    return NULL;
+  }
+  E->jv = block + 9 * n + P->np;
+  if (P->jac) E->Jd = malloc(sizeof(double) * n * n);
+  if (P->jac_sparse) E->Jsp = alloc_own_csc(P->n, P->nnz);
+  if ((P->jac && !E->Jd) || (P->jac_sparse && !E->Jsp)) {
+    free(block);
+    free(E->Jd);
+    free_own_csc(E->Jsp);
     free(E);
     return NULL;
   }
@@ -95,6 +108,7 @@ void cont_eval_free(cont_eval *E) {
   if (!E) return;
   free(E->xt); /* the block */
   free_own_csc(E->Jsp);
+  free(E->Jd);
   free(E);
 }
 
@@ -123,10 +137,6 @@ static double scale_of(double a) { return fabs(a) > 1.0 ? fabs(a) : 1.0; }
 static int jac_from_sparse(cont_eval *E, const double *x, const double *p,
                            double *J) {
   int n = E->P.n;
-  if (!E->Jsp) {
-    E->Jsp = alloc_own_csc(n, E->P.nnz);
-    if (!E->Jsp) return CONT_ENOMEM;
-  }
   int st = cont_eval_jac_sparse(E, x, p, E->Jsp);
   if (st) return st;
   memset(J, 0, sizeof(double) * (size_t)n * n);
@@ -221,6 +231,46 @@ static int add_shifted(cont_eval *E, const double *x, const double *p,
   return CONT_SUCCESS;
 }
 
+/* out = J(x, p) v with the problem's exact Jacobian (dense or sparse). */
+static int jac_times(cont_eval *E, const double *x, const double *p,
+                     const double *v, double *out) {
+  int n = E->P.n, st;
+  if (E->P.jac) {
+    if ((st = cont_eval_jac(E, x, p, E->Jd))) return st;
+    for (int i = 0; i < n; i++) out[i] = 0.0;
+    for (int j = 0; j < n; j++)
+      for (int i = 0; i < n; i++) out[i] += E->Jd[i + (size_t)j * n] * v[j];
+    return CONT_SUCCESS;
+  }
+  if ((st = cont_eval_jac_sparse(E, x, p, E->Jsp))) return st;
+  const cont_csc *A = E->Jsp;
+  for (int i = 0; i < n; i++) out[i] = 0.0;
+  for (int j = 0; j < n; j++)
+    for (int k = A->colptr[j]; k < A->colptr[j + 1]; k++)
+      out[A->rowind[k]] += A->val[k] * v[j];
+  return CONT_SUCCESS;
+}
+
+static int BC_via_jac(const cont_eval *E) {
+  return E->fd.BC_from_jac && (E->P.jac || E->P.jac_sparse);
+}
+
+/* acc += sign * J(x + h sum_k c_k dir_k) vlast */
+static int add_shifted_jv(cont_eval *E, const double *x, const double *p,
+                          int ndir, const double *const *dir, const double *c,
+                          double h, const double *vlast, double sign) {
+  int n = E->P.n;
+  for (int i = 0; i < n; i++) {
+    double s = x[i];
+    for (int k = 0; k < ndir; k++) s += h * c[k] * dir[k][i];
+    E->xt[i] = s;
+  }
+  int st = jac_times(E, E->xt, p, vlast, E->jv);
+  if (st) return st;
+  for (int i = 0; i < n; i++) E->acc[i] += sign * E->jv[i];
+  return CONT_SUCCESS;
+}
+
 int cont_eval_B(cont_eval *E, const double *x, const double *p,
                 const double *q1, const double *q2, double *out) {
   int n = E->P.n, st;
@@ -231,7 +281,16 @@ int cont_eval_B(cont_eval *E, const double *x, const double *p,
   }
   double n1 = normalise(n, q1, E->u), n2 = normalise(n, q2, E->v);
   memset(E->acc, 0, sizeof(double) * n);
-  if (n1 > 0 && n2 > 0) {
+  if (n1 > 0 && n2 > 0 && BC_via_jac(E)) {
+    /* B(u,v) = [J(x+hu) - J(x-hu)] v / 2h, error O(h^2) */
+    double h = E->fd.B_step * scale_of(cont_norm_inf(n, x));
+    const double *dir[1] = {E->u};
+    for (int s1 = -1; s1 <= 1; s1 += 2) {
+      double c[1] = {s1};
+      if ((st = add_shifted_jv(E, x, p, 1, dir, c, h, E->v, s1))) return st;
+    }
+    for (int i = 0; i < n; i++) E->acc[i] *= n1 * n2 / (2 * h);
+  } else if (n1 > 0 && n2 > 0) {
     /* B(u,v) = [f(x+hu+hv) - f(x+hu-hv) - f(x-hu+hv) + f(x-hu-hv)] / (4h^2),
      * exact for quadratic f, error O(h^2). */
     double h = E->fd.B_step * scale_of(cont_norm_inf(n, x));
@@ -259,7 +318,24 @@ int cont_eval_C(cont_eval *E, const double *x, const double *p,
   double n1 = normalise(n, q1, E->u), n2 = normalise(n, q2, E->v),
          n3 = normalise(n, q3, E->w);
   memset(E->acc, 0, sizeof(double) * n);
-  if (n1 > 0 && n2 > 0 && n3 > 0) {
+  if (n1 > 0 && n2 > 0 && n3 > 0 && BC_via_jac(E)) {
+    /* C_h(u,v,w) = [J(x+hu+hv) - J(x+hu-hv) - J(x-hu+hv) + J(x-hu-hv)] w
+     * / 4h^2, error O(h^2); Richardson (4 C_h - C_2h)/3, error O(h^4) */
+    double h = E->fd.C_step * scale_of(cont_norm_inf(n, x));
+    const double *dir[2] = {E->u, E->v};
+    for (int level = 0; level < 2; level++) {
+      double hl = level ? 2 * h : h;
+      double wgt = (level ? -1.0 : 4.0) / (3.0 * 4 * hl * hl);
+      for (int s1 = -1; s1 <= 1; s1 += 2)
+        for (int s2 = -1; s2 <= 1; s2 += 2) {
+          double c[2] = {s1, s2};
+          if ((st = add_shifted_jv(E, x, p, 2, dir, c, hl, E->w,
+                                   wgt * s1 * s2)))
+            return st;
+        }
+    }
+    for (int i = 0; i < n; i++) E->acc[i] *= n1 * n2 * n3;
+  } else if (n1 > 0 && n2 > 0 && n3 > 0) {
     /* C_h(u,v,w) = sum_{s in {+-1}^3} s1 s2 s3 f(x + h(s1 u + s2 v + s3 w))
      *              / (8 h^3): exact for cubic f, error O(h^2); then
      * Richardson: C = (4 C_h - C_2h) / 3, error O(h^4). */

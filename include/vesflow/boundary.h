@@ -36,13 +36,26 @@
  *   f(x1) = 0, T_A(x1) = 0, f(x2) = 0, T_B(x2) = 0   in (x1, x2, visc, u).
  *
  * Seeds.  Curves are started from codim-1 points found independently of the
- * continuation: on seed_lines shear values (log-spaced over the range,
- * both ends included) the viscosity range is sampled at seed_samples points
- * with the all-fixed-points finder (fixed_points.h); a change of the number
- * of fixed points brackets a fold, a change of the trace sign of a fixed
- * point with det J > 0 a Hopf point; each is bisected to bisect_tol and
- * continued in both directions until it leaves the box (it is then ended
- * exactly on the box edge), closes, or fails.  A seed lying on a curve
+ * continuation on seed_lines shear values (log-spaced over the range, both
+ * ends included), by one of two methods:
+ *   VF_BD_SEED_MANIFOLD (default): at fixed shear, the fixed points form a
+ *     curve that is a graph over the shape s: sin 2theta = c F'/shear
+ *     (c = 3/(16 pi V*)) does not involve the viscosities, and then
+ *     cos 2theta = 1/B(visc) is solved for the viscosity in closed form
+ *     (model.md sections 4-5).  The graph visc(s) is sampled on
+ *     seed_samples points of (0, s_edge_frac s_max] and bisected wherever
+ *     theta or visc jump (manifold_dtheta, manifold_dvisc), so steep parts
+ *     (small shear, where theta(s) is nearly vertical at the prolate shape)
+ *     are resolved.  Folds are the extrema of visc(s) (there det J = 0),
+ *     Hopf points the sign changes of tr J with det J > 0.
+ *   VF_BD_SEED_FINDER: the viscosity range is sampled at seed_samples
+ *     points with the all-fixed-points finder (fixed_points.h); a change of
+ *     the number of fixed points brackets a fold, a change of the trace sign
+ *     of a fixed point with det J > 0 a Hopf point; each is bisected to
+ *     bisect_tol.  About 10x slower; kept as an independent check.
+ * Every curve is also started at the BT points found on the curves of the
+ * other kind.  Each seed is continued in both directions until it leaves
+ * the box (it is then ended exactly on the box edge), closes, or fails.  A seed lying on a curve
  * already traced (it is met as a located crossing of that seed line) is not
  * traced again.  A closed curve that crosses none of the seed lines and lies
  * wholly between two of them is not found: the number of seed lines is a
@@ -89,6 +102,9 @@ typedef enum {
 
 typedef enum { VF_BD_FOLD = 1, VF_BD_HOPF = 2 } vf_bd_kind;
 
+/* How the seeds are found (see "Seeds"). */
+typedef enum { VF_BD_SEED_MANIFOLD = 0, VF_BD_SEED_FINDER = 1 } vf_bd_seed_method;
+
 /* Segment labels of curve points. */
 typedef enum {
   VF_BD_LABEL_SN_THETA0 = 1,   /* fold on the TT boundary, theta ~ 0 */
@@ -109,10 +125,13 @@ typedef enum {
   VF_BD_SP_CUSP = 2,  /* cusp of a fold curve */
   VF_BD_SP_GH = 3,    /* generalised Hopf (l1 = 0) */
   VF_BD_SP_CROSS = 4, /* two curves cross at different fixed points */
-  VF_BD_SP_END = 5    /* end of a curve (box edge, closed, or failure) */
+  VF_BD_SP_END = 5,   /* end of a curve (box edge, closed, or failure) */
+  VF_BD_SP_TS = 6     /* on a fold segment of the boundary, the attractor
+                         just outside changes between tumbling and swinging
+                         (classify_outside only; located to ts_tol) */
 } vf_bd_sp_type;
 
-/* "BT", "CP", "GH", "X", "END"; "?" otherwise. */
+/* "BT", "CP", "GH", "X", "END", "TS"; "?" otherwise. */
 const char *vf_bd_sp_name(int type);
 
 typedef enum {
@@ -128,8 +147,18 @@ typedef struct {
   double shear_lo, shear_hi; /* shear range, 0 < lo < hi [0.1, 100] */
   double visc_lo, visc_hi;   /* viscosity range, 0 <= lo < hi [0, 10] */
   size_t seed_lines;         /* shear lines searched for seeds, >= 2 [7] */
-  size_t seed_samples;       /* viscosity samples per line, >= 3 [60] */
-  double bisect_tol;         /* seed bracket width in visc [1e-9] */
+  int seed_method;           /* VF_BD_SEED_MANIFOLD [default] or
+                                VF_BD_SEED_FINDER (see "Seeds") */
+  size_t seed_samples;       /* finder: viscosity samples per line;
+                                manifold: initial s samples per line
+                                (then refined); >= 3 [60] */
+  double manifold_dtheta;    /* manifold: refine where theta changes by more
+                                than this between samples [0.02] */
+  double manifold_dvisc;     /* manifold: ... or the viscosity by more than
+                                this times the range [0.01] */
+  size_t manifold_max_samples; /* manifold: samples per line [20000] */
+  double bisect_tol;         /* seed bracket width in visc, relative to
+                                max(1, visc) [1e-6] (the tracer corrects) */
   double own_tol;            /* fixed points within this distance in
                                 (s, theta) of the bifurcating one are it
                                 [1e-4] */
@@ -145,6 +174,17 @@ typedef struct {
   size_t max_curves;         /* [32] */
   size_t max_curve_points;   /* per curve, both directions together [4000] */
   size_t max_special;        /* [256] */
+  int classify_outside;      /* 1: on fold segments of the boundary, find
+                                the attractor just outside by direct
+                                integration (classify.h) and locate where
+                                it changes between tumbling and swinging
+                                (VF_BD_SP_TS points); slow (~0.3 s per
+                                integration) [0] */
+  double outside_dvisc;      /* "just outside": visc offset relative to
+                                max(1, visc) [5e-3] */
+  size_t outside_stride;     /* integrate at every this-th boundary point,
+                                then bisect between differing ones [8] */
+  double ts_tol;             /* TS location tolerance in ln shear [1e-3] */
   cont_curve_params curve;   /* tracer; defaults of cont_curve_params_default
                                 except h0 = 0.02, hmax = 0.08, tol_res =
                                 1e-12, max_points = 2000 per direction */
@@ -169,6 +209,10 @@ typedef struct {
   double eig_re[2], eig_im[2]; /* eigenvalues (eig_im[0] >= 0) */
   double l1;          /* Hopf (det > 0): first Lyapunov coefficient; else 0 */
   double a;           /* fold: normal-form coefficient (normalised); else 0 */
+  int outside;        /* fold on the boundary with classify_outside: the
+                         attractor just outside (vf_attractor_kind of
+                         classify.h: 2 tumbling, 3 swinging with resets,
+                         4 smooth swinging, 0 undecided); -1 not computed */
 } vf_bd_point;
 
 /* One special point.  For a crossing, curve2 and (alpha2, theta2) describe

@@ -72,7 +72,8 @@ extern "C" {
 typedef enum {
   VF_ATTR_UNDECIDED = 0,       /* cap reached before any test passed */
   VF_ATTR_TANK_TREADING = 1,   /* stable fixed point reached */
-  VF_ATTR_TUMBLING = 2,        /* theta rotates, alpha_D never reaches 0 */
+  VF_ATTR_TUMBLING = 2,        /* theta rotates by pi per period (alpha_D
+                                  may touch 0 on the way: resets_per_period) */
   VF_ATTR_SWINGING_RESET = 3,  /* periodic, reaches alpha_D = 0 (resets) */
   VF_ATTR_SWINGING_SMOOTH = 4  /* libration that never reaches alpha_D = 0 */
 } vf_attractor_kind;
@@ -85,21 +86,28 @@ const char *vf_attractor_name(int kind);
 typedef struct {
   double int_rtol;        /* integrator relative tolerance; default 1e-10 */
   double int_atol;        /* integrator absolute tolerance; default 1e-12 */
-  double sample_strain;   /* sample spacing in strain units (shear*dt);
-                             default 0.05 (also <= sample_strain * tau_b) */
-  double check_strain;    /* integration chunk between tests, strain units;
-                             default 5 (also <= check_strain * tau_b) */
-  double period_rtol;     /* successive return intervals agree; 1e-7 */
-  double section_atol;    /* successive section values of alpha_D agree;
-                             default 1e-7 */
+  double sample_strain;   /* sample spacing in strain units (shear * dt),
+                             capped by sample_strain * tau_b at low shear;
+                             events are detected by sign changes between
+                             samples, so no two events of one kind may fall
+                             in one interval; default 0.05 */
+  double check_strain;    /* integration chunk between tests, strain units
+                             (same cap); default 5 */
+  double period_rtol;     /* successive return intervals agree to this,
+                             relative; default 1e-8 */
+  double section_atol;    /* successive section values of alpha_D agree to
+                             this; default 1e-8 */
   int n_confirm;          /* agreeing successive periods required; 3 */
-  int max_period_returns; /* largest p of a period-p return map; 3, <= 4 */
-  double amp_min;         /* alpha_D oscillation below this is not a
-                             cycle (decaying focus, let the fixed-point
-                             test decide); default 1e-6 */
+  int max_period_returns; /* largest p of a period-p return map; 3, in
+                             [1, 4], n_confirm + 2p <= 15 */
+  double amp_min;         /* an alpha_D oscillation (or its Aitken-
+                             extrapolated limit over three periods) below
+                             this is a focus spiralling in, not a cycle:
+                             the fixed-point test decides; default 1e-6 */
   double fp_capture;      /* distance |y - y*| in (s, theta) below which a
                              stable fixed point y* captures; default 1e-4 */
-  double newton_tol;      /* Newton residual for the fixed point; 1e-12 */
+  double newton_tol;      /* Newton step (max norm in s, theta) that ends
+                             the fixed-point polish; default 1e-12 */
   int newton_maxiter;     /* default 30 */
   double cap_strain;      /* cap in strain units; default 5000 */
   double cap_bending;     /* cap in bending times tau_b; default 500 */
@@ -122,7 +130,7 @@ int vf_classify_params_check(const vf_classify_params *p, char *msg,
 /* The attractor reached, with the measures over one converged period. */
 typedef struct {
   int kind;            /* vf_attractor_kind */
-  int branch;          /* tank-treading: +1 if theta* > 0, -1 if theta* < 0
+  int branch;          /* tank-treading: +1 if theta* > 0, -1 if theta* <= 0
                           (theta* reduced to (-pi/2, pi/2]); 0 otherwise */
   double alpha_min, alpha_max; /* alpha_D range over the converged period;
                                   tank-treading: both alpha_D* */
@@ -165,7 +173,8 @@ double vf_bending_time(const vf_params *p);
 int vf_classify_set_params(vf_classify_workspace *w,
                            const vf_classify_params *p);
 
-/* Start a classification from (alpha_D, theta), alpha_D in [0, alpha_max],
+/* Start a classification from (alpha_D, theta), alpha_D in
+ * (alpha_reset, alpha_max],
  * theta any finite angle, with the model's current parameters (shear must
  * be > 0).  VF_EINVAL otherwise. */
 int vf_classify_set(vf_classify_workspace *w, double alpha0, double theta0);

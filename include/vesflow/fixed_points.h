@@ -14,19 +14,32 @@
  * condition is automatic; it is still checked.)
  *
  * Root finding.  h is interpolated by a Chebyshev series in s on
- * [0, s_max] (degree doubled until the tail is below cheb_tail_tol).  The
- * real roots of the DERIVATIVE series, from the eigenvalues of its colleague
- * matrix (LAPACK dhseqr), split [0, s_max] into pieces on which h is
- * monotone; every piece holds at most one root, and it is found by Brent's
- * method on the true h when h changes sign across the piece.  Why a
- * near-tangent pair cannot be missed: two roots about to merge straddle a
- * minimum (or maximum) of h which is a SIMPLE, well-conditioned root of h';
- * the colleague matrix locates it to ~1e-13 and the two roots then lie on two
- * different monotone pieces, each with its own sign change.  Spurious
- * eigenvalues only add split points, which cannot hide a root.  The only
- * pairs that can be merged are those whose separation is below the
- * resolution of h in double precision (~1e-8 relative); a critical point with
- * |h| below that noise is reported as a (double) root.
+ * [0, s_max] (first-kind nodes, sample count doubled until the tail is below
+ * cheb_tail_tol).  The real zeros of the DERIVATIVE series, from the
+ * eigenvalues of its colleague matrix (LAPACK dgebal + dhseqr), split
+ * [0, s_max] into pieces on which h is monotone; every piece holds at most
+ * one root, found by bracketing (Illinois regula falsi safeguarded by
+ * bisection) on the true h when h changes sign
+ * across the piece.  Why a near-tangent pair cannot be missed: two roots
+ * about to merge straddle a minimum (or maximum) of h, which is a SIMPLE,
+ * well-conditioned zero of h'; the colleague matrix locates it to ~1e-13,
+ * far better than the pair's separation, so the two roots lie on two
+ * different monotone pieces, each with its own sign change (a sampled
+ * sign-change scan misses them: see tests/vf/test_fixed_points.c, a pair
+ * 1e-6 apart).  Spurious or complex-but-nearly-real eigenvalues only add
+ * split points, which cannot hide a root.  Limits: a pair is resolved while
+ * the depth of h between the roots, ~h'' d^2 / 8 for separation d, is above
+ * the roundoff of h (~1e-16 of its scale), i.e. d above ~1e-8; a critical
+ * point with |h| below double_root_tol is reported as a (double) root.
+ * Three roots merging at once (a cusp) give two nearly coincident critical
+ * points and may be resolved as one.
+ *
+ * Tested range: V* in [0.6, 0.95] (and 0.78, 0.85, 0.90 in detail), shear in
+ * [1e-3, 1e3], eta_in*, eta_mb* in [0, 100]: every call succeeds and every
+ * point has residual < 1e-12 for shear <= 100 (at shear 1e3 near the oblate
+ * end the roundoff floor of the field, ~1e-16 shear B, is reached).  Far
+ * outside (shear 1e-8 or 1e8, V* 0.995 with shear 1e4) the polish can fail:
+ * a status is returned, never a wrong point.
  *
  * Each root is polished by 2-D Newton on the full vector field
  * (vf_model_rhs / vf_model_jac in y = (s, theta)) to a residual below
@@ -74,19 +87,28 @@ typedef struct {
 } vf_fixed_point;
 
 /* Tolerances of the finder.  Defaults (vf_fp_params_default):
- *   cheb_min_points  16     first Chebyshev sample count
+ *   pieces           2      [0, s_max] is cut into this many equal pieces,
+ *                           each with its own series (smaller colleague
+ *                           matrices: the eigenvalue cost is cubic); in [1, 64]
+ *   cheb_min_points  16     first Chebyshev sample count per piece
  *   cheb_max_points  512    cap (the series is refined by doubling)
  *   cheb_tail_tol    1e-14  stop when the last 3 coefficients are below this
  *                           times the largest one
  *   crit_imag_tol    1e-3   eigenvalues of the derivative colleague matrix
  *                           with |Im| below this (on [-1,1]) are taken as
  *                           split points (extra ones are harmless)
- *   root_xtol        1e-15  Brent bracket width, relative to s_max
- *   root_maxiter     200    Brent iterations per root
+ *   root_xtol        1e-15  final bracket width of a root, relative to s_max
+ *   root_maxiter     200    bracketing iterations per root
  *   double_root_tol  1e-13  |h| at a critical point below this (relative to
  *                           max |h|) is reported as a double root
  *   newton_tol       1e-13  residual target of the 2-D polish (max norm)
  *   newton_maxiter   50
+ *   roundoff_rel     1e-13  when no Newton step decreases the residual any
+ *                           more, the point is accepted if max|f| <=
+ *                           roundoff_rel * max(1, shear max(1, B), max|J|):
+ *                           the roundoff floor of the field (reached only for extreme
+ *                           parameters, e.g. eta_mb* ~ 1e4 or shear ~ 1e4;
+ *                           the residual field reports what was reached)
  *   polish_jump_tol  1e-6   the polished s may differ from the scalar root by
  *                           at most this times s_max (else VF_EFAILED: Newton
  *                           jumped to another root, which is never hidden)
@@ -95,6 +117,7 @@ typedef struct {
  *   b_tol            1e-9   a root is kept if B >= 1 - b_tol (B = 1 exactly
  *                           where a fixed point crosses theta = 0) */
 typedef struct {
+  size_t pieces;
   size_t cheb_min_points;
   size_t cheb_max_points;
   double cheb_tail_tol;
@@ -104,6 +127,7 @@ typedef struct {
   double double_root_tol;
   double newton_tol;
   size_t newton_maxiter;
+  double roundoff_rel;
   double polish_jump_tol;
   double dedup_tol;
   double hyperbolic_tol;
@@ -140,7 +164,7 @@ int vf_fp_find(vf_fp_workspace *w, const vf_model *m, vf_fixed_point *out,
  * s in [0, s_max]. */
 int vf_fp_scalar(const vf_model *m, double s, double *h);
 
-/* Degree of the last Chebyshev series built by w (diagnostics). */
+/* Largest degree of the Chebyshev series of the last vf_fp_find (diagnostics). */
 size_t vf_fp_last_degree(const vf_fp_workspace *w);
 
 /* Classify a point from its Jacobian J (row-major 2x2): fills trace, det,

@@ -112,5 +112,7 @@ int cli_cmd_run(const cli_command *self, int argc, char **argv);
 int cli_cmd_fig1b(const cli_command *self, int argc, char **argv);
 int cli_cmd_fixed_points(const cli_command *self, int argc, char **argv);
 int cli_cmd_continue(const cli_command *self, int argc, char **argv);
+int cli_cmd_boundary(const cli_command *self, int argc, char **argv);
+int cli_cmd_sweep(const cli_command *self, int argc, char **argv);
 
 #endif

@@ -19,7 +19,7 @@ static const char *const plane_names[] = {"eta-in:shear", "eta-mb:shear",
 static const char *const curve_columns[] = {
     "curve", "kind", "label", "boundary", "bistable_edge", "n_other_stable",
     "special", "visc", "shear", "alpha_D", "theta", "s", "trace", "det",
-    "ev1_re", "ev1_im", "ev2_re", "ev2_im", "l1", "a"};
+    "ev1_re", "ev1_im", "ev2_re", "ev2_im", "l1", "a", "outside"};
 #define CURVE_NCOL (sizeof curve_columns / sizeof curve_columns[0])
 
 static const char *const special_columns[] = {
@@ -147,6 +147,10 @@ static int write_curves(cli_tsv *w, const bd_options *o,
       w, "special: row of the special-points table, -1 regular; trace, det, "
          "ev* of J in reduced time; l1 first Lyapunov coefficient (Hopf, "
          "det > 0, else 0); a fold coefficient (normalised, fold, else 0)");
+  bad |= cli_tsv_comment(
+      w, "outside (--outside): attractor just outside a saddle-node boundary "
+         "point, by direct integration: 2 tumbling, 3 swinging with resets, "
+         "4 smooth swinging, 0 undecided, -1 not computed");
   bad |= cli_tsv_columns(w, curve_columns, CURVE_NCOL);
   if (bad) return -1;
   for (size_t c = 0; c < vf_bd_ncurves(bw); c++) {
@@ -157,7 +161,8 @@ static int write_curves(cli_tsv *w, const bd_options *o,
           (double)c, (double)p->kind, (double)p->label, (double)p->boundary,
           (double)p->bistable_edge, (double)p->n_other_stable, -1.0, p->visc,
           p->shear, p->alpha, p->theta, p->s, p->trace, p->det, p->eig_re[0],
-          p->eig_im[0], p->eig_re[1], p->eig_im[1], p->l1, p->a};
+          p->eig_im[0], p->eig_re[1], p->eig_im[1], p->l1, p->a,
+          (double)p->outside};
       for (size_t k = 0; k < vf_bd_nspecial(bw); k++) {
         const vf_bd_special *s = vf_bd_get_special(bw, k);
         if (s->type != VF_BD_SP_CROSS && s->type != VF_BD_SP_END &&
@@ -176,7 +181,9 @@ static int write_specials(cli_tsv *w, const bd_options *o,
   bad |= cli_tsv_comment(
       w, "type: 1 BT (Bogdanov-Takens), 2 CP (cusp), 3 GH (generalised "
          "Hopf), 4 X (two curves cross at different fixed points), 5 END "
-         "(curve end: box edge or failure, see status)");
+         "(curve end: box edge or failure, see status), 6 TS (--outside: "
+         "the attractor just outside a saddle-node boundary changes between "
+         "tumbling and swinging)");
   bad |= cli_tsv_comment(
       w, "curve2: the other curve (BT: the Hopf curve, X: the crossing "
          "curve; -1 none); point: index on `curve` (X: the point before)");
@@ -272,6 +279,10 @@ int cli_cmd_boundary(const cli_command *self, int argc, char **argv) {
       {"f3", 0, CLI_OPT_CHOICE, "R",
        "membrane-dissipation reading of f3: deviatoric or full", 0, 0, 0,
        cli_f3_names, &f3, 0, 0, "deviatoric"},
+      {"outside", 0, CLI_OPT_FLAG, NULL,
+       "integrate just outside the saddle-node boundary: attractor column "
+       "and TS points (slow, seconds)", 0, 0, 0, NULL, &o.bd.classify_outside,
+       0, 0, ""},
       {"output", 'o', CLI_OPT_STRING, "PREFIX",
        "write PREFIX_curves.tsv and PREFIX_special.tsv (atomically)", 0, 0, 0,
        NULL, &o.prefix, 0, 0, "both tables to stdout"},

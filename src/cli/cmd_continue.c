@@ -255,6 +255,11 @@ static int trace_branch(cont_run *R, cont_eq *b, int branch, const double x0[2],
     cli_tsv_comment(R->br, "branch %d ended at the bound %s = 0", branch, param_column[R->o->vary]);
   else if (st != CONT_SUCCESS)
     report_failure(R, branch, b, st);
+  else if (cont_eq_stop_reason(b) == CONT_CURVE_MAXPOINTS)
+    cli_tsv_comment(R->br, "branch %d stopped at --max-points %ld before leaving [from, to]",
+                    branch, R->o->max_points);
+  else if (cont_eq_stop_reason(b) == CONT_CURVE_CLOSED)
+    cli_tsv_comment(R->br, "branch %d is a closed curve (returned to its start)", branch);
   if (write_rows(R, branch, b) != 0) return -1;
   return write_specials(R, branch, b);
 }

@@ -1,6 +1,7 @@
 /* src/cli/cmd_fig1b.c -- `vesflow fig1b`: the noise-free theta(t) curves of
  * the paper's Fig. 1b (V* = 0.78, eta_in* = 1, eta_mb* = 2.9, shear 1.8, 3,
- * 10: two tumbling, the last swinging) and their plot.
+ * 10: two tumbling, the last swinging) and their plot.  Integrated with the
+ * adaptive rk8pd pair by default (see cli_cmd_fig1b for why not RK4).
  *
  * Each table is exactly what `vesflow run` writes for the options recorded
  * in its header (same code path, cli_run_write), so every curve can be
@@ -71,18 +72,20 @@ static int run_curves(const cli_command *self, const fig1b_options *o,
 static int plot_curves(const cli_command *self, const fig1b_options *o,
                        char paths[FIG1B_NCURVES][FIG1B_PATH_MAX]) {
   char png[FIG1B_PATH_MAX], err[512];
-  char xexpr[FIG1B_NCURVES][64], title[FIG1B_NCURVES][64];
+  char xexpr[FIG1B_NCURVES][64], legend[FIG1B_NCURVES][64];
   cli_plot_series series[FIG1B_NCURVES];
   for (int i = 0; i < FIG1B_NCURVES; i++) {
     /* x = gamma_dot* t (column 1 times the shear), y = theta/pi (column 3) */
     snprintf(xexpr[i], sizeof xexpr[i], "($1*%.17g)", fig1b_shear[i]);
-    snprintf(title[i], sizeof title[i], "γ̇* = %g", fig1b_shear[i]);
-    series[i] = (cli_plot_series){paths[i], xexpr[i], "($3/pi)", title[i]};
+    snprintf(legend[i], sizeof legend[i], "γ̇* = %g", fig1b_shear[i]);
+    series[i] = (cli_plot_series){paths[i], xexpr[i], "($3/pi)", legend[i]};
   }
+  char title[160];
   snprintf(png, sizeof png, "%s/fig1b.png", o->outdir);
-  cli_plot_spec spec = {png,
-                        "Fig. 1b: V* = 0.78, η_{in}* = 1, η_{mb}* = 2.9, no noise",
-                        "γ̇* t", "θ / π", 900, 600};
+  snprintf(title, sizeof title, "Fig. 1b: V* = 0.78, η_{in}* = 1, "
+           "η_{mb}* = 2.9, no noise (%s)",
+           vf_ode_method_name((vf_ode_method)o->method));
+  cli_plot_spec spec = {png, title, "γ̇* t", "θ / π", 900, 600};
   if (cli_plot_png(&spec, series, FIG1B_NCURVES, err, sizeof err) != 0) {
     cli_error(self, "plot: %s", err);
     return CLI_EXIT_NUMERIC;
@@ -91,7 +94,11 @@ static int plot_curves(const cli_command *self, const fig1b_options *o,
 }
 
 int cli_cmd_fig1b(const cli_command *self, int argc, char **argv) {
-  fig1b_options o = {"results", 40.0, 0.02, 1e-3, 0};
+  /* adaptive by default: at shear 3 the orbit passes within ~5e-7 of
+   * alpha_D = 0, and fixed-step RK4 at h = 1e-3 (or 1e-5) crosses it
+   * spuriously and resets; RK4 only agrees with the adaptive run for
+   * h <~ 2e-6 (tests/cli/test_fig1b_methods.sh) */
+  fig1b_options o = {"results", 40.0, 0.02, 1e-3, VF_ODE_ADAPTIVE};
   char paths[FIG1B_NCURVES][FIG1B_PATH_MAX];
   cli_option opts[] = {
       {"outdir", 0, CLI_OPT_STRING, "DIR",
@@ -105,7 +112,8 @@ int cli_cmd_fig1b(const cli_command *self, int argc, char **argv) {
        &o.strain_out, 0, 0, NULL},
       {"dt", 0, CLI_OPT_DOUBLE, "H", "integrator step in tau (first step "
        "for adaptive)", 0, 0, CLI_LO_OPEN, NULL, &o.dt, 0, 0, NULL},
-      {"method", 0, CLI_OPT_CHOICE, "M", "rk4 (the paper's) or adaptive", 0,
+      {"method", 0, CLI_OPT_CHOICE, "M", "adaptive (GSL rk8pd, rtol 1e-10) "
+       "or rk4 (the paper's; not converged at shear 3 for --dt > 2e-6)", 0,
        0, 0, fig1b_methods, &o.method, 0, 0, NULL},
   };
   int r = cli_parse(self, opts, sizeof opts / sizeof opts[0], argc, argv);

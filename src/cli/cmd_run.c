@@ -21,6 +21,11 @@ static const char *const run_columns[] = {"t", "alpha_D", "theta", "resets"};
 void cli_run_config_default(cli_run_config *c) {
   vf_params_default(&c->model);
   vf_dyn_params_default(&c->dyn);
+  /* The error-controlled method by default: near a close approach to
+   * alpha_D = 0 (B ~ 1/alpha_D) fixed-step RK4 at h = 1e-3 can cross
+   * alpha_D = 0 spuriously and reset (Fig. 1b at shear 3;
+   * tests/cli/test_fig1b_methods.sh).  rk4 stays available (the paper's). */
+  c->dyn.method = VF_ODE_ADAPTIVE;
   c->alpha0 = 0.0;
   c->alpha0_given = 0;
   c->theta0 = CLI_RUN_THETA0_DEFAULT;
@@ -35,6 +40,7 @@ static int write_header(cli_tsv *w, const cli_run_config *c, double alpha0) {
   if (d->method == VF_ODE_ADAPTIVE) {
     bad |= cli_tsv_param(w, "rtol", d->ode.rtol);
     bad |= cli_tsv_param(w, "atol", d->ode.atol);
+    bad |= cli_tsv_param(w, "h_max", d->ode.h_max);
   }
   if (d->method == VF_ODE_HEUN) bad |= cli_tsv_param(w, "seed", (double)d->seed);
   bad |= cli_tsv_param(w, "t_end", d->t_end);
@@ -164,9 +170,10 @@ static int check_combinations(const cli_command *cmd, const cli_run_config *c) {
 int cli_cmd_run(const cli_command *self, int argc, char **argv) {
   cli_run_config c;
   const char *output = NULL;
-  int method = VF_ODE_RK4, f3 = VF_F3_DEVIATORIC;
+  int method, f3 = VF_F3_DEVIATORIC;
   long seed;
   cli_run_config_default(&c);
+  method = (int)c.dyn.method;
   seed = (long)c.dyn.seed;
   cli_option opts[] = {
       {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", 0, 1,
@@ -183,13 +190,15 @@ int cli_cmd_run(const cli_command *self, int argc, char **argv) {
        "step (rk4, heun) or first step (adaptive) in tau", 0,
        0, CLI_LO_OPEN, NULL, &c.dyn.ode.h, 0, 0, NULL},
       {"method", 0, CLI_OPT_CHOICE, "M",
-       "rk4 (the paper's), adaptive (GSL rk8pd) or heun "
-       "(stochastic, needed for --kT > 0)", 0, 0, 0, method_names, &method,
+       "adaptive (GSL rk8pd, error control, located resets), rk4 (the "
+       "paper's, fixed step) or heun (stochastic, needed for --kT > 0)", 0, 0, 0, method_names, &method,
        0, 0, NULL},
       {"rtol", 0, CLI_OPT_DOUBLE, "R", "adaptive: relative tolerance", 0, 1,
        CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.dyn.ode.rtol, 0, 0, NULL},
       {"atol", 0, CLI_OPT_DOUBLE, "A", "adaptive: absolute tolerance", 0, 1,
        CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.dyn.ode.atol, 0, 0, NULL},
+      {"h-max", 0, CLI_OPT_DOUBLE, "H", "adaptive: largest step in tau, 0 = "
+       "unlimited", 0, 0, CLI_LO_CLOSED, NULL, &c.dyn.ode.h_max, 0, 0, NULL},
       {"kT", 0, CLI_OPT_DOUBLE, "K", "thermal energy k_B T/kappa (heun only)",
        0, 0, CLI_LO_CLOSED, NULL, &c.model.kT, 0, 0, NULL},
       {"seed", 0, CLI_OPT_LONG, "S", "heun: random seed", 0,

@@ -23,7 +23,7 @@ static const cli_command commands[] = {
     {"run", "integrate one trajectory (t, alpha_D, theta, resets) of the "
             "two-variable model",
      "--vstar V --eta-in X --eta-mb Y --shear G [--t-end T] [--dt H] "
-     "[--method rk4|adaptive|heun] [--rtol R] [--atol A] [--kT K] [--seed S] "
+     "[--method rk4|adaptive|heun] [--rtol R] [--atol A] [--h-max H] [--kT K] [--seed S] "
      "[--alpha0 A] [--theta0 T0] [--output-every DT] [--f3 deviatoric|full] "
      "[-o FILE]",
      "Output: TSV with columns t (in tau = eta0 R_S^3/kappa), alpha_D, theta\n"
@@ -36,7 +36,7 @@ static const cli_command commands[] = {
      cli_cmd_run},
     {"fig1b", "the three trajectories of the paper's Fig. 1b and their plot",
      "[--outdir DIR] [--strain-end X] [--strain-every DX] [--dt H] "
-     "[--method rk4|adaptive]",
+     "[--method adaptive|rk4]",
      "Writes DIR/fig1b_shear1.8.tsv, fig1b_shear3.tsv, fig1b_shear10.tsv\n"
      "(each byte-identical to the `vesflow run` recorded in its header:\n"
      "V* 0.78, eta_in* 1, eta_mb* 2.9, no noise, default start) and\n"
@@ -45,6 +45,14 @@ static const cli_command commands[] = {
      cli_cmd_fig1b},
     {"fixed-points", "all tank-treading fixed points with eigenvalues and type", "--vstar V --eta-in X --eta-mb Y --shear G [--f3 deviatoric|full] [-o FILE]", "Output: TSV, one row per fixed point (sorted by alpha_D): alpha_D, theta\n(radians, (-pi/2, pi/2]), s = sqrt(alpha_max - alpha_D), trace and det of\nthe Jacobian, eigenvalues ev1 (larger real part) and ev2, stable (0/1),\ntype (0 stable node, 1 unstable node, 2 stable focus, 3 unstable focus,\n4 saddle, 5 nonhyperbolic), B and the residual max|dy/dt|.\n", cli_cmd_fixed_points},
     {"continue", "equilibrium branches in one parameter with folds and Hopf points (l1)", "--vstar V --vary shear|eta-in|eta-mb --from A --to B [--eta-in X] [--eta-mb Y] [--shear G] [--f3 R] [--log] [--max-points N] [--step-max H] [-o FILE] [--special FILE]", "Starts from every fixed point at --from and continues each (pseudo-\narclength, in (s, theta, parameter)) until the parameter leaves [from, to].\nBranch table (-o): branch, point, the parameter, alpha_D, theta, s,\nn_unstable, trace, det, type (as fixed-points), label (0 regular, 1 fold LP,\n2 branch point BP, 3 Hopf HB, 4/5 start/end EP).  Special points\n(--special): branch, point, label, status, parameter, alpha_D, theta, s,\nomega, coef (LP: fold coefficient a; HB: first Lyapunov coefficient l1),\neigenvalues.  A branch that fails is reported with its reason and last\ngood point (exit 1); the rows computed are kept.\n", cli_cmd_continue},
+    {"boundary", "fold and Hopf curves bounding the tank-treading region, with BT, cusp, GH points",
+     "--vstar V [--plane eta-in:shear|eta-mb:shear] [--shear-range A:B] [--visc-range A:B] [--eta-mb Y | --eta-in X] [--f3 R] [-o PREFIX]",
+     "Two-parameter continuation (vesflow/boundary.h) of the fold (det J = 0)\nand Hopf (tr J = 0) curves of the fixed points in the plane, in\n(s, theta, viscosity, ln shear), seeded by the all-fixed-points finder on\nseveral shear lines.  PREFIX_curves.tsv: one row per curve point (curve,\nkind, segment label, boundary / bistable-edge flags, viscosity, shear,\nalpha_D, theta, eigenvalues, l1, a).  PREFIX_special.tsv: BT, cusp, GH,\ncrossings (with boundary-switch flag) and curve ends.  A curve that fails\nis reported with its reason and last good point (exit 1), rows kept.\n",
+     cli_cmd_boundary},
+    {"sweep", "map of attractors (tank-treading, tumbling, swinging) over a viscosity x shear grid",
+     "--vstar V --x eta-in|eta-mb --x-range A:B:N [--y shear] --y-range A:B:N [--log-y] [--threads N] [--eta-in X | --eta-mb Y] [--ics N] [--f3 R] [-o FILE]",
+     "Each cell is classified by direct integration until Poincare returns\nconverge (vesflow/classify.h), from --ics initial conditions (default 4)\nfor coexistence.  Columns: x (the swept viscosity), shear, state (0\nundecided, 1 tank-treading, 2 tumbling, 3 swinging with resets, 4 smooth\nswinging), branch (tank-treading: +1 theta* > 0, -1 theta* < 0),\nalpha_min alpha_max theta_min theta_max over one period, period, frequency,\nf_tumble (half-turns of theta per tau), rotations, resets_per_period,\nn_attractors, bistable, n_undecided, primary_ic, status.  Rows are x outer,\nshear inner; the table is identical for any --threads.  A progress bar is\nshown on stderr when it is a terminal.\n",
+     cli_cmd_sweep},
 };
 static const size_t ncommands = sizeof commands / sizeof commands[0];
 

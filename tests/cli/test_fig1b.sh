@@ -2,8 +2,8 @@
 # tests/cli/test_fig1b.sh -- `vesflow fig1b` writes the three Fig. 1b tables
 # and the plot; each table is byte-identical to the `vesflow run` recorded in
 # its header (so results/README.md can name that command); the curves show
-# what the paper's Fig. 1b shows (shear 1.8 and 3 tumble, 3 with alpha_D = 0
-# resets, 10 swings with bounded theta); a missing gnuplot is reported.
+# what the paper's Fig. 1b shows (shear 1.8 and 3 tumble, 10 swings with
+# bounded theta); a missing gnuplot is reported.
 # Usage: bash test_fig1b.sh <path-to-vesflow>
 set -u
 bin=${1:?usage: test_fig1b.sh <path-to-vesflow>}
@@ -32,21 +32,26 @@ check "the script redraws the PNG by hand" bash -c "cd '$out' && rm fig1b.png &&
 
 for s in 1.8 3 10; do
   f="$out/fig1b_shear$s.tsv"
+  tols=()
+  [ "$(param "$f" method)" = adaptive ] && tols=(--rtol "$(param "$f" rtol)" \
+    --atol "$(param "$f" atol)" --h-max "$(param "$f" h_max)")
   "$bin" run --vstar "$(param "$f" vstar)" --eta-in "$(param "$f" eta_in)" \
     --eta-mb "$(param "$f" eta_mb)" --shear "$(param "$f" shear)" \
-    --method "$(param "$f" method)" --dt "$(param "$f" dt)" \
+    --method "$(param "$f" method)" --dt "$(param "$f" dt)" "${tols[@]}" \
     --t-end "$(param "$f" t_end)" --output-every "$(param "$f" output_every)" \
     >"$work/run_$s.tsv"
   check "shear $s: table identical to the vesflow run in its header" cmp "$f" "$work/run_$s.tsv"
   check "shear $s: parameters are the paper's" test "$(param "$f" vstar) $(param "$f" eta_in) $(param "$f" eta_mb) $(param "$f" kT)" = "0.78 1 2.9 0"
 done
-# Fig. 1b: the default run covers strain gamma_dot* t = 40 (two tumbling periods).
+# Fig. 1b: the default run (adaptive) covers strain gamma_dot* t = 40 (two
+# tumbling periods).
 last() { grep -v '^#' "$1" | tail -1 | cut -f"$2"; }
 lt() { awk -v a="$1" -v b="$2" 'BEGIN { printf "%s < %s", a, b; exit !(a < b) }'; }
 check "shear 1.8 tumbles: theta falls below -1.5 pi" lt "$(last "$out/fig1b_shear1.8.tsv" 3)" -4.712
 check "shear 1.8 tumbles without resets" test "$(last "$out/fig1b_shear1.8.tsv" 4)" -eq 0
 check "shear 3 tumbles: theta falls below -1.5 pi" lt "$(last "$out/fig1b_shear3.tsv" 3)" -4.712
-check "shear 3 reaches alpha_D = 0 (resets > 0)" lt 0 "$(last "$out/fig1b_shear3.tsv" 4)"
+check "shear 3 tumbles without resets (passes close to alpha_D = 0, see test_fig1b_methods)" \
+  test "$(last "$out/fig1b_shear3.tsv" 4)" -eq 0
 # over the second half (strain 20..40, past the transient from theta0 = pi/4)
 late() { grep -v '^#' "$1" | awk -F'\t' -v g="$2" '$1 * g >= 20'; }
 late "$out/fig1b_shear10.tsv" 10 >"$work/late10"

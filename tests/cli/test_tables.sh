@@ -65,7 +65,7 @@ check "shape: --points 2 (smallest) gives 2 rows" test "$(nrows "$work/shape2.ts
 
 # --- run ---------------------------------------------------------------------
 "$bin" run --vstar 0.78 --eta-in 1.37 --eta-mb 2.9 --shear 3.1 --t-end 2.5 \
-  --dt 1e-3 --output-every 0.125 --alpha0 0.3851 --theta0 0.4137 \
+  --method rk4 --dt 1e-3 --output-every 0.125 --alpha0 0.3851 --theta0 0.4137 \
   >"$work/run.tsv" 2>"$work/err"
 check "run exits 0" test $? -eq 0
 check "run: version line first" \
@@ -84,7 +84,8 @@ check "run: first row is the initial state" awk -F'\t' '!/^#/ { d = $2 - 0.3851;
 check "run: last row at t_end" awk -F'\t' '!/^#/ { t = $1 } END { exit !(t == 2.5) }' "$work/run.tsv"
 check "run: stderr empty" test ! -s "$work/err"
 "$bin" run --vstar 0.78 --eta-in 1.37 --eta-mb 2.9 --shear 3.1 --t-end 2.5 \
-  --dt 1e-3 --output-every 0.125 --alpha0 0.3851 --theta0 0.4137 -o "$work/run_o.tsv"
+  --method rk4 --dt 1e-3 --output-every 0.125 --alpha0 0.3851 --theta0 0.4137 \
+  -o "$work/run_o.tsv"
 check "run: -o FILE identical to stdout" cmp -s "$work/run.tsv" "$work/run_o.tsv"
 for m in adaptive heun; do
   "$bin" run --vstar 0.9 --eta-in 6 --eta-mb 0 --shear 17 --t-end 1 --method $m \
@@ -101,6 +102,11 @@ check "run --method heun: other seed, other trajectory" bash -c "! cmp -s '$work
 "$bin" run --vstar 0.9 --eta-in 6 --eta-mb 0 --shear 17 --t-end 1 --method adaptive \
   >"$work/run_ad.tsv"
 check "run --method adaptive: 4 finite fields per row" columns_ok "$work/run_ad.tsv" 4
+check "run --method adaptive: tolerances recorded" bash -c \
+  "grep -qx '# rtol = 1e-10' '$work/run_ad.tsv' && grep -qx '# atol = 1e-12' '$work/run_ad.tsv'"
+"$bin" run --vstar 0.9 --eta-in 6 --eta-mb 0 --shear 17 --t-end 1 >"$work/run_def.tsv"
+check "run: the default method is adaptive (same table as --method adaptive)" \
+  cmp "$work/run_def.tsv" "$work/run_ad.tsv"
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]

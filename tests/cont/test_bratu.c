@@ -45,6 +45,14 @@ static int br_jac_dense(const double *u, const double *p, double *J, void *v) {
   }
   return 0;
 }
+/* B(q, r)_i = lambda e^{u_i} q_i r_i (the only nonlinear term) */
+static int br_B(const double *u, const double *p, const double *q,
+                const double *r, double *out, void *v) {
+  int N = ((const bratu *)v)->N;
+  for (int i = 0; i < N; i++) out[i] = p[0] * exp(u[i]) * q[i] * r[i];
+  return 0;
+}
+
 /* CSC of the tridiagonal Jacobian: column j holds rows j-1, j, j+1. */
 static int br_jac_sparse(const double *u, const double *p, cont_csc *J, void *v) {
   int N = ((const bratu *)v)->N, k = 0;
@@ -61,12 +69,13 @@ static int br_jac_sparse(const double *u, const double *p, cont_csc *J, void *v)
 
 /* Trace from lambda = 0.5 (u ~ 0) until 3 points past the fold; fold values
  * out.  Returns 0 on success. */
-static int fold_of(int N, int sparse, double *lam, double *umid,
-                   int *status, double *t_sec) {
+/* sparse = 0 dense, 1 sparse, 2 dense with the exact B callback */
+static int fold_of(check_tally *T, int N, int sparse, double *lam,
+                   double *umid, int *status, double *acoef) {
   bratu B = {N};
-  cont_problem P = {N, 1, br_f, sparse ? NULL : br_jac_dense, br_fp,
-                    sparse ? br_jac_sparse : NULL, sparse ? 3 * N - 2 : 0,
-                    NULL, NULL, &B};
+  cont_problem P = {N, 1, br_f, sparse != 1 ? br_jac_dense : NULL, br_fp,
+                    sparse == 1 ? br_jac_sparse : NULL, sparse == 1 ? 3 * N - 2 : 0,
+                    sparse == 2 ? br_B : NULL, NULL, &B};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq_params par;
   cont_eq_params_default(&par);
@@ -80,7 +89,7 @@ static int fold_of(int N, int sparse, double *lam, double *umid,
   par.curve.tol_res = 1e-13 * ih2;
   par.newton.tol_res = 1e-13 * ih2;
   par.codim1.polish_tol_res = 1e-13 * ih2;
-  par.stability = sparse;  /* ARPACK at every point on the sparse path */
+  par.stability = sparse == 1;  /* ARPACK at every point on the sparse path */
   cont_eq *b = cont_eq_alloc(E, 0, &par);
   double *u0 = calloc(N, sizeof(double)), p0[1] = {0.5};
   int st = cont_eq_set(b, u0, p0, 1.0), after = -1;
@@ -96,13 +105,26 @@ static int fold_of(int N, int sparse, double *lam, double *umid,
     /* u(1/2): N odd, x_i = (i+1) h, i = (N-1)/2 */
     *umid = sp.x[(N - 1) / 2];
     *status = sp.status;
+    if (acoef) *acoef = sp.a;
     rc = 0;
+    if (sparse == 1) {
+      /* ARPACK stability count: 0 unstable before the fold, 1 after */
+      int ok = 1, nafter = 0;
+      for (int r = 0; r < cont_eq_nrows(b); r++) {
+        cont_eq_row row;
+        cont_eq_get_row(b, r, &row);
+        if (r == sp.row) continue;
+        if (row.nunstable != (r < sp.row ? 0 : 1)) ok = 0;
+        nafter += r > sp.row;
+      }
+      check_true(T, ok && nafter > 0, "Bratu N=%d sparse: 0 unstable eigenvalues "
+                 "before the fold, 1 after (ARPACK)", N);
+    }
   } else {
     fprintf(stderr, "N=%d sparse=%d: status %s, stop %d, %d rows, %s\n", N,
             sparse, cont_strerror(st), cont_eq_stop_reason(b), cont_eq_nrows(b),
             cont_eq_failure(b)->what);
   }
-  (void)t_sec;
   free(u0);
   cont_eq_free(b);
   cont_eval_free(E);
@@ -114,7 +136,7 @@ static void convergence(check_tally *T) {
   double lam[2] = {NAN, NAN}, um[2] = {NAN, NAN};
   for (int i = 0; i < 2; i++) {
     int status = -1;
-    int rc = fold_of(Ns[i], 1, &lam[i], &um[i], &status, NULL);
+    int rc = fold_of(T, Ns[i], 1, &lam[i], &um[i], &status, NULL);
     check_true(T, rc == 0 && status == CONT_SUCCESS,
                "Bratu N=%d sparse: fold located and polished", Ns[i]);
     check_close(T, lam[i], LAMBDA_C, 1e-6, 0, "Bratu N=%d: lambda_c", Ns[i]);
@@ -135,12 +157,22 @@ static void dense_vs_sparse(check_tally *T) {
   const int N = 199; /* odd, N ~ 200 */
   double ld = NAN, ud = NAN, ls = NAN, us = NAN;
   int sd = -1, ss = -1;
-  int rd = fold_of(N, 0, &ld, &ud, &sd, NULL);
-  int rs = fold_of(N, 1, &ls, &us, &ss, NULL);
+  double ad = NAN, as = NAN;
+  int rd = fold_of(T, N, 0, &ld, &ud, &sd, &ad);
+  int rs = fold_of(T, N, 1, &ls, &us, &ss, &as);
   check_true(T, rd == 0 && sd == CONT_SUCCESS, "Bratu N=%d dense: fold", N);
   check_true(T, rs == 0 && ss == CONT_SUCCESS, "Bratu N=%d sparse: fold", N);
   check_close(T, ls, ld, 1e-10, 0, "Bratu N=%d: lambda_c sparse = dense", N);
   check_close(T, us, ud, 1e-9, 0, "Bratu N=%d: u(1/2) sparse = dense", N);
+  check_true(T, isfinite(ad) && ad != 0, "Bratu N=%d: fold coefficient a = %.6g",
+             N, ad);
+  check_close(T, as, ad, 1e-8, 0, "Bratu N=%d: fold coefficient sparse = dense",
+              N);
+  double le = NAN, ue = NAN, ae = NAN;
+  int se = -1;
+  fold_of(T, N, 2, &le, &ue, &se, &ae);
+  check_close(T, ad, ae, 1e-7, 0, "Bratu N=%d: fold coefficient (B from "
+              "differences of J) = with the exact B", N);
   /* eigenvalues nearest 0 at a point of the branch: ARPACK vs LAPACK */
   bratu B = {N};
   cont_problem Ps = {N, 1, br_f, NULL, br_fp, br_jac_sparse, 3 * N - 2, NULL,

@@ -14,8 +14,8 @@
 #define XEV 0.9137
 
 typedef struct {
-  int nev[2];
-  double ev_y[2][4][2];
+  int nev[3];
+  double ev_y[3][4][2];
   int npts;
   double max_res;  /* max |H| at accepted points */
   double fail_above;  /* H fails (recoverable) for y0 > this */
@@ -38,6 +38,11 @@ static int monitor(const cont_curve_point *pt, double *tf, int *want,
   circ_user *u = user;
   tf[0] = pt->y[1];
   tf[1] = pt->y[0] - XEV;
+  tf[2] = pt->y[0] + 0.5;  /* changes sign twice, but never to be located:
+                            * refused at accepted points (the flag that
+                            * counts), left at 1 while other zeros are
+                            * being located */
+  if (pt->index >= 0) want[2] = 0;
   if (pt->index >= 0) {
     u->npts++;
     double r = fabs(pt->y[0] * pt->y[0] + pt->y[1] * pt->y[1] - R * R);
@@ -60,7 +65,7 @@ static void run_circle(check_tally *T, int analytic, double dirsign) {
   circ_user u;
   memset(&u, 0, sizeof u);
   u.fail_above = INFINITY;
-  cont_curve_fns F = {1, H_circle, analytic ? DH_circle : NULL, NULL, 0, 2,
+  cont_curve_fns F = {1, H_circle, analytic ? DH_circle : NULL, NULL, 0, 3,
                       monitor, event, &u};
   cont_curve_params par;
   cont_curve_params_default(&par);
@@ -81,6 +86,8 @@ static void run_circle(check_tally *T, int analytic, double dirsign) {
              tag, dirsign, u.nev[0]);
   check_true(T, u.nev[1] == 2, "circle %s dir %+g: two zeros of x-XEV (got %d)",
              tag, dirsign, u.nev[1]);
+  check_true(T, u.nev[2] == 0, "circle %s dir %+g: want = 0 respected (got %d)",
+             tag, dirsign, u.nev[2]);
   for (int k = 0; k < 2 && k < u.nev[0]; k++) {
     check_close(T, fabs(u.ev_y[0][k][0]), R, 1e-12, 0,
                 "circle %s: event y1=0 #%d at |x| = R", tag, k);
@@ -106,7 +113,7 @@ static void run_failing(check_tally *T) {
   circ_user u;
   memset(&u, 0, sizeof u);
   u.fail_above = 1.2345;
-  cont_curve_fns F = {1, H_circle, DH_circle, NULL, 0, 2, monitor, NULL, &u};
+  cont_curve_fns F = {1, H_circle, DH_circle, NULL, 0, 3, monitor, NULL, &u};
   cont_curve *c = cont_curve_alloc(&F, NULL);
   double y0[2] = {0.0, -R}, dir[2] = {1.0, 0.0};
   int st = cont_curve_run(c, y0, dir);
@@ -127,11 +134,59 @@ static void run_failing(check_tally *T) {
   cont_curve_free(c);
 }
 
+/* set/iterate/test by hand: events retrievable after each iterate, max
+ * points, cont_curve_correct. */
+static void manual(check_tally *T) {
+  circ_user u;
+  memset(&u, 0, sizeof u);
+  u.fail_above = INFINITY;
+  cont_curve_fns F = {1, H_circle, DH_circle, NULL, 0, 3, monitor, event, &u};
+  cont_curve_params par;
+  cont_curve_params_default(&par);
+  par.max_points = 500;
+  cont_curve *c = cont_curve_alloc(&F, &par);
+  double y0[2] = {0.0, -R}, dir[2] = {1.0, 0.0};
+  int st = cont_curve_set(c, y0, dir), nev = 0, ok = 1;
+  while (st == CONT_SUCCESS && cont_curve_test(c) == CONT_SUCCESS) {
+    st = cont_curve_iterate(c);
+    for (int k = 0; k < cont_curve_nevents(c); k++) {
+      int which, status;
+      const double *y, *t, *tf;
+      cont_curve_event(c, k, &which, &status, &y, &t, &tf);
+      if (status != CONT_SUCCESS || fabs(tf[which]) > 1e-12 ||
+          fabs(y[0] * y[0] + y[1] * y[1] - R * R) > 1e-10 ||
+          fabs(t[0] * t[0] + t[1] * t[1] - 1) > 1e-12)
+        ok = 0;
+      nev++;
+    }
+  }
+  check_true(T, nev == u.nev[0] + u.nev[1] && nev == 4,
+             "manual loop: %d events retrieved = %d reported", nev,
+             u.nev[0] + u.nev[1]);
+  check_true(T, ok, "manual loop: each event on the curve, unit tangent, its "
+             "test function zero");
+  cont_curve_free(c);
+  par.max_points = 7;
+  c = cont_curve_alloc(&F, &par);
+  st = cont_curve_run(c, y0, dir);
+  check_true(T, st == CONT_SUCCESS && cont_curve_stop_reason(c) ==
+             CONT_CURVE_MAXPOINTS && cont_curve_npoints(c) == 7,
+             "max_points = 7: stops with 7 points");
+  double y[2] = {0.31, 2.2}, anchor[2] = {0.31, 0.0}, v[2] = {1.0, 0.0};
+  int it = 0;
+  st = cont_curve_correct(c, y, anchor, v, 0.0, &it);
+  check_true(T, st == CONT_SUCCESS, "correct: converged in %d iterations", it);
+  check_close(T, y[0], 0.31, 0, 1e-14, "correct: constraint x = 0.31 kept");
+  check_close(T, y[1], sqrt(R * R - 0.31 * 0.31), 1e-13, 0,
+              "correct: y on the circle");
+  cont_curve_free(c);
+}
+
 static void bad_input(check_tally *T) {
   circ_user u;
   memset(&u, 0, sizeof u);
   u.fail_above = INFINITY;
-  cont_curve_fns F = {1, H_circle, DH_circle, NULL, 0, 2, NULL, NULL, &u};
+  cont_curve_fns F = {1, H_circle, DH_circle, NULL, 0, 3, NULL, NULL, &u};
   check_true(T, cont_curve_alloc(&F, NULL) == NULL,
              "alloc refuses ntf > 0 without monitor");
   F.monitor = monitor;
@@ -156,6 +211,7 @@ int main(void) {
   run_circle(&T, 1, -1.0);
   run_circle(&T, 0, 1.0);
   run_failing(&T);
+  manual(&T);
   bad_input(&T);
   return check_done(&T);
 }

@@ -103,6 +103,16 @@ static void fd_fallbacks(check_tally *T) {
   cont_eval_B(Ee, x, p, qi, qi, b);
   for (int i = 0; i < 3; i++) a[i] += b[i];
   check_le(T, maxdiff(3, a, br), 1e-14, "B(q, conj q) = B(qr,qr) + B(qi,qi)");
+  /* B, C as differences of the exact Jacobian (BC_from_jac, default) */
+  cont_problem Pj = {3, 2, cub_f, cub_jac, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_eval *Ej = cont_eval_alloc(&Pj, NULL);
+  cont_eval_B(Ee, x, p, q1, q2, a);
+  cont_eval_B(Ej, x, p, q1, q2, b);
+  check_le(T, maxdiff(3, a, b), 1e-8, "B from differences of J = exact");
+  cont_eval_C(Ee, x, p, q1, q2, q3, a);
+  cont_eval_C(Ej, x, p, q1, q2, q3, b);
+  check_le(T, maxdiff(3, a, b), 1e-8, "C from differences of J = exact");
+  cont_eval_free(Ej);
   cont_eval_free(Ee);
   cont_eval_free(Ef);
   cont_eval_free(Eff);

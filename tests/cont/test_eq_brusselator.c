@@ -1,18 +1,60 @@
 /* test_eq_brusselator.c -- Brusselator (benchmarks.md): equilibrium (A, B/A),
  * Hopf at B = 1 + A^2 with omega = A, l1 = -0.5 (A = 1) and -1.5 (A = 0.5),
- * no folds; continuation in B from both sides; the same with a decoupled
- * third equation z' = -1.7 z (Hopf test by the 3x3 bialternate matrix). */
+ * no folds; continuation in B from both sides.  Then n = 3: the Brusselator
+ * with a third equation w' = -1.7 w, seen in rotated coordinates z = Q
+ * (x, y, w) (Q orthogonal, so J is full): the Hopf test is the 3x3
+ * bialternate determinant, and omega, l1 (invariant under orthogonal
+ * changes of coordinates in the Kuznetsov normalisation) must not change. */
 #include <math.h>
 
 #include "eq_helpers.h"
 
-/* p = (A, B) */
-static int bru_f(const double *x, const double *p, double *f, void *u) {
-  int n = *(const int *)u;
+/* Q = R_z(0.7) R_x(-1.1), row-major */
+static void rotation(double Q[9]) {
+  double a = 0.7, b = -1.1, ca = cos(a), sa = sin(a), cb = cos(b), sb = sin(b);
+  double Rz[9] = {ca, -sa, 0, sa, ca, 0, 0, 0, 1};
+  double Rx[9] = {1, 0, 0, 0, cb, -sb, 0, sb, cb};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) {
+      Q[3 * i + j] = 0;
+      for (int k = 0; k < 3; k++) Q[3 * i + j] += Rz[3 * i + k] * Rx[3 * k + j];
+    }
+}
+
+static void bru2(const double *x, const double *p, double *f) {
   f[0] = p[0] - (p[1] + 1) * x[0] + x[0] * x[0] * x[1];
   f[1] = p[1] * x[0] - x[0] * x[0] * x[1];
-  if (n == 3) f[2] = -1.7 * x[2];
+}
+
+/* p = (A, B); n = 3: f~(z) = Q f(Q^T z) with f_3(w) = -1.7 w */
+static int bru_f(const double *x, const double *p, double *f, void *u) {
+  int n = *(const int *)u;
+  if (n == 2) {
+    bru2(x, p, f);
+    return 0;
+  }
+  double Q[9], w[3], g[3];
+  rotation(Q);
+  for (int i = 0; i < 3; i++)
+    w[i] = Q[i] * x[0] + Q[3 + i] * x[1] + Q[6 + i] * x[2]; /* Q^T z */
+  bru2(w, p, g);
+  g[2] = -1.7 * w[2];
+  for (int i = 0; i < 3; i++)
+    f[i] = Q[3 * i] * g[0] + Q[3 * i + 1] * g[1] + Q[3 * i + 2] * g[2];
   return 0;
+}
+
+/* state of the equilibrium (A, B/A, 0) in the problem's coordinates */
+static void equilibrium(int n, double A, double B, double *x) {
+  double w[3] = {A, B / A, 0.0}, Q[9];
+  if (n == 2) {
+    x[0] = w[0];
+    x[1] = w[1];
+    return;
+  }
+  rotation(Q);
+  for (int i = 0; i < 3; i++)
+    x[i] = Q[3 * i] * w[0] + Q[3 * i + 1] * w[1] + Q[3 * i + 2] * w[2];
 }
 
 static void run(check_tally *T, int n, double A, double dir) {
@@ -22,7 +64,9 @@ static void run(check_tally *T, int n, double A, double dir) {
   double Bh = 1 + A * A;
   cont_eq_set_pbox(b, 0.2, Bh + 1.3);
   double B0 = dir > 0 ? 0.3 : Bh + 1.2;
-  double x0[3] = {A * 1.02, B0 / A * 0.97, 0.01}, p0[2] = {A, B0};
+  double x0[3], p0[2] = {A, B0};
+  equilibrium(n, A, B0, x0);
+  for (int i = 0; i < n; i++) x0[i] += 0.013 * (i + 1); /* a guess, not the root */
   int st = cont_eq_run(b, x0, p0, dir);
   char tag[64];
   snprintf(tag, sizeof tag, "brusselator n=%d A=%g dir %+g", n, A, dir);
@@ -37,8 +81,10 @@ static void run(check_tally *T, int n, double A, double dir) {
   if (s >= 0 && cont_eq_get_special(b, s, &sp) == CONT_SUCCESS) {
     check_true(T, sp.status == CONT_SUCCESS, "%s: HB polished", tag);
     check_close(T, sp.p[1], Bh, 1e-7, 0, "%s: HB at B = 1 + A^2", tag);
-    check_close(T, sp.x[0], A, 1e-7, 0, "%s: HB x = A", tag);
-    check_close(T, sp.x[1], Bh / A, 1e-7, 0, "%s: HB y = B/A", tag);
+    double xw[3];
+    equilibrium(n, A, Bh, xw);
+    for (int i = 0; i < n; i++)
+      check_close(T, sp.x[i], xw[i], 1e-7, 1e-9, "%s: HB state %d", tag, i);
     check_close(T, sp.omega, A, 1e-7, 0, "%s: omega = A", tag);
     double f[3];
     bru_f(sp.x, sp.p, f, &n);
@@ -56,7 +102,10 @@ static void run(check_tally *T, int n, double A, double dir) {
     double Bv = row.p[1];
     int want = Bv < Bh ? 0 : 2;
     if (fabs(Bv - Bh) > 1e-6 && row.nunstable != want) ok = 0;
-    if (fabs(row.x[0] - A) > 1e-9 || fabs(row.x[1] - Bv / A) > 1e-9) ok = 0;
+    double xw[3];
+    equilibrium(n, A, Bv, xw);
+    for (int i = 0; i < n; i++)
+      if (fabs(row.x[i] - xw[i]) > 1e-9) ok = 0;
   }
   check_true(T, ok, "%s: every row on (A, B/A) with 0 / 2 unstable", tag);
   cont_eq_free(b);

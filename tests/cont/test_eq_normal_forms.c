@@ -207,6 +207,59 @@ out:
   cont_eval_free(E);
 }
 
+/* ---- transcritical through the sparse path: n = 4 (x' = mu x - x^2,
+ * y_i' = -(i+1.3) y_i), diagonal CSC Jacobian; the BP test is the sign of
+ * the UMFPACK determinant of the bordered matrix ---- */
+static int tc4_f(const double *x, const double *p, double *f, void *u) {
+  f[0] = p[0] * x[0] - x[0] * x[0];
+  for (int i = 1; i < 4; i++) f[i] = -(i + 1.3) * x[i];
+  return 0;
+}
+static int tc4_jac(const double *x, const double *p, cont_csc *J, void *u) {
+  for (int j = 0; j < 4; j++) {
+    J->colptr[j] = j;
+    J->rowind[j] = j;
+    J->val[j] = j == 0 ? p[0] - 2 * x[0] : -(j + 1.3);
+  }
+  J->colptr[4] = 4;
+  return 0;
+}
+
+static void sparse_bp(check_tally *T, double dir) {
+  cont_problem P = {4, 1, tc4_f, NULL, NULL, tc4_jac, 4, NULL, NULL, NULL};
+  cont_eval *E = cont_eval_alloc(&P, NULL);
+  cont_eq *b = cont_eq_alloc(E, 0, NULL); /* default nev = 6 > n - 2: reduced */
+  check_true(T, b != NULL, "sparse transcritical: branch allocated");
+  if (!b) {
+    cont_eval_free(E);
+    return;
+  }
+  cont_eq_set_pbox(b, -1.0, 1.0);
+  double x0[4] = {0.01, 0.01, -0.02, 0.01}, p0[1] = {-0.7 * dir};
+  int st = cont_eq_run(b, x0, p0, dir);
+  check_true(T, st == CONT_SUCCESS, "sparse transcritical dir %+g: run ok (%s)",
+             dir, cont_strerror(st));
+  check_true(T, count_special(b, CONT_SP_BP) == 1,
+             "sparse transcritical dir %+g: one BP (got %d)", dir,
+             count_special(b, CONT_SP_BP));
+  int s = find_special(b, CONT_SP_BP, 0.0);
+  cont_eq_special sp;
+  if (s >= 0 && !cont_eq_get_special(b, s, &sp))
+    check_close(T, sp.p[0], 0.0, 0, 1e-10, "sparse transcritical dir %+g: BP "
+                "at mu = 0", dir);
+  int ok = 1;
+  for (int r = 0; r < cont_eq_nrows(b); r++) {
+    cont_eq_row row;
+    cont_eq_get_row(b, r, &row);
+    if (row.type == CONT_SP_BP) continue;
+    if (row.nunstable != (row.p[0] > 0 ? 1 : 0)) ok = 0;
+  }
+  check_true(T, ok, "sparse transcritical dir %+g: x = 0 unstable exactly "
+             "for mu > 0 (ARPACK count)", dir);
+  cont_eq_free(b);
+  cont_eval_free(E);
+}
+
 int main(void) {
   check_tally T = {0, 0};
   bt(&T, -1.0, +1);
@@ -223,5 +276,7 @@ int main(void) {
   branching(&T, 1, -1);
   branching(&T, 0, +1);
   branching(&T, 0, -1);
+  sparse_bp(&T, +1);
+  sparse_bp(&T, -1);
   return check_done(&T);
 }

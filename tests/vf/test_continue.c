@@ -197,7 +197,7 @@ static void check_hopf(check_tally *T) {
     double mid = 0.5 * (a + b), tm = finder_trace(&c, mid, s_h, th_h, NULL);
     if ((tm > 0) == (ta > 0)) a = mid; else b = mid;
   }
-  double det;
+  double det = NAN;
   finder_trace(&c, 0.5 * (a + b), s_h, th_h, &det);
   check_close(T, eta_up, 0.5 * (a + b), 0, 1e-8, "Hopf: HB = root of tr J of the finder's fixed point");
   check_true(T, det > 0, "Hopf: det J > 0 there (a Hopf, not a neutral saddle)");

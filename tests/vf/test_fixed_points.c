@@ -376,6 +376,64 @@ static void check_bad_input(check_tally *T, vf_fp_workspace *w, vf_shape_table *
   vf_model_free(m);
 }
 
+/* Robustness over a wide grid (far beyond the paper's ranges): every call
+ * succeeds, every point is polished and a root of h, B >= 1. */
+static void check_sweep(check_tally *T) {
+  const double vs[3] = {0.6, 0.78, 0.95};
+  const double shears[7] = {1e-3, 0.0137, 0.1, 1.0, 10.0, 100.0, 1e3};
+  const double etas[5] = {0.0, 0.5, 3.978, 20.0, 100.0}, mbs[4] = {0.0, 1.3, 50.0, 100.0};
+  vf_fp_workspace *w = vf_fp_alloc(NULL);
+  int calls = 0, ok_calls = 0, npts = 0;
+  /* shear <= 100 (the paper's range): absolute bounds; shear 1e3: the field's
+   * terms reach shear * B ~ 1e5 near the oblate end, so its roundoff floor is
+   * ~1e-11 absolute and the residual is checked relative to max(1, shear B) */
+  double worst_res = 0, worst_h = 0, worst_rel = 0, worst_h_hi = 0, min_B = INFINITY;
+  for (int v = 0; v < 3; v++) {
+    int st;
+    vf_shape_table *tab = vf_shape_table_alloc(vs[v], NULL, &st);
+    vf_params p;
+    vf_params_default(&p);
+    p.vstar = vs[v];
+    vf_model *m = vf_model_alloc(tab, &p, &st);
+    for (int a = 0; a < 7; a++)
+      for (int b = 0; b < 5; b++)
+        for (int k = 0; k < 4; k++) {
+          p.shear = shears[a];
+          p.eta_in = etas[b];
+          p.eta_mb = mbs[k];
+          vf_model_set_params(m, &p);
+          vf_fixed_point fp[VF_FP_MAX_POINTS];
+          size_t n = 0;
+          calls++;
+          if (vf_fp_find(w, m, fp, VF_FP_MAX_POINTS, &n) != VF_SUCCESS || n < 1) continue;
+          ok_calls++;
+          for (size_t i = 0; i < n; i++, npts++) {
+            double h;
+            vf_fp_scalar(m, fp[i].s, &h);
+            if (p.shear <= 100.0) {
+              worst_res = fmax(worst_res, fp[i].residual);
+              /* h carries c = 3/(16 pi V* shear) times the roundoff of dF/ds */
+              worst_h = fmax(worst_h, fabs(h) / fmax(1.0, 3.0 / (16.0 * PI * p.vstar * p.shear)));
+            } else {
+              worst_h_hi = fmax(worst_h_hi, fabs(h));
+            }
+            worst_rel = fmax(worst_rel, fp[i].residual / fmax(1.0, p.shear * fp[i].B));
+            min_B = fmin(min_B, fp[i].B);
+          }
+        }
+    vf_model_free(m);
+    vf_shape_table_free(tab);
+  }
+  check_true(T, ok_calls == calls, "sweep: %d of %d parameter sets succeed (>= 1 point each)", ok_calls, calls);
+  check_le(T, worst_res, 1e-12, "sweep: max residual, shear <= 100 (%d points in all)", npts);
+  check_le(T, worst_h, 1e-12, "sweep: max |h(s)| / max(1, c), shear <= 100");
+  /* vf_fp_params.roundoff_rel: the documented acceptance floor */
+  check_le(T, worst_rel, 1e-13, "sweep: max residual / max(1, shear B), all shears");
+  check_le(T, worst_h_hi, 1e-10, "sweep: max |h(s)| at shear 1e3");
+  check_true(T, min_B >= 1.0 - 1e-9, "sweep: min B at a fixed point %.15g >= 1", min_B);
+  vf_fp_free(w);
+}
+
 int main(void) {
   check_tally T = {0, 0};
   int st;
@@ -397,6 +455,7 @@ int main(void) {
   check_fixed_shape(&T, w, 0.85, 4.535);
   check_fixed_shape(&T, w, 0.90, 5.269);
   check_bad_input(&T, w, t78);
+  check_sweep(&T);
   vf_shape_table_free(t78);
   vf_shape_table_free(t85);
   vf_shape_table_free(t90);

@@ -28,7 +28,9 @@
  * event callback in order of s and kept for cont_curve_event().
  *
  * API: cont_curve_alloc / _set / _iterate / _test / _free, plus the driver
- * cont_curve_run.  No allocation after _alloc.  No global state. */
+ * cont_curve_run.  Dense path: no allocation after _alloc; sparse path: only
+ * what cont_sparse.h does (bordered pattern once, UMFPACK numeric factors).
+ * No global state. */
 #ifndef CONT_CURVE_H
 #define CONT_CURVE_H
 

@@ -16,8 +16,16 @@
  * fold coefficient a are computed.
  *
  * Every accepted point and every special point is kept (rows of the branch
- * table, in order of arclength); when the run fails the rows so far stay and
- * cont_eq_failure() says why (cont_io.h writes both). */
+ * table, in order of arclength; the row storage grows by doubling); when the
+ * run fails the rows so far stay and cont_eq_failure() says why (cont_io.h
+ * writes both).
+ *
+ * Limits: on the sparse path (problem with jac_sparse) folds and branch
+ * points are detected and folds polished, but there is no Hopf test, no
+ * l1 and no branch switching (all need dense eigenvectors or an SVD);
+ * stability counts only the nev eigenvalues ARPACK returns nearest sigma.
+ * Arclength is the plain Euclidean norm in (x, p_k): for large n scale
+ * the step limits (curve.h0, hmax) with |x|. */
 #ifndef CONT_EQUILIBRIUM_H
 #define CONT_EQUILIBRIUM_H
 
@@ -74,8 +82,10 @@ typedef struct {
 /* One special point. */
 typedef struct {
   int type;          /* CONT_SP_FOLD / BP / HOPF */
-  int status;        /* CONT_SUCCESS, or why location/polish failed (the
-                        point is then the located/accepted approximation) */
+  int status;        /* CONT_SUCCESS, or the status of the first stage that
+                        failed: location, polish, then l1 (HB) or a (LP);
+                        the point is then the best approximation so far and
+                        the missing coefficients are NAN */
   int row;           /* its row in the branch table */
   const double *x;   /* n */
   const double *p;   /* np */
@@ -91,15 +101,18 @@ typedef struct {
 typedef struct cont_eq cont_eq;
 
 /* Continue in parameter k (0 <= k < np).  E borrowed; par copied (NULL =
- * defaults).  NULL on bad input. */
+ * defaults; on the sparse path eig.nev is reduced to n - 2 if larger, and
+ * n >= 3 is needed).  NULL on bad input. */
 cont_eq *cont_eq_alloc(cont_eval *E, int k, const cont_eq_params *par);
 void cont_eq_free(cont_eq *b);
 
 /* Stop when p_k leaves [lo, hi]. */
 int cont_eq_set_pbox(cont_eq *b, double lo, double hi);
 
-/* Start: Newton at fixed p0 from the guess x0, then travel so that p_k
- * increases (dir = +1) or decreases (dir = -1).  Clears previous rows. */
+/* Start: damped Newton (cont_newton.h) at fixed p0 from the guess x0, then
+ * travel so that p_k increases (dir = +1) or decreases (dir = -1); the
+ * start must not be a fold (there the tangent has no p_k component: use
+ * cont_eq_set_along).  Clears previous rows and special points. */
 int cont_eq_set(cont_eq *b, const double *x0, const double *p0, double dir);
 /* Start on the curve through (x0, p0) travelling along the vector d (n+1,
  * in (x, p_k)), from the point (x0, p0) + offset d (corrected onto the curve

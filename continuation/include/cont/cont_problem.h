@@ -74,6 +74,13 @@ typedef struct {
                         steps h and 2h, combined by Richardson extrapolation
                         (16 f calls, error O(h^4) + rounding eps/h^3);
                         default 3.0e-3 ~ eps^(1/7), error ~1e-9 relative */
+  int BC_from_jac;   /* 1 (default): when the problem has an exact Jacobian
+                        (jac or jac_sparse) and no B / C callback, B(q1,q2) =
+                        [J(x+h q1) - J(x-h q1)] q2 / 2h (step B_step) and C by
+                        the 4-point mixed difference of J q3 at h and 2h with
+                        Richardson (step C_step): far less rounding than
+                        differences of f when f has large linear terms (e.g.
+                        1/h^2 of a discretised Laplacian).  0: always from f. */
 } cont_fd_params;
 
 void cont_fd_params_default(cont_fd_params *fd);
@@ -86,9 +93,9 @@ int cont_problem_check(const cont_problem *P);
 typedef struct cont_eval cont_eval;
 
 /* The workspace copies *P and *fd (fd may be NULL: defaults).  It holds the
- * scratch vectors of the finite-difference formulas, so no evaluation below
- * allocates (except the first call of cont_eval_jac on a problem that only
- * has jac_sparse, which allocates its CSC copy once).  NULL on bad input. */
+ * scratch of the finite-difference formulas (n*n doubles for a dense jac,
+ * a CSC copy for jac_sparse), so no evaluation below allocates.  NULL on
+ * bad input. */
 cont_eval *cont_eval_alloc(const cont_problem *P, const cont_fd_params *fd);
 void cont_eval_free(cont_eval *E);
 const cont_problem *cont_eval_problem(const cont_eval *E);

@@ -1,0 +1,212 @@
+/* vesflow/figures.h -- the drivers that produce the tables of the paper's
+ * figures (Noguchi & Gompper 2007, Figs 2-4; Fig. 1b is `vesflow fig1b`)
+ * from the library: classification (classify.h), noise ensembles
+ * (noise.h), trajectories (dynamics.h), tank-treading boundaries
+ * (boundary.h) and the shape table (shape_table.h).  The CLI only writes
+ * and plots what these return (issue 5 items 6-7; model.md section 6).
+ *
+ * Tables.  Every driver fills a vf_fig_table: named columns of doubles,
+ * one row per point, all values finite (a driver never stores NaN or inf;
+ * integer quantities such as state codes are stored exactly as doubles).
+ * Column names are static strings documented per driver below.
+ *
+ * Shear grids are logarithmic (the paper's axes): point j of n in
+ * [lo, hi] is lo (hi/lo)^(j/(n-1)), n = 1 gives lo.
+ *
+ * Threads.  Drivers with an n_threads field parallelise over independent
+ * points with OpenMP (each thread owns its model and workspaces; the shape
+ * table is shared read-only); every point is computed independently, so
+ * tables are bit-identical for any thread count.  0 = the OpenMP default.
+ * No driver keeps global or static mutable state. */
+#ifndef VESFLOW_FIGURES_H
+#define VESFLOW_FIGURES_H
+
+#include <stddef.h>
+
+#include "vesflow/boundary.h"
+#include "vesflow/classify.h"
+#include "vesflow/model.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* ---------------------------------------------------------------- tables */
+
+typedef struct vf_fig_table vf_fig_table;
+
+/* A table of ncol columns named names[0..ncol-1] (the strings are borrowed:
+ * they must outlive the table; drivers pass string literals).  NULL on
+ * ncol = 0 or out of memory. */
+vf_fig_table *vf_fig_table_alloc(size_t ncol, const char *const *names);
+void vf_fig_table_free(vf_fig_table *t);
+
+/* Append one row of ncol values (copied; the storage grows geometrically).
+ * VF_EDOM if a value is not finite (nothing appended), VF_ENOMEM. */
+int vf_fig_table_append(vf_fig_table *t, const double *row);
+
+size_t vf_fig_table_ncol(const vf_fig_table *t);
+size_t vf_fig_table_nrow(const vf_fig_table *t);
+const char *vf_fig_table_name(const vf_fig_table *t, size_t col);
+/* Column index of a name, or -1. */
+long vf_fig_table_col(const vf_fig_table *t, const char *name);
+/* Row i (ncol values) or NULL if out of range. */
+const double *vf_fig_table_row(const vf_fig_table *t, size_t i);
+/* Value (i, col); NaN if out of range (the only NaN a table ever yields). */
+double vf_fig_table_get(const vf_fig_table *t, size_t i, size_t col);
+
+/* Point j of a logarithmic grid of n points on [lo, hi] (0 < lo <= hi). */
+double vf_fig_log_grid(double lo, double hi, size_t j, size_t n);
+
+/* --------------------------------------------- Fig. 2: f_tum / f_KS */
+
+/* Fig. 2 of the paper: the tumbling frequency normalised by the
+ * Keller-Skalak frequency f_KS = shear sqrt(1 - B^2)/(2 pi), B of the
+ * prolate rest shape (model.md section 5), against shear, at one
+ * (V*, eta_in*, eta_mb*).  Three estimates per shear:
+ *   exact  the noise-free flow, adaptive integration, attractor from
+ *          classify.h (initial condition 0: prolate rest shape at pi/4);
+ *          tumble_frequency (0 when the attractor swings);
+ *   rk4    the paper's noise-free method: fixed-step RK4 with step rk4_h
+ *          and the reset rule applied when a step reaches alpha_D = 0
+ *          (dynamics.h); frequency = net rotation of theta by pi per unit
+ *          time over the window (reset jumps included), from the prolate
+ *          rest shape at pi/4;
+ *   noise  the ensemble of noise.h with kT = shear / kT_ratio (the paper:
+ *          gamma_dot eta0 R_S^3 / k_B T = 36.8), mean and standard error.
+ * Windows are given in strain units (shear * t) and divided by the shear,
+ * so every shear sees the same number of turns.  Seeds: at shear point j
+ * member i of the ensemble uses base_seed + j * noise_runs + i (recorded
+ * per row as seed_first). */
+typedef struct {
+  double vstar, eta_in, eta_mb; /* default 0.78, 1, 2.9 */
+  double shear_lo, shear_hi;    /* > 0; default 0.1 .. 10 */
+  size_t n_shear;               /* >= 1; default 25 */
+  double rk4_h;                 /* RK4 step (reduced time); default 1e-3 */
+  double rk4_strain_transient;  /* default 40 */
+  double rk4_strain_measure;    /* default 400 */
+  size_t noise_runs;            /* >= 2; default 64 */
+  unsigned long base_seed;      /* default 20070323 */
+  double noise_dt;              /* Heun step; default 1e-3 */
+  double noise_strain_transient;/* default 20 */
+  double noise_strain_measure;  /* default 200 */
+  double kT_ratio;              /* shear / kT; default 36.8 */
+  int with_noise;               /* 0: skip the ensembles (columns 0); 1 */
+  int n_threads;                /* default 0 */
+} vf_fig2_params;
+
+void vf_fig2_params_default(vf_fig2_params *p);
+/* VF_SUCCESS or VF_EINVAL with the reason in msg. */
+int vf_fig2_params_check(const vf_fig2_params *p, char *msg, size_t len);
+
+/* Columns: shear, B_rest, f_KS, state_exact (vf_attractor_kind), f_exact,
+ * ratio_exact, f_rk4, ratio_rk4, resets_rk4 (resets per unit time in the
+ * window), kT, n_runs, seed_first, f_noise, f_noise_se, ratio_noise,
+ * ratio_noise_se, resets_noise (mean resets per member in the window).
+ * VF_EDOM when B_rest >= 1 at these viscosities (the rest shape
+ * tank-treads: f_KS undefined).  *out is allocated here (caller frees);
+ * on failure *out is NULL and msg says why. */
+int vf_fig2_compute(const vf_shape_table *table, const vf_fig2_params *p,
+                    vf_fig_table **out, char *msg, size_t len);
+
+/* ---------------------------------------------- Fig. 3: amplitudes */
+
+/* Fig. 3: oscillation amplitudes of alpha_D and theta against shear at
+ * one (V*, eta_in*, eta_mb*) (paper: 0.9, 6, 0).  At each shear the
+ * attractors from every initial condition of classify.h's coexistence set
+ * are classified; one row per DISTINCT attractor (so a bistable shear has
+ * two rows).  Amplitudes are half the peak-to-peak ranges over one
+ * converged period: alpha_amp = (alpha_max - alpha_min)/2, theta_amp =
+ * (theta_max - theta_min)/2 (tumbling: pi/2, theta rotates). */
+typedef struct {
+  double vstar, eta_in, eta_mb; /* default 0.9, 6, 0 */
+  double shear_lo, shear_hi;    /* default 0.1 .. 100 */
+  size_t n_shear;               /* default 40 */
+  int n_ic;                     /* initial conditions, 1..VF_COEXIST_NIC;
+                                   default VF_COEXIST_NIC */
+  int n_threads;
+} vf_fig3_params;
+
+void vf_fig3_params_default(vf_fig3_params *p);
+int vf_fig3_params_check(const vf_fig3_params *p, char *msg, size_t len);
+
+/* Columns: shear, state (vf_attractor_kind), ic (initial condition it came
+ * from), n_distinct, alpha_min, alpha_max, alpha_amp, theta_min,
+ * theta_max, theta_amp, frequency, resets_per_period.  Rows sorted by
+ * shear, then ic.  A shear at which a classification is undecided keeps
+ * its decided rows and is counted in *n_undecided (may be NULL). */
+int vf_fig3_compute(const vf_shape_table *table, const vf_fig3_params *p,
+                    vf_fig_table **out, size_t *n_undecided, char *msg,
+                    size_t len);
+
+/* The inset of Fig. 3: F(alpha_D)/(8 pi kappa) of the fixed-V* ellipsoid
+ * family (model.md section 3) on npts points alpha_D = alpha_max k/(npts-1)
+ * for each of the nv reduced volumes.  Columns: vstar, alpha_D, F_8pi,
+ * alpha_rel (alpha_D / alpha_max). */
+int vf_fig3_inset(const double *vstar, size_t nv, size_t npts,
+                  vf_fig_table **out, char *msg, size_t len);
+
+/* ------------------------------------- Fig. 4: dynamic phase diagram */
+
+/* The dynamic phase diagram of one V* in one plane (paper Fig. 4):
+ *   line 1  the tank-treading boundary: the points of the fold and Hopf
+ *           curves of boundary.h that bound the tank-treading region
+ *           (boundary = 1), one series per contiguous run of such points;
+ *   line 2  the tumbling-to-swinging line (classify.h vf_tsline): at each
+ *           viscosity sample the shear where the attractor of initial
+ *           condition 0 passes from tumbling to swinging, bisected to
+ *           ts.rel_tol with the tighter-tolerance check.  Its bracket comes
+ *           from a coarse scan of scan_shear log-spaced shears (the first
+ *           adjacent tumbling -> swinging pair); a viscosity with no such
+ *           pair has no point.  Samples: n_visc equally spaced on
+ *           [visc_lo, visc_hi]; then, in up to refine_rounds rounds, the
+ *           midpoint of every neighbouring pair whose ln(shear) differ by
+ *           more than refine_dln, or of which only one has a point, is
+ *           added (the line can rise steeply towards a viscosity beyond
+ *           which no swinging exists).
+ * plane, fixed viscosity and ranges as boundary.h (the paper: eta-mb
+ * plane at eta_in* = 1, eta-in plane at eta_mb* = 0). */
+typedef struct {
+  vf_bd_plane plane;      /* default VF_BD_PLANE_ETA_IN */
+  double fixed_visc;      /* the other viscosity; default 0 (eta_mb* for
+                             the eta-in plane; use 1 = eta_in* for eta-mb) */
+  double visc_lo, visc_hi;/* default 1 .. 10 */
+  double shear_lo, shear_hi; /* default 0.1 .. 100 */
+  size_t n_visc;          /* initial tsline samples, >= 2; default 10 */
+  size_t scan_shear;      /* coarse scan points, >= 2; default 13 */
+  int refine_rounds;      /* default 3 */
+  double refine_dln;      /* default 0.35 */
+  vf_tsline_params ts;    /* classify.h defaults */
+  int n_threads;          /* default 0 */
+} vf_pd_params;
+
+void vf_pd_params_default(vf_pd_params *p);
+int vf_pd_params_check(const vf_pd_params *p, char *msg, size_t len);
+
+/* Append the rows of one V* to *out (allocated on the first call when
+ * *out is NULL; pass the same table for several V*, which then share the
+ * columns).  series_base: the series numbers of this call start there;
+ * *series_next receives the next free one.  Columns: vstar, line (1 TT
+ * boundary, 2 tumbling-to-swinging), series, visc, shear, label (line 1:
+ * vf_bd_label; line 2: the swinging kind above the line), flag (line 1:
+ * the boundary.h curve index; line 2: 1 if the tight-tolerance check
+ * passed).  Rows of one series are in curve order (line 1) or increasing
+ * viscosity (line 2).  *n_failed (may be NULL) counts viscosity samples
+ * whose bisection failed (reported in msg, the first one; the others are
+ * still computed).  Returns VF_SUCCESS, VF_EINVAL, or the boundary
+ * tracer's failure (rows of the tsline are then not computed). */
+int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
+                  int series_base, int *series_next, vf_fig_table **out,
+                  size_t *n_failed, char *msg, size_t len);
+
+/* The fixed-shape threshold of the rest shape: the eta_in* at which B of
+ * the prolate rest shape equals 1 at the given eta_mb* (model.md section 6:
+ * 3.978, 4.535, 5.269 for V* 0.78, 0.85, 0.90 at eta_mb* = 0), by
+ * bisection on [1, 100] to 1e-12.  VF_EDOM when there is no sign change. */
+int vf_fig_threshold_eta_in(const vf_shape_table *table, double eta_mb,
+                            vf_f3_reading f3, double *eta_in_c);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,160 @@
+/* test_noise.c -- thermal-noise ensembles (noise.h) at a tumbling point of
+ * Fig. 2 (V* 0.78, eta_in 1, eta_mb 2.9, shear 1.8):
+ *  - kT = 0: the Heun frequency equals the classification's (adaptive
+ *    rk8pd) tumbling frequency to the Heun step error;
+ *  - kT -> 0: the noisy mean tends to the deterministic frequency, and the
+ *    spread scales like sqrt(kT) (same seeds: same Brownian paths, scaled);
+ *  - standard error ~ 1/sqrt(N): SE(N) / SE(4N) = 2 within a statistical
+ *    tolerance derived from the sampled kurtosis (see below);
+ *  - seeds: member i uses base_seed + i; the output does not depend on the
+ *    thread count;
+ *  - bad input. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "check.h"
+#include "vesflow/classify.h"
+#include "vesflow/noise.h"
+#include "vesflow/status.h"
+
+/* Sample kurtosis m4 / m2^2 of x[0..n-1]. */
+static double kurtosis(const double *x, size_t n) {
+  double mean = 0, m2 = 0, m4 = 0;
+  for (size_t i = 0; i < n; i++) mean += x[i] / n;
+  for (size_t i = 0; i < n; i++) {
+    double d = (x[i] - mean) * (x[i] - mean);
+    m2 += d / n;
+    m4 += d * d / n;
+  }
+  return m4 / (m2 * m2);
+}
+
+int main(void) {
+  check_tally T = {0, 0};
+  int st;
+  vf_shape_table *t = vf_shape_table_alloc(0.78, NULL, &st);
+  vf_params p;
+  vf_params_default(&p);
+  p.eta_mb = 2.9;
+  p.shear = 1.8;
+  /* deterministic reference from the classification */
+  vf_model *m = vf_model_alloc(t, &p, &st);
+  vf_classify_workspace *w = vf_classify_alloc(m, NULL, &st);
+  double a0, th0;
+  vf_attractor det;
+  vf_coexist_initial(m, 0, &a0, &th0);
+  vf_classify(w, a0, th0, &det);
+  check_true(&T, det.kind == VF_ATTR_TUMBLING, "deterministic: tumbling");
+
+  vf_noise_params np;
+  vf_noise_params_default(&np);
+  np.dt = 2e-3;
+  np.t_transient = 10.0;
+  np.t_measure = 50.0;
+  np.base_seed = 2385;
+  np.n_runs = 2;
+  vf_noise_result r0;
+  p.kT = 0.0;
+  st = vf_noise_ensemble(t, &p, &np, NULL, &r0);
+  check_true(&T, st == VF_SUCCESS && r0.std == 0,
+             "kT = 0: members identical (std %g)", r0.std);
+  check_close(&T, r0.mean, det.tumble_frequency, 2e-5, 0,
+              "kT = 0: Heun (dt 2e-3) frequency = classification's");
+
+  /* kT -> 0 with the same seeds: at every level the mean lies within 4 SE
+   * (plus the Heun step bias measured at kT = 0) of the deterministic
+   * frequency, and the SE shrinks like sqrt(kT) -- together: convergence */
+  const double kTs[3] = {1e-4, 1e-6, 1e-8};
+  vf_noise_result rk[3];
+  double heun_bias = fabs(r0.mean - det.tumble_frequency);
+  np.n_runs = 16;
+  for (int k = 0; k < 3; k++) {
+    p.kT = kTs[k];
+    st = vf_noise_ensemble(t, &p, &np, NULL, &rk[k]);
+    check_le(&T, fabs(rk[k].mean - det.tumble_frequency),
+             4 * rk[k].stderr_mean + heun_bias,
+             "kT %g: mean within 4 SE (%.3g) of the deterministic f", kTs[k],
+             rk[k].stderr_mean);
+    if (k > 0)
+      check_close(&T, rk[k - 1].std / rk[k].std, 10.0, 0.05, 0,
+                  "spread ~ sqrt(kT): std(%g) / std(%g) = sqrt(100)",
+                  kTs[k - 1], kTs[k]);
+  }
+  check_le(&T, rk[2].stderr_mean, 2e-5 * det.tumble_frequency,
+           "kT 1e-8: SE below 2e-5 relative (the limit is reached)");
+
+  /* 1/sqrt(N): two independent ensembles (disjoint seeds) of N and 4N at
+   * the paper's noise level kT = shear / 36.8 */
+  const size_t N = 64;
+  double *fa = malloc(N * sizeof *fa), *fb = malloc(4 * N * sizeof *fb);
+  vf_noise_result ra, rb;
+  p.kT = vf_noise_kT_paper(p.shear);
+  np.n_runs = N;
+  np.base_seed = 1000;
+  np.n_threads = 2;
+  st = vf_noise_ensemble(t, &p, &np, fa, &ra);
+  np.n_runs = 4 * N;
+  np.base_seed = 1000 + N;
+  st |= vf_noise_ensemble(t, &p, &np, fb, &rb);
+  check_true(&T, st == VF_SUCCESS && ra.n == N && rb.n == 4 * N,
+             "ensembles of %zu and %zu members ran", N, 4 * N);
+  /* ln R = ln 2 + ln s_N - ln s_4N; for n samples var(ln s) ~ (kappa - 1)
+   * / (4 n) with kappa the kurtosis (delta method on s^2), so
+   * sd(ln R) = sqrt((kappa - 1) / 4 * (1/N + 1/(4N))).  Accept 3 sd. */
+  double kap = kurtosis(fb, 4 * N);
+  double sd = sqrt((kap - 1) / 4 * (1.0 / N + 1.0 / (4 * N)));
+  double lnR = log(ra.stderr_mean / rb.stderr_mean);
+  check_le(&T, fabs(lnR - log(2.0)), 3 * sd,
+           "SE(N)/SE(4N) = %.3f ~ 2 (kurtosis %.2f, 3 sd of ln R = %.3f)",
+           ra.stderr_mean / rb.stderr_mean, kap, 3 * sd);
+  check_le(&T, fabs(ra.mean - rb.mean),
+           4 * hypot(ra.stderr_mean, rb.stderr_mean),
+           "the two ensembles' means agree within 4 combined SE");
+  check_true(&T, rb.mean > 0 && rb.stderr_mean < 0.1 * rb.mean,
+             "noisy frequency %.5f +- %.5f (deterministic %.5f)", rb.mean,
+             rb.stderr_mean, det.tumble_frequency);
+
+  /* seeds and threads */
+  double *fc = malloc(N * sizeof *fc), fd[2];
+  vf_noise_result rc, rd;
+  np.n_runs = N;
+  np.base_seed = 1000;
+  np.n_threads = 1;
+  vf_noise_ensemble(t, &p, &np, fc, &rc);
+  check_true(&T, memcmp(fa, fc, N * sizeof *fa) == 0 && ra.mean == rc.mean &&
+                     ra.stderr_mean == rc.stderr_mean,
+             "1 and 2 threads: bit-identical members and statistics");
+  np.n_runs = 2;
+  np.base_seed = 1000 + 5;
+  vf_noise_ensemble(t, &p, &np, fd, &rd);
+  check_true(&T, fd[0] == fa[5] && fd[1] == fa[6],
+             "member i has seed base + i (reproduced alone)");
+  check_true(&T, fa[0] != fa[1], "different seeds give different members");
+
+  /* bad input */
+  np.n_runs = 1;
+  check_true(&T, vf_noise_ensemble(t, &p, &np, NULL, &rd) == VF_EINVAL,
+             "n_runs = 1: EINVAL");
+  np.n_runs = 4;
+  np.dt = 0;
+  check_true(&T, vf_noise_params_check(&np, NULL, 0) == VF_EINVAL,
+             "dt = 0: EINVAL");
+  np.dt = 1e-3;
+  np.t_measure = INFINITY;
+  check_true(&T, vf_noise_params_check(&np, NULL, 0) == VF_EINVAL,
+             "t_measure = inf: EINVAL");
+  np.t_measure = 10;
+  p.shear = 0;
+  check_true(&T, vf_noise_ensemble(t, &p, &np, NULL, &rd) == VF_EINVAL,
+             "shear = 0: EINVAL");
+  double fks;
+  vf_model_set_param(m, VF_PAR_ETA_MB, 0.0); /* B(prolate) > 1 here */
+  check_true(&T, vf_ks_frequency(m, &fks) == VF_EDOM && fks == 0,
+             "f_KS without tumbling at fixed shape: EDOM");
+  free(fa); free(fb); free(fc);
+  vf_classify_free(w);
+  vf_model_free(m);
+  vf_shape_table_free(t);
+  return check_done(&T);
+}
