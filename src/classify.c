@@ -91,7 +91,7 @@ void vf_classify_params_default(vf_classify_params *p) {
   p->fp_capture = 1e-4;
   p->newton_tol = 1e-12;
   p->newton_maxiter = 30;
-  p->cap_strain = 5000.0;
+  p->cap_strain = 10000.0;
   p->cap_bending = 500.0;
   p->fixed_shape = 0;
   p->alpha_reset = 1e-9;

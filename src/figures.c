@@ -788,7 +788,7 @@ static int boundary_visc_at(const vf_fig_table *t, size_t first, double u,
 
 typedef struct {
   double shear;
-  double visc_start;  /* where the search starts (boundary + offset) */
+  double visc_start;  /* the boundary's viscosity (search starts right) */
   int has_point;
   double visc;        /* the point */
   int kind_lo, verified;
@@ -800,24 +800,34 @@ static int kind_at_visc(vf_classify_workspace *w, vf_model *m,
                         const vf_pd_params *p, double visc, int *kind) {
   int st = vf_model_set_param(m, vf_bd_visc_param(p->plane), visc);
   if (st != VF_SUCCESS) return st;
-  st = kind_at(w, m, p->ts.ic, vf_model_params(m)->shear, kind);
-  if (getenv("VF_FIG_DEBUG")) fprintf(stderr, "  shear %g visc %.10g kind %d st %d\n", vf_model_params(m)->shear, visc, *kind, st);
-  return st;
+  return kind_at(w, m, p->ts.ic, vf_model_params(m)->shear, kind);
 }
 
+/* Offsets (fractions of the viscosity range) right of the tank-treading
+ * boundary at which the search may start, in the order tried: just beyond
+ * a Hopf curve the swinging cycle is born with zero amplitude and its
+ * transients decay slowly (classification may hit its cap), so a moderate
+ * offset comes first; a narrow swinging strip needs the small one. */
+static const double vs_start_offsets[] = {0.02, 0.005, 0.05};
+enum { VS_NSTART = sizeof vs_start_offsets / sizeof vs_start_offsets[0] };
+
 /* Bracket [lo, hi]: swinging at lo, tumbling at hi, stepping right from
- * visc_start with doubling steps.  *found = 0 if no swinging at the start
- * or no tumbling before visc_hi. */
+ * the first start that swings, with doubling steps.  *found = 0 if no
+ * start swings or no tumbling is met before visc_hi. */
 static int vs_bracket(vf_classify_workspace *w, vf_model *m,
                       const vf_pd_params *p, vs_sample *s, double *lo,
                       double *hi, int *found) {
   double range = p->visc_hi - p->visc_lo, step = 1e-2 * range;
-  int kind = VF_ATTR_UNDECIDED;
+  int kind = VF_ATTR_UNDECIDED, st = VF_SUCCESS;
   *found = 0;
-  int st = kind_at_visc(w, m, p, s->visc_start, &kind);
-  if (st != VF_SUCCESS || !is_swinging(kind)) return st;
+  for (int k = 0; k < VS_NSTART; k++) {
+    *lo = s->visc_start + vs_start_offsets[k] * range;
+    st = kind_at_visc(w, m, p, *lo, &kind);
+    if (st != VF_SUCCESS && st != VF_EUNDECIDED) return st;
+    if (st == VF_SUCCESS && is_swinging(kind)) break;
+  }
+  if (!is_swinging(kind)) return VF_SUCCESS;
   s->kind_lo = kind;
-  *lo = s->visc_start;
   for (double v = *lo + step; v <= p->visc_hi; v = *lo + step) {
     st = kind_at_visc(w, m, p, v, &kind);
     if (st != VF_SUCCESS) return st;
@@ -829,16 +839,23 @@ static int vs_bracket(vf_classify_workspace *w, vf_model *m,
   return st;
 }
 
+/* Bisection; a midpoint whose classification hits its cap is replaced by
+ * the points at 0.3 and 0.7 of the bracket (any interior point keeps the
+ * bracket valid). */
 static int vs_bisect(vf_classify_workspace *w, vf_model *m,
                      const vf_pd_params *p, double *lo, double *hi) {
-  int kind = VF_ATTR_UNDECIDED;
+  static const double tries[] = {0.5, 0.3, 0.7};
   for (int it = 0; it < p->ts.max_bisect && *hi - *lo > p->ts.rel_tol * *hi;
        it++) {
-    double mid = 0.5 * (*lo + *hi);
-    int st = kind_at_visc(w, m, p, mid, &kind);
+    int kind = VF_ATTR_UNDECIDED, st = VF_EUNDECIDED;
+    double x = 0.5 * (*lo + *hi);
+    for (int k = 0; k < 3 && st == VF_EUNDECIDED; k++) {
+      x = *lo + tries[k] * (*hi - *lo);
+      st = kind_at_visc(w, m, p, x, &kind);
+    }
     if (st != VF_SUCCESS) return st;
-    if (kind == VF_ATTR_TUMBLING) *hi = mid;
-    else if (is_swinging(kind)) *lo = mid;
+    if (kind == VF_ATTR_TUMBLING) *hi = x;
+    else if (is_swinging(kind)) *lo = x;
     else return VF_EFAILED;
   }
   return *hi - *lo <= p->ts.rel_tol * *hi ? VF_SUCCESS : VF_EMAXITER;
@@ -921,17 +938,13 @@ static int vs_line(const vf_shape_table *table, const vf_params *base,
   size_t n = p->scan_shear;
   vs_sample *s = calloc(n, sizeof *s);
   if (!s) return VF_ENOMEM;
-  double offset = 1e-3 * (p->visc_hi - p->visc_lo);
   for (size_t j = 0; j < n; j++) {
     s[j].shear = vf_fig_log_grid(p->shear_lo, p->shear_hi, j, n);
     double vb = p->visc_lo;
     boundary_visc_at(t, first, log(s[j].shear), &vb);
-    s[j].visc_start = vb + offset;
+    s[j].visc_start = vb;
   }
   int st = vs_compute(table, base, p, s, n);
-  if (getenv("VF_FIG_DEBUG"))
-    for (size_t j = 0; j < n; j++)
-      fprintf(stderr, "vs shear %g start %g has %d visc %g st %d %s\n", s[j].shear, s[j].visc_start, s[j].has_point, s[j].visc, s[j].status, s[j].msg);
   *out = s;
   *ns = n;
   return st;

@@ -490,6 +490,12 @@ int cont_eq_get_special(const cont_eq *b, int s, cont_eq_special *out) {
 
 int cont_eq_nneutral(const cont_eq *b) { return b->nneutral; }
 int cont_eq_dim(const cont_eq *b) { return b->n; }
+int cont_eq_tf_defined(const cont_eq *b, int j) {
+  if (!b || j < 0 || j >= CONT_EQ_NTF) return 0;
+  if (j == 2) /* no Hopf test: one dimension, sparse path, or switched off */
+    return b->par.detect_hopf && !b->sparse && b->n >= 2;
+  return 1;
+}
 int cont_eq_nparams(const cont_eq *b) { return b->np; }
 int cont_eq_param_index(const cont_eq *b) { return b->k; }
 int cont_eq_stop_reason(const cont_eq *b) { return cont_curve_stop_reason(b->c); }

@@ -117,6 +117,11 @@ int cont_newton_iterate(cont_newton *s) {
   int n = s->n, st;
   if ((st = newton_direction(s))) return st;
   double f2 = cont_dot(n, s->f, s->f);
+  /* A full step already below the step tolerance means x is a root to
+   * rounding: the residual cannot decrease further, so the Armijo test
+   * would fail spuriously (e.g. when started at an exact equilibrium). */
+  int at_root = cont_norm_inf(n, s->dx) <=
+                s->par.tol_step * (1 + cont_norm_inf(n, s->x));
   for (double lam = 1.0; lam >= s->par.min_damp; lam *= 0.5) {
     for (int i = 0; i < n; i++) s->xt[i] = s->x[i] + lam * s->dx[i];
     st = cont_eval_f(s->E, s->xt, s->p, s->ft);
@@ -126,7 +131,7 @@ int cont_newton_iterate(cont_newton *s) {
     /* (or the trial residual already meets the tolerance: near the root
      * rounding can defeat the decrease test) */
     if (cont_dot(n, s->ft, s->ft) <= (1 - 2 * s->par.armijo * lam) * f2 ||
-        f2 == 0.0 || cont_norm_inf(n, s->ft) <= s->par.tol_res) {
+        f2 == 0.0 || cont_norm_inf(n, s->ft) <= s->par.tol_res || at_root) {
       memcpy(s->x, s->xt, sizeof(double) * n);
       memcpy(s->f, s->ft, sizeof(double) * n);
       s->fnorm = cont_norm_inf(n, s->f);

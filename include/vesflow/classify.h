@@ -109,7 +109,7 @@ typedef struct {
   double newton_tol;      /* Newton step (max norm in s, theta) that ends
                              the fixed-point polish; default 1e-12 */
   int newton_maxiter;     /* default 30 */
-  double cap_strain;      /* cap in strain units; default 5000 */
+  double cap_strain;      /* cap in strain units; default 10000 */
   double cap_bending;     /* cap in bending times tau_b; default 500 */
   int fixed_shape;        /* 1: alpha_D frozen at alpha0 (dynamics.h
                              fixed-shape mode, the Keller-Skalak limit);

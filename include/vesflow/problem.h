@@ -18,6 +18,15 @@
  * out of range (e.g. a negative viscosity); -1 for anything else.
  *
  * Every output reports alpha_D and theta: vf_problem_physical() converts.
+ * theta is an angle mod pi; the engine sees it as a real number, so a
+ * branch is continuous in theta (it may leave (-pi/2, pi/2]).
+ *
+ * Continuing from a fixed point of vf_fp_find (already exact to ~1e-16):
+ * start with cont_eq_set_along(b, x0, p0, d, 0) and d = (0, 0, +-1) (the
+ * parameter axis; the tracer corrects at fixed parameter and orients its
+ * tangent along d).  cont_eq_set's damped Newton currently returns
+ * CONT_EMAXITER from an exact root (its Armijo test cannot be met at the
+ * roundoff level) -- see tests/vf/test_continue.c and src/cli/cmd_continue.c.
  *
  * Ownership and threads.  The adapter borrows the table (which must outlive
  * it) and owns a private vf_model whose parameters the callbacks set, so one

@@ -114,5 +114,7 @@ int cli_cmd_fixed_points(const cli_command *self, int argc, char **argv);
 int cli_cmd_continue(const cli_command *self, int argc, char **argv);
 int cli_cmd_boundary(const cli_command *self, int argc, char **argv);
 int cli_cmd_sweep(const cli_command *self, int argc, char **argv);
+int cli_cmd_phase_diagram(const cli_command *self, int argc, char **argv);
+int cli_cmd_paper(const cli_command *self, int argc, char **argv);
 
 #endif

@@ -25,7 +25,8 @@ void cli_run_config_default(cli_run_config *c);
 
 /* Build the model, integrate, write the table to path (NULL or "-":
  * stdout).  Returns a CLI exit status: CLI_EXIT_OK; CLI_EXIT_USAGE for
- * input the library rejects (e.g. --alpha0 beyond alpha_max) or an
+ * input the library rejects (e.g. --alpha0 beyond alpha_max), a run that
+ * would exceed the step cap or 1e7 rows, --kT > 0 without heun, or an
  * unwritable path, nothing written; CLI_EXIT_NUMERIC when the integration
  * fails (message with vf_strerror and the last good point; the rows up to
  * there are kept, followed by a "# error:" line). */

@@ -13,7 +13,7 @@
 
 /* Guard against requests that would print absurdly many rows (a typo in
  * --output-every should be an error, not a disk full of output). */
-#define CLI_RUN_MAX_ROWS 1e8
+#define CLI_RUN_MAX_ROWS 1e7
 
 static const char *const method_names[] = {"rk4", "adaptive", "heun", NULL};
 static const char *const run_columns[] = {"t", "alpha_D", "theta", "resets"};
@@ -136,27 +136,20 @@ static int run_with_model(const cli_command *cmd, const cli_run_config *c,
   return code;
 }
 
-int cli_run_write(const cli_command *cmd, const cli_run_config *c,
-                  const char *path) {
-  char msg[256] = "";
-  vf_shape_table *table = NULL;
-  vf_model *model = NULL;
-  if (vf_dyn_params_check(&c->dyn, msg, sizeof msg) != VF_SUCCESS) {
-    cli_error(cmd, "%s", msg[0] ? msg : "invalid integration parameters");
-    return CLI_EXIT_USAGE;
-  }
-  int code = cli_model_setup(cmd, &c->model, &table, &model);
-  if (code != CLI_EXIT_OK) return code;
-  code = run_with_model(cmd, c, table, model, path);
-  cli_model_release(table, model);
-  return code;
-}
-
 /* Cross-option rules that a single option's range cannot express. */
 static int check_combinations(const cli_command *cmd, const cli_run_config *c) {
   if (c->model.kT > 0.0 && c->dyn.method != VF_ODE_HEUN) {
     cli_error(cmd, "--kT > 0 needs --method heun (rk4 and adaptive are "
                    "deterministic)");
+    return CLI_EXIT_USAGE;
+  }
+  /* a fixed-step run longer than the integrator's step cap would only fail
+   * after hours (ode.h max_steps): refuse it up front */
+  if (c->dyn.method != VF_ODE_ADAPTIVE &&
+      c->dyn.t_end / c->dyn.ode.h > (double)c->dyn.ode.max_steps) {
+    cli_error(cmd, "--t-end %g / --dt %g is more than the integrator's cap "
+                   "of %lu steps", c->dyn.t_end, c->dyn.ode.h,
+              c->dyn.ode.max_steps);
     return CLI_EXIT_USAGE;
   }
   if (c->dyn.t_end / c->dyn.dt_out > CLI_RUN_MAX_ROWS) {
@@ -165,6 +158,24 @@ static int check_combinations(const cli_command *cmd, const cli_run_config *c) {
     return CLI_EXIT_USAGE;
   }
   return CLI_EXIT_OK;
+}
+
+int cli_run_write(const cli_command *cmd, const cli_run_config *c,
+                  const char *path) {
+  char msg[256] = "";
+  vf_shape_table *table = NULL;
+  vf_model *model = NULL;
+  int code = check_combinations(cmd, c);
+  if (code != CLI_EXIT_OK) return code;
+  if (vf_dyn_params_check(&c->dyn, msg, sizeof msg) != VF_SUCCESS) {
+    cli_error(cmd, "%s", msg[0] ? msg : "invalid integration parameters");
+    return CLI_EXIT_USAGE;
+  }
+  code = cli_model_setup(cmd, &c->model, &table, &model);
+  if (code != CLI_EXIT_OK) return code;
+  code = run_with_model(cmd, c, table, model, path);
+  cli_model_release(table, model);
+  return code;
 }
 
 int cli_cmd_run(const cli_command *self, int argc, char **argv) {
@@ -221,7 +232,5 @@ int cli_cmd_run(const cli_command *self, int argc, char **argv) {
   c.dyn.seed = (unsigned long)seed;
   c.model.f3 = (vf_f3_reading)f3;
   c.alpha0_given = cli_find_option(opts, n, "alpha0")->given;
-  int code = check_combinations(self, &c);
-  if (code != CLI_EXIT_OK) return code;
   return cli_run_write(self, &c, output);
 }

@@ -23,7 +23,7 @@ static const cli_command commands[] = {
     {"run", "integrate one trajectory (t, alpha_D, theta, resets) of the "
             "two-variable model",
      "--vstar V --eta-in X --eta-mb Y --shear G [--t-end T] [--dt H] "
-     "[--method rk4|adaptive|heun] [--rtol R] [--atol A] [--h-max H] [--kT K] [--seed S] "
+     "[--method adaptive|rk4|heun] [--rtol R] [--atol A] [--h-max H] [--kT K] [--seed S] "
      "[--alpha0 A] [--theta0 T0] [--output-every DT] [--f3 deviatoric|full] "
      "[-o FILE]",
      "Output: TSV with columns t (in tau = eta0 R_S^3/kappa), alpha_D, theta\n"
@@ -32,7 +32,9 @@ static const cli_command commands[] = {
      "was reset to (0, pi/4 mod pi), model.md section 5), every\n"
      "--output-every from t = 0 to --t-end.  Default start: the prolate rest\n"
      "shape of this V* at theta = pi/4.  --kT > 0 adds thermal noise and\n"
-     "needs --method heun; the same --seed gives the same table.\n",
+     "needs --method heun; the same --seed gives the same table.  The default\n"
+     "method is adaptive: fixed-step rk4 can cross alpha_D = 0 spuriously\n"
+     "near a close approach (B ~ 1/alpha_D), see results/README.md.\n",
      cli_cmd_run},
     {"fig1b", "the three trajectories of the paper's Fig. 1b and their plot",
      "[--outdir DIR] [--strain-end X] [--strain-every DX] [--dt H] "
@@ -53,6 +55,10 @@ static const cli_command commands[] = {
      "--vstar V --x eta-in|eta-mb --x-range A:B:N [--y shear] --y-range A:B:N [--log-y] [--threads N] [--eta-in X | --eta-mb Y] [--ics N] [--f3 R] [-o FILE]",
      "Each cell is classified by direct integration until Poincare returns\nconverge (vesflow/classify.h), from --ics initial conditions (default 4)\nfor coexistence.  Columns: x (the swept viscosity), shear, state (0\nundecided, 1 tank-treading, 2 tumbling, 3 swinging with resets, 4 smooth\nswinging), branch (tank-treading: +1 theta* > 0, -1 theta* < 0),\nalpha_min alpha_max theta_min theta_max over one period, period, frequency,\nf_tumble (half-turns of theta per tau), rotations, resets_per_period,\nn_attractors, bistable, n_undecided, primary_ic, status.  Rows are x outer,\nshear inner; the table is identical for any --threads.  A progress bar is\nshown on stderr when it is a terminal.\n",
      cli_cmd_sweep},
+    {"phase-diagram", "the dynamic phase diagram (paper Fig. 4): tank-treading boundaries and tumbling-to-swinging lines for several V*",
+     "[--vstar V1,V2,...] [--plane eta-in:shear|eta-mb:shear] [--eta-mb Y | --eta-in X] [--visc-range A:B] [--shear-range A:B] [--n-visc N] [--scan-shear N] [--refine R] [--threads N] [-o PREFIX]",
+     "One table PREFIX.tsv and one plot PREFIX.png (+ PREFIX.gp), laid out like\nthe paper's Fig. 4: viscosity across, gamma_dot* up (log).  line 1 (dashed):\nthe tank-treading boundary, the fold/Hopf curve segments of `vesflow\nboundary` that bound the tank-treading region; line 2 (solid): the\ntumbling-to-swinging line, by bisection in shear at fixed viscosity\n(vf_tsline) and in viscosity at fixed shear, each to 1e-4 relative and\nchecked under 100x tighter integration tolerances.  One colour per V*.\nDefaults: V* 0.78,0.85,0.9, eta-in plane at eta_mb* = 0, eta_in* 1..10\n(eta-mb plane: eta_in* = 1, eta_mb* 0..10), gamma_dot* 0.1..100.\n",
+     cli_cmd_phase_diagram},
 };
 static const size_t ncommands = sizeof commands / sizeof commands[0];
 

@@ -67,6 +67,8 @@ expect_usage "--points"    shape --vstar 0.78 --points -4
 expect_usage "--dt"        "${good_run[@]}" --dt 0
 expect_usage "--t-end"     "${good_run[@]}" --t-end -1
 expect_usage "--output-every" "${good_run[@]}" --output-every 0
+expect_usage "--output-every" "${good_run[@]}" --t-end 1e9 --output-every 1
+expect_usage "--dt"        "${good_run[@]}" --method rk4 --t-end 1e7 --dt 1e-3
 expect_usage "--alpha0"    "${good_run[@]}" --alpha0 0.9
 expect_usage "--alpha0"    "${good_run[@]}" --alpha0 -0.1
 expect_usage "--method"    "${good_run[@]}" --method euler

@@ -16,6 +16,9 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "check.h"
 #include "vesflow/boundary.h"
@@ -356,6 +359,57 @@ static void check_bad_input(check_tally *t, const vf_shape_table *table) {
   check_true(t, w == NULL && st == VF_EINVAL, "NULL table refused");
 }
 
+/* The command line: exit 2 for bad input (nothing written), 0 and finite
+ * tables for a good run.  Needs VESFLOW_BIN (set by CTest). */
+static int run_cmd(const char *bin, const char *args) {
+  char cmd[1024];
+  snprintf(cmd, sizeof cmd, "%s boundary %s >/dev/null 2>&1", bin, args);
+  int r = system(cmd);
+  return WIFEXITED(r) ? WEXITSTATUS(r) : -1;
+}
+
+static void check_cli(check_tally *t) {
+  const char *bin = getenv("VESFLOW_BIN");
+  if (!bin) {
+    printf("  (VESFLOW_BIN not set: command-line checks skipped)\n");
+    return;
+  }
+  check_true(t, run_cmd(bin, "--vstar 1.5") == 2, "cli: --vstar 1.5 -> exit 2");
+  check_true(t, run_cmd(bin, "--vstar 0.9 --shear-range 5:1") == 2,
+             "cli: --shear-range 5:1 -> exit 2");
+  check_true(t, run_cmd(bin, "--vstar 0.9 --visc-range a:b") == 2,
+             "cli: --visc-range a:b -> exit 2");
+  check_true(t, run_cmd(bin, "--vstar 0.9 --plane eta-in:shear --eta-in 3") == 2,
+             "cli: --eta-in in the eta-in plane -> exit 2");
+  check_true(t, run_cmd(bin, "--vstar 0.9 --plane foo") == 2,
+             "cli: unknown plane -> exit 2");
+  check_true(t, run_cmd(bin, "--vstar 0.9 -o /nonexistent-dir/x") == 2,
+             "cli: unwritable prefix -> exit 2");
+  char prefix[] = "/tmp/test_boundary_cli_XXXXXX";
+  int fd = mkstemp(prefix);
+  if (fd >= 0) close(fd);
+  char args[256], path[300];
+  snprintf(args, sizeof args, "--vstar 0.95 --plane eta-mb:shear -o %s", prefix);
+  check_true(t, run_cmd(bin, args) == 0, "cli: V* = 0.95 eta-mb plane -> exit 0");
+  int rows = 0, nonfinite = 0;
+  for (int k = 0; k < 2; k++) {
+    snprintf(path, sizeof path, "%s_%s.tsv", prefix, k ? "special" : "curves");
+    FILE *fp = fopen(path, "r");
+    char line[4096];
+    while (fp && fgets(line, sizeof line, fp)) {
+      if (line[0] == '#') continue;
+      rows++;
+      for (char *q = line; *q; q++) *q = (char)(*q | 0x20);
+      if (strstr(line, "nan") || strstr(line, "inf")) nonfinite++;
+    }
+    if (fp) fclose(fp);
+    remove(path);
+  }
+  remove(prefix);
+  check_true(t, rows > 100 && nonfinite == 0, "cli: %d rows written, %d with "
+             "nan/inf", rows, nonfinite);
+}
+
 int main(void) {
   check_tally t = {0, 0};
   int st;
@@ -365,6 +419,7 @@ int main(void) {
   check_plane(&t, t78, 0.78, VF_BD_PLANE_ETA_IN, 0.0, 1);
   check_plane(&t, t78, 0.78, VF_BD_PLANE_ETA_MB, 1.0, 1);
   check_bad_input(&t, t78);
+  check_cli(&t);
   vf_shape_table_free(t78);
   vf_shape_table *t90 = vf_shape_table_alloc(0.9, NULL, &st);
   if (t90) check_plane(&t, t90, 0.9, VF_BD_PLANE_ETA_IN, 0.0, 0);

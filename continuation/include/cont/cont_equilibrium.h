@@ -136,6 +136,10 @@ int cont_eq_get_special(const cont_eq *b, int s, cont_eq_special *sp);
 int cont_eq_nneutral(const cont_eq *b);
 
 int cont_eq_dim(const cont_eq *b);        /* n */
+/* 1 if test function j (0 fold, 1 BP, 2 Hopf) is computed on this branch,
+ * 0 if it does not apply (Hopf: n = 1, sparse problems, detect_hopf = 0);
+ * there the row value is NAN and the TSV writers print "-". */
+int cont_eq_tf_defined(const cont_eq *b, int j);
 int cont_eq_nparams(const cont_eq *b);    /* np */
 int cont_eq_param_index(const cont_eq *b);/* k */
 /* Why the last run stopped (CONT_CURVE_* of cont_curve.h) and diagnostics. */

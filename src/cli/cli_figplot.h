@@ -1,0 +1,49 @@
+/* src/cli/cli_figplot.h -- styled gnuplot figures for the paper commands
+ * (`vesflow phase-diagram`, `vesflow paper`).
+ *
+ * cli_plot.h draws plain solid lines on linear axes; the paper's figures
+ * need logarithmic axes (Fig. 4: gamma_dot* from 0.1 to 100), dashed versus
+ * solid lines in one colour per V* (Fig. 4), error bars (Fig. 2, noise
+ * ensembles) and points.  Same conventions as cli_plot.h: the script is
+ * written next to the PNG (<stem>.gp, kept so the figure can be redrawn with
+ * `cd <dir> && gnuplot <stem>.gp`), gnuplot runs in the PNG's directory so
+ * data files there are referred to by base name, the image is written to a
+ * temporary name and renamed on success (no partial image), pngcairo when
+ * available.  Text is UTF-8 in gnuplot's enhanced syntax ("η_{in}"). */
+#ifndef VESFLOW_CLI_FIGPLOT_H
+#define VESFLOW_CLI_FIGPLOT_H
+
+#include <stddef.h>
+
+/* One plotted item. */
+typedef struct {
+  const char *data_path; /* TSV in the PNG's directory, or absolute */
+  const char *using;     /* gnuplot `using` spec, e.g. "1:($2/$3)"; for
+                            yerrorbars three columns x:y:dy */
+  const char *style;     /* "lines", "linespoints", "points", "yerrorbars" */
+  const char *color;     /* "#rrggbb" or NULL (gnuplot's sequence) */
+  int dash;              /* gnuplot dashtype: 1 solid, 2 dashed, ... 0 = 1 */
+  double width;          /* line width; 0 = 2 */
+  int point;             /* point type; 0 = 7 (filled circle) */
+  const char *title;     /* legend entry; NULL or "" = not in the legend */
+} cli_figplot_series;
+
+typedef struct {
+  const char *png_path;
+  const char *title;        /* may be NULL */
+  const char *xlabel, *ylabel;
+  int logx, logy;           /* 1: logarithmic axis */
+  double xmin, xmax;        /* range used when xmin < xmax, else auto */
+  double ymin, ymax;
+  const char *key;          /* gnuplot key position ("top left"); NULL =
+                               "top right" */
+  int width, height;        /* pixels; 0 = 900 x 600 */
+} cli_figplot_spec;
+
+/* Returns 0, or -1 with a one-line reason in err (gnuplot missing, a
+ * relative data path outside the PNG's directory, gnuplot failed). */
+int cli_figplot_png(const cli_figplot_spec *spec,
+                    const cli_figplot_series *series, size_t nseries,
+                    char *err, size_t errlen);
+
+#endif
