@@ -81,7 +81,7 @@ const char *vf_attractor_name(int kind) {
 void vf_classify_params_default(vf_classify_params *p) {
   p->int_rtol = 1e-10;
   p->int_atol = 1e-12;
-  p->sample_strain = 0.05;
+  p->sample_strain = 0.2;
   p->check_strain = 5.0;
   p->period_rtol = 1e-8;
   p->section_atol = 1e-8;
@@ -870,5 +870,51 @@ int vf_tsline(vf_classify_workspace *w, double shear_lo, double shear_hi,
                      "tsline: the bracket at %.10g changes class under "
                      "tighter tolerances%s", out->shear, "");
   vf_model_set_param(w->model, VF_PAR_SHEAR, shear0);
+  return st;
+}
+
+int vf_tsline_find(vf_classify_workspace *w, double shear_min,
+                   double shear_max, int n_scan, const vf_tsline_params *tp,
+                   vf_tsline_result *out, char *msg, size_t len) {
+  vf_tsline_params def;
+  if (!tp) { vf_tsline_params_default(&def); tp = &def; }
+  if (msg && len) msg[0] = '\0';
+  if (!w || !out || n_scan < 2 || n_scan > 100000 || !(shear_min > 0) ||
+      !(shear_max > shear_min) || !isfinite(shear_max) || tp->ic < 0 ||
+      tp->ic >= VF_COEXIST_NIC)
+    return tsline_fail(msg, len, VF_EINVAL,
+                       "tsline: need 0 < shear_min < shear_max, n_scan >= 2 "
+                       "(shear_max %.10g)%s", shear_max, "");
+  double shear0 = vf_model_params(w->model)->shear, prev_shear = 0.0;
+  int prev_kind = VF_ATTR_UNDECIDED, st = VF_SUCCESS, scans = 0;
+  double found_lo = 0.0, found_hi = 0.0;
+  for (int i = 0; i < n_scan && found_hi == 0.0; i++) {
+    double g = i == n_scan - 1 ? shear_max
+               : shear_min * exp(log(shear_max / shear_min) * i / (n_scan - 1));
+    vf_attractor a;
+    st = classify_at(w, tp->ic, g, &a);
+    scans++;
+    if (st != VF_SUCCESS && st != VF_EUNDECIDED) break;
+    st = VF_SUCCESS;
+    if (prev_kind == VF_ATTR_TUMBLING && is_swinging(a.kind)) {
+      found_lo = prev_shear;
+      found_hi = g;
+    }
+    prev_kind = a.kind;
+    prev_shear = g;
+  }
+  vf_model_set_param(w->model, VF_PAR_SHEAR, shear0);
+  if (st != VF_SUCCESS)
+    return tsline_fail(msg, len, st, "tsline: scan at shear %.10g: %s",
+                       prev_shear, vf_strerror(st));
+  if (found_hi == 0.0) {
+    memset(out, 0, sizeof *out);
+    out->n_classify = scans;
+    return tsline_fail(msg, len, VF_EFAILED,
+                       "tsline: no tumbling-to-swinging step below shear "
+                       "%.10g%s", shear_max, "");
+  }
+  st = vf_tsline(w, found_lo, found_hi, tp, out, msg, len);
+  out->n_classify += scans;
   return st;
 }

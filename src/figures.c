@@ -144,17 +144,17 @@ void vf_fig2_params_default(vf_fig2_params *p) {
   p->vstar = 0.78;
   p->eta_in = 1.0;
   p->eta_mb = 2.9;
-  p->shear_lo = 0.1;
+  p->shear_lo = 0.2;
   p->shear_hi = 10.0;
-  p->n_shear = 25;
+  p->n_shear = 16;
   p->rk4_h = 1e-3;
   p->rk4_strain_transient = 40.0;
-  p->rk4_strain_measure = 400.0;
-  p->noise_runs = 64;
+  p->rk4_strain_measure = 200.0;
+  p->noise_runs = 32;
   p->base_seed = 20070323UL;
   p->noise_dt = 1e-3;
-  p->noise_strain_transient = 20.0;
-  p->noise_strain_measure = 200.0;
+  p->noise_strain_transient = 10.0;
+  p->noise_strain_measure = 100.0;
   p->kT_ratio = 36.8;
   p->with_noise = 1;
   p->n_threads = 0;
@@ -210,30 +210,55 @@ typedef struct {
   char msg[160];
 } fig2_point;
 
-/* Theta at the end of the transient and at the end of the run. */
+/* Net rotation of the unwrapped theta, counted as first passages below the
+ * successive levels pi/2 + L pi (reset jumps upward included: a level is
+ * counted again only once theta has come back below the lowest one seen),
+ * as noise.h counts its members. */
 typedef struct {
-  double t_mark;
-  int have_mark;
-  double theta_mark, t_at_mark;
-  unsigned long resets_mark;
-  vf_dyn_sample last;
-} rk4_watch;
+  double record;       /* index L of the lowest level passed */
+  long n_pass;
+  double t_first, t_last;
+  double t_prev, theta_prev;
+} rotation_count;
 
-static int rk4_sample(const vf_dyn_sample *smp, void *params) {
-  rk4_watch *w = params;
-  if (!w->have_mark && smp->t >= w->t_mark * (1 - 1e-12)) {
-    w->have_mark = 1;
-    w->theta_mark = smp->theta;
-    w->t_at_mark = smp->t;
-    w->resets_mark = smp->resets;
+static double level_index(double theta) {
+  return floor((theta - M_PI / 2) / M_PI);
+}
+
+/* Passages between the previous sample and (t, theta); each passage time
+ * by linear interpolation inside the step. */
+static void rotation_update(rotation_count *rc, double t, double theta) {
+  while (level_index(theta) < rc->record) {
+    double c = M_PI / 2 + rc->record * M_PI;
+    double dth = rc->theta_prev - theta;
+    double frac = dth > 0 ? (rc->theta_prev - c) / dth : 1.0;
+    frac = frac < 0 ? 0 : (frac > 1 ? 1 : frac);
+    double tc = rc->t_prev + frac * (t - rc->t_prev);
+    if (rc->n_pass == 0) rc->t_first = tc;
+    rc->t_last = tc;
+    rc->n_pass++;
+    rc->record -= 1.0;
   }
-  w->last = *smp;
-  return 0;
+  rc->t_prev = t;
+  rc->theta_prev = theta;
+}
+
+static int dyn_advance(vf_dyn *d, double t_stop, rotation_count *rc) {
+  vf_dyn_sample smp;
+  vf_dyn_get(d, &smp);
+  while (smp.t < t_stop) {
+    int st = vf_dyn_step(d, t_stop);
+    if (st != VF_SUCCESS) return st;
+    vf_dyn_get(d, &smp);
+    if (rc) rotation_update(rc, smp.t, smp.theta);
+  }
+  return VF_SUCCESS;
 }
 
 /* The paper's noise-free method: RK4 with step h and the reset rule
- * (dynamics.h).  The rate of net rotation by pi includes the upward reset
- * jumps, as the paper's curves do. */
+ * (dynamics.h).  Frequency = (N - 1)/(t_last - t_first) from N >= 2 first
+ * passages in the window (exact for a periodic orbit, whatever the window
+ * phase), else N / window; resets per unit time in the window. */
 static int fig2_rk4(const vf_model *m, const vf_fig2_params *p, double shear,
                     double *f, double *resets) {
   vf_dyn_params dp;
@@ -243,20 +268,23 @@ static int fig2_rk4(const vf_model *m, const vf_fig2_params *p, double shear,
   double t_tr = p->rk4_strain_transient / shear;
   double t_meas = p->rk4_strain_measure / shear;
   dp.t_end = t_tr + t_meas;
-  dp.dt_out = t_tr > 0 ? t_tr : t_meas; /* samples at t_tr and t_end */
   int st;
   vf_dyn *d = vf_dyn_alloc(m, &dp, &st);
   if (!d) return st;
-  rk4_watch w = {t_tr, 0, 0, 0, 0, {0, 0, 0, 0}};
   st = vf_dyn_set(d, vf_shape_table_alpha_prolate(vf_model_table(m)),
                   M_PI / 4);
-  if (st == VF_SUCCESS) st = vf_dyn_run(d, rk4_sample, &w);
+  if (st == VF_SUCCESS) st = dyn_advance(d, t_tr, NULL);
+  vf_dyn_sample smp;
+  vf_dyn_get(d, &smp);
+  rotation_count rc = {level_index(smp.theta), 0, 0, 0, smp.t, smp.theta};
+  unsigned long resets0 = smp.resets;
+  if (st == VF_SUCCESS) st = dyn_advance(d, t_tr + t_meas, &rc);
+  vf_dyn_get(d, &smp);
   vf_dyn_free(d);
   if (st != VF_SUCCESS) return st;
-  if (!w.have_mark || !(w.last.t > w.t_at_mark)) return VF_EFAILED;
-  double span = w.last.t - w.t_at_mark;
-  *f = (w.theta_mark - w.last.theta) / (M_PI * span);
-  *resets = (double)(w.last.resets - w.resets_mark) / span;
+  *f = rc.n_pass >= 2 ? (double)(rc.n_pass - 1) / (rc.t_last - rc.t_first)
+                      : (double)rc.n_pass / t_meas;
+  *resets = (double)(smp.resets - resets0) / t_meas;
   return VF_SUCCESS;
 }
 
@@ -1072,6 +1100,64 @@ int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
   free(v);
   *series_next = series;
   return st;
+}
+
+/* ======================================== single points */
+
+static const char *const states_names[] = {
+    "vstar",     "eta_in",    "eta_mb",    "shear",     "state",
+    "n_distinct", "alpha_min", "alpha_max", "theta_min", "theta_max",
+    "frequency", "tumble_frequency", "B_rest"};
+enum { STATES_NCOL = sizeof states_names / sizeof states_names[0] };
+
+static int state_row(const vf_params *pt, vf_fig_table *t, char *msg,
+                     size_t len) {
+  int st;
+  vf_shape_table *tab = vf_shape_table_alloc(pt->vstar, NULL, &st);
+  vf_params mp = *pt;
+  mp.kT = 0;
+  vf_model *m = tab ? vf_model_alloc(tab, &mp, &st) : NULL;
+  vf_classify_workspace *w = m ? vf_classify_alloc(m, NULL, &st) : NULL;
+  vf_coexist_result r;
+  if (w) st = vf_coexist(w, NULL, &r);
+  if (st != VF_SUCCESS)
+    fail(msg, len, st, "states: V* %g eta_in %g eta_mb %g shear %g: %s",
+         pt->vstar, pt->eta_in, pt->eta_mb, pt->shear, vf_strerror(st));
+  if (st == VF_SUCCESS) {
+    const vf_attractor *a = &r.attr[r.primary];
+    double row[STATES_NCOL] = {
+        pt->vstar, pt->eta_in, pt->eta_mb, pt->shear, (double)a->kind,
+        (double)r.n_distinct, a->alpha_min, a->alpha_max, a->theta_min,
+        a->theta_max, a->frequency, a->tumble_frequency,
+        vf_model_B(m, vf_shape_table_alpha_prolate(tab))};
+    st = vf_fig_table_append(t, row);
+  }
+  vf_classify_free(w);
+  vf_model_free(m);
+  vf_shape_table_free(tab);
+  return st;
+}
+
+int vf_fig_states(const vf_params *points, size_t n, vf_fig_table **out,
+                  char *msg, size_t len) {
+  if (msg && len) msg[0] = '\0';
+  if (!out) return fail(msg, len, VF_EINVAL, "states: out is NULL");
+  *out = NULL;
+  if (!points || n == 0) return fail(msg, len, VF_EINVAL, "states: no points");
+  for (size_t k = 0; k < n; k++) {
+    int st = vf_params_check(&points[k], msg, len);
+    if (st == VF_SUCCESS && !(points[k].shear > 0))
+      st = fail(msg, len, VF_EINVAL, "states: shear must be > 0");
+    if (st != VF_SUCCESS) return st;
+  }
+  vf_fig_table *t = vf_fig_table_alloc(STATES_NCOL, states_names);
+  if (!t) return VF_ENOMEM;
+  int st = VF_SUCCESS;
+  for (size_t k = 0; k < n && st == VF_SUCCESS; k++)
+    st = state_row(&points[k], t, msg, len);
+  if (st != VF_SUCCESS) { vf_fig_table_free(t); return st; }
+  *out = t;
+  return VF_SUCCESS;
 }
 
 /* ======================================== fixed-shape threshold */

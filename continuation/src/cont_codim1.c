@@ -29,6 +29,10 @@ struct cont_codim1 {
   int *ip2;
   double *DHs, *U, *S, *VT, *superb;   /* SVD of DH */
   double *yw, *y2;                     /* n+1 */
+  /* branch-point polish: Newton on the (2n+2)-system of cont_bp_polish */
+  double *bpA, *bpz, *bpG, *bpg1, *bpg2, *bpDH, *bpy0; /* m2^2, m2, m2,
+                                          n+1, n+1, n(n+1), n+1 (m2=2n+2) */
+  int *bpip;
   /* sparse */
   cont_csc *A, *A2, *Mbs;
   cont_splu *lu;
@@ -61,6 +65,8 @@ void cont_codim1_free(cont_codim1 *w) {
   free(w->ip2);
   free(w->DHs);
   free(w->l1buf);
+  free(w->bpA);
+  free(w->bpip);
   if (w->A) cont_csc_free(w->A);
   if (w->A2) cont_csc_free(w->A2);
   if (w->Mbs) cont_csc_free(w->Mbs);
@@ -81,9 +87,19 @@ static int alloc_dense(cont_codim1 *w) {
   w->ip2 = malloc(2 * n * sizeof(int));
   w->DHs = malloc((n * n1 + n * n + n + n1 * n1 + n) * sizeof(double));
   w->l1buf = malloc(16 * n * sizeof(double));
+  size_t m2 = 2 * n + 2;
+  w->bpA = malloc((m2 * m2 + 2 * m2 + 3 * n1 + n * n1) * sizeof(double));
+  w->bpip = malloc(m2 * sizeof(int));
   if (!w->J || !w->J2 || !w->Mb || !w->ipb || !w->eigLR || !w->eigN ||
-      !w->re || !w->R2 || !w->ip2 || !w->DHs || !w->l1buf)
+      !w->re || !w->R2 || !w->ip2 || !w->DHs || !w->l1buf || !w->bpA ||
+      !w->bpip)
     return CONT_ENOMEM;
+  w->bpz = w->bpA + m2 * m2;
+  w->bpG = w->bpz + m2;
+  w->bpg1 = w->bpG + m2;
+  w->bpg2 = w->bpg1 + n1;
+  w->bpy0 = w->bpg2 + n1;
+  w->bpDH = w->bpy0 + n1;
   w->im = w->re + n;
   w->U = w->DHs + n * n1;
   w->S = w->U + n * n;
@@ -553,15 +569,44 @@ done:
 
 /* ---- fold coefficient ---------------------------------------------------- */
 
+/* Start vector for the null vector of J when the caller has none.  Dense:
+ * the right singular vector of the smallest singular value of J (dgesvd);
+ * sparse: a fixed quasi-random vector (golden-ratio sequence), generic
+ * enough not to be orthogonal to a structured (e.g. odd or even) null
+ * vector; the bordered passes below then converge to the null vector. */
+static int null_start(cont_codim1 *w, const double *x, const double *p,
+                      double *v0) {
+  int n = w->n, st;
+  if (w->sparse) {
+    for (int i = 0; i < n; i++) {
+      double fr = (i + 1) * 0.6180339887498949;
+      v0[i] = fr - floor(fr) - 0.5;
+    }
+    return CONT_SUCCESS;
+  }
+  if ((st = cont_eval_jac(w->E, x, p, w->J2))) return st;
+  lapack_int info = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'N', 'A', n, n, w->J2, n,
+                                   w->S, NULL, 1, w->VT, n, w->superb);
+  if (info != 0) return CONT_ELAPACK;
+  for (int j = 0; j < n; j++) v0[j] = w->VT[(n - 1) + (size_t)j * n];
+  return CONT_SUCCESS;
+}
+
 int cont_fold_coefficient(cont_codim1 *w, const double *x, const double *p,
                           const double *v0, double *a, double *q, double *pv) {
-  if (!w || !x || !p || !v0 || !a) return CONT_EINVAL;
+  if (!w || !x || !p || !a) return CONT_EINVAL;
   int n = w->n, st;
   double g;
+  if (!v0) { /* tmp2 (2n) is free here: B below only uses tmp */
+    if ((st = null_start(w, x, p, w->tmp2))) return st;
+    v0 = w->tmp2;
+  }
   if ((st = set_borders(w, v0))) return st;
   if ((st = eval_J(w, x, p))) return st;
-  /* two passes: the second with borders from the first null vectors */
-  for (int pass = 0; pass < 2; pass++) {
+  /* passes: each with borders from the previous null vectors (three when
+   * the start vector was generic rather than a null-vector estimate) */
+  int npass = v0 == w->tmp2 && w->sparse ? 3 : 2;
+  for (int pass = 0; pass < npass; pass++) {
     if ((st = minaug_fold(w, &g))) return st;
     if ((st = refresh_borders(w))) return st;
   }
@@ -664,4 +709,141 @@ int cont_bp_direction(cont_codim1 *w, int k, const double *x, const double *p,
   for (int j = 0; j < n1; j++)
     d[j] = (al[rsel] * e1[j] + be[rsel] * phi2[j]) / nr;
   return CONT_SUCCESS;
+}
+
+/* ---- branch-point polish -------------------------------------------------- */
+
+/* DH = [J f_p_k] (n x (n+1), column-major) at (x, p) into out. */
+static int eval_DH(cont_codim1 *w, int k, const double *x, const double *p,
+                   double *out) {
+  int st = cont_eval_jac(w->E, x, p, out);
+  if (!st) st = cont_eval_fp(w->E, x, p, k, out + (size_t)w->n * w->n);
+  return st;
+}
+
+/* g = DH(y)^T psi (n+1) at y = (x, p_k); uses xw, pw. */
+static int grad_psi_f(cont_codim1 *w, int k, const double *y, const double *p,
+                      const double *psi, double *g) {
+  int n = w->n, st;
+  memcpy(w->xw, y, sizeof(double) * n);
+  memcpy(w->pw, p, sizeof(double) * w->np);
+  w->pw[k] = y[n];
+  if ((st = eval_DH(w, k, w->xw, w->pw, w->DHs))) return st;
+  for (int j = 0; j <= n; j++) g[j] = cont_dot(n, &w->DHs[(size_t)j * n], psi);
+  return CONT_SUCCESS;
+}
+
+/* The branch-point system in z = (y, mu, psi), y = (x, p_k)
+ * (cont_codim1.h; Govaerts 2000, sec. 4.3; Kuznetsov sec. 10.2.3):
+ *   G1 = f(x, p) + mu psi        (n)
+ *   G2 = DH(y)^T psi             (n + 1: J^T psi and f_p^T psi)
+ *   G3 = (psi^T psi - 1) / 2     (1)
+ * Writes G into bpG and DH(y) into bpDH; returns |f|_inf in *fn. */
+static int bp_residual(cont_codim1 *w, int k, const double *z,
+                       const double *p, double *fn) {
+  int n = w->n, n1 = n + 1, st;
+  const double *psi = z + n1 + 1;
+  double mu = z[n1];
+  memcpy(w->xw, z, sizeof(double) * n);
+  memcpy(w->pw, p, sizeof(double) * w->np);
+  w->pw[k] = z[n];
+  if ((st = cont_eval_f(w->E, w->xw, w->pw, w->fv))) return st;
+  if ((st = eval_DH(w, k, w->xw, w->pw, w->bpDH))) return st;
+  *fn = cont_norm_inf(n, w->fv);
+  for (int i = 0; i < n; i++) w->bpG[i] = w->fv[i] + mu * psi[i];
+  for (int j = 0; j < n1; j++)
+    w->bpG[n + j] = cont_dot(n, &w->bpDH[(size_t)j * n], psi);
+  w->bpG[2 * n + 1] = 0.5 * (cont_dot(n, psi, psi) - 1.0);
+  return CONT_SUCCESS;
+}
+
+/* Jacobian of G (m2 x m2, column-major) into bpA.  The block d(DH^T psi)/dy
+ * (the Hessian of psi . f in y, symmetric) by central differences of
+ * DH^T psi, step grad_step * max(1, |y_j|); the rest exactly from DH. */
+static int bp_jacobian(cont_codim1 *w, int k, const double *z,
+                       const double *p) {
+  int n = w->n, n1 = n + 1, m2 = 2 * n + 2, st;
+  const double *psi = z + n1 + 1;
+  double mu = z[n1], *A = w->bpA;
+  memset(A, 0, sizeof(double) * (size_t)m2 * m2);
+  memcpy(w->yw, z, sizeof(double) * n1);
+  for (int j = 0; j < n1; j++) {
+    double *col = &A[(size_t)j * m2];
+    memcpy(col, &w->bpDH[(size_t)j * n], sizeof(double) * n); /* dG1/dy */
+    double h = w->par.grad_step * scale1(z[j]);
+    w->yw[j] = z[j] + h;
+    st = grad_psi_f(w, k, w->yw, p, psi, w->bpg1);
+    w->yw[j] = z[j] - h;
+    if (!st) st = grad_psi_f(w, k, w->yw, p, psi, w->bpg2);
+    w->yw[j] = z[j];
+    if (st) return st;
+    for (int i = 0; i < n1; i++)
+      col[n + i] = (w->bpg1[i] - w->bpg2[i]) / (2 * h); /* dG2/dy */
+  }
+  double *cmu = &A[(size_t)n1 * m2];
+  memcpy(cmu, psi, sizeof(double) * n); /* dG1/dmu */
+  for (int i = 0; i < n; i++) {
+    double *col = &A[(size_t)(n1 + 1 + i) * m2];
+    col[i] = mu;                                       /* dG1/dpsi = mu I */
+    for (int j = 0; j < n1; j++)
+      col[n + j] = w->bpDH[i + (size_t)j * n];         /* dG2/dpsi = DH^T */
+    col[2 * n + 1] = psi[i];                           /* dG3/dpsi */
+  }
+  return CONT_SUCCESS;
+}
+
+/* Left null vector of DH at (x, p): left singular vector of its smallest
+ * singular value, into psi (n). */
+static int bp_left_null(cont_codim1 *w, int k, const double *x,
+                        const double *p, double *psi) {
+  int n = w->n, n1 = n + 1, st;
+  if ((st = eval_DH(w, k, x, p, w->DHs))) return st;
+  lapack_int info = LAPACKE_dgesvd(LAPACK_COL_MAJOR, 'A', 'N', n, n1, w->DHs,
+                                   n, w->S, w->U, n, NULL, 1, w->superb);
+  if (info != 0) return CONT_ELAPACK;
+  memcpy(psi, &w->U[(size_t)(n - 1) * n], sizeof(double) * n);
+  return CONT_SUCCESS;
+}
+
+int cont_bp_polish(cont_codim1 *w, int k, double *x, double *p, int *iters) {
+  if (!w || w->sparse || !x || !p || k < 0 || k >= w->np) return CONT_EINVAL;
+  int n = w->n, n1 = n + 1, m2 = 2 * n + 2, st;
+  for (int i = 0; i < n; i++)
+    if (!isfinite(x[i])) return CONT_EINVAL;
+  if (!isfinite(p[k])) return CONT_EINVAL;
+  double *z = w->bpz;
+  memcpy(z, x, sizeof(double) * n);
+  z[n] = p[k];
+  z[n1] = 0.0; /* mu: zero on the branch point */
+  if ((st = bp_left_null(w, k, x, p, z + n1 + 1))) return st;
+  double dn = INFINITY;
+  for (int it = 0; it <= w->par.polish_maxit; it++) {
+    double fn;
+    if ((st = bp_residual(w, k, z, p, &fn))) break;
+    /* residual test on |f| (units of f, as for the other polishes), step
+     * test on all of z (psi has unit length) */
+    double zn = fmax(cont_norm_inf(n, z), fabs(z[n]));
+    if (it > 0 && fn <= w->par.polish_tol_res &&
+        dn <= w->par.polish_tol * (1 + zn)) {
+      memcpy(x, z, sizeof(double) * n); /* only a converged point is kept */
+      p[k] = z[n];
+      if (iters) *iters = it;
+      return CONT_SUCCESS;
+    }
+    if (it == w->par.polish_maxit) {
+      st = CONT_EMAXITER;
+      break;
+    }
+    if ((st = bp_jacobian(w, k, z, p))) break;
+    for (int i = 0; i < m2; i++) w->bpG[i] = -w->bpG[i];
+    if ((st = cont_dense_lu(m2, w->bpA, w->bpip))) break;
+    if ((st = cont_dense_lu_solve(m2, w->bpA, w->bpip, 0, 1, w->bpG))) break;
+    for (int i = 0; i < m2; i++) z[i] += w->bpG[i];
+    dn = cont_norm_inf(m2, w->bpG);
+    if (!isfinite(dn)) {
+      st = CONT_EFAILED;
+      break;
+    }
+  }
+  return st; /* x, p untouched */
 }

@@ -10,6 +10,7 @@
 #include "cont/cont_status.h"
 #include "cont_codim2_impl.h"
 #include "cont_dense.h"
+#include "cont_tsv.h"
 
 /* Per stored point: y (n+2) and these values. */
 enum { V_TF0, V_TF1, V_TF2, V_TF3, V_KAPPA, V_OMEGA, V_L1, V_A, V_NF1, V_NF2,
@@ -429,9 +430,18 @@ int cont_curve2_special(const cont_curve2 *W, int i, cont_curve2_record *pt) {
 
 /* ---- TSV (same conventions as cont_io.h) ---------------------------------- */
 
-static void put_num(FILE *fp, double v) {
-  if (isnan(v)) fputs("\tnan", fp);
-  else fprintf(fp, "\t%.15g", v);
+/* Numeric cell (cont_tsv.h policy: "-" = not applicable or failed). */
+static void put_cell_named(cont_tsv *t, double v, int applies,
+                           const char *const *names, const char *stem, int k) {
+  if (names && names[k]) cont_tsv_num(t, v, applies, names[k], -1);
+  else cont_tsv_num(t, v, applies, stem, k);
+}
+
+/* Which values apply at a point with this label (cont_codim2.h):
+ * omega, l1 only at Hopf points (kappa > 0), not at BT where omega -> 0;
+ * the fold coefficient a diverges at BT; nf1 at BT and CP, nf2 at BT. */
+static int hopf_values_apply(const double *v, int label) {
+  return v[V_KAPPA] > 0 && label != CONT_CD2_BT;
 }
 
 static void put_name(FILE *fp, const char *const *names, const char *stem,
@@ -493,32 +503,47 @@ int cont_curve2_write_tsv(FILE *fp, const cont_curve2 *W,
   describe(fp, W, "cont-curve2", pnames);
   fprintf(fp, "# columns: row, the two free parameters, state, %s, "
           "t_p1 t_p2 (tangent components of the free parameters), label "
-          "(%s; special: BT, CP, GH, TURN1, TURN2)\n",
+          "(%s; special: BT, CP, GH, TURN1, TURN2); '-' = not applicable "
+          "(%s) or a numerical failure (then named in a '# warning:' line "
+          "after the rows)\n",
           fold ? "bt_test (<w,v>/|w||v|), cusp_test (w.B(v,v)/|w||v|^2), a "
                  "(fold normal-form coefficient)"
                : "kappa (omega^2 > 0 Hopf, < 0 neutral saddle), omega, l1 "
                  "(Kuznetsov normalisation)",
-          fold ? "LP" : "H, NS = neutral saddle");
+          fold ? "LP" : "H, NS = neutral saddle",
+          fold ? "a at BT, where it diverges"
+               : "omega, l1 where kappa <= 0 and at BT");
   fputs("row", fp);
   put_name(fp, pnames, "p", W->S.ip1);
   put_name(fp, pnames, "p", W->S.ip2);
   for (int i = 0; i < n; i++) put_name(fp, xnames, "x", i);
   fputs(fold ? "\tbt_test\tcusp_test\ta" : "\tkappa\tomega\tl1", fp);
   fputs("\tt_p1\tt_p2\tlabel\n", fp);
-  for (int k = 0; k < W->npts; k++) {
-    const double *y = &W->pt_y[(size_t)k * W->M];
-    const double *v = &W->pt_val[(size_t)k * NVAL];
-    fprintf(fp, "%d", k);
-    put_num(fp, y[n]);
-    put_num(fp, y[n + 1]);
-    for (int i = 0; i < n; i++) put_num(fp, y[i]);
-    put_num(fp, fold ? v[V_TF0] : v[V_KAPPA]);
-    put_num(fp, fold ? v[V_TF1] : v[V_OMEGA]);
-    put_num(fp, fold ? v[V_A] : v[V_L1]);
-    put_num(fp, v[V_TF2]);
-    put_num(fp, v[V_TF3]);
-    fprintf(fp, "\t%s\n", cont_curve2_label_name(W->pt_label[k]));
-  }
+  cont_tsv t = {fp, 0, 0, 0};
+  for (t.warn_pass = 0; t.warn_pass < 2; t.warn_pass++)
+    for (int k = 0; k < W->npts; k++) {
+      const double *y = &W->pt_y[(size_t)k * W->M];
+      const double *v = &W->pt_val[(size_t)k * NVAL];
+      int lab = W->pt_label[k], hv = hopf_values_apply(v, lab);
+      t.row = k;
+      cont_tsv_int(&t, k, 1);
+      put_cell_named(&t, y[n], 1, pnames, "p", W->S.ip1);
+      put_cell_named(&t, y[n + 1], 1, pnames, "p", W->S.ip2);
+      for (int i = 0; i < n; i++) put_cell_named(&t, y[i], 1, xnames, "x", i);
+      if (fold) {
+        cont_tsv_num(&t, v[V_TF0], 1, "bt_test", -1);
+        cont_tsv_num(&t, v[V_TF1], 1, "cusp_test", -1);
+        cont_tsv_num(&t, v[V_A], lab != CONT_CD2_BT, "a", -1);
+      } else {
+        cont_tsv_num(&t, v[V_KAPPA], 1, "kappa", -1);
+        cont_tsv_num(&t, v[V_OMEGA], hv, "omega", -1);
+        cont_tsv_num(&t, v[V_L1], hv, "l1", -1);
+      }
+      cont_tsv_num(&t, v[V_TF2], 1, "t_p1", -1);
+      cont_tsv_num(&t, v[V_TF3], 1, "t_p2", -1);
+      cont_tsv_text(&t, cont_curve2_label_name(lab));
+      cont_tsv_endrow(&t);
+    }
   put_stop(fp, W);
   return ferror(fp) ? CONT_EIO : CONT_SUCCESS;
 }
@@ -532,29 +557,39 @@ int cont_curve2_write_special_tsv(FILE *fp, const cont_curve2 *W,
   fputs("# columns: type (BT, CP, GH, TURN1, TURN2), curve (fold, hopf), row "
         "in the curve table, status (0 = located), the two free parameters, "
         "state, kappa, omega, l1 (Hopf curve), a (fold curve), nf1 nf2 "
-        "(BT: normal-form a, b with |q0| = 1; CP: nf1 = cubic coefficient c; "
-        "else nan)\n", fp);
+        "(BT: normal-form a, b with |q0| = 1; CP: nf1 = cubic coefficient c); "
+        "'-' = not applicable (kappa, omega, l1 on a fold curve or where "
+        "kappa <= 0 or at BT; a on a Hopf curve or at BT; nf1, nf2 off BT/CP) "
+        "or a numerical failure (then named in a '# warning:' line after the "
+        "rows)\n", fp);
   fputs("type\tcurve\trow\tstatus", fp);
   put_name(fp, pnames, "p", W->S.ip1);
   put_name(fp, pnames, "p", W->S.ip2);
   for (int i = 0; i < n; i++) put_name(fp, xnames, "x", i);
   fputs("\tkappa\tomega\tl1\ta\tnf1\tnf2\n", fp);
-  for (int k = 0; k < W->nsp; k++) {
-    const double *y = &W->sp_y[(size_t)k * W->M];
-    const double *v = &W->sp_val[(size_t)k * NVAL];
-    fprintf(fp, "%s\t%s\t%d\t%d", cont_curve2_label_name(W->sp_label[k]),
-            kind_name(W->kind), W->sp_row[k], W->sp_status[k]);
-    put_num(fp, y[n]);
-    put_num(fp, y[n + 1]);
-    for (int i = 0; i < n; i++) put_num(fp, y[i]);
-    put_num(fp, v[V_KAPPA]);
-    put_num(fp, v[V_OMEGA]);
-    put_num(fp, v[V_L1]);
-    put_num(fp, v[V_A]);
-    put_num(fp, v[V_NF1]);
-    put_num(fp, v[V_NF2]);
-    fputc('\n', fp);
-  }
+  int fold = W->kind == CONT_CURVE2_FOLD;
+  cont_tsv t = {fp, 0, 0, 0};
+  for (t.warn_pass = 0; t.warn_pass < 2; t.warn_pass++)
+    for (int k = 0; k < W->nsp; k++) {
+      const double *y = &W->sp_y[(size_t)k * W->M];
+      const double *v = &W->sp_val[(size_t)k * NVAL];
+      int lab = W->sp_label[k], hv = !fold && hopf_values_apply(v, lab);
+      t.row = k;
+      if (!t.warn_pass)
+        fprintf(fp, "%s\t%s\t%d\t%d", cont_curve2_label_name(lab),
+                kind_name(W->kind), W->sp_row[k], W->sp_status[k]);
+      put_cell_named(&t, y[n], 1, pnames, "p", W->S.ip1);
+      put_cell_named(&t, y[n + 1], 1, pnames, "p", W->S.ip2);
+      for (int i = 0; i < n; i++) put_cell_named(&t, y[i], 1, xnames, "x", i);
+      cont_tsv_num(&t, v[V_KAPPA], !fold, "kappa", -1);
+      cont_tsv_num(&t, v[V_OMEGA], hv, "omega", -1);
+      cont_tsv_num(&t, v[V_L1], hv, "l1", -1);
+      cont_tsv_num(&t, v[V_A], fold && lab != CONT_CD2_BT, "a", -1);
+      cont_tsv_num(&t, v[V_NF1], lab == CONT_CD2_BT || lab == CONT_CD2_CUSP,
+                   "nf1", -1);
+      cont_tsv_num(&t, v[V_NF2], lab == CONT_CD2_BT, "nf2", -1);
+      cont_tsv_endrow(&t);
+    }
   put_stop(fp, W);
   return ferror(fp) ? CONT_EIO : CONT_SUCCESS;
 }

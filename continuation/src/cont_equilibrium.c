@@ -291,9 +291,14 @@ static int eq_event(const cont_curve_point *pt, int which, int status,
     return add_special(b, CONT_SP_FOLD, st, pt->t, tf, omega, l1, a, piters)
                ? -1 : 0;
   }
-  if (which == 1)
+  if (which == 1) {
+    /* dense: polish on the (2n+2) branch-point system (cont_codim1.h); on
+     * failure the located point stays, with the polish status */
+    if (st == CONT_SUCCESS && b->par.polish && !b->sparse)
+      st = cont_bp_polish(b->cd, b->k, b->xs, b->ps, &piters);
     return add_special(b, CONT_SP_BP, st, pt->t, tf, omega, l1, a, piters)
                ? -1 : 0;
+  }
   double wguess = 0;
   if (st == CONT_SUCCESS && !genuine_hopf(b, b->xs, b->ps, &wguess)) {
     b->nneutral++;

@@ -4,6 +4,7 @@
 #include <math.h>
 
 #include "cont/cont_status.h"
+#include "cont_tsv.h"
 
 static void put_name(FILE *fp, const char *const *names, const char *pre,
                      int i) {
@@ -11,9 +12,11 @@ static void put_name(FILE *fp, const char *const *names, const char *pre,
   else fprintf(fp, "\t%s%d", pre, i);
 }
 
-static void put_num(FILE *fp, double v) {
-  if (isnan(v)) fputs("\tnan", fp);
-  else fprintf(fp, "\t%.15g", v);
+/* Column name for warnings: the user's name, else pre + index. */
+static void put_cell_named(cont_tsv *t, double v, int applies,
+                           const char *const *names, const char *pre, int i) {
+  if (names && names[i]) cont_tsv_num(t, v, applies, names[i], -1);
+  else cont_tsv_num(t, v, applies, pre, i);
 }
 
 static const char *stop_text(int reason) {
@@ -42,23 +45,33 @@ int cont_eq_write_branch(FILE *fp, const cont_eq *b, const char *const *xnames,
               "with Re > tol; -1 = not computed), test functions (fold: "
               "tangent parameter component; bp: det of the bordered "
               "Jacobian, scaled; hopf: det of the bialternate product, "
-              "scaled), label (-, EP, LP, BP, HB)\n");
+              "scaled; - where not computed: n = 1, sparse problems, Hopf "
+              "detection off), label (-, EP, LP, BP, HB); a '-' number = not "
+              "applicable or a numerical failure (then named in a '# warning:' "
+              "line after the rows)\n");
   fputs("row", fp);
   for (int k = 0; k < np; k++) put_name(fp, pnames, "p", k);
   for (int i = 0; i < n; i++) put_name(fp, xnames, "x", i);
   fputs("\tn_unstable\ttf_fold\ttf_bp\ttf_hopf\tlabel\n", fp);
-  for (int r = 0; r < cont_eq_nrows(b); r++) {
-    cont_eq_row row;
-    cont_eq_get_row(b, r, &row);
-    fprintf(fp, "%d", r);
-    for (int k = 0; k < np; k++) put_num(fp, row.p[k]);
-    for (int i = 0; i < n; i++) put_num(fp, row.x[i]);
-    fprintf(fp, "\t%d", row.nunstable);
-    for (int j = 0; j < CONT_EQ_NTF; j++) put_num(fp, row.tf[j]);
-    const char *lab = cont_sp_label(row.type);
-    fprintf(fp, "\t%s\n", lab[0] ? lab : "-");
-  }
-  int reason = cont_eq_stop_reason(b);
+  static const char *const tf_names[CONT_EQ_NTF] = {"tf_fold", "tf_bp",
+                                                     "tf_hopf"};
+  cont_tsv t = {fp, 0, 0, 0};
+  for (t.warn_pass = 0; t.warn_pass < 2; t.warn_pass++)
+    for (int r = 0; r < cont_eq_nrows(b); r++) {
+      cont_eq_row row;
+      cont_eq_get_row(b, r, &row);
+      t.row = r;
+      cont_tsv_int(&t, r, 1);
+      for (int k = 0; k < np; k++) put_cell_named(&t, row.p[k], 1, pnames, "p", k);
+      for (int i = 0; i < n; i++) put_cell_named(&t, row.x[i], 1, xnames, "x", i);
+      cont_tsv_int(&t, row.nunstable, 0);
+      for (int j = 0; j < CONT_EQ_NTF; j++)
+        cont_tsv_num(&t, row.tf[j], cont_eq_tf_defined(b, j), tf_names[j], -1);
+      const char *lab = cont_sp_label(row.type);
+      cont_tsv_text(&t, lab[0] ? lab : "-");
+      cont_tsv_endrow(&t);
+    }
+  int reason = cont_eq_stop_reason(b); /* after the warnings */
   fprintf(fp, "# stopped: %s\n", stop_text(reason));
   if (reason == CONT_CURVE_FAILED) {
     const cont_curve_failure_info *fi = cont_eq_failure(b);
@@ -86,32 +99,43 @@ int cont_eq_write_special(FILE *fp, const cont_eq *b,
   fprintf(fp, "# columns: type (LP, BP, HB), row in the branch table, status "
               "(0 = located and polished), parameters, state, omega (HB), l1 "
               "(HB, Kuznetsov normalisation), criticality, a (LP normal-form "
-              "coefficient), n_unstable, eigenvalues (re, im)\n");
+              "coefficient), n_unstable, eigenvalues (re, im); '-' = not "
+              "applicable (omega, l1 off HB; a off LP) or a numerical failure "
+              "(then named in a '# warning:' line after the rows)\n");
   fputs("type\trow\tstatus", fp);
   for (int k = 0; k < np; k++) put_name(fp, pnames, "p", k);
   for (int i = 0; i < n; i++) put_name(fp, xnames, "x", i);
   fputs("\tomega\tl1\tcriticality\ta\tn_unstable", fp);
   for (int e = 0; e < nev; e++) fprintf(fp, "\tev%d_re\tev%d_im", e, e);
   fputc('\n', fp);
-  for (int s = 0; s < cont_eq_nspecial(b); s++) {
-    cont_eq_special sp;
-    cont_eq_row row;
-    cont_eq_get_special(b, s, &sp);
-    cont_eq_get_row(b, sp.row, &row);
-    fprintf(fp, "%s\t%d\t%d", cont_sp_label(sp.type), sp.row, sp.status);
-    for (int k = 0; k < np; k++) put_num(fp, sp.p[k]);
-    for (int i = 0; i < n; i++) put_num(fp, sp.x[i]);
-    put_num(fp, sp.omega);
-    put_num(fp, sp.l1);
-    fprintf(fp, "\t%s", sp.type != CONT_SP_HOPF || isnan(sp.l1) ? "-"
+  cont_tsv t = {fp, 0, 0, 0};
+  for (t.warn_pass = 0; t.warn_pass < 2; t.warn_pass++)
+    for (int s = 0; s < cont_eq_nspecial(b); s++) {
+      cont_eq_special sp;
+      cont_eq_row row;
+      cont_eq_get_special(b, s, &sp);
+      cont_eq_get_row(b, sp.row, &row);
+      int hb = sp.type == CONT_SP_HOPF, lp = sp.type == CONT_SP_FOLD;
+      t.row = s; /* row of this table (0-based data line) */
+      if (!t.warn_pass)
+        fprintf(fp, "%s\t%d\t%d", cont_sp_label(sp.type), sp.row, sp.status);
+      for (int k = 0; k < np; k++) put_cell_named(&t, sp.p[k], 1, pnames, "p", k);
+      for (int i = 0; i < n; i++) put_cell_named(&t, sp.x[i], 1, xnames, "x", i);
+      cont_tsv_num(&t, sp.omega, hb, "omega", -1);
+      cont_tsv_num(&t, sp.l1, hb, "l1", -1);
+      cont_tsv_text(&t, !hb || !isfinite(sp.l1) ? "-"
                         : sp.l1 < 0 ? "supercritical" : "subcritical");
-    put_num(fp, sp.a);
-    fprintf(fp, "\t%d", row.nunstable);
-    for (int e = 0; e < nev; e++) {
-      put_num(fp, e < sp.neig ? sp.ev_re[e] : NAN);
-      put_num(fp, e < sp.neig ? sp.ev_im[e] : NAN);
+      cont_tsv_num(&t, sp.a, lp, "a", -1);
+      cont_tsv_int(&t, row.nunstable, 0);
+      for (int e = 0; e < nev; e++) {
+        int have = e < sp.neig;
+        char col[32];
+        snprintf(col, sizeof col, "ev%d_re", e);
+        cont_tsv_num(&t, have ? sp.ev_re[e] : 0.0, have, col, -1);
+        snprintf(col, sizeof col, "ev%d_im", e);
+        cont_tsv_num(&t, have ? sp.ev_im[e] : 0.0, have, col, -1);
+      }
+      cont_tsv_endrow(&t);
     }
-    fputc('\n', fp);
-  }
   return ferror(fp) ? CONT_EIO : CONT_SUCCESS;
 }

@@ -14,7 +14,10 @@
  *   Hopf curve:                f(x)/shear = 0,  tr J / shear = 0.
  * (Dividing by the shear makes the system scale free: f and J grow like
  * shear.)  Each is a curve in y = (s, theta, visc, u) in R^4, traced by the
- * engine's pseudo-arclength tracer (cont/cont_curve.h) with the analytic
+ * engine's generic pseudo-arclength tracer (cont/cont_curve.h; the engine's
+ * own minimally augmented fold / Hopf curves of cont/cont_codim2.h are used
+ * as an independent cross-check in tests/vf/test_boundary_codim2.c) with
+ * the analytic
  * Jacobian of the model in the f rows and central differences of the
  * analytic J in the test-function row.  The tr J = 0 curve also contains
  * neutral saddles (det J < 0: real eigenvalues +-k); those points are kept
@@ -54,10 +57,11 @@
  *     of a fixed point with det J > 0 a Hopf point; each is bisected to
  *     bisect_tol.  About 10x slower; kept as an independent check.
  * Every curve is also started at the BT points found on the curves of the
- * other kind.  Each seed is continued in both directions until it leaves
- * the box (it is then ended exactly on the box edge), closes, or fails.  A seed lying on a curve
- * already traced (it is met as a located crossing of that seed line) is not
- * traced again.  A closed curve that crosses none of the seed lines and lies
+ * other kind.  Each seed is Newton-corrected onto its curve at fixed shear
+ * and continued in both directions until it leaves the box (it is then
+ * ended exactly on the box edge), closes, or fails.  A seed lying on a
+ * curve already traced (it is met as a located crossing of that seed line)
+ * is not traced again.  A closed curve that crosses none of the seed lines and lies
  * wholly between two of them is not found: the number of seed lines is a
  * parameter.
  *
@@ -68,13 +72,20 @@
  * tank-treading region (boundary = 1) when the bifurcating fixed point is
  * stable on one side (fold: tr J < 0, a stable node merges with a saddle;
  * Hopf: det J > 0) and no other stable fixed point exists; it bounds the
- * region of two coexisting stable fixed points (bistable_edge = 1) when the
- * bifurcating fixed point is stable on one side and exactly one other
- * stable fixed point exists.  Fold segments on the boundary are split by
- * the inclination of the merging pair: theta >= -theta0_tol is the
- * saddle-node at theta ~ 0 (towards tumbling), theta < -theta0_tol the one
- * at theta < 0 (towards swinging).  A special point at which the boundary
- * flag of a curve changes is marked as a boundary switch.
+ * region of two (or more) coexisting stable fixed points (bistable_edge =
+ * 1) when the bifurcating fixed point is stable on one side and at least
+ * one other stable fixed point exists.  Fold segments on the boundary are labelled by
+ * the inclination of the merging pair (the paper's wording): theta >=
+ * -theta0_tol "theta ~ 0", theta < -theta0_tol "theta < 0".  What lies
+ * beyond a fold is decided by dynamics, not by theta: with classify_outside
+ * the attractor just outside each fold point of the boundary is found by
+ * direct integration (classify.h, from the fold point, at the viscosity
+ * offset by outside_dvisc to the side with fewer fixed points), and where it
+ * changes between tumbling and swinging a VF_BD_SP_TS point is located by
+ * bisection along the curve (in this model the saddle-node leads to
+ * tumbling at small shear and to swinging above the TS point, at nearly the
+ * same theta).  A special point at which the boundary flag of a curve
+ * changes is marked as a boundary switch.
  *
  * Failures.  A curve whose continuation fails keeps its points; its stop
  * reason is VF_BD_STOP_FAILED with the engine's status and message and the

@@ -90,7 +90,8 @@ typedef struct {
                              capped by sample_strain * tau_b at low shear;
                              events are detected by sign changes between
                              samples, so no two events of one kind may fall
-                             in one interval; default 0.05 */
+                             in one interval; default 0.2 (0.05 gives the same
+                             periods to 12 digits, 2.5-4x slower) */
   double check_strain;    /* integration chunk between tests, strain units
                              (same cap); default 5 */
   double period_rtol;     /* successive return intervals agree to this,
@@ -278,6 +279,16 @@ typedef struct {
 int vf_tsline(vf_classify_workspace *w, double shear_lo, double shear_hi,
               const vf_tsline_params *tp, vf_tsline_result *out, char *msg,
               size_t msglen);
+
+/* Bracket search + vf_tsline: classify at n_scan shears spaced
+ * logarithmically over [shear_min, shear_max] (n_scan >= 2), take the first
+ * adjacent pair tumbling -> swinging (smallest shear) and bisect it.
+ * VF_SUCCESS; VF_EFAILED (msg: no tumbling-to-swinging step on the scan,
+ * e.g. the range is tank-treading or all one state); VF_EINVAL; or the
+ * statuses of vf_tsline.  out->n_classify includes the scan. */
+int vf_tsline_find(vf_classify_workspace *w, double shear_min,
+                   double shear_max, int n_scan, const vf_tsline_params *tp,
+                   vf_tsline_result *out, char *msg, size_t msglen);
 
 #ifdef __cplusplus
 }

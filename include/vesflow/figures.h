@@ -69,9 +69,11 @@ double vf_fig_log_grid(double lo, double hi, size_t j, size_t n);
  *          tumble_frequency (0 when the attractor swings);
  *   rk4    the paper's noise-free method: fixed-step RK4 with step rk4_h
  *          and the reset rule applied when a step reaches alpha_D = 0
- *          (dynamics.h); frequency = net rotation of theta by pi per unit
- *          time over the window (reset jumps included), from the prolate
- *          rest shape at pi/4;
+ *          (dynamics.h), from the prolate rest shape at pi/4; frequency
+ *          = (N - 1)/(t_N - t_1) from the N first passages of theta below
+ *          the successive levels pi/2 + L pi in the window (net rotation:
+ *          an upward reset jump must be made up before the next level
+ *          counts; exact for a periodic orbit), N / window if N < 2;
  *   noise  the ensemble of noise.h with kT = shear / kT_ratio (the paper:
  *          gamma_dot eta0 R_S^3 / k_B T = 36.8), mean and standard error.
  * Windows are given in strain units (shear * t) and divided by the shear,
@@ -80,16 +82,16 @@ double vf_fig_log_grid(double lo, double hi, size_t j, size_t n);
  * per row as seed_first). */
 typedef struct {
   double vstar, eta_in, eta_mb; /* default 0.78, 1, 2.9 */
-  double shear_lo, shear_hi;    /* > 0; default 0.1 .. 10 */
-  size_t n_shear;               /* >= 1; default 25 */
+  double shear_lo, shear_hi;    /* > 0; default 0.2 .. 10 */
+  size_t n_shear;               /* >= 1; default 16 */
   double rk4_h;                 /* RK4 step (reduced time); default 1e-3 */
   double rk4_strain_transient;  /* default 40 */
-  double rk4_strain_measure;    /* default 400 */
-  size_t noise_runs;            /* >= 2; default 64 */
+  double rk4_strain_measure;    /* default 200 */
+  size_t noise_runs;            /* >= 2; default 32 */
   unsigned long base_seed;      /* default 20070323 */
   double noise_dt;              /* Heun step; default 1e-3 */
-  double noise_strain_transient;/* default 20 */
-  double noise_strain_measure;  /* default 200 */
+  double noise_strain_transient;/* default 10 */
+  double noise_strain_measure;  /* default 100 */
   double kT_ratio;              /* shear / kT; default 36.8 */
   int with_noise;               /* 0: skip the ensembles (columns 0); 1 */
   int n_threads;                /* default 0 */
@@ -198,6 +200,19 @@ int vf_pd_params_check(const vf_pd_params *p, char *msg, size_t len);
 int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
                   int series_base, int *series_next, vf_fig_table **out,
                   size_t *n_failed, char *msg, size_t len);
+
+/* ------------------------------------- single points (README checks) */
+
+/* The attractors at given parameter points (e.g. the Kantsler-Steinberg
+ * observations quoted by the paper): points[k] gives V*, eta_in*, eta_mb*
+ * and shear (the other fields are ignored); each is classified from every
+ * initial condition of classify.h's coexistence set.  Columns: vstar,
+ * eta_in, eta_mb, shear, state (of the primary initial condition),
+ * n_distinct, alpha_min, alpha_max, theta_min, theta_max, frequency,
+ * tumble_frequency, B_rest (Keller-Skalak B of the rest shape: < 1 means
+ * the frozen shape would tumble).  Shape tables are built per point. */
+int vf_fig_states(const vf_params *points, size_t n, vf_fig_table **out,
+                  char *msg, size_t len);
 
 /* The fixed-shape threshold of the rest shape: the eta_in* at which B of
  * the prolate rest shape equals 1 at the given eta_mb* (model.md section 6:

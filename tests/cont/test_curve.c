@@ -205,6 +205,69 @@ static void bad_input(check_tally *T) {
   cont_curve_free(c);
 }
 
+/* Two test functions changing sign in the same step, the second vetoed by
+ * the monitor at the accepted point: locating the first calls the monitor
+ * again (which sees want[] reset to 1), and the veto must survive that.
+ * (Before the fix in handle_events the veto was read after locate() and so
+ * lost: the vetoed zero was located and reported.) */
+#define XA 0.6129
+#define XB 0.6302
+typedef struct {
+  int nev[2], both_steps, have_prev;
+  double prev[2];
+} veto_user;
+
+static int H_plain_circle(const double *y, double *h, void *user) {
+  (void)user;
+  h[0] = y[0] * y[0] + y[1] * y[1] - R * R;
+  return 0;
+}
+
+static int veto_monitor(const cont_curve_point *pt, double *tf, int *want,
+                        void *user) {
+  veto_user *u = user;
+  tf[0] = pt->y[0] - XA;
+  tf[1] = pt->y[0] - XB;
+  if (pt->index < 0) return 0; /* location iterate */
+  want[1] = 0;
+  if (u->have_prev && (u->prev[0] < 0) != (tf[0] < 0) &&
+      (u->prev[1] < 0) != (tf[1] < 0))
+    u->both_steps++;
+  u->prev[0] = tf[0];
+  u->prev[1] = tf[1];
+  u->have_prev = 1;
+  return 0;
+}
+static int veto_event(const cont_curve_point *pt, int which, int status,
+                      const double *tf, void *user) {
+  (void)pt, (void)status, (void)tf;
+  veto_user *u = user;
+  u->nev[which]++;
+  return 0;
+}
+
+static void veto_same_step(check_tally *T) {
+  veto_user u;
+  memset(&u, 0, sizeof u);
+  cont_curve_fns F = {1, H_plain_circle, DH_circle, NULL, 0, 2, veto_monitor,
+                      veto_event, &u};
+  cont_curve_params par;
+  cont_curve_params_default(&par);
+  par.h0 = par.hmax = 0.3; /* steps of 0.3 >> XB - XA: both in one step */
+  cont_curve *c = cont_curve_alloc(&F, &par);
+  double y0[2] = {0.0, -R}, dir[2] = {1.0, 0.0};
+  int st = cont_curve_run(c, y0, dir);
+  check_true(T, st == CONT_SUCCESS && cont_curve_stop_reason(c) ==
+             CONT_CURVE_CLOSED, "veto: one closed turn (%s)", cont_strerror(st));
+  check_true(T, u.both_steps == 2, "veto: both test functions changed sign "
+             "within one step, twice (got %d)", u.both_steps);
+  check_true(T, u.nev[0] == 2, "veto: the first zero located twice (got %d)",
+             u.nev[0]);
+  check_true(T, u.nev[1] == 0, "veto: the vetoed second zero never located "
+             "(got %d)", u.nev[1]);
+  cont_curve_free(c);
+}
+
 int main(void) {
   check_tally T = {0, 0};
   run_circle(&T, 1, 1.0);
@@ -213,5 +276,6 @@ int main(void) {
   run_failing(&T);
   manual(&T);
   bad_input(&T);
+  veto_same_step(&T);
   return check_done(&T);
 }

@@ -7,6 +7,7 @@
  * l1 against the benchmark table (1e-3 relative), and l1 with finite-
  * difference B, C against l1 with the exact multilinear forms. */
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "eq_helpers.h"
@@ -131,32 +132,44 @@ static void tsv_roundtrip(check_tally *T, const cont_eq *b) {
   check_true(T, st == CONT_SUCCESS, "special TSV written");
   rewind(fp);
   char line[4096];
-  int header = 0, rows = 0, values_ok = 1;
+  int header = 0, rows = 0, values_ok = 1, nan_cells = 0, warnings = 0;
   while (fgets(line, sizeof line, fp)) {
+    if (!strncmp(line, "# warning:", 10)) warnings++;
     if (line[0] == '#') continue;
     if (!strncmp(line, "type\trow\tstatus\tDa\tB\tbeta\tu1\tu2\tomega\tl1\t"
                  "criticality\ta\tn_unstable\tev0_re", 60)) {
       header = 1;
       continue;
     }
-    char type[8], crit[32];
-    int row, status;
-    double Da, Bv, be, u1, u2, om, l1;
-    if (sscanf(line, "%7s %d %d %lf %lf %lf %lf %lf %lf %lf %31s", type, &row,
-               &status, &Da, &Bv, &be, &u1, &u2, &om, &l1, crit) != 11) {
+    /* split on tabs: numbers, or "-" where a value does not apply */
+    char *f[16];
+    int nf = 0;
+    for (char *tok = strtok(line, "\t\n"); tok && nf < 16;
+         tok = strtok(NULL, "\t\n"))
+      f[nf++] = tok;
+    if (nf < 12 || strstr(f[0], "nan")) {
       values_ok = 0;
       continue;
     }
+    for (int k = 0; k < nf; k++)
+      if (strstr(f[k], "nan") || strstr(f[k], "inf")) nan_cells++;
     cont_eq_special sp;
     cont_eq_get_special(b, rows, &sp);
+    int row = atoi(f[1]);
+    double Da = atof(f[3]), u1 = atof(f[6]), u2 = atof(f[7]);
     /* %.15g: 15 significant digits */
 #define NEAR(a, b) (fabs((a) - (b)) <= 1e-14 * fabs(b))
-    if (strcmp(type, cont_sp_label(sp.type)) || row != sp.row ||
+    if (strcmp(f[0], cont_sp_label(sp.type)) || row != sp.row ||
         !NEAR(Da, sp.p[0]) || !NEAR(u1, sp.x[0]) || !NEAR(u2, sp.x[1]))
       values_ok = 0;
     if (sp.type == CONT_SP_HOPF &&
-        (!NEAR(l1, sp.l1) || !NEAR(om, sp.omega) ||
-         strcmp(crit, sp.l1 < 0 ? "supercritical" : "subcritical")))
+        (!NEAR(atof(f[9]), sp.l1) || !NEAR(atof(f[8]), sp.omega) ||
+         strcmp(f[10], sp.l1 < 0 ? "supercritical" : "subcritical") ||
+         strcmp(f[11], "-")))
+      values_ok = 0;
+    if (sp.type == CONT_SP_FOLD &&
+        (strcmp(f[8], "-") || strcmp(f[9], "-") || strcmp(f[10], "-") ||
+         !NEAR(atof(f[11]), sp.a)))
       values_ok = 0;
 #undef NEAR
     rows++;
@@ -165,7 +178,12 @@ static void tsv_roundtrip(check_tally *T, const cont_eq *b) {
   check_true(T, header, "special TSV: column header with the given names");
   check_true(T, rows == cont_eq_nspecial(b), "special TSV: %d rows (want %d)",
              rows, cont_eq_nspecial(b));
-  check_true(T, values_ok, "special TSV: values read back to 15 digits");
+  check_true(T, values_ok, "special TSV: values read back to 15 digits, '-' "
+             "for omega/l1 at LP and a at HB");
+  check_true(T, nan_cells == 0, "special TSV: no nan/inf cell (got %d)",
+             nan_cells);
+  check_true(T, warnings == 0, "special TSV: no numerical-failure warning "
+             "(got %d)", warnings);
 }
 
 static void run_B(check_tally *T, double B, double dir, int analytic_jac) {

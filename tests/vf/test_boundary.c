@@ -359,6 +359,45 @@ static void check_bad_input(check_tally *t, const vf_shape_table *table) {
   check_true(t, w == NULL && st == VF_EINVAL, "NULL table refused");
 }
 
+/* The high-shear end: with the shear range extended to 1e6 the fold curve
+ * near alpha_max runs to within 1e-4 of alpha_max (s -> 0 in the regular
+ * coordinate) and every curve still ends on the box edge. */
+static void check_high_shear(check_tally *t, const vf_shape_table *table) {
+  vf_params p;
+  vf_params_default(&p);
+  p.vstar = 0.78;
+  p.eta_in = 1.0;
+  vf_bd_params bp;
+  vf_bd_params_default(&bp);
+  bp.shear_hi = 1e6;
+  int st;
+  vf_bd_workspace *w = vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_MB, &bp, &st,
+                                   NULL, 0);
+  st = w ? vf_bd_run(w) : VF_EFAILED;
+  check_true(t, st == VF_SUCCESS, "shear to 1e6: run succeeds");
+  double amax = vf_shape_table_alpha_max(table), closest = INFINITY;
+  int bad_end = 0, nonfinite = 0, negative_s = 0;
+  for (size_t c = 0; w && c < vf_bd_ncurves(w); c++) {
+    const vf_bd_curve *cv = vf_bd_get_curve(w, c);
+    bad_end += cv->stop[0] != VF_BD_STOP_BOX;
+    bad_end += cv->stop[1] != VF_BD_STOP_BOX;
+    for (size_t i = 0; i < cv->npoints; i++) {
+      const vf_bd_point *q = vf_bd_get_point(w, c, i);
+      if (!isfinite(q->alpha) || !isfinite(q->theta) || !isfinite(q->trace) ||
+          !isfinite(q->det) || !isfinite(q->l1) || !isfinite(q->a))
+        nonfinite++;
+      if (q->s < 0) negative_s++;
+      closest = fmin(closest, amax - q->alpha);
+    }
+  }
+  check_true(t, bad_end == 0 && nonfinite == 0 && negative_s == 0,
+             "shear to 1e6: every curve ends on the box, all values finite, "
+             "s >= 0");
+  check_le(t, closest, 1e-4, "shear to 1e6: a fold curve reaches alpha_max "
+           "(alpha_max - alpha_D)");
+  vf_bd_free(w);
+}
+
 /* The command line: exit 2 for bad input (nothing written), 0 and finite
  * tables for a good run.  Needs VESFLOW_BIN (set by CTest). */
 static int run_cmd(const char *bin, const char *args) {
@@ -419,6 +458,7 @@ int main(void) {
   check_plane(&t, t78, 0.78, VF_BD_PLANE_ETA_IN, 0.0, 1);
   check_plane(&t, t78, 0.78, VF_BD_PLANE_ETA_MB, 1.0, 1);
   check_bad_input(&t, t78);
+  check_high_shear(&t, t78);
   check_cli(&t);
   vf_shape_table_free(t78);
   vf_shape_table *t90 = vf_shape_table_alloc(0.9, NULL, &st);

@@ -3,8 +3,8 @@
  * an independent re-run of the whole bisection at 100x tighter integrator
  * tolerances, the classes on both sides, the alpha_D minimum of the
  * tumbling orbit tending to 0 at the line (orbits begin to reach
- * alpha_D = 0), the paper's trend (the line rises with eta_mb*), bad
- * brackets. */
+ * alpha_D = 0), the paper's trend (the line rises with eta_mb*), the
+ * bracket search vf_tsline_find, bad brackets. */
 #include <math.h>
 #include <string.h>
 
@@ -77,6 +77,19 @@ int main(void) {
   check_true(&T, st == VF_SUCCESS && r41.verified && r41.shear > r.shear,
              "eta_mb 4.1: line %.6f above that of eta_mb 2.9 (%s)",
              r41.shear, msg);
+  /* the bracket search finds the same line */
+  vf_model_set_param(m, VF_PAR_ETA_MB, 2.9);
+  vf_tsline_result rf;
+  st = vf_tsline_find(w, 0.5, 30.0, 12, &tp, &rf, msg, sizeof msg);
+  check_true(&T, st == VF_SUCCESS && rf.verified &&
+                     rf.shear_lo < r.shear_hi && r.shear_lo < rf.shear_hi,
+             "vf_tsline_find over [0.5, 30] (12 log points): its bracket "
+             "[%.8f, %.8f] overlaps the first (%d classifications)",
+             rf.shear_lo, rf.shear_hi, rf.n_classify);
+  vf_model_set_param(m, VF_PAR_ETA_MB, 0.5); /* tank-treading at low shear */
+  st = vf_tsline_find(w, 0.5, 2.0, 4, &tp, &rf, msg, sizeof msg);
+  check_true(&T, st == VF_EFAILED && strstr(msg, "no tumbling"),
+             "no transition in range: VF_EFAILED (%s)", msg);
   /* bad brackets */
   vf_model_set_param(m, VF_PAR_ETA_MB, 2.9);
   st = vf_tsline(w, 5.0, 2.0, &tp, &r, msg, sizeof msg);

@@ -28,6 +28,19 @@
  *    phi2}, left null vector psi, the algebraic branching equation
  *    psi . D2H(a phi1 + b phi2, same) = 0 is solved for the root other than
  *    the known tangent (dense, SVD of DH; D2H by central differences of f).
+ *  - Branch-point polish (dense): Newton on the regular (2n+2)-system in
+ *    z = (x, p_k, mu, psi) (Govaerts, Numerical Methods for Bifurcations of
+ *    Dynamical Equilibria, 2000, sec. 4.3; the BP system of MatCont)
+ *        f(x, p) + mu psi = 0,   J^T psi = 0,   f_p^T psi = 0,
+ *        (psi^T psi - 1)/2 = 0,
+ *    mu an unfolding parameter (0 at the solution: f = 0 there), psi the
+ *    left null vector of DH = [J f_p], started from the SVD of DH.  The
+ *    system is regular at a simple branch point (two branches crossing
+ *    transversally: the branching equation has distinct real roots), unlike
+ *    the bordered determinant, which changes sign there but is no equation
+ *    to polish on.  The Hessian block d(DH^T psi)/d(x, p_k) by central
+ *    differences of J and f_p (step grad_step); tolerances polish_tol_res
+ *    (|f|_inf) and polish_tol (|dz|_inf <= tol (1 + |(x, p_k)|_inf)).
  * B, C, J, f_p come from cont_eval (exact if the problem supplies them,
  * finite differences otherwise). */
 #ifndef CONT_CODIM1_H
@@ -62,7 +75,8 @@ typedef struct cont_codim1 cont_codim1;
 
 /* E borrowed; par copied (NULL = defaults).  Dense work arrays are only
  * allocated for dense problems; on a sparse problem the dense-only calls
- * (Hopf test/polish, l1, branch direction) return CONT_EINVAL. */
+ * (Hopf test/polish, l1, branch direction, branch-point polish) return
+ * CONT_EINVAL. */
 cont_codim1 *cont_codim1_alloc(cont_eval *E, const cont_codim1_params *par);
 void cont_codim1_free(cont_codim1 *w);
 
@@ -82,6 +96,13 @@ void cont_bialternate(int n, const double *A, double *P);
  * part of the branch tangent).  iters may be NULL. */
 int cont_fold_polish(cont_codim1 *w, int k, double *x, double *p,
                      const double *v0, int *iters);
+/* Polish a branch point (dense; see above) located near (x, p) on an
+ * equilibrium curve in (x, p_k).  x, p are overwritten only on success
+ * (else left as given).  CONT_EMAXITER if Newton does not converge in
+ * polish_maxit iterations, CONT_ESING if the system is singular (a
+ * degenerate branch point), CONT_EINVAL on a sparse problem.  iters may be
+ * NULL. */
+int cont_bp_polish(cont_codim1 *w, int k, double *x, double *p, int *iters);
 /* Polish a Hopf point (dense). */
 int cont_hopf_polish(cont_codim1 *w, int k, double *x, double *p, int *iters);
 
@@ -91,8 +112,11 @@ int cont_hopf_polish(cont_codim1 *w, int k, double *x, double *p, int *iters);
 int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
                  double omega_hint, double *omega, double *l1);
 
-/* Fold coefficient a (see above); v0 approximates the null vector.  q, pv
- * (n each, may be NULL) receive the normalised null vectors. */
+/* Fold coefficient a (see above); v0 approximates the null vector, or is
+ * NULL: then the start vector is computed (dense: right singular vector of
+ * the smallest singular value of J; sparse: a fixed generic vector and one
+ * more bordered pass).  q, pv (n each, may be NULL) receive the normalised
+ * null vectors. */
 int cont_fold_coefficient(cont_codim1 *w, const double *x, const double *p,
                           const double *v0, double *a, double *q, double *pv);
 

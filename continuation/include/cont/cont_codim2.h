@@ -176,9 +176,14 @@ int cont_curve2_nspecial(const cont_curve2 *W);
 int cont_curve2_special(const cont_curve2 *W, int i, cont_curve2_record *pt);
 
 /* TSV tables in the conventions of cont_io.h ('#' lines naming the format
- * and the columns, one column-header line, %.15g, "nan" for undefined, '#'
- * lines at the end saying why the run stopped and, on failure, the corrector
- * residual history).  Formats "cont-curve2 1" (every stored point) and
+ * and the columns, one column-header line, %.15g, never nan/inf: "-" for a
+ * value that does not apply -- omega and l1 where kappa <= 0 or at BT, the
+ * fold coefficient a at BT (it diverges there), kappa/omega/l1 on a fold
+ * curve and a on a Hopf curve in the special table, nf1 off BT/CP, nf2 off
+ * BT -- and also "-" for a value that applies but is non-finite, named in a
+ * "# warning: row R column C: ..." line after the rows; then '#' lines
+ * saying why the run stopped and, on failure, the corrector residual
+ * history).  Formats "cont-curve2 1" (every stored point) and
  * "cont-special2 1" (located points); columns in the README.  xnames (n) and
  * pnames (np) may be NULL ("x0".., "p0"..).  CONT_EIO on a write error. */
 int cont_curve2_write_tsv(FILE *fp, const cont_curve2 *W,

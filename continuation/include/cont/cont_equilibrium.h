@@ -12,8 +12,9 @@
  * A located Hopf zero whose eigenvalue pair with lambda_i + lambda_j ~ 0 is
  * real (lambda, -lambda) is a neutral saddle: it is discarded, not reported.
  * Located folds are polished on the minimally augmented system, Hopf points
- * on (f, det(2J (.) I)) (cont_codim1.h), then eigenvalues, omega, l1 and the
- * fold coefficient a are computed.
+ * on (f, det(2J (.) I)), branch points (dense) on the (2n+2) system
+ * f + mu psi = 0, DH^T psi = 0, |psi| = 1 (cont_codim1.h), then eigenvalues,
+ * omega, l1 and the fold coefficient a are computed.
  *
  * Every accepted point and every special point is kept (rows of the branch
  * table, in order of arclength; the row storage grows by doubling); when the
@@ -23,7 +24,8 @@
  * Limits: on the sparse path (problem with jac_sparse) folds and branch
  * points are detected and folds polished, but there is no Hopf test, no
  * l1 and no branch switching (all need dense eigenvectors or an SVD);
- * stability counts only the nev eigenvalues ARPACK returns nearest sigma.
+ * stability counts only the nev eigenvalues ARPACK returns nearest sigma;
+ * branch points are located (bordered determinant) but not polished.
  * Arclength is the plain Euclidean norm in (x, p_k): for large n scale
  * the step limits (curve.h0, hmax) with |x|. */
 #ifndef CONT_EQUILIBRIUM_H
@@ -64,7 +66,7 @@ typedef struct {
   int detect_bp;               /* [1] */
   int detect_hopf;             /* [1] */
   int stability;               /* eigenvalues at every row [1] */
-  int polish;                  /* polish located LP / HB [1] */
+  int polish;                  /* polish located LP / HB / BP (dense) [1] */
 } cont_eq_params;
 
 void cont_eq_params_default(cont_eq_params *par);

@@ -2,22 +2,37 @@
  * special points.  Both files start with '#' comment lines that describe
  * the format (format name and version, dimensions, the free parameter, one
  * line naming the columns); the first non-comment line is the column header
- * itself, then one line per row.  Numbers are printed with %.15g; missing
- * values are "nan".
+ * itself, then one line per row.  Numbers are printed with %.15g.
+ *
+ * No table ever contains nan or inf.  A number that does not apply to the
+ * row is written "-" (not applicable: omega and l1 off HB, a off LP,
+ * tf_hopf for n = 1, sparse problems or Hopf detection switched off,
+ * eigenvalue columns beyond the point's count).  A number that applies but
+ * came out non-finite (a numerical failure) is written "-" as well, and a
+ * comment line after the data rows names it:
+ *   # warning: row <r> column <name>: value not finite (numerical failure),
+ *   written as -
+ * where <r> is the 0-based data line of that table (in the branch table the
+ * same as its row column) and <name> the column header.  Readers: treat "-"
+ * in a numeric column as "no value"; the '#' lines may be skipped.
  *
  * Branch table (format "cont-branch 1"), one row per accepted point and per
  * special point in order of arclength:
  *   row  <p names>  <x names>  n_unstable  tf_fold  tf_bp  tf_hopf  label
  * label is "-" for a regular point, EP (first/last), LP, BP or HB.
- * The last lines (comments) say why the run stopped and, if it failed, the
- * status, the last step tried and the corrector residual history.
+ * tf_hopf is "-" where it is not computed (cont_eq_tf_defined).
+ * The last lines (comments) are the warnings (if any), then why the run
+ * stopped and, if it failed, the status, the last step tried and the
+ * corrector residual history.
  *
  * Special points (format "cont-special 1"):
  *   type  row  status  <p names>  <x names>  omega  l1  criticality  a
  *   n_unstable  ev0_re  ev0_im  ev1_re ...
  * criticality is "supercritical" (l1 < 0), "subcritical" (l1 > 0) for HB,
  * "-" otherwise; status is 0 for a located and polished point, else the
- * CONT_ code of the failed stage.  At most max_ev eigenvalues per row. */
+ * CONT_ code of the failed stage (its missing coefficients are then "-"
+ * with a warning).  omega and l1 are "-" except at HB, a except at LP.  At
+ * most max_ev eigenvalues per row ("-" beyond the point's own count). */
 #ifndef CONT_IO_H
 #define CONT_IO_H
 

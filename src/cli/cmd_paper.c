@@ -1,0 +1,362 @@
+/* src/cli/cmd_paper.c -- `vesflow paper`: regenerate every figure of the
+ * paper (Noguchi & Gompper 2007) into one directory, each as TSV + PNG:
+ *   Fig. 1b  `vesflow fig1b` (m3's driver, called as a command)
+ *   Fig. 2   fig2_etamb2.9.tsv, fig2_etamb4.1.tsv, fig2.png  (figures.h)
+ *   Fig. 3   fig3.tsv, fig3.png; inset fig3_inset.tsv, fig3_inset.png
+ *   Fig. 4   fig4a.* (eta-mb plane), fig4b.* (eta-in plane): `vesflow
+ *            phase-diagram`, called as a command
+ *   ks_points.tsv  the attractors at the Kantsler-Steinberg observations
+ * The numbers all come from the library (figures.h); this file only picks
+ * the paper's parameters, writes and plots.  Wall time of each step goes
+ * to stderr. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli.h"
+#include "cli_figplot.h"
+#include "cli_figtable.h"
+#include "vesflow/figures.h"
+#include "vesflow/status.h"
+
+#define PAPER_PATH_MAX 4096
+
+typedef struct {
+  const char *dir;
+  long threads;
+  int quick;   /* low resolution (tests, smoke runs) */
+} paper_options;
+
+static double wall_now(void) {
+  struct timespec t;
+  clock_gettime(CLOCK_MONOTONIC, &t);
+  return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
+}
+
+static void path_in(char *buf, const paper_options *o, const char *name) {
+  snprintf(buf, PAPER_PATH_MAX, "%s/%s", o->dir, name);
+}
+
+/* ------------------------------------------------------------- Fig. 1b */
+
+static int paper_fig1b(const paper_options *o) {
+  cli_command fig1b = {"fig1b", "", "", NULL, cli_cmd_fig1b};
+  char *argv[] = {"fig1b", "--outdir", (char *)o->dir, "--strain-end", "4",
+                  NULL};
+  int argc = o->quick ? 5 : 3;
+  return cli_cmd_fig1b(&fig1b, argc, argv);
+}
+
+/* -------------------------------------------------------------- Fig. 2 */
+
+static const double fig2_eta_mb[2] = {2.9, 4.1}; /* the paper's Fig. 2 */
+
+static void fig2_params(const paper_options *o, double eta_mb,
+                        vf_fig2_params *p) {
+  vf_fig2_params_default(p);
+  p->eta_mb = eta_mb;
+  p->n_threads = (int)o->threads;
+  if (o->quick) {
+    p->shear_lo = 0.5;
+    p->shear_hi = 5;
+    p->n_shear = 3;
+    p->noise_runs = 4;
+    p->rk4_strain_transient = 5;
+    p->rk4_strain_measure = 40;
+    p->noise_strain_transient = 5;
+    p->noise_strain_measure = 20;
+  }
+}
+
+static int fig2_write(const cli_command *cmd, const vf_fig2_params *p,
+                      const vf_fig_table *t, const char *path) {
+  cli_fig_param par[] = {
+      {"vstar", p->vstar, NULL},
+      {"eta_in", p->eta_in, NULL},
+      {"eta_mb", p->eta_mb, NULL},
+      {"f3", 0, "deviatoric"},
+      {"rk4_h", p->rk4_h, NULL},
+      {"rk4_strain_transient", p->rk4_strain_transient, NULL},
+      {"rk4_strain_measure", p->rk4_strain_measure, NULL},
+      {"noise_runs", (double)p->noise_runs, NULL},
+      {"base_seed", (double)p->base_seed, NULL},
+      {"noise_dt", p->noise_dt, NULL},
+      {"noise_strain_transient", p->noise_strain_transient, NULL},
+      {"noise_strain_measure", p->noise_strain_measure, NULL},
+      {"kT_ratio", p->kT_ratio, NULL},
+  };
+  const char *comments[] = {
+      "f_KS = shear sqrt(1 - B_rest^2)/(2 pi), B_rest = Keller-Skalak B of the prolate rest shape (model.md section 5)",
+      "exact: noise-free flow, adaptive rk8pd + located reset (classify.h); state_exact 2 tumbling, 3 swinging with resets, 4 smooth swinging (f_exact = 0)",
+      "rk4: the paper's noise-free method, RK4 step rk4_h with the reset rule at alpha_D = 0; f_rk4 = net rotation of theta by pi per unit time over the window (reset jumps included)",
+      "noise: stochastic Heun ensembles (noise.h), kT = shear/kT_ratio; member i at shear row j has seed seed_first + i (seed_first = base_seed + j n_runs); f_noise_se = standard error of the mean",
+      "windows are strains (shear * t); frequencies in 1/tau",
+  };
+  return cli_fig_table_write(cmd, t, path, par, sizeof par / sizeof par[0],
+                             comments, sizeof comments / sizeof comments[0]);
+}
+
+static int fig2_plot(const cli_command *cmd, const paper_options *o,
+                     char paths[2][PAPER_PATH_MAX]) {
+  static const char *const color[2] = {"#0072b2", "#d55e00"};
+  cli_figplot_series s[8];
+  char title[8][80];
+  size_t n = 0;
+  for (int k = 0; k < 2; k++) {
+    snprintf(title[n], sizeof title[n], "η_{mb}* = %g, noise (±1 s.e.)",
+             fig2_eta_mb[k]);
+    s[n] = (cli_figplot_series){paths[k], "1:15:16", "yerrorbars", color[k],
+                                1, 1.5, 7, title[n]};
+    n++;
+    s[n] = (cli_figplot_series){paths[k], "1:15", "lines", color[k], 1, 2.0,
+                                0, ""};
+    n++;
+    snprintf(title[n], sizeof title[n], "η_{mb}* = %g, no noise (exact flow)",
+             fig2_eta_mb[k]);
+    s[n] = (cli_figplot_series){paths[k], "1:6", "lines", color[k], 2, 2.0,
+                                0, title[n]};
+    n++;
+    snprintf(title[n], sizeof title[n],
+             "η_{mb}* = %g, no noise (RK4, h = 10^{-3}, reset rule)",
+             fig2_eta_mb[k]);
+    s[n] = (cli_figplot_series){paths[k], "1:8", "linespoints", color[k], 3,
+                                1.0, 6, title[n]};
+    n++;
+  }
+  char png[PAPER_PATH_MAX], err[512];
+  path_in(png, o, "fig2.png");
+  cli_figplot_spec spec = {png,
+                           "Fig. 2: V* = 0.78, η_{in}* = 1, γ̇ η_0 R_S^3/k_BT = 36.8",
+                           "γ̇*", "f_{tum} / f_{tum}^{KS}", 1, 0, 0, 0, -0.05,
+                           1.3, "bottom left", 900, 650};
+  if (cli_figplot_png(&spec, s, n, err, sizeof err) != 0) {
+    cli_error(cmd, "plot: %s", err);
+    return CLI_EXIT_NUMERIC;
+  }
+  return CLI_EXIT_OK;
+}
+
+static int paper_fig2(const cli_command *cmd, const paper_options *o) {
+  char paths[2][PAPER_PATH_MAX];
+  for (int k = 0; k < 2; k++) {
+    vf_fig2_params p;
+    fig2_params(o, fig2_eta_mb[k], &p);
+    int st;
+    vf_shape_table *tab = vf_shape_table_alloc(p.vstar, NULL, &st);
+    vf_fig_table *t = NULL;
+    char msg[256] = "";
+    if (tab) st = vf_fig2_compute(tab, &p, &t, msg, sizeof msg);
+    vf_shape_table_free(tab);
+    if (st != VF_SUCCESS) {
+      cli_error(cmd, "Fig. 2 (eta_mb %g): %s (%s)", p.eta_mb, msg,
+                vf_strerror(st));
+      return CLI_EXIT_NUMERIC;
+    }
+    char name[64];
+    snprintf(name, sizeof name, "fig2_etamb%g.tsv", p.eta_mb);
+    path_in(paths[k], o, name);
+    int code = fig2_write(cmd, &p, t, paths[k]);
+    vf_fig_table_free(t);
+    if (code != CLI_EXIT_OK) return code;
+  }
+  return fig2_plot(cmd, o, paths);
+}
+
+/* -------------------------------------------------------------- Fig. 3 */
+
+static int fig3_plot(const cli_command *cmd, const paper_options *o,
+                     const char *tsv) {
+  /* state 2 tumbling (dashed), 3/4 swinging (solid), as the paper */
+  cli_figplot_series s[] = {
+      {tsv, "1:($2==2 ? $7 : 1/0)", "linespoints", "#0072b2", 2, 2.0, 7,
+       "α_D, tumbling"},
+      {tsv, "1:(($2==3 || $2==4) ? $7 : 1/0)", "linespoints", "#0072b2", 1,
+       2.0, 5, "α_D, swinging"},
+      {tsv, "1:(($2==3 || $2==4) ? $10/pi : 1/0)", "linespoints", "#d55e00",
+       1, 2.0, 9, "θ / π, swinging"},
+  };
+  char png[PAPER_PATH_MAX], err[512];
+  path_in(png, o, "fig3.png");
+  cli_figplot_spec spec = {png,
+                           "Fig. 3: V* = 0.9, η_{in}* = 6, η_{mb}* = 0, no noise",
+                           "γ̇*", "oscillation amplitude (half peak-to-peak)",
+                           1, 0, 0, 0, 0, 0, "top right", 900, 600};
+  if (cli_figplot_png(&spec, s, sizeof s / sizeof s[0], err, sizeof err)) {
+    cli_error(cmd, "plot: %s", err);
+    return CLI_EXIT_NUMERIC;
+  }
+  return CLI_EXIT_OK;
+}
+
+static int paper_fig3(const cli_command *cmd, const paper_options *o) {
+  vf_fig3_params p;
+  vf_fig3_params_default(&p);
+  p.n_threads = (int)o->threads;
+  if (o->quick) { p.n_shear = 5; p.n_ic = 1; }
+  int st;
+  vf_shape_table *tab = vf_shape_table_alloc(p.vstar, NULL, &st);
+  vf_fig_table *t = NULL;
+  size_t nund = 0;
+  char msg[256] = "", path[PAPER_PATH_MAX], und[96];
+  if (tab) st = vf_fig3_compute(tab, &p, &t, &nund, msg, sizeof msg);
+  vf_shape_table_free(tab);
+  if (st != VF_SUCCESS) {
+    cli_error(cmd, "Fig. 3: %s (%s)", msg, vf_strerror(st));
+    return CLI_EXIT_NUMERIC;
+  }
+  snprintf(und, sizeof und, "undecided classifications (left out): %zu", nund);
+  cli_fig_param par[] = {{"vstar", p.vstar, NULL}, {"eta_in", p.eta_in, NULL},
+                         {"eta_mb", p.eta_mb, NULL}, {"f3", 0, "deviatoric"},
+                         {"initial_conditions", p.n_ic, NULL}};
+  const char *comments[] = {
+      "one row per distinct attractor at each shear (classify.h coexistence set, ic = initial condition)",
+      "state 2 tumbling, 3 swinging with resets, 4 smooth swinging, 1 tank-treading",
+      "alpha_amp = (alpha_max - alpha_min)/2, theta_amp = (theta_max - theta_min)/2 over one converged period (radians; tumbling: pi/2)",
+      und};
+  path_in(path, o, "fig3.tsv");
+  int code = cli_fig_table_write(cmd, t, path, par, sizeof par / sizeof par[0],
+                                 comments, sizeof comments / sizeof comments[0]);
+  vf_fig_table_free(t);
+  return code == CLI_EXIT_OK ? fig3_plot(cmd, o, path) : code;
+}
+
+static int paper_inset(const cli_command *cmd, const paper_options *o) {
+  static const double vstar[3] = {0.78, 0.85, 0.9};
+  static const char *const color[3] = {"#0072b2", "#d55e00", "#009e73"};
+  vf_fig_table *t = NULL;
+  char msg[256] = "", path[PAPER_PATH_MAX], png[PAPER_PATH_MAX], err[512];
+  int st = vf_fig3_inset(vstar, 3, o->quick ? 11 : 201, &t, msg, sizeof msg);
+  if (st != VF_SUCCESS) {
+    cli_error(cmd, "Fig. 3 inset: %s (%s)", msg, vf_strerror(st));
+    return CLI_EXIT_NUMERIC;
+  }
+  const char *comments[] = {
+      "F_8pi = F/(8 pi kappa), bending energy of the fixed-V* ellipsoid family (model.md sections 2-3) on alpha_D = alpha_max * alpha_rel"};
+  path_in(path, o, "fig3_inset.tsv");
+  int code = cli_fig_table_write(cmd, t, path, NULL, 0, comments, 1);
+  vf_fig_table_free(t);
+  if (code != CLI_EXIT_OK) return code;
+  cli_figplot_series s[3];
+  char using[3][64], title[3][32];
+  for (int k = 0; k < 3; k++) {
+    snprintf(using[k], sizeof using[k], "2:($1==%g ? $3 : 1/0)", vstar[k]);
+    snprintf(title[k], sizeof title[k], "V* = %g", vstar[k]);
+    s[k] = (cli_figplot_series){path, using[k], "lines", color[k], 1, 2.0, 0,
+                                title[k]};
+  }
+  path_in(png, o, "fig3_inset.png");
+  cli_figplot_spec spec = {png, "Fig. 3 inset: bending energy of the ellipsoid",
+                           "α_D", "F / 8πκ", 0, 0, 0, 0, 0, 0, "top left",
+                           700, 500};
+  if (cli_figplot_png(&spec, s, 3, err, sizeof err) != 0) {
+    cli_error(cmd, "plot: %s", err);
+    return CLI_EXIT_NUMERIC;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* -------------------------------------------------------------- Fig. 4 */
+
+static int paper_fig4(const paper_options *o, int panel_a) {
+  cli_command pd = {"phase-diagram", "", "", NULL, cli_cmd_phase_diagram};
+  char prefix[PAPER_PATH_MAX], threads[32];
+  path_in(prefix, o, panel_a ? "fig4a" : "fig4b");
+  snprintf(threads, sizeof threads, "%ld", o->threads);
+  char *full[] = {"phase-diagram", "--plane",
+                  panel_a ? "eta-mb:shear" : "eta-in:shear", "--threads",
+                  threads, "-o", prefix, "--n-visc", "10", "--scan-shear", "13",
+                  "--refine", "3", NULL};
+  char *quick[] = {"phase-diagram", "--plane",
+                   panel_a ? "eta-mb:shear" : "eta-in:shear", "--threads",
+                   threads, "-o", prefix, "--vstar", "0.9", "--n-visc", "3",
+                   "--scan-shear", "4", "--refine", "0", NULL};
+  return o->quick ? cli_cmd_phase_diagram(&pd, 15, quick)
+                  : cli_cmd_phase_diagram(&pd, 13, full);
+}
+
+/* ------------------------------------------- Kantsler-Steinberg points */
+
+static int paper_ks_points(const cli_command *cmd, const paper_options *o) {
+  /* the paper: swinging at gamma_dot* ~ 17 with eta_in* = 6, tumbling at
+   * ~ 4.5 with eta_in* = 8.4, V* ~ 0.9, eta_mb* ~ 0.1 (0 in Fig. 3) */
+  static const double pts[][3] = {{6, 0, 17},   {6, 0.1, 17},
+                                  {8.4, 0, 4.5}, {8.4, 0.1, 4.5}};
+  vf_params p[4];
+  for (int k = 0; k < 4; k++) {
+    vf_params_default(&p[k]);
+    p[k].vstar = 0.9;
+    p[k].eta_in = pts[k][0];
+    p[k].eta_mb = pts[k][1];
+    p[k].shear = pts[k][2];
+  }
+  vf_fig_table *t = NULL;
+  char msg[256] = "", path[PAPER_PATH_MAX];
+  int st = vf_fig_states(p, 4, &t, msg, sizeof msg);
+  if (st != VF_SUCCESS) {
+    cli_error(cmd, "Kantsler-Steinberg points: %s (%s)", msg, vf_strerror(st));
+    return CLI_EXIT_NUMERIC;
+  }
+  const char *comments[] = {
+      "the experiments quoted by the paper (V* ~ 0.9): swinging at eta_in* 6, shear 17; tumbling at eta_in* 8.4, shear 4.5; eta_mb* ~ 0.1",
+      "state 1 tank-treading, 2 tumbling, 3 swinging with resets, 4 smooth swinging (initial condition 0); n_distinct over the coexistence set; B_rest < 1: the frozen rest shape would tumble"};
+  path_in(path, o, "ks_points.tsv");
+  int code = cli_fig_table_write(cmd, t, path, NULL, 0, comments, 2);
+  vf_fig_table_free(t);
+  return code;
+}
+
+/* ------------------------------------------------------------- command */
+
+typedef int (*paper_step_fn)(const cli_command *cmd, const paper_options *o);
+
+static int step_fig1b(const cli_command *c, const paper_options *o) {
+  (void)c;
+  return paper_fig1b(o);
+}
+static int step_fig4a(const cli_command *c, const paper_options *o) {
+  (void)c;
+  return paper_fig4(o, 1);
+}
+static int step_fig4b(const cli_command *c, const paper_options *o) {
+  (void)c;
+  return paper_fig4(o, 0);
+}
+
+int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
+  paper_options o = {"results", 0, 0};
+  cli_option opts[] = {
+      {"outdir", 'o', CLI_OPT_STRING, "DIR", "directory for every table and "
+       "figure", 0, 0, 0, NULL, &o.dir, 0, 0, NULL},
+      {"threads", 0, CLI_OPT_LONG, "N", "OpenMP threads (0 = default); the "
+       "tables do not depend on it", 0, 1024, CLI_LO_CLOSED | CLI_HI_CLOSED,
+       NULL, &o.threads, 0, 0, NULL},
+      {"quick", 0, CLI_OPT_FLAG, "", "low resolution (seconds; for tests), "
+       "NOT the published tables", 0, 0, 0, NULL, &o.quick, 0, 0, ""},
+  };
+  int r = cli_parse(self, opts, sizeof opts / sizeof opts[0], argc, argv);
+  if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
+  if (strlen(o.dir) + 64 > PAPER_PATH_MAX || strchr(o.dir, '\'')) {
+    cli_error(self, "--outdir: path too long or contains a quote");
+    return CLI_EXIT_USAGE;
+  }
+  int code = cli_fig_ensure_dir(self, "--outdir", o.dir);
+  if (code != CLI_EXIT_OK) return code;
+  static const struct {
+    const char *name;
+    paper_step_fn fn;
+  } steps[] = {{"fig1b", step_fig1b},       {"fig2", paper_fig2},
+               {"fig3", paper_fig3},        {"fig3-inset", paper_inset},
+               {"fig4a", step_fig4a},       {"fig4b", step_fig4b},
+               {"ks-points", paper_ks_points}};
+  double t_all = wall_now();
+  for (size_t k = 0; k < sizeof steps / sizeof steps[0]; k++) {
+    double t0 = wall_now();
+    code = steps[k].fn(self, &o);
+    fprintf(stderr, "paper: %-10s %s in %.1f s\n", steps[k].name,
+            code == CLI_EXIT_OK ? "done" : "FAILED", wall_now() - t0);
+    if (code != CLI_EXIT_OK) return code;
+  }
+  fprintf(stderr, "paper: all figures in %.1f s (wall)\n", wall_now() - t_all);
+  return CLI_EXIT_OK;
+}
