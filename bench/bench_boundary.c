@@ -43,7 +43,10 @@ static bench_result run_once(const vf_shape_table *table, const vf_params *p,
   if (plane == VF_BD_PLANE_ETA_IN) bp.visc_lo = 1.0; /* as the command */
   int st;
   vf_bd_workspace *w = vf_bd_alloc(table, p, plane, &bp, &st, NULL, 0);
-  if (!w) { r.status = st; return r; }
+  if (!w) {
+    r.status = st;
+    return r;
+  }
   double t0 = now();
   st = vf_bd_set(w);
   double t1 = now();
@@ -57,17 +60,20 @@ static bench_result run_once(const vf_shape_table *table, const vf_params *p,
   r.total = t3 - t0;
   r.status = st;
   r.curves = vf_bd_ncurves(w);
-  for (size_t c = 0; c < r.curves; c++) r.points += vf_bd_get_curve(w, c)->npoints;
+  for (size_t c = 0; c < r.curves; c++)
+    r.points += vf_bd_get_curve(w, c)->npoints;
   r.special = vf_bd_nspecial(w);
   vf_bd_free(w);
   return r;
 }
 
 int main(int argc, char **argv) {
-  int repeats = (argc > 1 && strcmp(argv[1], "--quick") == 0) ? 1 : BENCH_REPEATS;
+  int repeats =
+      (argc > 1 && strcmp(argv[1], "--quick") == 0) ? 1 : BENCH_REPEATS;
   const double vstars[] = {0.78, 0.85, 0.9, 0.95};
   printf("# bench_boundary: vf_bd_run, default parameters, min of %d runs, "
-         "one thread\n", repeats);
+         "one thread\n",
+         repeats);
   printf("# vstar\tplane\tstatus\tcurves\tpoints\tspecial\tseed_s\ttrace_s\t"
          "finish_s\ttotal_s\n");
   for (size_t k = 0; k < sizeof vstars / sizeof vstars[0]; k++) {

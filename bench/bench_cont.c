@@ -6,7 +6,10 @@
  * one second; with analytic and with finite-difference Jacobian, and with
  * detection off (bare tracer + stability).  Then the sparse path: Bratu
  * with N = 2000 (tridiagonal, UMFPACK), from lambda = 0.5 through the fold,
- * with and without ARPACK stability at every point.
+ * with and without ARPACK stability at every point, each first with UMFPACK
+ * for every factorisation (the in-run baseline) and then with the default
+ * band LU + block elimination of the bordered systems (cont_sparse.h), with
+ * the speed-up and the difference of the located fold parameter.
  *
  * Usage: bench_cont [min_seconds]   (default 1.0) */
 #include <math.h>
@@ -101,7 +104,13 @@ static void bench_branch(const char *what, int analytic, int detect,
   cont_eval_free(E);
 }
 
-static void bench_bratu(int N, int stability, double min_sec) {
+/* Bratu N, from lambda = 0.5 through the fold; band = 1: the default sparse
+ * LU (band LU + block elimination for the bordered tridiagonal systems),
+ * band = 0: UMFPACK for every factorisation (the path before the band LU:
+ * the in-run baseline).  Returns points per second (0 on failure) and the
+ * fold's lambda in *lam_fold. */
+static double bench_bratu(int N, int stability, int band, double min_sec,
+                          double *lam_fold) {
   bratu B = {N};
   cont_problem P = {N, 1, br_f, NULL, br_fp, br_jac, 3 * N - 2, NULL, NULL, &B};
   cont_eval *E = cont_eval_alloc(&P, NULL);
@@ -114,6 +123,9 @@ static void bench_bratu(int N, int stability, double min_sec) {
   par.curve.tol_res = par.newton.tol_res = par.codim1.polish_tol_res =
       1e-13 * ih2;
   par.stability = stability;
+  if (!band)
+    par.curve.sparse_band_max = par.codim1.sparse_band_max =
+        par.newton.sparse_band_max = par.eig.sparse_band_max = 0;
   cont_eq *b = cont_eq_alloc(E, 0, &par);
   cont_eq_set_pbox(b, 0.0, 4.0);
   double *u0 = calloc(N, sizeof(double)), p0[1] = {0.5};
@@ -129,17 +141,38 @@ static void bench_bratu(int N, int stability, double min_sec) {
     t = now() - t0;
   } while (t < min_sec);
   char what[96];
-  snprintf(what, sizeof what, "Bratu N=%d sparse, %s", N,
-           stability ? "ARPACK stability" : "no stability");
-  if (st)
+  snprintf(what, sizeof what, "Bratu N=%d sparse, %s, %s", N,
+           stability ? "ARPACK stab." : "no stability",
+           band ? "band LU" : "UMFPACK only");
+  *lam_fold = NAN;
+  for (int k = 0; k < cont_eq_nspecial(b); k++) {
+    cont_eq_special sp;
+    cont_eq_get_special(b, k, &sp);
+    if (sp.type == CONT_SP_FOLD && sp.status == CONT_SUCCESS) *lam_fold = sp.p[0];
+  }
+  double rate = 0.0;
+  if (st || runs == 0) {
     printf("%-44s FAILED: %s\n", what, cont_strerror(st));
-  else
+  } else {
+    rate = points / t;
     printf("%-44s %9.0f points/s  (%ld runs of %ld points, %d special "
-           "points, %.1f ms per run)\n", what, points / t, runs,
-           points / runs, nsp, 1e3 * t / runs);
+           "points, %.1f ms per run, fold lambda %.15g)\n", what, rate, runs,
+           points / runs, nsp, 1e3 * t / runs, *lam_fold);
+  }
   free(u0);
   cont_eq_free(b);
   cont_eval_free(E);
+  return rate;
+}
+
+/* before/after in one run: UMFPACK-only baseline, then the band LU */
+static void bench_bratu_pair(int N, int stability, double min_sec) {
+  double lf0, lf1;
+  double r0 = bench_bratu(N, stability, 0, min_sec, &lf0);
+  double r1 = bench_bratu(N, stability, 1, min_sec, &lf1);
+  if (r0 > 0 && r1 > 0)
+    printf("%-44s %9.1f x  (fold lambda differs by %.2g)\n",
+           "  speed-up band LU / UMFPACK only", r1 / r0, fabs(lf1 - lf0));
 }
 
 int main(int argc, char **argv) {
@@ -153,8 +186,8 @@ int main(int argc, char **argv) {
   bench_branch("ab one-parameter, exact J, LP/BP/HB on", 1, 1, min_sec);
   bench_branch("ab one-parameter, FD J, LP/BP/HB on", 0, 1, min_sec);
   bench_branch("ab one-parameter, exact J, detection off", 1, 0, min_sec);
-  bench_bratu(2000, 0, min_sec);
-  bench_bratu(2000, 1, min_sec);
+  bench_bratu_pair(2000, 0, min_sec);
+  bench_bratu_pair(2000, 1, min_sec);
   /* ---- two-parameter timings (fold and Hopf curves in (Da, B)): c3 ------ */
   /* (c3 adds them here, or in bench/bench_cont2.c) */
   return 0;

@@ -16,27 +16,14 @@
 #include <stdlib.h>
 #include <time.h>
 
+#include "bench_timing.h"
 #include "cont/cont_equilibrium.h"
 #include "cont/cont_status.h"
 #include "vesflow/fixed_points.h"
 #include "vesflow/problem.h"
 #include "vesflow/status.h"
 
-static double now(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median5(double *t) {
-  qsort(t, 5, sizeof *t, cmp);
-  return t[2];
-}
+static double median5(double *t) { return bench_median(t, 5); }
 
 int main(void) {
   int st;
@@ -49,7 +36,7 @@ int main(void) {
   const int nsets = 1000;
   double t[5], degsum = 0, found = 0, sink = 0;
   for (int r = 0; r < 5; r++) {
-    double t0 = now();
+    double t0 = bench_now();
     for (int i = 0; i < nsets; i++) {
       size_t n;
       vf_model_set_param(m, VF_PAR_ETA_IN, 8.0 * (i % 40) / 39.0);
@@ -60,19 +47,19 @@ int main(void) {
         found += (double)n;
       }
     }
-    t[r] = now() - t0;
+    t[r] = bench_now() - t0;
   }
   double tf = median5(t);
   /* baseline: one evaluation of h(s) */
   for (int r = 0; r < 5; r++) {
-    double t0 = now();
+    double t0 = bench_now();
     for (int i = 0; i < nsets; i++)
       for (int j = 0; j < 100; j++) {
         double h;
         vf_fp_scalar(m, 0.7 * (j + 0.5) / 100.0, &h);
         sink += h;
       }
-    t[r] = now() - t0;
+    t[r] = bench_now() - t0;
   }
   double tb = median5(t);
   printf("fixed points: %d parameter sets in %.4f s = %.0f calls/s (%.1f us/call), "
@@ -90,7 +77,7 @@ int main(void) {
   cont_eq_set_pbox(b, log(0.1), log(100.0));
   int points = 0, special = 0;
   for (int r = 0; r < 5; r++) {
-    double t0 = now();
+    double t0 = bench_now();
     double p0[VF_PROBLEM_NP];
     const vf_model *pm;
     size_t n;
@@ -105,7 +92,7 @@ int main(void) {
       points += cont_eq_nrows(b);
       special += cont_eq_nspecial(b);
     }
-    t[r] = now() - t0;
+    t[r] = bench_now() - t0;
   }
   double tc = median5(t);
   printf("continue: shear 0.1 -> 100 (log), V* 0.78, eta_in 2.385: %d rows (%d special) "

@@ -19,6 +19,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench_timing.h"
 #include "vesflow/energy.h"
 #include "vesflow/model.h"
 #include "vesflow/ode.h"
@@ -41,23 +42,6 @@ static void bench_params_default(bench_params *bp) {
 /* Number of distinct states cycled through by the rate loops: enough to
  * cover the family, small enough to stay in L1. */
 #define BENCH_NSTATES 1024
-#define BENCH_MAX_REPEATS 64
-
-static double now_seconds(void) {
-  struct timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static int compare_doubles(const void *a, const void *b) {
-  double x = *(const double *)a, y = *(const double *)b;
-  return (x > y) - (x < y);
-}
-
-static double median(double *v, int n) {
-  qsort(v, (size_t)n, sizeof *v, compare_doubles);
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 /* A kernel runs `count` evaluations and returns a checksum (printed, so the
  * compiler cannot drop the work). */
@@ -70,17 +54,17 @@ static double measure_rate(const bench_params *bp, bench_kernel kernel,
   long count = 1024;
   double rates[BENCH_MAX_REPEATS];
   for (;;) {
-    double t0 = now_seconds();
+    double t0 = bench_now();
     *checksum += kernel(ctx, count);
-    if (now_seconds() - t0 >= bp->min_seconds) break;
+    if (bench_now() - t0 >= bp->min_seconds) break;
     count *= 2;
   }
   for (int r = 0; r < bp->rate_repeats; r++) {
-    double t0 = now_seconds();
+    double t0 = bench_now();
     *checksum += kernel(ctx, count);
-    rates[r] = (double)count / (now_seconds() - t0);
+    rates[r] = (double)count / (bench_now() - t0);
   }
-  return median(rates, bp->rate_repeats);
+  return bench_median(rates, bp->rate_repeats);
 }
 
 /* States (s, theta) spread over s in (0, s_max) and theta in [-pi, pi]. */
@@ -190,10 +174,10 @@ static int bench_rk4(const bench_params *bp, const vf_shape_table *table) {
   for (int r = -1; r < bp->rate_repeats; r++) {
     double t0;
     vf_ode_solver_set(s, &sys, NULL, 0.0, y0);
-    t0 = now_seconds();
+    t0 = bench_now();
     for (long k = 0; k < steps && status == VF_SUCCESS; k++)
       status = vf_ode_solver_step(s, 1e300);
-    double dt = now_seconds() - t0;
+    double dt = bench_now() - t0;
     if (status != VF_SUCCESS) {
       printf("rk4 step failed: %s\n", vf_strerror(status));
       break;
@@ -206,7 +190,7 @@ static int bench_rk4(const bench_params *bp, const vf_shape_table *table) {
   }
   if (status == VF_SUCCESS)
     printf("%-34s %12.4g /s   (h = %g, %ld steps, final s = %.6g)\n",
-           "rk4_steps_model", median(rates, bp->rate_repeats), op.h, steps,
+           "rk4_steps_model", bench_median(rates, bp->rate_repeats), op.h, steps,
            vf_ode_solver_y(s)[0]);
   vf_ode_solver_free(s);
   vf_model_free(m);
@@ -222,9 +206,9 @@ static int bench_tables(const bench_params *bp) {
   for (size_t i = 0; i < sizeof vstars / sizeof vstars[0]; i++) {
     for (int r = 0; r < bp->table_repeats; r++) {
       int status;
-      double t0 = now_seconds();
+      double t0 = bench_now();
       vf_shape_table *t = vf_shape_table_alloc(vstars[i], NULL, &status);
-      times[r] = now_seconds() - t0;
+      times[r] = bench_now() - t0;
       if (!t) {
         printf("table build failed at V* = %g: %s\n", vstars[i],
                vf_strerror(status));
@@ -233,7 +217,7 @@ static int bench_tables(const bench_params *bp) {
       vf_shape_table_free(t);
     }
     printf("%-34s %10.2f %12.4g s\n", "table_build_time", vstars[i],
-           median(times, bp->table_repeats));
+           bench_median(times, bp->table_repeats));
   }
   return 0;
 }

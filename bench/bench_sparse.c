@@ -3,6 +3,8 @@
  * u = 1.37 x (1 - x), lambda = 2.385 (benchmarks.md, Bratu):
  *   - UMFPACK factor + one solve (pattern analysed once, then refactored),
  *   - factor + solve of the bordered matrix [J b; c^T d] (k = 1),
+ *     both with the default LU (band path for these patterns) and with
+ *     UMFPACK only (band_max = 0) in the same run,
  *   - ARPACK shift-invert, 6 eigenvalues nearest sigma = 0,
  * for N = 500, 2000, 8000, and dense LAPACK dgeev at N = 500 as the in-run
  * baseline.  Also prints the largest relative difference between the ARPACK
@@ -139,7 +141,10 @@ int main(int argc, char **argv) {
   double eigs500 = 0.0, dense_near[NEV], arpack500[NEV];
 
   printf("# bench_sparse: Bratu Jacobian, lambda = 2.385, u = 1.37 x(1-x); nev = %d, sigma = 0\n", NEV);
-  printf("# %6s %14s %18s %12s %14s\n", "N", "LU+solve_ms", "bordered_LU_ms", "eigs_ms", "lambda_1");
+  printf("# LU columns: default cont_splu (band LU / block elimination for these banded\n"
+         "# patterns) and, in the same run, UMFPACK only (band_max = 0: the earlier path)\n");
+  printf("# %6s %14s %18s %14s %18s %12s %14s\n", "N", "LU+solve_ms", "bordered_LU_ms",
+         "umf_LU_ms", "umf_bordered_ms", "eigs_ms", "lambda_1");
   for (int s = 0; s < 3; s++) {
     int N = sizes[s], st_lu = 0, st_b = 0, st_e = CONT_ENOMEM;
     cont_csc *J = bratu_jacobian(N);
@@ -156,6 +161,14 @@ int main(int argc, char **argv) {
     double t_lu = time_lu(lu, J, b, x, min_s, &st_lu);
     st_b = cont_csc_border(J, 1, B, C, &D, &M);
     double t_b = st_b ? NAN : time_lu(lu, M, b, x, min_s, &st_b);
+    cont_splu_params up;
+    cont_splu_params_default(&up);
+    up.band_max = 0;
+    cont_splu *lu0 = cont_splu_alloc_params(&up);
+    int st_u = 0, st_ub = 0;
+    double t_u = time_lu(lu0, J, b, x, min_s, &st_u);
+    double t_ub = st_b ? NAN : time_lu(lu0, M, b, x, min_s, &st_ub);
+    cont_splu_free(lu0);
     cont_eigs *w = cont_eigs_alloc(N, NEV, NULL);
     double re[NEV], im[NEV];
     double t_e = w ? time_eigs(w, J, re, im, min_s, &st_e) : NAN;
@@ -163,8 +176,9 @@ int main(int argc, char **argv) {
       eigs500 = t_e;
       for (int k = 0; k < NEV; k++) arpack500[k] = re[k];
     }
-    printf("  %6d %14.4f %18.4f %12.4f %14.8f%s\n", N, 1e3 * t_lu, 1e3 * t_b, 1e3 * t_e, re[0],
-           (st_lu || st_b || st_e) ? "   (a call FAILED)" : "");
+    printf("  %6d %14.4f %18.4f %14.4f %18.4f %12.4f %14.8f%s\n", N, 1e3 * t_lu, 1e3 * t_b,
+           1e3 * t_u, 1e3 * t_ub, 1e3 * t_e, re[0],
+           (st_lu || st_b || st_e || st_u || st_ub) ? "   (a call FAILED)" : "");
     cont_eigs_free(w);
     cont_splu_free(lu);
     cont_csc_free(M);

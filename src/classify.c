@@ -95,6 +95,7 @@ void vf_classify_params_default(vf_classify_params *p) {
   p->cap_bending = 500.0;
   p->fixed_shape = 0;
   p->alpha_reset = 1e-9;
+  p->reset_rule = VF_RESET_NEAREST;
 }
 
 static int bad(char *msg, size_t len, const char *what) {
@@ -123,7 +124,8 @@ int vf_classify_params_check(const vf_classify_params *p, char *msg,
   if (!(p->cap_strain > 0 && isfinite(p->cap_strain))) return bad(msg, len, "cap_strain must be > 0");
   if (!(p->cap_bending > 0 && isfinite(p->cap_bending))) return bad(msg, len, "cap_bending must be > 0");
   if (p->fixed_shape != 0 && p->fixed_shape != 1) return bad(msg, len, "fixed_shape must be 0 or 1");
-  if (!(p->alpha_reset >= 1e-14 && p->alpha_reset <= 1e-6)) return bad(msg, len, "alpha_reset must be in [1e-14, 1e-6]");
+  if (!(p->alpha_reset >= 1e-10 && p->alpha_reset <= 1e-6)) return bad(msg, len, "alpha_reset must be in [1e-10, 1e-6]");
+  if (p->reset_rule != VF_RESET_PAPER && p->reset_rule != VF_RESET_NEAREST) return bad(msg, len, "reset_rule must be VF_RESET_PAPER or VF_RESET_NEAREST");
   return VF_SUCCESS;
 }
 
@@ -451,14 +453,20 @@ static double reset_event(double t, const double y[], void *params) {
   return w->s_reset - y[0];
 }
 
-/* The reset rule: theta <- the representative pi/4 + k pi nearest to the
- * unwrapped theta (the smallest rotation realising the rule, as in
- * dynamics.h), alpha_D restarts at alpha_reset (the O(alpha_reset) offset of
- * the limit trajectory from alpha_D = 0, where the field is singular).  The
- * jump's end points (alpha_D ~ 0) join the period's extremes. */
+/* The reset rule of model.md section 5, theta <- pi/4 + k pi:
+ * VF_RESET_PAPER: k = floor((theta + pi/2) / pi), pi/4 in the paper's
+ *   branch [-pi/2, pi/2) shifted by the turns made (as dynamics.h): the
+ *   event is met with theta in (-pi/2, 0) + k pi, so the jump is upward;
+ * VF_RESET_NEAREST: the representative nearest to theta (the side the
+ *   flow's own flip takes, up to O(alpha_reset)).
+ * alpha_D restarts at alpha_reset (the O(alpha_reset) offset of the limit
+ * trajectory from alpha_D = 0, where the field is singular).  The jump's end
+ * points (alpha_D ~ 0) join the period's extremes. */
 static int reset_apply(double t, double y[], void *params) {
   vf_classify_workspace *w = params;
-  double k = nearbyint((y[1] - M_PI / 4) / M_PI);
+  double k = w->p.reset_rule == VF_RESET_NEAREST
+                 ? nearbyint((y[1] - M_PI / 4) / M_PI)
+                 : floor((y[1] + M_PI / 2) / M_PI);
   section_extend_point(&w->rot, 0.0, y[1]);
   section_extend_point(&w->shp, 0.0, y[1]);
   y[1] = M_PI / 4 + k * M_PI;
@@ -761,6 +769,7 @@ int vf_coexist(vf_classify_workspace *w, const vf_coexist_params *cp,
 void vf_tsline_params_default(vf_tsline_params *p) {
   p->rel_tol = 1e-4;
   p->tight_factor = 0.01;
+  p->reset_factor = 10.0;
   p->ic = 0;
   p->max_bisect = 60;
 }
@@ -810,22 +819,38 @@ static int tsline_bisect(vf_classify_workspace *w, const vf_tsline_params *tp,
   return hi - lo <= tp->rel_tol * hi ? VF_SUCCESS : VF_EMAXITER;
 }
 
-/* Re-classify the final bracket with tighter integrator tolerances. */
-static int tsline_verify(vf_classify_workspace *w, const vf_tsline_params *tp,
-                         vf_tsline_result *out) {
-  vf_classify_params saved = w->p, tight = w->p;
+/* Classify both bracket ends with the parameters q; 1 if the bracket still
+ * shows tumbling below and swinging above. */
+static int bracket_holds(vf_classify_workspace *w, const vf_classify_params *q,
+                         const vf_tsline_params *tp, vf_tsline_result *out,
+                         int *status) {
   vf_attractor a, b;
-  tight.int_rtol *= tp->tight_factor;
-  tight.int_atol *= tp->tight_factor;
-  int st = vf_classify_set_params(w, &tight);
+  int st = vf_classify_set_params(w, q);
   if (st == VF_SUCCESS) st = classify_at(w, tp->ic, out->shear_lo, &a);
   if (st == VF_SUCCESS) st = classify_at(w, tp->ic, out->shear_hi, &b);
   out->n_classify += 2;
-  int st2 = vf_classify_set_params(w, &saved);
-  if (st != VF_SUCCESS) return st;
-  if (st2 != VF_SUCCESS) return st2;
-  out->verified = a.kind == VF_ATTR_TUMBLING && is_swinging(b.kind);
-  return VF_SUCCESS;
+  *status = st;
+  return st == VF_SUCCESS && a.kind == VF_ATTR_TUMBLING && is_swinging(b.kind);
+}
+
+/* Re-classify the final bracket (1) with the integrator tolerances times
+ * tight_factor and (2) with alpha_reset times reset_factor: if it still
+ * holds, the line under either change lies in the same bracket, i.e. moved
+ * by less than rel_tol. */
+static int tsline_verify(vf_classify_workspace *w, const vf_tsline_params *tp,
+                         vf_tsline_result *out) {
+  vf_classify_params saved = w->p, tight = w->p, coarse = w->p;
+  tight.int_rtol *= tp->tight_factor;
+  tight.int_atol *= tp->tight_factor;
+  coarse.alpha_reset = fmin(1e-6, coarse.alpha_reset * tp->reset_factor);
+  int st = VF_SUCCESS, st2;
+  out->verified_tol = bracket_holds(w, &tight, tp, out, &st);
+  out->verified_reset = 1;
+  if (st == VF_SUCCESS && tp->reset_factor != 1.0)
+    out->verified_reset = bracket_holds(w, &coarse, tp, out, &st);
+  st2 = vf_classify_set_params(w, &saved);
+  out->verified = out->verified_tol && out->verified_reset;
+  return st != VF_SUCCESS ? st : st2;
 }
 
 int vf_tsline(vf_classify_workspace *w, double shear_lo, double shear_hi,
@@ -836,7 +861,8 @@ int vf_tsline(vf_classify_workspace *w, double shear_lo, double shear_hi,
   if (!tp) { vf_tsline_params_default(&def); tp = &def; }
   if (msg && len) msg[0] = '\0';
   if (!w || !out || !(tp->rel_tol > 0 && tp->rel_tol < 1) ||
-      !(tp->tight_factor > 0 && tp->tight_factor < 1) || tp->ic < 0 ||
+      !(tp->tight_factor > 0 && tp->tight_factor < 1) ||
+      !(tp->reset_factor >= 1 && tp->reset_factor <= 1e4) || tp->ic < 0 ||
       tp->ic >= VF_COEXIST_NIC || tp->max_bisect < 1)
     return tsline_fail(msg, len, VF_EINVAL, "tsline: bad parameters%.0g%s", 0,
                        "");
@@ -867,8 +893,11 @@ int vf_tsline(vf_classify_workspace *w, double shear_lo, double shear_hi,
   if (st == VF_SUCCESS) st = tsline_verify(w, tp, out);
   if (st == VF_SUCCESS && !out->verified)
     st = tsline_fail(msg, len, VF_EFAILED,
-                     "tsline: the bracket at %.10g changes class under "
-                     "tighter tolerances%s", out->shear, "");
+                     "tsline: the bracket at %.10g changes class under %s",
+                     out->shear, !out->verified_tol
+                                     ? "tighter integration tolerances"
+                                     : "a coarser reset resolution "
+                                       "alpha_reset");
   vf_model_set_param(w->model, VF_PAR_SHEAR, shear0);
   return st;
 }

@@ -13,7 +13,7 @@
 #endif
 
 #include "vesflow/dynamics.h"
-#include "vesflow/noise.h"
+#include "vesflow/noise.h" /* vf_ks_frequency */
 #include "vesflow/status.h"
 
 #ifndef M_PI
@@ -332,6 +332,54 @@ static int fig2_point_det(const vf_shape_table *table,
   return st;
 }
 
+/* One ensemble member: stochastic Heun (dynamics.h, the paper's noisy
+ * RK2) from the rest shape at pi/4 with its own seed; its frequency is the
+ * net count N of first passages below the levels pi/2 + L pi in the window
+ * divided by the window, N / t_measure ((N - 1)/(t_N - t_1) would diverge
+ * when two passages fall close together, as in the swinging regime).  The
+ * window starts t_shift later than the transient: see fig2_point_noise. */
+static int noise_member(const vf_model *m, const vf_fig2_params *p,
+                        double shear, double t_shift, unsigned long seed,
+                        double *f, double *resets) {
+  vf_dyn_params dp;
+  vf_dyn_params_default(&dp);
+  dp.method = VF_ODE_HEUN;
+  dp.ode.h = p->noise_dt;
+  dp.seed = seed;
+  double t_tr = p->noise_strain_transient / shear + t_shift;
+  double t_meas = p->noise_strain_measure / shear;
+  dp.t_end = t_tr + t_meas;
+  int st;
+  vf_dyn *d = vf_dyn_alloc(m, &dp, &st);
+  if (!d) return st;
+  st = vf_dyn_set(d, vf_shape_table_alpha_prolate(vf_model_table(m)),
+                  M_PI / 4);
+  if (st == VF_SUCCESS) st = dyn_advance(d, t_tr, NULL);
+  vf_dyn_sample smp;
+  vf_dyn_get(d, &smp);
+  rotation_count rc = {level_index(smp.theta), 0, 0, 0, smp.t, smp.theta};
+  unsigned long resets0 = smp.resets;
+  if (st == VF_SUCCESS) st = dyn_advance(d, t_tr + t_meas, &rc);
+  vf_dyn_get(d, &smp);
+  vf_dyn_free(d);
+  *f = (double)rc.n_pass / t_meas;
+  *resets = (double)(smp.resets - resets0);
+  return st;
+}
+
+/* Mean and standard error in member order (deterministic for any thread
+ * count). */
+static void ensemble_stats(const double *f, const double *r, size_t n,
+                           fig2_point *pt) {
+  double sum = 0, ss = 0, sr = 0;
+  for (size_t i = 0; i < n; i++) { sum += f[i]; sr += r[i]; }
+  double mean = sum / (double)n;
+  for (size_t i = 0; i < n; i++) ss += (f[i] - mean) * (f[i] - mean);
+  pt->f_noise = mean;
+  pt->f_noise_se = sqrt(ss / (double)(n - 1)) / sqrt((double)n);
+  pt->resets_noise = sr / (double)n;
+}
+
 static int fig2_point_noise(const vf_shape_table *table,
                             const vf_fig2_params *p, size_t j,
                             fig2_point *pt) {
@@ -343,28 +391,42 @@ static int fig2_point_noise(const vf_shape_table *table,
   mp.shear = pt->shear;
   mp.kT = pt->shear / p->kT_ratio; /* model.md section 5: shear/36.8 */
   pt->kT = mp.kT;
-  vf_noise_params np;
-  vf_noise_params_default(&np);
-  np.n_runs = p->noise_runs;
-  np.base_seed = p->base_seed + (unsigned long)(j * p->noise_runs);
-  np.dt = p->noise_dt;
-  np.t_transient = p->noise_strain_transient / pt->shear;
-  np.t_measure = p->noise_strain_measure / pt->shear;
-  np.alpha0 = 0; /* the prolate rest shape */
-  np.theta0 = M_PI / 4;
-  np.n_threads = p->n_threads;
-  pt->seed_first = np.base_seed;
-  vf_noise_result r;
-  int st = vf_noise_ensemble(table, &mp, &np, NULL, &r);
-  if (st != VF_SUCCESS) {
+  pt->seed_first = p->base_seed + (unsigned long)(j * p->noise_runs);
+  size_t n = p->noise_runs;
+  /* Stratified window phases: member i starts counting (i/n) of a half-turn
+   * period later (the exact flow's if it tumbles, else Keller-Skalak's).
+   * Weak noise does not decorrelate members that start alike, and N / T
+   * of one phase is biased by up to 1/T; averaged over phases spread
+   * evenly over one period it is exact for a periodic orbit up to
+   * 1/(n T). */
+  double period = 1.0 / (pt->f_exact > 0 ? pt->f_exact : pt->f_ks);
+  double *f = malloc(2 * n * sizeof *f);
+  int *status = malloc(n * sizeof *status);
+  if (!f || !status) { free(f); free(status); return VF_ENOMEM; }
+  double *resets = f + n;
+#pragma omp parallel num_threads(threads_of(p->n_threads))
+  {
+    int st;
+    vf_model *m = vf_model_alloc(table, &mp, &st);
+    long i;
+#pragma omp for schedule(dynamic, 1)
+    for (i = 0; i < (long)n; i++)
+      status[i] = m ? noise_member(m, p, pt->shear,
+                                   period * (double)i / (double)n,
+                                   pt->seed_first + (unsigned long)i, &f[i],
+                                   &resets[i])
+                    : st;
+    vf_model_free(m);
+  }
+  int st = VF_SUCCESS;
+  for (size_t i = 0; i < n && st == VF_SUCCESS; i++) st = status[i];
+  if (st == VF_SUCCESS) ensemble_stats(f, resets, n, pt);
+  else
     snprintf(pt->msg, sizeof pt->msg, "noise ensemble at shear %g: %s",
              pt->shear, vf_strerror(st));
-    return st;
-  }
-  pt->f_noise = r.mean;
-  pt->f_noise_se = r.stderr_mean;
-  pt->resets_noise = r.mean_resets;
-  return VF_SUCCESS;
+  free(f);
+  free(status);
+  return st;
 }
 
 static int fig2_append(vf_fig_table *t, const vf_fig2_params *p,
@@ -958,21 +1020,45 @@ static int vs_compute(const vf_shape_table *table, const vf_params *base,
   return alloc_failed ? VF_ENOMEM : VF_SUCCESS;
 }
 
-/* Shear samples: scan_shear log-spaced points; the search at each starts
- * just right of the tank-treading boundary (rows from `first` of t). */
+static int vs_cmp(const void *a, const void *b) {
+  double x = ((const vs_sample *)a)->shear, y = ((const vs_sample *)b)->shear;
+  return (x > y) - (x < y);
+}
+
+static void vs_init(vs_sample *s, double shear, const vf_pd_params *p,
+                    const vf_fig_table *t, size_t first) {
+  memset(s, 0, sizeof *s);
+  s->shear = shear;
+  s->visc_start = p->visc_lo;
+  boundary_visc_at(t, first, log(shear), &s->visc_start);
+}
+
+/* Shear samples: scan_shear log-spaced points; then, in up to
+ * refine_rounds rounds, the log-midpoint of every neighbouring pair of
+ * which only one has a point (the line's low end, where it meets the
+ * tank-treading boundary).  The search at each starts just right of the
+ * tank-treading boundary (rows from `first` of t). */
 static int vs_line(const vf_shape_table *table, const vf_params *base,
                    const vf_pd_params *p, const vf_fig_table *t, size_t first,
                    vs_sample **out, size_t *ns) {
-  size_t n = p->scan_shear;
-  vs_sample *s = calloc(n, sizeof *s);
+  size_t n = p->scan_shear, cap = n + 2 * (size_t)p->refine_rounds + 2;
+  vs_sample *s = calloc(cap, sizeof *s);
   if (!s) return VF_ENOMEM;
-  for (size_t j = 0; j < n; j++) {
-    s[j].shear = vf_fig_log_grid(p->shear_lo, p->shear_hi, j, n);
-    double vb = p->visc_lo;
-    boundary_visc_at(t, first, log(s[j].shear), &vb);
-    s[j].visc_start = vb;
-  }
+  for (size_t j = 0; j < n; j++)
+    vs_init(&s[j], vf_fig_log_grid(p->shear_lo, p->shear_hi, j, n), p, t,
+            first);
   int st = vs_compute(table, base, p, s, n);
+  for (int round = 0; round < p->refine_rounds && st == VF_SUCCESS; round++) {
+    size_t added = 0;
+    for (size_t j = 0; j + 1 < n && n + added + 2 <= cap; j++)
+      if (s[j].has_point != s[j + 1].has_point)
+        vs_init(&s[n + added++], sqrt(s[j].shear * s[j + 1].shear), p, t,
+                first);
+    if (added == 0) break;
+    st = vs_compute(table, base, p, s + n, added);
+    n += added;
+    qsort(s, n, sizeof *s, vs_cmp);
+  }
   *out = s;
   *ns = n;
   return st;

@@ -124,10 +124,10 @@ size_t vf_fp_last_degree(const vf_fp_workspace *w) { return w ? w->degree : 0; }
 
 const char *vf_fp_type_name(vf_fp_type type) {
   switch (type) {
-    case VF_FP_STABLE_NODE: return "stable-node";
-    case VF_FP_UNSTABLE_NODE: return "unstable-node";
-    case VF_FP_STABLE_FOCUS: return "stable-focus";
-    case VF_FP_UNSTABLE_FOCUS: return "unstable-focus";
+    case VF_FP_STABLE_NODE: return "stable_node";
+    case VF_FP_UNSTABLE_NODE: return "unstable_node";
+    case VF_FP_STABLE_FOCUS: return "stable_focus";
+    case VF_FP_UNSTABLE_FOCUS: return "unstable_focus";
     case VF_FP_SADDLE: return "saddle";
     case VF_FP_NONHYPERBOLIC: return "nonhyperbolic";
   }

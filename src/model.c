@@ -14,6 +14,7 @@
 #include "vesflow/model.h"
 
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 
@@ -37,15 +38,20 @@ void vf_params_default(vf_params *p) {
   p->f3 = VF_F3_DEVIATORIC;
 }
 
-static int bad(char *msg, size_t len, const char *text) {
-  if (msg && len) snprintf(msg, len, "%s", text);
+static int bad(char *msg, size_t len, const char *fmt, ...) {
+  if (msg && len) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, len, fmt, ap);
+    va_end(ap);
+  }
   return VF_EINVAL;
 }
 
 int vf_params_check(const vf_params *p, char *msg, size_t msglen) {
   if (!p) return bad(msg, msglen, "parameters: NULL pointer");
-  if (!isfinite(p->vstar) || p->vstar < 0.5 || p->vstar > 0.995)
-    return bad(msg, msglen, "vstar must lie in [0.5, 0.995]");
+  if (!isfinite(p->vstar) || p->vstar < VF_VSTAR_MIN || p->vstar > VF_VSTAR_MAX)
+    return bad(msg, msglen, "vstar must lie in [%g, %g]", VF_VSTAR_MIN, VF_VSTAR_MAX);
   if (!isfinite(p->eta_in) || p->eta_in < 0 || p->eta_in > 1e6)
     return bad(msg, msglen, "eta_in must lie in [0, 1e6]");
   if (!isfinite(p->eta_mb) || p->eta_mb < 0 || p->eta_mb > 1e6)
@@ -66,11 +72,20 @@ static void update_coefficients(vf_model *m) {
   m->A1 = 30.0 / den;
 }
 
+/* The V* of the parameters must be the table's: equal up to the rounding of
+ * a value typed twice (e.g. 0.78 parsed and 0.78 stored). */
+#define VSTAR_MATCH_TOL 1e-14
+
+/* p valid and made for this table. */
+static int params_fit_table(const vf_params *p, const vf_shape_table *table) {
+  return table && vf_params_check(p, NULL, 0) == VF_SUCCESS &&
+         fabs(p->vstar - vf_shape_table_vstar(table)) <= VSTAR_MATCH_TOL;
+}
+
 vf_model *vf_model_alloc(const vf_shape_table *table, const vf_params *p, int *status) {
   int dummy;
   if (!status) status = &dummy;
-  if (!table || vf_params_check(p, NULL, 0) != VF_SUCCESS ||
-      fabs(p->vstar - vf_shape_table_vstar(table)) > 1e-14) {
+  if (!params_fit_table(p, table)) {
     *status = VF_EINVAL;
     return NULL;
   }
@@ -88,9 +103,7 @@ vf_model *vf_model_alloc(const vf_shape_table *table, const vf_params *p, int *s
 void vf_model_free(vf_model *m) { free(m); }
 
 int vf_model_set_params(vf_model *m, const vf_params *p) {
-  if (!m || vf_params_check(p, NULL, 0) != VF_SUCCESS ||
-      fabs(p->vstar - vf_shape_table_vstar(m->table)) > 1e-14)
-    return VF_EINVAL;
+  if (!m || !params_fit_table(p, m->table)) return VF_EINVAL;
   m->par = *p;
   update_coefficients(m);
   return VF_SUCCESS;

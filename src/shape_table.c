@@ -29,6 +29,7 @@ struct vf_shape_table {
   size_t n;          /* number of nodes = series length */
   double tail;       /* truncation estimate of the F series */
   double s_prolate;
+  size_t quad_u, quad_v; /* surface rule used for the samples */
   double *all;       /* n * NS */
   double *fast[2];   /* per reading (0 dev, 1 full): n * FAST_ALL, the even-
                         coefficient rows then the odd ones; lanes dF/ds, f2,
@@ -40,6 +41,7 @@ void vf_table_params_default(vf_table_params *tp) {
   tp->tail_tol = 1e-14;
   tp->quad_u = 96;
   tp->quad_v = 96;
+  tp->quad_tol = 1e-13;
   tp->root_tol = 1e-15;
   tp->root_maxiter = 200;
 }
@@ -48,8 +50,8 @@ static int params_ok(const vf_table_params *tp) {
   int auto_ok = tp->nodes == 0 && tp->tail_tol >= 1e-16 && tp->tail_tol <= 1e-4;
   int fixed_ok = tp->nodes >= 8 && tp->nodes <= 512 && tp->nodes % 2 == 0;
   return (auto_ok || fixed_ok) &&
-         tp->quad_u >= 8 && tp->quad_u <= 512 && tp->quad_v >= 8 &&
-         tp->quad_v <= 512 && tp->root_tol >= 1e-16 && tp->root_tol <= 1e-6 &&
+         tp->quad_u >= 8 && tp->quad_u <= VF_TABLE_QUAD_MAX && tp->quad_v >= 8 &&
+         tp->quad_v <= VF_TABLE_QUAD_MAX && tp->quad_tol >= 0.0 && tp->quad_tol <= 1e-6 && tp->root_tol >= 1e-16 && tp->root_tol <= 1e-6 &&
          tp->root_maxiter >= 10 && tp->root_maxiter <= 100000;
 }
 
@@ -61,29 +63,84 @@ void vf_shape_table_free(vf_shape_table *t) {
   free(t);
 }
 
+/* The five primary quantities F, q, f2, f3dev, f3full at s (model.md
+ * sections 3-4) with the quadrature w. */
+static int sample_point(const vf_family *fam, const vf_surface_quad *w, double s,
+                        double out[5]) {
+  double p, q;
+  vf_surface_integrals si;
+  vf_ks_coeffs ks;
+  int st = vf__family_axes_ext(fam, s, &p, &q);
+  if (!st) st = vf_surface_quad_eval(w, 1.0, p, q, &si);
+  if (!st) st = vf_ks_coeffs_from_integrals(1.0, p, q, &si, &ks);
+  if (st) return st;
+  out[0] = si.F;
+  out[1] = q;
+  out[2] = ks.f2;
+  out[3] = ks.f3dev;
+  out[4] = ks.f3full;
+  return VF_SUCCESS;
+}
+
+/* Largest relative difference of the primary quantities at both ends of
+ * the interpolation interval (the most deformed shapes of the table: the
+ * flattest at s = +s_hi, the needle of the upper root at s = -s_hi) between
+ * the rules wa and wb. */
+static int quad_difference(const vf_family *fam, double s_hi, const vf_surface_quad *wa,
+                           const vf_surface_quad *wb, double *diff) {
+  *diff = 0.0;
+  for (int end = -1; end <= 1; end += 2) {
+    double a[5], b[5];
+    int st = sample_point(fam, wa, end * s_hi, a);
+    if (!st) st = sample_point(fam, wb, end * s_hi, b);
+    if (st) return st;
+    for (int i = 0; i < 5; i++) *diff = fmax(*diff, fabs(a[i] - b[i]) / fmax(1.0, fabs(b[i])));
+  }
+  return VF_SUCCESS;
+}
+
+/* The quadrature order actually used (vf_table_params quad_tol): from
+ * (quad_u, quad_v), raised by QUAD_GROWTH until one more raise changes no
+ * primary quantity at the interval ends by more than quad_tol.  Small V*
+ * need it: the needles of the upper root near s = -s_hi are under-resolved
+ * by the default 96 x 96 rule below V* ~ 0.5. */
+#define QUAD_GROWTH 1.5
+static int choose_quadrature(const vf_family *fam, double s_hi, const vf_table_params *tp,
+                             size_t *nu, size_t *nv) {
+  *nu = tp->quad_u;
+  *nv = tp->quad_v;
+  if (tp->quad_tol == 0.0) return VF_SUCCESS;
+  for (;;) {
+    size_t mu = (size_t)(QUAD_GROWTH * (double)*nu), mv = (size_t)(QUAD_GROWTH * (double)*nv);
+    if (mu > VF_TABLE_QUAD_MAX || mv > VF_TABLE_QUAD_MAX) return VF_EFAILED;
+    int st;
+    double diff = 0.0;
+    vf_surface_quad *wa = vf_surface_quad_alloc(*nu, *nv, &st);
+    vf_surface_quad *wb = wa ? vf_surface_quad_alloc(mu, mv, &st) : NULL;
+    if (wb) st = quad_difference(fam, s_hi, wa, wb, &diff);
+    vf_surface_quad_free(wa);
+    vf_surface_quad_free(wb);
+    if (st) return st;
+    if (diff <= tp->quad_tol) return VF_SUCCESS;
+    *nu = mu;
+    *nv = mv;
+  }
+}
+
 /* Sample the five primary quantities at the Chebyshev nodes (columns of vals,
  * vals[i * n + j] = quantity i at node j). */
-static int sample_nodes(vf_shape_table *t, const vf_table_params *tp, double *vals) {
+static int sample_nodes(vf_shape_table *t, double *vals) {
   int st;
   size_t n = t->n;
-  vf_surface_quad *w = vf_surface_quad_alloc(tp->quad_u, tp->quad_v, &st);
+  vf_surface_quad *w = vf_surface_quad_alloc(t->quad_u, t->quad_v, &st);
   if (!w) return st;
   double *x = malloc(n * sizeof(double));
   if (!x) { vf_surface_quad_free(w); return VF_ENOMEM; }
   vf__cheb_nodes(n, x);
   for (size_t j = 0; j < n && st == VF_SUCCESS; j++) {
-    double p, q, s = t->s_hi * x[j];
-    vf_surface_integrals si;
-    vf_ks_coeffs ks;
-    st = vf__family_axes_ext(&t->fam, s, &p, &q);
-    if (!st) st = vf_surface_quad_eval(w, 1.0, p, q, &si);
-    if (!st) st = vf_ks_coeffs_from_integrals(1.0, p, q, &si, &ks);
-    if (st) break;
-    vals[0 * n + j] = si.F;
-    vals[1 * n + j] = q;
-    vals[2 * n + j] = ks.f2;
-    vals[3 * n + j] = ks.f3dev;
-    vals[4 * n + j] = ks.f3full;
+    double v[5];
+    st = sample_point(&t->fam, w, t->s_hi * x[j], v);
+    for (int i = 0; i < 5 && st == VF_SUCCESS; i++) vals[(size_t)i * n + j] = v[i];
   }
   free(x);
   vf_surface_quad_free(w);
@@ -128,14 +185,20 @@ static void build_series(vf_shape_table *t, const double *vals, double *work) {
   t->tail = tail / c0;
 }
 
-/* Build a table with n nodes on an initialised family. */
-static vf_shape_table *build_with_nodes(const vf_family *fam, size_t n,
-                                        const vf_table_params *tp, int *status) {
+/* The half-width of the interpolation interval (see EXT). */
+static double interval_half_width(const vf_family *fam) { return sqrt(1.0 + EXT) * fam->s_max; }
+
+/* Build a table with n nodes on an initialised family, sampled with the
+ * nu x nv surface rule. */
+static vf_shape_table *build_with_nodes(const vf_family *fam, size_t n, size_t nu, size_t nv,
+                                        int *status) {
   vf_shape_table *t = calloc(1, sizeof *t);
   if (!t) { *status = VF_ENOMEM; return NULL; }
   t->n = n;
   t->fam = *fam;
-  t->s_hi = sqrt(1.0 + EXT) * fam->s_max;
+  t->s_hi = interval_half_width(fam);
+  t->quad_u = nu;
+  t->quad_v = nv;
   t->s_prolate = sqrt(fam->alpha_max - fam->alpha_prolate);
   t->all = malloc(n * NS * sizeof(double));
   t->fast[0] = malloc(n * FAST_ALL * sizeof(double));
@@ -147,7 +210,7 @@ static vf_shape_table *build_with_nodes(const vf_family *fam, size_t n,
     *status = VF_ENOMEM;
     return NULL;
   }
-  int st = sample_nodes(t, tp, vals);
+  int st = sample_nodes(t, vals);
   if (st == VF_SUCCESS) build_series(t, vals, vals + 5 * n);
   free(vals);
   if (st) { vf_shape_table_free(t); *status = st; return NULL; }
@@ -162,17 +225,20 @@ vf_shape_table *vf_shape_table_alloc(double vstar, const vf_table_params *tp,
   vf_family fam;
   if (!status) status = &dummy;
   if (!tp) { vf_table_params_default(&def); tp = &def; }
-  if (!params_ok(tp) || !isfinite(vstar) || vstar < 0.5 || vstar > 0.995) {
+  if (!params_ok(tp) || !isfinite(vstar) || vstar < VF_VSTAR_MIN || vstar > VF_VSTAR_MAX) {
     *status = VF_EINVAL;
     return NULL;
   }
   *status = vf_family_init(&fam, vstar, tp->root_tol, (int)tp->root_maxiter);
   if (*status) return NULL;
-  if (tp->nodes) return build_with_nodes(&fam, tp->nodes, tp, status);
+  size_t nu, nv;
+  *status = choose_quadrature(&fam, interval_half_width(&fam), tp, &nu, &nv);
+  if (*status) return NULL;
+  if (tp->nodes) return build_with_nodes(&fam, tp->nodes, nu, nv, status);
   /* automatic degree: the first order whose trailing coefficients are small */
   static const size_t orders[] = {32, 40, 48, 64, 80, 96, 128};
   for (size_t i = 0; i < sizeof orders / sizeof orders[0]; i++) {
-    vf_shape_table *t = build_with_nodes(&fam, orders[i], tp, status);
+    vf_shape_table *t = build_with_nodes(&fam, orders[i], nu, nv, status);
     if (!t || t->tail <= tp->tail_tol) return t;
     vf_shape_table_free(t);
   }
@@ -189,6 +255,10 @@ double vf_shape_table_alpha_prolate(const vf_shape_table *t) { return t->fam.alp
 double vf_shape_table_s_prolate(const vf_shape_table *t) { return t->s_prolate; }
 size_t vf_shape_table_nodes(const vf_shape_table *t) { return t->n; }
 double vf_shape_table_tail(const vf_shape_table *t) { return t->tail; }
+void vf_shape_table_quad(const vf_shape_table *t, size_t *nu, size_t *nv) {
+  *nu = t->quad_u;
+  *nv = t->quad_v;
+}
 
 int vf_shape_table_eval(const vf_shape_table *t, double s, vf_shape_point *o) {
   if (!t || !o || !isfinite(s) || fabs(s) > t->fam.s_max) return VF_EDOM;

@@ -47,6 +47,7 @@ void cont_codim1_params_default(cont_codim1_params *par) {
   par->d2_step = 1e-4;
   par->omega_min = 1e-8;
   par->polish_tol_res = 1e-10;
+  par->sparse_band_max = 32;
 }
 
 void cont_codim1_free(cont_codim1 *w) {
@@ -123,7 +124,8 @@ cont_codim1 *cont_codim1_alloc(cont_eval *E, const cont_codim1_params *par) {
   if (par) w->par = *par; else cont_codim1_params_default(&w->par);
   const cont_codim1_params *q = &w->par;
   if (!(q->polish_tol > 0 && q->polish_tol_res > 0 && q->polish_maxit >= 1 && q->grad_step > 0 &&
-        q->jdir_step > 0 && q->d2_step > 0 && q->omega_min >= 0)) {
+        q->jdir_step > 0 && q->d2_step > 0 && q->omega_min >= 0 &&
+        q->sparse_band_max >= 0)) {
     free(w);
     return NULL;
   }
@@ -155,7 +157,10 @@ cont_codim1 *cont_codim1_alloc(cont_eval *E, const cont_codim1_params *par) {
   if (w->sparse) {
     w->A = cont_csc_alloc(P->n, P->nnz);
     w->A2 = cont_csc_alloc(P->n, P->nnz);
-    w->lu = cont_splu_alloc();
+    cont_splu_params lp;
+    cont_splu_params_default(&lp);
+    lp.band_max = w->par.sparse_band_max;
+    w->lu = cont_splu_alloc_params(&lp);
     st = (w->A && w->A2 && w->lu) ? CONT_SUCCESS : CONT_ENOMEM;
   } else {
     st = alloc_dense(w);

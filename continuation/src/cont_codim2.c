@@ -49,6 +49,7 @@ void cont_curve2_params_default(cont_curve2_params *par) {
   par->stop_at_bt = 1;
   par->zero_tol = 1e-7;
   par->max_special = 64;
+  par->bt_same_tol = 1e-6;
 }
 
 const char *cont_curve2_label_name(int label) {

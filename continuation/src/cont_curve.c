@@ -63,6 +63,7 @@ void cont_curve_params_default(cont_curve_params *par) {
   par->loc_tol = 1e-13;
   par->loc_maxit = 60;
   par->closed_frac = 0.5;
+  par->sparse_band_max = 32;
 }
 
 static int params_ok(const cont_curve_params *p) {
@@ -71,7 +72,7 @@ static int params_ok(const cont_curve_params *p) {
          p->nit_slow > p->nit_fast && p->newton_maxit >= 1 &&
          p->tol_res > 0 && p->tol_step > 0 && p->max_angle > 0 &&
          p->max_points >= 1 && p->fd_step > 0 && p->loc_tol > 0 &&
-         p->loc_maxit >= 1 && p->closed_frac > 0;
+         p->loc_maxit >= 1 && p->closed_frac > 0 && p->sparse_band_max >= 0;
 }
 
 void cont_curve_free(cont_curve *c) {
@@ -147,7 +148,10 @@ cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
   }
   if (fns->DH_sparse) {
     c->A = cont_csc_alloc(c->N, fns->nnz);
-    c->lu = cont_splu_alloc();
+    cont_splu_params lp;
+    cont_splu_params_default(&lp);
+    lp.band_max = c->par.sparse_band_max;
+    c->lu = cont_splu_alloc_params(&lp);
     if (!c->A || !c->lu) {
       cont_curve_free(c);
       return NULL;

@@ -20,6 +20,7 @@ void cont_eig_params_default(cont_eig_params *par) {
   par->nev = 6;
   par->sigma = 0.0;
   par->sigma_retry = 1e-3;
+  par->sparse_band_max = 32;
 }
 
 void cont_eig_free(cont_eig *w) {
@@ -126,7 +127,10 @@ cont_eig_solver *cont_eig_solver_alloc(cont_eval *E,
   S->sparse = P->jac_sparse != NULL;
   if (S->sparse) {
     S->A = cont_csc_alloc(P->n, P->nnz);
-    S->eigs = cont_eigs_alloc(P->n, S->par.nev, NULL);
+    cont_eigs_params ep;
+    cont_eigs_params_default(&ep);
+    ep.band_max = S->par.sparse_band_max;
+    S->eigs = cont_eigs_alloc(P->n, S->par.nev, &ep);
     if (!S->A || !S->eigs) {
       cont_eig_solver_free(S);
       return NULL;

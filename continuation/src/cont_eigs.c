@@ -38,6 +38,7 @@ void cont_eigs_params_default(cont_eigs_params *p) {
    * sigma = -1000: 2.7e-10 without, 2e-11 with refinement, on |lambda| ~
    * 1e3), while refinement costs ~4 extra solves per operator apply. */
   p->refine_steps = 0;
+  p->band_max = 32; /* as cont_splu_params_default */
 }
 
 void cont_eigs_free(cont_eigs *w) {
@@ -60,7 +61,9 @@ cont_eigs *cont_eigs_alloc(int n, int nev, const cont_eigs_params *p) {
   if (p) par = *p; else cont_eigs_params_default(&par);
   /* ARPACK's own limits: 0 < nev < n - 1 and nev + 2 <= ncv <= n. */
   if (n < 3 || nev < 1 || nev > n - 2) return NULL;
-  if (par.maxiter < 1 || !(par.tol >= 0.0) || par.refine_steps < 0) return NULL;
+  if (par.maxiter < 1 || !(par.tol >= 0.0) || par.refine_steps < 0 ||
+      par.band_max < 0)
+    return NULL;
   int ncv = par.ncv;
   if (ncv == 0) {
     ncv = 2 * nev + 1 > 20 ? 2 * nev + 1 : 20;
@@ -89,6 +92,7 @@ cont_eigs *cont_eigs_alloc(int n, int nev, const cont_eigs_params *p) {
   cont_splu_params lu_par;
   cont_splu_params_default(&lu_par);
   lu_par.refine_steps = par.refine_steps;
+  lu_par.band_max = par.band_max;
   w->lu = cont_splu_alloc_params(&lu_par);
   if (!w->resid || !w->v || !w->workd || !w->workl || !w->workev || !w->dr ||
       !w->di || !w->select || !w->lu) {

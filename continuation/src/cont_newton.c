@@ -25,6 +25,7 @@ void cont_newton_params_default(cont_newton_params *par) {
   par->maxit = 50;
   par->min_damp = 1e-4;
   par->armijo = 1e-4;
+  par->sparse_band_max = 32;
 }
 
 void cont_newton_free(cont_newton *s) {
@@ -45,7 +46,7 @@ cont_newton *cont_newton_alloc(cont_eval *E, const cont_newton_params *par) {
   if (par) s->par = *par; else cont_newton_params_default(&s->par);
   if (!(s->par.tol_res > 0 && s->par.tol_step > 0 && s->par.maxit >= 1 &&
         s->par.min_damp > 0 && s->par.min_damp <= 1 && s->par.armijo >= 0 &&
-        s->par.armijo < 0.5)) {
+        s->par.armijo < 0.5 && s->par.sparse_band_max >= 0)) {
     free(s);
     return NULL;
   }
@@ -68,7 +69,10 @@ cont_newton *cont_newton_alloc(cont_eval *E, const cont_newton_params *par) {
   s->p = b + 5 * n;
   if (sparse) {
     s->A = cont_csc_alloc(P->n, P->nnz);
-    s->lu = cont_splu_alloc();
+    cont_splu_params lp;
+    cont_splu_params_default(&lp);
+    lp.band_max = s->par.sparse_band_max;
+    s->lu = cont_splu_alloc_params(&lp);
     if (!s->A || !s->lu) {
       cont_newton_free(s);
       return NULL;

@@ -61,8 +61,8 @@
  * and continued in both directions until it leaves the box (it is then
  * ended exactly on the box edge), closes, or fails.  A seed lying on a
  * curve already traced (it is met as a located crossing of that seed line)
- * is not traced again.  A closed curve that crosses none of the seed lines and lies
- * wholly between two of them is not found: the number of seed lines is a
+ * is not traced again.  A closed curve that crosses none of the seed lines and
+ * lies wholly between two of them is not found: the number of seed lines is a
  * parameter.
  *
  * Classification.  Each curve is cut at its codim-2 points and crossings
@@ -74,9 +74,9 @@
  * Hopf: det J > 0) and no other stable fixed point exists; it bounds the
  * region of two (or more) coexisting stable fixed points (bistable_edge =
  * 1) when the bifurcating fixed point is stable on one side and at least
- * one other stable fixed point exists.  Fold segments on the boundary are labelled by
- * the inclination of the merging pair (the paper's wording): theta >=
- * -theta0_tol "theta ~ 0", theta < -theta0_tol "theta < 0".  What lies
+ * one other stable fixed point exists.  Fold segments on the boundary are
+ * labelled by the inclination of the merging pair (the paper's wording):
+ * theta >= -theta0_tol "theta ~ 0", theta < -theta0_tol "theta < 0".  What lies
  * beyond a fold is decided by dynamics, not by theta: with classify_outside
  * the attractor just outside each fold point of the boundary is found by
  * direct integration (classify.h, from the fold point, at the viscosity
@@ -114,7 +114,10 @@ typedef enum {
 typedef enum { VF_BD_FOLD = 1, VF_BD_HOPF = 2 } vf_bd_kind;
 
 /* How the seeds are found (see "Seeds"). */
-typedef enum { VF_BD_SEED_MANIFOLD = 0, VF_BD_SEED_FINDER = 1 } vf_bd_seed_method;
+typedef enum {
+  VF_BD_SEED_MANIFOLD = 0,
+  VF_BD_SEED_FINDER = 1
+} vf_bd_seed_method;
 
 /* Segment labels of curve points. */
 typedef enum {
@@ -155,50 +158,64 @@ typedef enum {
 /* Every tolerance, count and step of the computation.  Defaults
  * (vf_bd_params_default) in brackets. */
 typedef struct {
-  double shear_lo, shear_hi; /* shear range, 0 < lo < hi [0.1, 100] */
-  double visc_lo, visc_hi;   /* viscosity range, 0 <= lo < hi [0, 10] */
-  size_t seed_lines;         /* shear lines searched for seeds, >= 2 [7] */
-  int seed_method;           /* VF_BD_SEED_MANIFOLD [default] or
-                                VF_BD_SEED_FINDER (see "Seeds") */
-  size_t seed_samples;       /* finder: viscosity samples per line;
-                                manifold: initial s samples per line
-                                (then refined); >= 3 [60] */
-  double manifold_dtheta;    /* manifold: refine where theta changes by more
-                                than this between samples [0.02] */
-  double manifold_dvisc;     /* manifold: ... or the viscosity by more than
-                                this times the range [0.01] */
+  double shear_lo, shear_hi;   /* shear range, 0 < lo < hi [0.1, 100] */
+  double visc_lo, visc_hi;     /* viscosity range, 0 <= lo < hi [0, 10] */
+  size_t seed_lines;           /* shear lines searched for seeds, >= 2 [7] */
+  int seed_method;             /* VF_BD_SEED_MANIFOLD [default] or
+                                  VF_BD_SEED_FINDER (see "Seeds") */
+  size_t seed_samples;         /* finder: viscosity samples per line;
+                                  manifold: initial s samples per line
+                                  (then refined); >= 3 [60] */
+  double manifold_dtheta;      /* manifold: refine where theta changes by more
+                                  than this between samples [0.02] */
+  double manifold_dvisc;       /* manifold: ... or the viscosity by more than
+                                  this times the range [0.01] */
   size_t manifold_max_samples; /* manifold: samples per line [20000] */
-  double bisect_tol;         /* seed bracket width in visc, relative to
-                                max(1, visc) [1e-6] (the tracer corrects) */
-  double own_tol;            /* fixed points within this distance in
-                                (s, theta) of the bifurcating one are it
-                                [1e-4] */
-  double theta0_tol;         /* fold on the boundary with theta >=
-                                -theta0_tol is "theta ~ 0" [0.05] */
-  double s_edge_frac;        /* curves stop at s = s_edge_frac s_max (the
-                                oblate end alpha_D -> 0, where B diverges)
-                                [0.98] */
-  double jac_step;           /* central-difference step of J along a
-                                direction (test-function row, B(v,v)) [1e-6] */
-  double cross_tol;          /* Newton tolerance of crossings [1e-12] */
-  int cross_maxit;           /* [30] */
-  size_t max_curves;         /* [32] */
-  size_t max_curve_points;   /* per curve, both directions together [4000] */
-  size_t max_special;        /* [256] */
-  int classify_outside;      /* 1: on fold segments of the boundary, find
-                                the attractor just outside by direct
-                                integration (classify.h) and locate where
-                                it changes between tumbling and swinging
-                                (VF_BD_SP_TS points); slow (~0.3 s per
-                                integration) [0] */
-  double outside_dvisc;      /* "just outside": visc offset relative to
-                                max(1, visc) [5e-3] */
-  size_t outside_stride;     /* integrate at every this-th boundary point,
-                                then bisect between differing ones [8] */
-  double ts_tol;             /* TS location tolerance in ln shear [1e-3] */
-  cont_curve_params curve;   /* tracer; defaults of cont_curve_params_default
-                                except h0 = 0.02, hmax = 0.08, tol_res =
-                                1e-12, max_points = 2000 per direction */
+  double bisect_tol;           /* seed bracket width in visc, relative to
+                                  max(1, visc) [1e-6] (the tracer corrects) */
+  double own_tol;              /* fixed points within this distance in
+                                  (s, theta) of the bifurcating one are it
+                                  [1e-4] */
+  double theta0_tol;           /* fold on the boundary with theta >=
+                                  -theta0_tol is "theta ~ 0" [0.05] */
+  double s_edge_frac;          /* curves stop at s = s_edge_frac s_max (the
+                                  oblate end alpha_D -> 0, where B diverges)
+                                  [0.98] */
+  double jac_step;             /* central-difference step of J along a
+                                  direction (test-function row, B(v,v))
+                                  [1e-6] */
+  double cross_tol;            /* Newton tolerance of crossings [1e-12] */
+  int cross_maxit;             /* [30] */
+  double cross_fd_step;        /* relative central-difference step of the
+                                  crossing Jacobian [1e-7] */
+  double same_point_tol;       /* polyline intersections whose two fixed
+                                  points are closer than this in (s, theta)
+                                  are the same point (a tangency, BT), not a
+                                  crossing [1e-3] */
+  double dedup_tol;            /* a seed within this (visc relative to
+                                  max(1, visc); s, theta absolute) of a
+                                  located crossing of its seed line lies on a
+                                  traced curve [1e-5] */
+  double hyperbolic_tol;       /* det J <= this |J|_F^2 counts as zero: no l1
+                                  there (the BT point, l1 ~ 1/omega); also
+                                  vf_fp_classify's tolerance [1e-12] */
+  size_t max_curves;           /* [32] */
+  size_t max_curve_points;     /* per curve, both directions together [4000] */
+  size_t max_special;          /* [256] */
+  int classify_outside;        /* 1: on fold segments of the boundary, find
+                                  the attractor just outside by direct
+                                  integration (classify.h) and locate where
+                                  it changes between tumbling and swinging
+                                  (VF_BD_SP_TS points); slow (~0.3 s per
+                                  integration) [0] */
+  double outside_dvisc;        /* "just outside": visc offset relative to
+                                  max(1, visc) [5e-3] */
+  size_t outside_stride;       /* integrate at every this-th boundary point,
+                                  then bisect between differing ones [8] */
+  double ts_tol;               /* TS location tolerance in ln shear [1e-3] */
+  cont_curve_params curve;     /* tracer; defaults of cont_curve_params_default
+                                  except h0 = 0.02, hmax = 0.08, tol_res =
+                                  1e-12, max_points = 2000 per direction */
 } vf_bd_params;
 
 void vf_bd_params_default(vf_bd_params *p);
@@ -207,7 +224,7 @@ int vf_bd_params_check(const vf_bd_params *p, char *msg, size_t msglen);
 
 /* One point of a curve. */
 typedef struct {
-  int curve;          /* curve index */
+  int curve; /* curve index */
   vf_bd_kind kind;
   int label;          /* vf_bd_label */
   int boundary;       /* 1 if this segment bounds the tank-treading region */
@@ -215,27 +232,27 @@ typedef struct {
   int n_other_stable; /* stable fixed points other than the bifurcating one */
   int special;        /* index into the special points, -1 for regular */
   double visc, shear; /* plane coordinates */
-  double alpha, theta, s; /* the bifurcating fixed point */
-  double trace, det;  /* of J (unscaled, reduced time units) */
+  double alpha, theta, s;      /* the bifurcating fixed point */
+  double trace, det;           /* of J (unscaled, reduced time units) */
   double eig_re[2], eig_im[2]; /* eigenvalues (eig_im[0] >= 0) */
-  double l1;          /* Hopf (det > 0): first Lyapunov coefficient; else 0 */
-  double a;           /* fold: normal-form coefficient (normalised); else 0 */
-  int outside;        /* fold on the boundary with classify_outside: the
-                         attractor just outside (vf_attractor_kind of
-                         classify.h: 2 tumbling, 3 swinging with resets,
-                         4 smooth swinging, 0 undecided); -1 not computed */
+  double l1;   /* Hopf (det > 0): first Lyapunov coefficient; else 0 */
+  double a;    /* fold: normal-form coefficient (normalised); else 0 */
+  int outside; /* fold on the boundary with classify_outside: the
+                  attractor just outside (vf_attractor_kind of
+                  classify.h: 2 tumbling, 3 swinging with resets,
+                  4 smooth swinging, 0 undecided); -1 not computed */
 } vf_bd_point;
 
 /* One special point.  For a crossing, curve2 and (alpha2, theta2) describe
  * the other curve's fixed point; otherwise curve2 = -1 and alpha2 = alpha,
  * theta2 = theta. */
 typedef struct {
-  int type;           /* vf_bd_sp_type */
+  int type; /* vf_bd_sp_type */
   int curve, curve2;
-  int point;          /* index of the point on `curve` */
-  int status;         /* VF_SUCCESS, or why location / polish failed */
-  int boundary_switch;/* 1 if the TT boundary passes from one curve (or
-                         segment kind) to another here */
+  int point;           /* index of the point on `curve` */
+  int status;          /* VF_SUCCESS, or why location / polish failed */
+  int boundary_switch; /* 1 if the TT boundary passes from one curve (or
+                          segment kind) to another here */
   double visc, shear;
   double alpha, theta, alpha2, theta2;
 } vf_bd_special;
@@ -255,10 +272,9 @@ typedef struct vf_bd_workspace vf_bd_workspace;
  * the viscosity that is fixed in the plane are used; validated with
  * vf_params_check), the plane, and params p (NULL = defaults).  NULL and
  * *status = VF_EINVAL / VF_ENOMEM on failure (msg, if non-NULL, says why). */
-vf_bd_workspace *vf_bd_alloc(const vf_shape_table *table,
-                             const vf_params *base, vf_bd_plane plane,
-                             const vf_bd_params *p, int *status, char *msg,
-                             size_t msglen);
+vf_bd_workspace *vf_bd_alloc(const vf_shape_table *table, const vf_params *base,
+                             vf_bd_plane plane, const vf_bd_params *p,
+                             int *status, char *msg, size_t msglen);
 void vf_bd_free(vf_bd_workspace *w);
 
 /* set / iterate / test.  vf_bd_set clears previous results and finds the
@@ -277,6 +293,9 @@ int vf_bd_run(vf_bd_workspace *w);
 
 /* Results (valid until the next vf_bd_set). */
 size_t vf_bd_nseeds(const vf_bd_workspace *w);
+/* Seeds that could not be Newton-corrected onto their curve (not traced;
+ * a curve met only by such seeds is missing: the command warns). */
+size_t vf_bd_nseed_failures(const vf_bd_workspace *w);
 size_t vf_bd_ncurves(const vf_bd_workspace *w);
 const vf_bd_curve *vf_bd_get_curve(const vf_bd_workspace *w, size_t c);
 /* Point i of curve c (NULL if out of range). */
@@ -295,8 +314,7 @@ vf_param_id vf_bd_visc_param(vf_bd_plane plane);
  * kind at (visc, shear): n_other_stable, boundary and bistable_edge as
  * above (the other fields of *pt are untouched).  Exposed for tests. */
 int vf_bd_classify_point(vf_bd_workspace *w, vf_bd_kind kind, double visc,
-                         double shear, double s, double theta,
-                         vf_bd_point *pt);
+                         double shear, double s, double theta, vf_bd_point *pt);
 
 #ifdef __cplusplus
 }

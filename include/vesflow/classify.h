@@ -42,20 +42,25 @@
  * Reset resolution.  Near alpha_D = 0, B ~ 1/alpha_D and theta is slaved to
  * cos 2theta = 1/B: the branch theta ~ +pi/4 attracts (alpha_D grows
  * again), the branch theta ~ -pi/4 repels with rate ~ shear * B.  An orbit
- * arriving on one side of it flips to +pi/4 (swinging) or to -3pi/4
- * (tumbling on); only the orbit exactly on it reaches alpha_D = 0.  Near
- * the tumbling-to-swinging transition orbits therefore come arbitrarily
- * close to alpha_D = 0, where the flip is too stiff and too ill-conditioned
- * for an explicit integrator (dynamics.h's exact-zero event then ends in a
- * step underflow).  The classification applies the reset rule at
- * alpha_D = alpha_reset (default 1e-9): theta goes to the pi/4 + k pi
- * nearest to it, which is the side the flow itself would take up to
- * O(alpha_reset), and the integration restarts at (alpha_reset, pi/4 + k pi).
- * Orbits whose minimum alpha_D lies in (0, alpha_reset) are thereby counted
- * as reaching alpha_D = 0; for all others the trajectory is that of the
- * exact flow.  With this rule, resets occur only within a narrow shear
- * window at the transition (the smooth flip does the paper's "jump" on
- * either side of it, with alpha_D min > alpha_reset).
+ * arriving above it flips up to +pi/4 (swinging), one arriving below flips
+ * down through -pi/2 to -3pi/4 (tumbling on); only the orbit exactly on it
+ * reaches alpha_D = 0.  Near the tumbling-to-swinging transition orbits
+ * therefore come arbitrarily close to alpha_D = 0, where the flip is too
+ * stiff and ill-conditioned for an explicit integrator (an event at exactly
+ * alpha_D = 0 ends in step underflow).  The classification applies the
+ * reset rule when alpha_D falls to alpha_reset (default 1e-9) and restarts
+ * at (alpha_reset, pi/4 + k pi).  At alpha_D ~ 0 the cross-section is a
+ * circle, and theta + pi/4 and theta - 3pi/4 are the same physical state:
+ * the two readings of the rule (vf_reset_rule) give the same orbit mod pi
+ * and differ only in whether the flip counts as a rotation.  With the
+ * paper's rule (as dynamics.h) an orbit that reaches alpha_reset swings, so
+ * the tumbling-to-swinging line is where the tumbling orbit's minimum
+ * alpha_D equals alpha_reset: it depends on the resolution (V* 0.78,
+ * eta_mb* 2.9: 3.0183 at alpha_reset 1e-7, 3.0465 at 1e-9, shift ~
+ * alpha_reset^0.27) and tends to the exact-flow line as alpha_reset -> 0.
+ * With VF_RESET_NEAREST (default) the line is the exact flow's, independent
+ * of alpha_reset (3.0567 at both 1e-7 and 1e-9), and a window of
+ * "swinging with resets" remains only on the swinging side of it.
  *
  * Threads.  A workspace is used by one thread at a time; any number of
  * workspaces may share one vf_shape_table (through their models). */
@@ -81,6 +86,16 @@ typedef enum {
 /* "undecided", "tank-treading", "tumbling", "swinging-reset",
  * "swinging-smooth"; "unknown" for anything else.  Never NULL. */
 const char *vf_attractor_name(int kind);
+
+/* The two readings of the reset rule theta <- pi/4 + k pi (see "Reset
+ * resolution" above). */
+typedef enum {
+  VF_RESET_PAPER = 0,  /* k = floor((theta + pi/2)/pi): pi/4 in the paper's
+                          branch [-pi/2, pi/2), i.e. always an upward jump;
+                          identical to dynamics.h */
+  VF_RESET_NEAREST = 1 /* the pi/4 + k pi nearest to theta: the side the
+                          flow's own flip near alpha_D = 0 takes (default) */
+} vf_reset_rule;
 
 /* Every tolerance, step factor and cap of the classification. */
 typedef struct {
@@ -118,8 +133,10 @@ typedef struct {
   double alpha_reset;     /* the reset rule (model.md section 5) is applied
                              when alpha_D falls to alpha_reset, and the
                              integration restarts there at theta = pi/4 +
-                             k pi; default 1e-9, in [1e-14, 1e-6].  See
+                             k pi; default 1e-9, in [1e-10, 1e-6] (below
+                             1e-10 the flip is too stiff: step underflow).  See
                              "Reset resolution" above. */
+  int reset_rule;         /* vf_reset_rule; default VF_RESET_NEAREST */
 } vf_classify_params;
 
 /* Fill with the defaults documented above. */
@@ -250,12 +267,16 @@ int vf_coexist(vf_classify_workspace *w, const vf_coexist_params *cp,
  * a bracket [shear_lo, shear_hi] that must show tumbling at shear_lo and
  * swinging at shear_hi, to (hi - lo) <= rel_tol * hi.  Convergence check:
  * the final bracket is classified again with the integrator tolerances
- * multiplied by tight_factor; if the bracket still shows tumbling below
- * and swinging above, the line under the tighter tolerance lies inside
- * the same bracket, i.e. moved by less than rel_tol. */
+ * multiplied by tight_factor, and with alpha_reset multiplied by
+ * reset_factor; if the bracket still shows tumbling below and swinging
+ * above, the line under either change lies inside the same bracket, i.e.
+ * moved by less than rel_tol. */
 typedef struct {
   double rel_tol;      /* default 1e-4 */
   double tight_factor; /* default 0.01 */
+  double reset_factor; /* the check also re-classifies with alpha_reset
+                          times this (capped at 1e-6); 1 skips that part;
+                          default 10 */
   int ic;              /* initial condition of the set; default 0 */
   int max_bisect;      /* default 60 */
 } vf_tsline_params;
@@ -266,7 +287,9 @@ typedef struct {
   double shear;        /* midpoint of the final bracket */
   double shear_lo, shear_hi; /* final bracket: tumbling / swinging */
   int kind_hi;         /* what the swinging side is (reset or smooth) */
-  int verified;        /* 1 if the tighter-tolerance check passed */
+  int verified;        /* verified_tol && verified_reset */
+  int verified_tol;    /* the bracket holds under tight_factor tolerances */
+  int verified_reset;  /* ... and under reset_factor * alpha_reset */
   int n_classify;      /* classifications spent */
 } vf_tsline_result;
 

@@ -74,8 +74,17 @@ double vf_fig_log_grid(double lo, double hi, size_t j, size_t n);
  *          the successive levels pi/2 + L pi in the window (net rotation:
  *          an upward reset jump must be made up before the next level
  *          counts; exact for a periodic orbit), N / window if N < 2;
- *   noise  the ensemble of noise.h with kT = shear / kT_ratio (the paper:
- *          gamma_dot eta0 R_S^3 / k_B T = 36.8), mean and standard error.
+ *   noise  an ensemble of stochastic Heun runs (dynamics.h, the paper's
+ *          noisy RK2) with kT = shear / kT_ratio (the paper: gamma_dot eta0
+ *          R_S^3 / k_B T = 36.8), from the rest shape at pi/4; member
+ *          frequency N / window with N the net first passages as for rk4
+ *          (unbiased for a stationary rotation, unlike (N-1)/(t_N - t_1),
+ *          which diverges when two passages fall close together); member
+ *          i starts its window (i/n) of a half-turn period (1/f_exact, or
+ *          1/f_KS if the flow swings) after the transient, so the window
+ *          phases are stratified over one period (unbiased also when the
+ *          noise is too weak to decorrelate the members); mean and
+ *          standard error of the mean over the members.
  * Windows are given in strain units (shear * t) and divided by the shear,
  * so every shear sees the same number of turns.  Seeds: at shear point j
  * member i of the ensemble uses base_seed + j * noise_runs + i (recorded
@@ -105,6 +114,8 @@ int vf_fig2_params_check(const vf_fig2_params *p, char *msg, size_t len);
  * ratio_exact, f_rk4, ratio_rk4, resets_rk4 (resets per unit time in the
  * window), kT, n_runs, seed_first, f_noise, f_noise_se, ratio_noise,
  * ratio_noise_se, resets_noise (mean resets per member in the window).
+ * The ensemble members are distributed over n_threads (each independent,
+ * reduced in member order: identical output for any thread count).
  * VF_EDOM when B_rest >= 1 at these viscosities (the rest shape
  * tank-treads: f_KS undefined).  *out is allocated here (caller frees);
  * on failure *out is NULL and msg says why. */
@@ -165,7 +176,14 @@ int vf_fig3_inset(const double *vstar, size_t nv, size_t npts,
  *           midpoint of every neighbouring pair whose ln(shear) differ by
  *           more than refine_dln, or of which only one has a point, is
  *           added (the line can rise steeply towards a viscosity beyond
- *           which no swinging exists).
+ *           which no swinging exists).  The same line is also bisected in
+ *           viscosity at fixed shear (independent of vf_tsline; resolves
+ *           the nearly vertical parts): on the scan_shear shears, from just
+ *           right of the tank-treading boundary (line 1) stepping right
+ *           until tumbling; refined like the viscosity samples where only
+ *           one of two neighbouring shears has a point.  Both kinds of
+ *           point pass the tight-tolerance check; they are merged into one
+ *           series sorted by viscosity (the line is monotone).
  * plane, fixed viscosity and ranges as boundary.h (the paper: eta-mb
  * plane at eta_in* = 1, eta-in plane at eta_mb* = 0). */
 typedef struct {
@@ -190,10 +208,10 @@ int vf_pd_params_check(const vf_pd_params *p, char *msg, size_t len);
  * columns).  series_base: the series numbers of this call start there;
  * *series_next receives the next free one.  Columns: vstar, line (1 TT
  * boundary, 2 tumbling-to-swinging), series, visc, shear, label (line 1:
- * vf_bd_label; line 2: the swinging kind above the line), flag (line 1:
- * the boundary.h curve index; line 2: 1 if the tight-tolerance check
- * passed).  Rows of one series are in curve order (line 1) or increasing
- * viscosity (line 2).  *n_failed (may be NULL) counts viscosity samples
+ * vf_bd_label; line 2: the swinging kind next to the line), flag (line 1:
+ * the boundary.h curve index; line 2: 1 = bisection in shear by
+ * vf_tsline, 2 = bisection in viscosity).  Rows of one series are in curve
+ * order (line 1) or increasing viscosity (line 2).  *n_failed (may be NULL) counts viscosity samples
  * whose bisection failed (reported in msg, the first one; the others are
  * still computed).  Returns VF_SUCCESS, VF_EINVAL, or the boundary
  * tracer's failure (rows of the tsline are then not computed). */

@@ -68,7 +68,10 @@ typedef enum {
   VF_FP_NONHYPERBOLIC = 5 /* det or trace zero within roundoff */
 } vf_fp_type;
 
-/* Short lowercase name ("stable-node", "saddle", ...); never NULL. */
+/* Lowercase identifier, also the word printed in the CLI tables:
+ * "stable_node", "unstable_node", "stable_focus", "unstable_focus", "saddle",
+ * "nonhyperbolic"; "unknown" for a value outside the enum.  Never NULL;
+ * static storage, not to be freed. */
 const char *vf_fp_type_name(vf_fp_type type);
 
 /* One fixed point.  Angles in radians. */

@@ -36,7 +36,7 @@ typedef enum {
 
 /* Physical parameters, all reduced (model.md section 1). */
 typedef struct {
-  double vstar;       /* reduced volume V*, in (0, 1); must equal the table's */
+  double vstar;       /* reduced volume V* in [VF_VSTAR_MIN, VF_VSTAR_MAX]; must equal the table's */
   double eta_in;      /* eta_in* = eta_in / eta0, >= 0 */
   double eta_mb;      /* eta_mb* = eta_mb / (eta0 R_S), >= 0 */
   double shear;       /* gamma_dot* = gamma_dot tau, >= 0 */
@@ -127,8 +127,9 @@ int vf_model_noise(const vf_model *m, const double y[2], double g[2]);
  * vf_model_noise returns |g_s| (the sign of the mapped amplitude is
  * immaterial for symmetric dW).
  *
- * vf_params_check accepts vstar in [0.5, 0.995] (the range of
- * vf_shape_table_alloc), viscosities, shear and kT in [0, 1e6 / 1e8]. */
+ * vf_params_check accepts vstar in [VF_VSTAR_MIN, VF_VSTAR_MAX] (shape_table.h,
+ * the range of vf_shape_table_alloc), viscosities, shear and kT in
+ * [0, 1e6 / 1e8]. */
 
 /* Coefficients of model.md section 5 for the model's eta_in:
  * A0 = 45/[8 pi (32 + 23 eta_in)], A1 = 30/(32 + 23 eta_in). */

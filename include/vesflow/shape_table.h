@@ -25,13 +25,18 @@
  * V* = 0.78, 40 at 0.85 and 0.9).
  *
  * Accuracy (tests/vf/test_shape_table.c, against direct quadrature at
- * V* = 0.78 and 0.9): F, f2, f3 to 1e-10 relative (observed ~1e-12);
+ * V* = 0.5 (VF_VSTAR_MIN), 0.78 and 0.9): F, f2, f3 to 1e-10 relative (observed ~1e-12);
  * F' = dF/dalpha and P F' to 1e-10 relative/absolute on [0, alpha_max]
  * wherever alpha_max - alpha > 1e-5.  Closer to the fold F' ~ 1/s is
  * conditioned by the double-precision position of the fold itself (relative
  * error ~1e-16/(alpha_max - alpha) in any double computation); P F' stays
  * accurate to 1e-10 absolute there (tested down to s = 1e-4 s_max) and is 0
- * at alpha_max.
+ * at alpha_max.  Known gap: towards the upper limit (V* 0.97 .. 0.995, not
+ * in the test) F' misses 1e-10 relative near the fold: at V* 0.995 by
+ * ~2.5e-10 where alpha_max - alpha is 1e-4 .. 1e-3 alpha_max and ~9e-10 at
+ * 1e-5 alpha_max; F, P F', f2, f3 still meet it.  Below V* = 0.5 (not accepted) the adaptive surface rule resolves the
+ * samples, but F' at the oblate end of the upper root and q at the fold
+ * miss the test's 1e-10 / 1e-13 by small factors (V* 0.45, 0.4).
  *
  * Ownership and threads.  A table is immutable after vf_shape_table_alloc()
  * and may be shared read-only by any number of models and threads. */
@@ -56,22 +61,38 @@ typedef struct {
                           default 96 */
   size_t quad_v;       /* midpoint points in v on [0, pi/2] (equivalent to the
                           periodic trapezoid rule), [8, 512]; default 96 */
+  double quad_tol;     /* adaptive quadrature order: quad_u, quad_v are raised
+                          by factors 1.5 until one more raise changes F, q,
+                          f2, f3 at both ends of the interpolation interval
+                          (the most deformed shapes sampled) by at most
+                          quad_tol relative (absolute below 1); the order
+                          used is vf_shape_table_quad().  In [0, 1e-6],
+                          0 = use quad_u x quad_v as given; default 1e-13 */
   double root_tol;     /* relative tolerance of the fold and root solves;
                           in [1e-16, 1e-6]; default 1e-15 */
   size_t root_maxiter; /* iteration cap of each 1-D root solve; default 200 */
 } vf_table_params;
+
+/* Largest surface-rule order in either direction (vf_table_params). */
+#define VF_TABLE_QUAD_MAX 512
+
+/* The range of reduced volumes V* the toolkit accepts (one source of truth:
+ * vf_shape_table_alloc, vf_params_check and the CLI's --vstar use these two
+ * numbers).  tests/vf/test_shape_table.c checks the accuracy stated above at
+ * the lower limit; for the upper one see "Known gap" above. */
+#define VF_VSTAR_MIN 0.5
+#define VF_VSTAR_MAX 0.995
 
 /* Fill *tp with the documented defaults above. */
 void vf_table_params_default(vf_table_params *tp);
 
 typedef struct vf_shape_table vf_shape_table;
 
-/* Build the table for reduced volume vstar in [0.5, 0.995] (below 0.5 the
- * upper-root shapes at s < 0 become needles that the default quadrature does
- * not resolve to 1e-10).
+/* Build the table for reduced volume vstar in [VF_VSTAR_MIN, VF_VSTAR_MAX].
  * tp may be NULL (defaults).  Returns NULL and *status = VF_EINVAL (bad
  * vstar / tp), VF_ENOMEM, VF_EMAXITER (a root solve failed) or VF_EFAILED
- * (automatic degree: no order up to 128 reached tail_tol); *status =
+ * (automatic degree: no order up to 128 reached tail_tol; or the adaptive
+ * quadrature order passed VF_TABLE_QUAD_MAX); *status =
  * VF_SUCCESS on success.  status may be NULL. */
 vf_shape_table *vf_shape_table_alloc(double vstar, const vf_table_params *tp,
                                      int *status);
@@ -90,6 +111,8 @@ size_t vf_shape_table_nodes(const vf_shape_table *t);
 /* Estimated truncation error of the F series: max |c_k| over the last four
  * Chebyshev coefficients, relative to |c_0|. */
 double vf_shape_table_tail(const vf_shape_table *t);
+/* The surface rule (points in u and v) the samples were computed with. */
+void vf_shape_table_quad(const vf_shape_table *t, size_t *nu, size_t *nv);
 
 /* Every shape quantity at one point of the family. */
 typedef struct {

@@ -25,6 +25,8 @@
 
 #include <stddef.h>
 
+#include "vesflow/shape_table.h" /* VF_VSTAR_MIN, VF_VSTAR_MAX */
+
 enum {
   CLI_EXIT_OK = 0,
   CLI_EXIT_NUMERIC = 1, /* library reported a numerical failure */
@@ -76,6 +78,13 @@ typedef struct {
                                before parsing (the default), "" nothing,
                                else this text */
 } cli_option;
+
+/* The --vstar entry of an option table (required; target a double*): the
+ * library's range [VF_VSTAR_MIN, VF_VSTAR_MAX], so --help and the error
+ * message state the same limits that vf_params_check enforces. */
+#define CLI_OPTION_VSTAR(target)                                                        \
+  {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", VF_VSTAR_MIN, VF_VSTAR_MAX, \
+   CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, (target), 1, 0, NULL}
 
 /* Result of cli_parse. */
 enum {

@@ -160,23 +160,62 @@ int cli_tsv_columns(cli_tsv *w, const char *const *names, size_t ncol) {
   return io_check(w, printed);
 }
 
-int cli_tsv_row(cli_tsv *w, const double *values) {
+cli_tsv_cell cli_tsv_num(double value) {
+  cli_tsv_cell c = {value, NULL};
+  return c;
+}
+
+cli_tsv_cell cli_tsv_word(const char *text) {
+  cli_tsv_cell c = {0.0, text};
+  return c;
+}
+
+/* A word cell must stay one whitespace-free field and must not look like a
+ * comment line (see cli_tsv_cell). */
+static int word_ok(const char *text) {
+  size_t n = strlen(text);
+  if (n == 0 || n > CLI_TSV_TEXT_MAX || text[0] == '#') return 0;
+  for (size_t i = 0; i < n; i++)
+    if (text[i] <= ' ' || text[i] > '~') return 0;
+  return 1;
+}
+
+static int check_cell(cli_tsv *w, const cli_tsv_cell *c, size_t j) {
+  if (c->text && !word_ok(c->text))
+    return set_message(w, "refusing malformed word '%.40s' in column %s, row %zu", c->text,
+                       w->column[j], w->nrows + 1);
+  if (!c->text && !isfinite(c->value))
+    return set_message(w, "refusing non-finite value %g in column %s, row %zu", c->value,
+                       w->column[j], w->nrows + 1);
+  return 0;
+}
+
+int cli_tsv_row_cells(cli_tsv *w, const cli_tsv_cell *cells) {
   char num[40];
   int printed = 0;
   if (w->ncol == 0) return set_message(w, "row written before columns");
   /* validate the whole row first so that a refused row leaves no trace */
   for (size_t j = 0; j < w->ncol; j++)
-    if (!isfinite(values[j]))
-      return set_message(w, "refusing non-finite value %g in column %s, row %zu",
-                         values[j], w->column[j], w->nrows + 1);
+    if (check_cell(w, &cells[j], j) != 0) return -1;
   for (size_t j = 0; j < w->ncol && printed >= 0; j++) {
-    cli_format_double(num, sizeof num, values[j]);
-    printed = fprintf(w->fp, j ? "\t%s" : "%s", num);
+    const char *text = cells[j].text;
+    if (!text) {
+      cli_format_double(num, sizeof num, cells[j].value);
+      text = num;
+    }
+    printed = fprintf(w->fp, j ? "\t%s" : "%s", text);
   }
   if (printed >= 0) printed = fprintf(w->fp, "\n");
   if (io_check(w, printed) != 0) return -1;
   w->nrows++;
   return 0;
+}
+
+int cli_tsv_row(cli_tsv *w, const double *values) {
+  cli_tsv_cell cells[CLI_TSV_MAX_COLUMNS];
+  if (w->ncol == 0) return set_message(w, "row written before columns");
+  for (size_t j = 0; j < w->ncol; j++) cells[j] = cli_tsv_num(values[j]);
+  return cli_tsv_row_cells(w, cells);
 }
 
 size_t cli_tsv_rows(const cli_tsv *w) { return w->nrows; }

@@ -48,6 +48,25 @@ int cli_tsv_columns(cli_tsv *w, const char *const *names, size_t ncol);
  * error. */
 int cli_tsv_row(cli_tsv *w, const double *values);
 
+/* One cell of a mixed row: a number (text == NULL) or a word (text != NULL,
+ * value ignored).  Words name categories (fixed-point type, special-point
+ * label): non-empty, at most CLI_TSV_TEXT_MAX bytes, printable ASCII with no
+ * tab, space, newline or leading '#', so every reader that splits on
+ * white space still sees one field per column. */
+typedef struct {
+  double value;
+  const char *text;
+} cli_tsv_cell;
+#define CLI_TSV_TEXT_MAX 31
+/* Shorthands for building rows: {v, NULL} and {0, s}. */
+cli_tsv_cell cli_tsv_num(double value);
+cli_tsv_cell cli_tsv_word(const char *text);
+/* One data row of exactly ncol cells.  Same contract as cli_tsv_row: the
+ * whole row is validated first (numbers finite, words as above); a refused
+ * row returns -1 with a message naming the column and row and writes
+ * nothing. */
+int cli_tsv_row_cells(cli_tsv *w, const cli_tsv_cell *cells);
+
 /* Number of data rows written so far. */
 size_t cli_tsv_rows(const cli_tsv *w);
 /* Message of the last failure ("" if none). */

@@ -13,18 +13,19 @@
 #include "vesflow/model.h"
 #include "vesflow/status.h"
 
-static const char *const plane_names[] = {"eta-in:shear", "eta-mb:shear",
-                                          NULL};
+static const char *const plane_names[] = {"eta-in:shear", "eta-mb:shear", NULL};
 
 static const char *const curve_columns[] = {
-    "curve", "kind", "label", "boundary", "bistable_edge", "n_other_stable",
-    "special", "visc", "shear", "alpha_D", "theta", "s", "trace", "det",
-    "ev1_re", "ev1_im", "ev2_re", "ev2_im", "l1", "a", "outside"};
+    "curve",   "kind", "label",  "boundary", "bistable_edge", "n_other_stable",
+    "special", "visc", "shear",  "alpha_D",  "theta",         "s",
+    "trace",   "det",  "ev1_re", "ev1_im",   "ev2_re",        "ev2_im",
+    "l1",      "a",    "outside"};
 #define CURVE_NCOL (sizeof curve_columns / sizeof curve_columns[0])
 
 static const char *const special_columns[] = {
-    "index", "type", "curve", "curve2", "point", "status", "boundary_switch",
-    "visc", "shear", "alpha_D", "theta", "alpha_D2", "theta2"};
+    "index",           "type", "curve", "curve2",  "point", "status",
+    "boundary_switch", "visc", "shear", "alpha_D", "theta", "alpha_D2",
+    "theta2"};
 #define SPECIAL_NCOL (sizeof special_columns / sizeof special_columns[0])
 
 typedef struct {
@@ -71,14 +72,14 @@ static int validate(const cli_command *cmd, bd_options *o, int eta_in_given,
                    "eta-mb:shear; fix --eta-in instead");
     return -1;
   }
-  if (o->shear_range && parse_range(o->shear_range, &o->bd.shear_lo,
-                                    &o->bd.shear_hi)) {
+  if (o->shear_range &&
+      parse_range(o->shear_range, &o->bd.shear_lo, &o->bd.shear_hi)) {
     cli_error(cmd, "--shear-range: expected A:B with A < B, got '%s'",
               o->shear_range);
     return -1;
   }
-  if (o->visc_range && parse_range(o->visc_range, &o->bd.visc_lo,
-                                   &o->bd.visc_hi)) {
+  if (o->visc_range &&
+      parse_range(o->visc_range, &o->bd.visc_lo, &o->bd.visc_hi)) {
     cli_error(cmd, "--visc-range: expected A:B with A < B, got '%s'",
               o->visc_range);
     return -1;
@@ -93,11 +94,16 @@ static int validate(const cli_command *cmd, bd_options *o, int eta_in_given,
 
 static const char *stop_name(int stop) {
   switch (stop) {
-  case VF_BD_STOP_BOX: return "box edge";
-  case VF_BD_STOP_CLOSED: return "closed";
-  case VF_BD_STOP_MAXPTS: return "max points";
-  case VF_BD_STOP_FAILED: return "FAILED";
-  default: return "?";
+  case VF_BD_STOP_BOX:
+    return "box edge";
+  case VF_BD_STOP_CLOSED:
+    return "closed";
+  case VF_BD_STOP_MAXPTS:
+    return "max points";
+  case VF_BD_STOP_FAILED:
+    return "FAILED";
+  default:
+    return "?";
   }
 }
 
@@ -116,8 +122,8 @@ static int write_common_header(cli_tsv *w, const bd_options *o,
   bad |= cli_tsv_param(w, "shear_hi", o->bd.shear_hi);
   bad |= cli_tsv_param(w, "visc_lo", o->bd.visc_lo);
   bad |= cli_tsv_param(w, "visc_hi", o->bd.visc_hi);
-  bad |= cli_tsv_comment(w, "visc = %s", o->plane == VF_BD_PLANE_ETA_IN
-                                            ? "eta_in*" : "eta_mb*");
+  bad |= cli_tsv_comment(
+      w, "visc = %s", o->plane == VF_BD_PLANE_ETA_IN ? "eta_in*" : "eta_mb*");
   return bad;
 }
 
@@ -129,16 +135,21 @@ static int write_curves(cli_tsv *w, const bd_options *o,
     bad |= cli_tsv_comment(
         w, "curve %zu: %s, %zu points, first end: %s%s%s, last end: %s%s%s", c,
         cv->kind == VF_BD_FOLD ? "fold" : "Hopf", cv->npoints,
-        stop_name(cv->stop[0]), cv->message[0][0] ? ": " : "",
-        cv->message[0], stop_name(cv->stop[1]),
-        cv->message[1][0] ? ": " : "", cv->message[1]);
+        stop_name(cv->stop[0]), cv->message[0][0] ? ": " : "", cv->message[0],
+        stop_name(cv->stop[1]), cv->message[1][0] ? ": " : "", cv->message[1]);
   }
+  if (vf_bd_nseed_failures(bw) > 0)
+    bad |= cli_tsv_comment(w,
+                           "error: %zu of %zu seeds could not be "
+                           "corrected onto their curve (not traced)",
+                           vf_bd_nseed_failures(bw), vf_bd_nseeds(bw));
   bad |= cli_tsv_comment(w, "kind: 1 fold (det J = 0), 2 Hopf (tr J = 0)");
   bad |= cli_tsv_comment(
-      w, "label: 1 sn-theta0 (fold on the TT boundary, theta >= -%g: towards "
-         "tumbling), 2 sn-theta-neg (towards swinging), 3 sn-inner, "
-         "4 hopf-super (l1 < 0), 5 hopf-sub (l1 > 0), 6 hopf-inner, "
-         "7 neutral-saddle (tr J = 0, det J < 0)",
+      w,
+      "label: 1 sn-theta0 (fold on the TT boundary, theta >= -%g: towards "
+      "tumbling), 2 sn-theta-neg (towards swinging), 3 sn-inner, "
+      "4 hopf-super (l1 < 0), 5 hopf-sub (l1 > 0), 6 hopf-inner, "
+      "7 neutral-saddle (tr J = 0, det J < 0)",
       o->bd.theta0_tol);
   bad |= cli_tsv_comment(
       w, "boundary: 1 if the segment bounds the tank-treading region; "
@@ -157,12 +168,27 @@ static int write_curves(cli_tsv *w, const bd_options *o,
     const vf_bd_curve *cv = vf_bd_get_curve(bw, c);
     for (size_t i = 0; i < cv->npoints; i++) {
       const vf_bd_point *p = vf_bd_get_point(bw, c, i);
-      double row[CURVE_NCOL] = {
-          (double)c, (double)p->kind, (double)p->label, (double)p->boundary,
-          (double)p->bistable_edge, (double)p->n_other_stable, -1.0, p->visc,
-          p->shear, p->alpha, p->theta, p->s, p->trace, p->det, p->eig_re[0],
-          p->eig_im[0], p->eig_re[1], p->eig_im[1], p->l1, p->a,
-          (double)p->outside};
+      double row[CURVE_NCOL] = {(double)c,
+                                (double)p->kind,
+                                (double)p->label,
+                                (double)p->boundary,
+                                (double)p->bistable_edge,
+                                (double)p->n_other_stable,
+                                -1.0,
+                                p->visc,
+                                p->shear,
+                                p->alpha,
+                                p->theta,
+                                p->s,
+                                p->trace,
+                                p->det,
+                                p->eig_re[0],
+                                p->eig_im[0],
+                                p->eig_re[1],
+                                p->eig_im[1],
+                                p->l1,
+                                p->a,
+                                (double)p->outside};
       for (size_t k = 0; k < vf_bd_nspecial(bw); k++) {
         const vf_bd_special *s = vf_bd_get_special(bw, k);
         if (s->type != VF_BD_SP_CROSS && s->type != VF_BD_SP_END &&
@@ -195,10 +221,19 @@ static int write_specials(cli_tsv *w, const bd_options *o,
   if (bad) return -1;
   for (size_t k = 0; k < vf_bd_nspecial(bw); k++) {
     const vf_bd_special *s = vf_bd_get_special(bw, k);
-    double row[SPECIAL_NCOL] = {
-        (double)k, (double)s->type, (double)s->curve, (double)s->curve2,
-        (double)s->point, (double)s->status, (double)s->boundary_switch,
-        s->visc, s->shear, s->alpha, s->theta, s->alpha2, s->theta2};
+    double row[SPECIAL_NCOL] = {(double)k,
+                                (double)s->type,
+                                (double)s->curve,
+                                (double)s->curve2,
+                                (double)s->point,
+                                (double)s->status,
+                                (double)s->boundary_switch,
+                                s->visc,
+                                s->shear,
+                                s->alpha,
+                                s->theta,
+                                s->alpha2,
+                                s->theta2};
     if (cli_tsv_row(w, row)) return -1;
   }
   return 0;
@@ -237,11 +272,12 @@ static int report_failures(const cli_command *cmd, const vf_bd_workspace *bw) {
         continue;
       const vf_bd_point *p =
           vf_bd_get_point(bw, c, e == 0 ? 0 : cv->npoints - 1);
-      cli_error(cmd, "curve %zu: continuation stopped: %s; last good point "
-                     "visc = %.10g, shear = %.10g, alpha_D = %.10g, "
-                     "theta = %.10g", c, cv->message[e][0] ? cv->message[e]
-                     : "unknown reason", p->visc, p->shear, p->alpha,
-                p->theta);
+      cli_error(cmd,
+                "curve %zu: continuation stopped: %s; last good point "
+                "visc = %.10g, shear = %.10g, alpha_D = %.10g, "
+                "theta = %.10g",
+                c, cv->message[e][0] ? cv->message[e] : "unknown reason",
+                p->visc, p->shear, p->alpha, p->theta);
       failed = 1;
     }
   }
@@ -262,11 +298,11 @@ int cli_cmd_boundary(const cli_command *self, int argc, char **argv) {
        CLI_LO_OPEN | CLI_HI_OPEN, NULL, &o.params.vstar, 1, 0, ""},
       {"plane", 0, CLI_OPT_CHOICE, "P",
        "parameter plane: eta-in:shear (at fixed --eta-mb) or eta-mb:shear "
-       "(at fixed --eta-in)", 0, 0, 0, plane_names, &o.plane, 0, 0,
-       "eta-in:shear"},
+       "(at fixed --eta-in)",
+       0, 0, 0, plane_names, &o.plane, 0, 0, "eta-in:shear"},
       {"shear-range", 0, CLI_OPT_STRING, "A:B",
-       "shear range of the box (log axis)", 0, 0, 0, NULL, &o.shear_range, 0,
-       0, "0.1:100"},
+       "shear range of the box (log axis)", 0, 0, 0, NULL, &o.shear_range, 0, 0,
+       "0.1:100"},
       {"visc-range", 0, CLI_OPT_STRING, "A:B",
        "viscosity range of the box (eta_in* or eta_mb*)", 0, 0, 0, NULL,
        &o.visc_range, 0, 0, "1:10 (eta-in), 0:10 (eta-mb)"},
@@ -281,8 +317,8 @@ int cli_cmd_boundary(const cli_command *self, int argc, char **argv) {
        cli_f3_names, &f3, 0, 0, "deviatoric"},
       {"outside", 0, CLI_OPT_FLAG, NULL,
        "integrate just outside the saddle-node boundary: attractor column "
-       "and TS points (slow, seconds)", 0, 0, 0, NULL, &o.bd.classify_outside,
-       0, 0, ""},
+       "and TS points (slow, seconds)",
+       0, 0, 0, NULL, &o.bd.classify_outside, 0, 0, ""},
       {"output", 'o', CLI_OPT_STRING, "PREFIX",
        "write PREFIX_curves.tsv and PREFIX_special.tsv (atomically)", 0, 0, 0,
        NULL, &o.prefix, 0, 0, "both tables to stdout"},
@@ -323,9 +359,16 @@ int cli_cmd_boundary(const cli_command *self, int argc, char **argv) {
     code = CLI_EXIT_NUMERIC;
   }
   if (report_failures(self, bw)) code = CLI_EXIT_NUMERIC;
+  if (vf_bd_nseed_failures(bw) > 0) {
+    /* a curve met only by these seeds would be missing from the tables */
+    cli_error(self,
+              "%zu of %zu seeds could not be corrected onto their "
+              "curve and were not traced",
+              vf_bd_nseed_failures(bw), vf_bd_nseeds(bw));
+    code = CLI_EXIT_NUMERIC;
+  }
   if (write_curves(wc, &o, bw) || write_specials(ws, &o, bw)) {
-    cli_error(self, "writing: %s%s", cli_tsv_message(wc),
-              cli_tsv_message(ws));
+    cli_error(self, "writing: %s%s", cli_tsv_message(wc), cli_tsv_message(ws));
     code = CLI_EXIT_NUMERIC;
   }
   char err[512];

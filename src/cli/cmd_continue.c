@@ -52,8 +52,7 @@ typedef struct {
 static int parse_cont(const cli_command *cmd, int argc, char **argv, cont_options *o) {
   int f3 = VF_F3_DEVIATORIC;
   cli_option opts[] = {
-      {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", 0, 1,
-       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &o->params.vstar, 1, 0, NULL},
+      CLI_OPTION_VSTAR(&o->params.vstar),
       {"vary", 0, CLI_OPT_CHOICE, "P", "the continuation parameter: shear, eta-in or eta-mb",
        0, 0, 0, vary_names, &o->vary, 1, 0, NULL},
       {"from", 0, CLI_OPT_DOUBLE, "A", "start value of the varied parameter", 0, 0,
@@ -132,26 +131,33 @@ static int write_header(cli_tsv *w, const cont_options *o, const char *const *co
   bad |= cli_tsv_comment(w, "branch k starts at fixed point k (sorted by alpha_D) at %s = from; "
                             "a branch that returns to from via a fold is traced from both ends",
                          param_column[o->vary]);
-  bad |= cli_tsv_comment(w, "label: 0 regular, 1 fold (LP), 2 branch point (BP), 3 Hopf (HB), "
-                            "4 start (EP), 5 end (EP)");
+  bad |= cli_tsv_comment(w, "label (a word): - regular point, LP fold, BP branch point, "
+                            "HB Hopf, EP start or end of a branch");
   if (special)
     bad |= cli_tsv_comment(w, "omega: HB imaginary part of the critical pair, 0 for LP/BP; "
                               "coef: LP fold coefficient a = <p,B(q,q)>/2, HB first Lyapunov "
                               "coefficient l1 (< 0 supercritical), BP 0; status 0 = located and "
-                              "polished, else the cont_ status of the failed stage");
+                              "polished, else the cont_ status code of the failed stage");
   else
     bad |= cli_tsv_comment(w, "theta in radians, continuous along a branch (mod pi); "
-                              "s = sqrt(alpha_max - alpha_D); type: 0 stable node, 1 unstable "
-                              "node, 2 stable focus, 3 unstable focus, 4 saddle, 5 nonhyperbolic");
+                              "s = sqrt(alpha_max - alpha_D); type (a word): stable_node, "
+                              "unstable_node, stable_focus, unstable_focus, saddle, nonhyperbolic");
   bad |= cli_tsv_columns(w, names, ncol);
   return bad ? -1 : 0;
 }
 
-static int emit(cont_run *R, cli_tsv *w, const double *row) {
-  if (cli_tsv_row(w, row) == 0) return 0;
+static int emit(cont_run *R, cli_tsv *w, const cli_tsv_cell *row) {
+  if (cli_tsv_row_cells(w, row) == 0) return 0;
   cli_error(R->cmd, "%s", cli_tsv_message(w));
   R->code = CLI_EXIT_NUMERIC;
   return -1;
+}
+
+/* The label word of a branch row or special point: cont_sp_label's name,
+ * "-" for a regular point (an empty cell would shift the columns). */
+static const char *label_word(int type) {
+  const char *label = cont_sp_label(type);
+  return label[0] ? label : "-";
 }
 
 static int write_rows(cont_run *R, int branch, const cont_eq *b) {
@@ -165,30 +171,44 @@ static int write_rows(cont_run *R, int branch, const cont_eq *b) {
       R->code = CLI_EXIT_NUMERIC;
       return -1;
     }
-    double v[BR_NCOL] = {branch, i, vf_problem_param_value(R->pr, row.p, (vf_param_id)R->o->vary),
-                         fp.alpha, fp.theta, fp.s, row.nunstable, fp.trace, fp.det, fp.type,
-                         row.type};
+    double pv = vf_problem_param_value(R->pr, row.p, (vf_param_id)R->o->vary);
+    cli_tsv_cell v[BR_NCOL] = {
+        cli_tsv_num(branch),    cli_tsv_num(i),          cli_tsv_num(pv),
+        cli_tsv_num(fp.alpha),  cli_tsv_num(fp.theta),   cli_tsv_num(fp.s),
+        cli_tsv_num(row.nunstable), cli_tsv_num(fp.trace), cli_tsv_num(fp.det),
+        cli_tsv_word(vf_fp_type_name(fp.type)), cli_tsv_word(label_word(row.type))};
     if (emit(R, R->br, v) != 0) return -1;
   }
   return 0;
 }
 
+/* The special-point row; returns 0 if every number in it is finite. */
+static int special_row(cont_run *R, int branch, const cont_eq_special *sp,
+                       cli_tsv_cell v[SP_NCOL], double *pv, double *alpha, double *theta) {
+  *pv = vf_problem_param_value(R->pr, sp->p, (vf_param_id)R->o->vary);
+  vf_problem_physical(R->pr, sp->x, alpha, theta);
+  double omega = sp->type == CONT_SP_HOPF ? sp->omega : 0.0;
+  double coef = sp->type == CONT_SP_HOPF ? sp->l1 : sp->type == CONT_SP_FOLD ? sp->a : 0.0;
+  double num[SP_NCOL] = {branch, sp->row, 0.0, sp->status, *pv, *alpha, *theta, sp->x[0],
+                         omega, coef,
+                         sp->neig > 0 ? sp->ev_re[0] : NAN, sp->neig > 0 ? sp->ev_im[0] : NAN,
+                         sp->neig > 1 ? sp->ev_re[1] : NAN, sp->neig > 1 ? sp->ev_im[1] : NAN};
+  int finite = 1;
+  for (size_t j = 0; j < SP_NCOL; j++) {
+    v[j] = cli_tsv_num(num[j]);
+    finite &= isfinite(num[j]) != 0;
+  }
+  v[2] = cli_tsv_word(label_word(sp->type)); /* the "label" column */
+  return finite ? 0 : -1;
+}
+
 static int write_specials(cont_run *R, int branch, const cont_eq *b) {
   for (int k = 0; k < cont_eq_nspecial(b); k++) {
     cont_eq_special sp;
+    cli_tsv_cell v[SP_NCOL];
+    double pv, alpha, theta;
     cont_eq_get_special(b, k, &sp);
-    double pv = vf_problem_param_value(R->pr, sp.p, (vf_param_id)R->o->vary);
-    double alpha, theta;
-    vf_problem_physical(R->pr, sp.x, &alpha, &theta);
-    double omega = sp.type == CONT_SP_HOPF ? sp.omega : 0.0;
-    double coef = sp.type == CONT_SP_HOPF ? sp.l1 : sp.type == CONT_SP_FOLD ? sp.a : 0.0;
-    double v[SP_NCOL] = {branch, sp.row, sp.type, sp.status, pv, alpha, theta, sp.x[0],
-                         omega, coef,
-                         sp.neig > 0 ? sp.ev_re[0] : NAN, sp.neig > 0 ? sp.ev_im[0] : NAN,
-                         sp.neig > 1 ? sp.ev_re[1] : NAN, sp.neig > 1 ? sp.ev_im[1] : NAN};
-    int finite = 1;
-    for (size_t j = 0; j < SP_NCOL; j++) finite &= isfinite(v[j]) != 0;
-    if (!finite) {
+    if (special_row(R, branch, &sp, v, &pv, &alpha, &theta) != 0) {
       /* e.g. l1 could not be computed: say so instead of printing a NaN */
       cli_error(R->cmd, "branch %d: %s at %s = %.10g, alpha_D = %.10g: normal form or "
                 "eigenvalues not available (%s)", branch, cont_sp_label(sp.type),

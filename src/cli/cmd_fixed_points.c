@@ -23,8 +23,7 @@ typedef struct {
 static int parse_fp(const cli_command *cmd, int argc, char **argv, fp_options *o) {
   int f3 = VF_F3_DEVIATORIC;
   cli_option opts[] = {
-      {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", 0, 1,
-       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &o->params.vstar, 1, 0, NULL},
+      CLI_OPTION_VSTAR(&o->params.vstar),
       {"eta-in", 0, CLI_OPT_DOUBLE, "X", "inner viscosity eta_in*", 0, 0,
        CLI_LO_CLOSED, NULL, &o->params.eta_in, 1, 0, NULL},
       {"eta-mb", 0, CLI_OPT_DOUBLE, "Y", "membrane viscosity eta_mb*", 0, 0,
@@ -51,28 +50,28 @@ static int write_header(cli_tsv *w, const vf_params *p, size_t n) {
                             "sorted by alpha_D; theta in radians in (-pi/2, pi/2]");
   bad |= cli_tsv_comment(w, "s = sqrt(alpha_max - alpha_D); trace, det, ev* of the Jacobian "
                             "(reduced time t/tau); residual = max |dy/dt|");
-  bad |= cli_tsv_comment(w, "stable: 1 if both eigenvalues have Re < 0; type: 0 stable node, "
-                            "1 unstable node, 2 stable focus, 3 unstable focus, 4 saddle, "
-                            "5 nonhyperbolic");
+  bad |= cli_tsv_comment(w, "stable: 1 if both eigenvalues have Re < 0; type (a word): "
+                            "stable_node, unstable_node, stable_focus, unstable_focus, saddle, "
+                            "nonhyperbolic");
   bad |= cli_tsv_columns(w, fp_columns, FP_NCOL);
   return bad ? -1 : 0;
 }
 
-static void fill_row(const vf_fixed_point *fp, double row[FP_NCOL]) {
+static void fill_row(const vf_fixed_point *fp, cli_tsv_cell row[FP_NCOL]) {
   size_t j = 0;
-  row[j++] = fp->alpha;
-  row[j++] = fp->theta;
-  row[j++] = fp->s;
-  row[j++] = fp->trace;
-  row[j++] = fp->det;
-  row[j++] = fp->eig_re[0];
-  row[j++] = fp->eig_im[0];
-  row[j++] = fp->eig_re[1];
-  row[j++] = fp->eig_im[1];
-  row[j++] = fp->stable;
-  row[j++] = (double)fp->type;
-  row[j++] = fp->B;
-  row[j++] = fp->residual;
+  row[j++] = cli_tsv_num(fp->alpha);
+  row[j++] = cli_tsv_num(fp->theta);
+  row[j++] = cli_tsv_num(fp->s);
+  row[j++] = cli_tsv_num(fp->trace);
+  row[j++] = cli_tsv_num(fp->det);
+  row[j++] = cli_tsv_num(fp->eig_re[0]);
+  row[j++] = cli_tsv_num(fp->eig_im[0]);
+  row[j++] = cli_tsv_num(fp->eig_re[1]);
+  row[j++] = cli_tsv_num(fp->eig_im[1]);
+  row[j++] = cli_tsv_num(fp->stable);
+  row[j++] = cli_tsv_word(vf_fp_type_name(fp->type));
+  row[j++] = cli_tsv_num(fp->B);
+  row[j++] = cli_tsv_num(fp->residual);
 }
 
 int cli_cmd_fixed_points(const cli_command *self, int argc, char **argv) {
@@ -113,9 +112,9 @@ int cli_cmd_fixed_points(const cli_command *self, int argc, char **argv) {
     code = CLI_EXIT_NUMERIC;
   }
   for (size_t i = 0; i < n; i++) {
-    double row[FP_NCOL];
+    cli_tsv_cell row[FP_NCOL];
     fill_row(&fp[i], row);
-    if (cli_tsv_row(w, row) != 0) {
+    if (cli_tsv_row_cells(w, row) != 0) {
       cli_error(self, "%s", cli_tsv_message(w));
       code = CLI_EXIT_NUMERIC;
       break;

@@ -25,8 +25,22 @@
 typedef struct {
   const char *dir;
   long threads;
-  int quick;   /* low resolution (tests, smoke runs) */
+  int quick;         /* low resolution (tests, smoke runs) */
+  const char *only;  /* comma-separated step names, or NULL for all */
 } paper_options;
+
+/* Is step `name` selected by --only (a comma-separated list)? */
+static int selected(const paper_options *o, const char *name) {
+  if (!o->only) return 1;
+  size_t n = strlen(name);
+  for (const char *p = o->only; *p;) {
+    const char *e = strchr(p, ',');
+    size_t len = e ? (size_t)(e - p) : strlen(p);
+    if (len == n && strncmp(p, name, n) == 0) return 1;
+    p += len + (e ? 1 : 0);
+  }
+  return 0;
+}
 
 static double wall_now(void) {
   struct timespec t;
@@ -100,8 +114,8 @@ static int fig2_write(const cli_command *cmd, const vf_fig2_params *p,
 static int fig2_plot(const cli_command *cmd, const paper_options *o,
                      char paths[2][PAPER_PATH_MAX]) {
   static const char *const color[2] = {"#0072b2", "#d55e00"};
-  cli_figplot_series s[8];
-  char title[8][80];
+  cli_figplot_series s[6];
+  char title[6][80];
   size_t n = 0;
   for (int k = 0; k < 2; k++) {
     snprintf(title[n], sizeof title[n], "η_{mb}* = %g, noise (±1 s.e.)",
@@ -117,13 +131,9 @@ static int fig2_plot(const cli_command *cmd, const paper_options *o,
     s[n] = (cli_figplot_series){paths[k], "1:6", "lines", color[k], 2, 2.0,
                                 0, title[n]};
     n++;
-    snprintf(title[n], sizeof title[n],
-             "η_{mb}* = %g, no noise (RK4, h = 10^{-3}, reset rule)",
-             fig2_eta_mb[k]);
-    s[n] = (cli_figplot_series){paths[k], "1:8", "linespoints", color[k], 3,
-                                1.0, 6, title[n]};
-    n++;
   }
+  /* the RK4-with-reset column (ratio_rk4) is in the tables but not drawn:
+   * its value near the transition depends on the step (results/README.md) */
   char png[PAPER_PATH_MAX], err[512];
   path_in(png, o, "fig2.png");
   cli_figplot_spec spec = {png,
@@ -247,7 +257,7 @@ static int paper_inset(const cli_command *cmd, const paper_options *o) {
   }
   path_in(png, o, "fig3_inset.png");
   cli_figplot_spec spec = {png, "Fig. 3 inset: bending energy of the ellipsoid",
-                           "α_D", "F / 8πκ", 0, 0, 0, 0, 0, 0, "top left",
+                           "α_D", "F / 8πκ", 0, 0, 0, 0, 0, 0, "top right",
                            700, 500};
   if (cli_figplot_png(&spec, s, 3, err, sizeof err) != 0) {
     cli_error(cmd, "plot: %s", err);
@@ -324,7 +334,7 @@ static int step_fig4b(const cli_command *c, const paper_options *o) {
 }
 
 int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
-  paper_options o = {"results", 0, 0};
+  paper_options o = {"results", 0, 0, NULL};
   cli_option opts[] = {
       {"outdir", 'o', CLI_OPT_STRING, "DIR", "directory for every table and "
        "figure", 0, 0, 0, NULL, &o.dir, 0, 0, NULL},
@@ -333,6 +343,9 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
        NULL, &o.threads, 0, 0, NULL},
       {"quick", 0, CLI_OPT_FLAG, "", "low resolution (seconds; for tests), "
        "NOT the published tables", 0, 0, 0, NULL, &o.quick, 0, 0, ""},
+      {"only", 0, CLI_OPT_STRING, "LIST", "only these steps (comma-separated: "
+       "fig1b,fig2,fig3,fig3-inset,fig4a,fig4b,ks-points)", 0, 0, 0, NULL,
+       &o.only, 0, 0, "all"},
   };
   int r = cli_parse(self, opts, sizeof opts / sizeof opts[0], argc, argv);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
@@ -340,8 +353,7 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
     cli_error(self, "--outdir: path too long or contains a quote");
     return CLI_EXIT_USAGE;
   }
-  int code = cli_fig_ensure_dir(self, "--outdir", o.dir);
-  if (code != CLI_EXIT_OK) return code;
+  int code;
   static const struct {
     const char *name;
     paper_step_fn fn;
@@ -349,8 +361,17 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
                {"fig3", paper_fig3},        {"fig3-inset", paper_inset},
                {"fig4a", step_fig4a},       {"fig4b", step_fig4b},
                {"ks-points", paper_ks_points}};
+  size_t nsteps = sizeof steps / sizeof steps[0], nsel = 0;
+  for (size_t k = 0; k < nsteps; k++) nsel += selected(&o, steps[k].name);
+  if (nsel == 0) {
+    cli_error(self, "--only: no known step in '%s'", o.only);
+    return CLI_EXIT_USAGE;
+  }
+  code = cli_fig_ensure_dir(self, "--outdir", o.dir);
+  if (code != CLI_EXIT_OK) return code;
   double t_all = wall_now();
-  for (size_t k = 0; k < sizeof steps / sizeof steps[0]; k++) {
+  for (size_t k = 0; k < nsteps; k++) {
+    if (!selected(&o, steps[k].name)) continue;
     double t0 = wall_now();
     code = steps[k].fn(self, &o);
     fprintf(stderr, "paper: %-10s %s in %.1f s\n", steps[k].name,

@@ -11,6 +11,7 @@
 #include "cli.h"
 #include "cli_figplot.h"
 #include "cli_figtable.h"
+#include "cli_tsv.h"
 #include "vesflow/figures.h"
 #include "vesflow/status.h"
 
@@ -69,6 +70,20 @@ static int parse_vstars(const cli_command *cmd, pd_options *o) {
   return CLI_EXIT_OK;
 }
 
+/* Refuse an unwritable -o before computing anything (cli_tsv.h: the
+ * temporary file is created and removed). */
+static int writable(const cli_command *cmd, const char *prefix) {
+  char path[PD_PATH_MAX], err[512];
+  snprintf(path, sizeof path, "%s.tsv", prefix);
+  cli_tsv *w = cli_tsv_open(path, err, sizeof err);
+  if (!w) {
+    cli_error(cmd, "-o: %s", err);
+    return CLI_EXIT_USAGE;
+  }
+  cli_tsv_discard(w);
+  return CLI_EXIT_OK;
+}
+
 /* Options -> o->pd (defaults of figures.h where not given). */
 static int validate(const cli_command *cmd, pd_options *o, int eta_in_given,
                     int eta_mb_given) {
@@ -116,7 +131,7 @@ static int validate(const cli_command *cmd, pd_options *o, int eta_in_given,
     cli_error(cmd, "%s", msg);
     return CLI_EXIT_USAGE;
   }
-  return CLI_EXIT_OK;
+  return writable(cmd, o->prefix);
 }
 
 /* All V* into one table; *failed_st receives the first library failure. */
@@ -235,7 +250,7 @@ static int plot(const cli_command *cmd, const pd_options *o,
            o->pd.fixed_visc);
   cli_figplot_spec spec = {png, ttl, vlabel, "γ̇* = γ̇ η_0 R_S^3 / κ", 0, 1,
                            o->pd.visc_lo, o->pd.visc_hi, o->pd.shear_lo,
-                           o->pd.shear_hi, "top left", 900, 650};
+                           o->pd.shear_hi, "outside right top", 1200, 650};
   int r = cli_figplot_png(&spec, ser, (size_t)nseries, err, sizeof err);
   free(ser); free(using); free(title);
   if (r != 0) {

@@ -187,8 +187,7 @@ int cli_cmd_run(const cli_command *self, int argc, char **argv) {
   method = (int)c.dyn.method;
   seed = (long)c.dyn.seed;
   cli_option opts[] = {
-      {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", 0, 1,
-       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.model.vstar, 1, 0, NULL},
+      CLI_OPTION_VSTAR(&c.model.vstar),
       {"eta-in", 0, CLI_OPT_DOUBLE, "X", "inner viscosity eta_in*", 0, 0,
        CLI_LO_CLOSED, NULL, &c.model.eta_in, 1, 0, NULL},
       {"eta-mb", 0, CLI_OPT_DOUBLE, "Y", "membrane viscosity eta_mb*", 0, 0,

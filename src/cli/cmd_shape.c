@@ -111,8 +111,7 @@ static int parse_shape(const cli_command *cmd, int argc, char **argv,
                        shape_options *o) {
   int f3 = VF_F3_DEVIATORIC;
   cli_option opts[] = {
-      {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", 0, 1,
-       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &o->params.vstar, 1, 0, NULL},
+      CLI_OPTION_VSTAR(&o->params.vstar),
       {"f3", 0, CLI_OPT_CHOICE, "R",
        "membrane-dissipation reading of f3: deviatoric or full",
        0, 0, 0, cli_f3_names, &f3, 0, 0, NULL},

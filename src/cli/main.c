@@ -45,11 +45,31 @@ static const cli_command commands[] = {
      "DIR/fig1b.png (theta/pi against the strain gamma_dot* t) with its\n"
      "gnuplot script DIR/fig1b.gp.  Needs gnuplot.\n",
      cli_cmd_fig1b},
-    {"fixed-points", "all tank-treading fixed points with eigenvalues and type", "--vstar V --eta-in X --eta-mb Y --shear G [--f3 deviatoric|full] [-o FILE]", "Output: TSV, one row per fixed point (sorted by alpha_D): alpha_D, theta\n(radians, (-pi/2, pi/2]), s = sqrt(alpha_max - alpha_D), trace and det of\nthe Jacobian, eigenvalues ev1 (larger real part) and ev2, stable (0/1),\ntype (0 stable node, 1 unstable node, 2 stable focus, 3 unstable focus,\n4 saddle, 5 nonhyperbolic), B and the residual max|dy/dt|.\n", cli_cmd_fixed_points},
-    {"continue", "equilibrium branches in one parameter with folds and Hopf points (l1)", "--vstar V --vary shear|eta-in|eta-mb --from A --to B [--eta-in X] [--eta-mb Y] [--shear G] [--f3 R] [--log] [--max-points N] [--step-max H] [-o FILE] [--special FILE]", "Starts from every fixed point at --from and continues each (pseudo-\narclength, in (s, theta, parameter)) until the parameter leaves [from, to].\nBranch table (-o): branch, point, the parameter, alpha_D, theta, s,\nn_unstable, trace, det, type (as fixed-points), label (0 regular, 1 fold LP,\n2 branch point BP, 3 Hopf HB, 4/5 start/end EP).  Special points\n(--special): branch, point, label, status, parameter, alpha_D, theta, s,\nomega, coef (LP: fold coefficient a; HB: first Lyapunov coefficient l1),\neigenvalues.  A branch that fails is reported with its reason and last\ngood point (exit 1); the rows computed are kept.\n", cli_cmd_continue},
+    {"fixed-points", "all tank-treading fixed points with eigenvalues and type",
+     "--vstar V --eta-in X --eta-mb Y --shear G [--f3 deviatoric|full] [-o FILE]",
+     "Output: TSV, one row per fixed point (sorted by alpha_D): alpha_D, theta\n"
+     "(radians, (-pi/2, pi/2]), s = sqrt(alpha_max - alpha_D), trace and det of\n"
+     "the Jacobian, eigenvalues ev1 (larger real part) and ev2, stable (0/1),\n"
+     "type (a word: stable_node, unstable_node, stable_focus, unstable_focus,\n"
+     "saddle, nonhyperbolic), B and the residual max|dy/dt|.\n",
+     cli_cmd_fixed_points},
+    {"continue", "equilibrium branches in one parameter with folds and Hopf points (l1)",
+     "--vstar V --vary shear|eta-in|eta-mb --from A --to B [--eta-in X] [--eta-mb Y] "
+     "[--shear G] [--f3 R] [--log] [--max-points N] [--step-max H] [-o FILE] "
+     "[--special FILE]",
+     "Starts from every fixed point at --from and continues each (pseudo-\n"
+     "arclength, in (s, theta, parameter)) until the parameter leaves [from, to].\n"
+     "Branch table (-o): branch, point, the parameter, alpha_D, theta, s,\n"
+     "n_unstable, trace, det, type (a word, as fixed-points), label (a word:\n"
+     "- regular, LP fold, BP branch point, HB Hopf, EP start/end).  Special\n"
+     "points (--special): branch, point, label, status, parameter, alpha_D,\n"
+     "theta, s, omega, coef (LP: fold coefficient a; HB: first Lyapunov\n"
+     "coefficient l1), eigenvalues.  A branch that fails is reported with its\n"
+     "reason and last good point (exit 1); the rows computed are kept.\n",
+     cli_cmd_continue},
     {"boundary", "fold and Hopf curves bounding the tank-treading region, with BT, cusp, GH points",
-     "--vstar V [--plane eta-in:shear|eta-mb:shear] [--shear-range A:B] [--visc-range A:B] [--eta-mb Y | --eta-in X] [--f3 R] [-o PREFIX]",
-     "Two-parameter continuation (vesflow/boundary.h) of the fold (det J = 0)\nand Hopf (tr J = 0) curves of the fixed points in the plane, in\n(s, theta, viscosity, ln shear), seeded by the all-fixed-points finder on\nseveral shear lines.  PREFIX_curves.tsv: one row per curve point (curve,\nkind, segment label, boundary / bistable-edge flags, viscosity, shear,\nalpha_D, theta, eigenvalues, l1, a).  PREFIX_special.tsv: BT, cusp, GH,\ncrossings (with boundary-switch flag) and curve ends.  A curve that fails\nis reported with its reason and last good point (exit 1), rows kept.\n",
+     "--vstar V [--plane eta-in:shear|eta-mb:shear] [--shear-range A:B] [--visc-range A:B] [--eta-mb Y | --eta-in X] [--f3 R] [--outside] [-o PREFIX]",
+     "Two-parameter continuation (vesflow/boundary.h) of the fold (det J = 0)\nand Hopf (tr J = 0) curves of the fixed points in the plane, in\n(s, theta, viscosity, ln shear), seeded on several shear lines from the\nfixed points in closed form (sin 2theta = c F'/shear, then B = 1/cos 2theta\nsolved for the viscosity).  PREFIX_curves.tsv: one row per curve point\n(curve, kind, segment label, boundary / bistable-edge flags, viscosity,\nshear, alpha_D, theta, eigenvalues, l1, a, outside attractor).\nPREFIX_special.tsv: BT, cusp, GH, crossings (with boundary-switch flag),\nTS (--outside: tumbling -> swinging beyond the saddle-node) and curve\nends.  A curve that fails is reported with its reason and last good point\n(exit 1), rows kept.\n",
      cli_cmd_boundary},
     {"sweep", "map of attractors (tank-treading, tumbling, swinging) over a viscosity x shear grid",
      "--vstar V --x eta-in|eta-mb --x-range A:B:N [--y shear] --y-range A:B:N [--log-y] [--threads N] [--eta-in X | --eta-mb Y] [--ics N] [--f3 R] [-o FILE]",
@@ -60,7 +80,7 @@ static const cli_command commands[] = {
      "One table PREFIX.tsv and one plot PREFIX.png (+ PREFIX.gp), laid out like\nthe paper's Fig. 4: viscosity across, gamma_dot* up (log).  line 1 (dashed):\nthe tank-treading boundary, the fold/Hopf curve segments of `vesflow\nboundary` that bound the tank-treading region; line 2 (solid): the\ntumbling-to-swinging line, by bisection in shear at fixed viscosity\n(vf_tsline) and in viscosity at fixed shear, each to 1e-4 relative and\nchecked under 100x tighter integration tolerances.  One colour per V*.\nDefaults: V* 0.78,0.85,0.9, eta-in plane at eta_mb* = 0, eta_in* 1..10\n(eta-mb plane: eta_in* = 1, eta_mb* 0..10), gamma_dot* 0.1..100.\n",
      cli_cmd_phase_diagram},
     {"paper", "regenerate every figure of the paper (Figs 1b, 2, 3 + inset, 4a, 4b) as TSV + PNG",
-     "[-o DIR] [--threads N] [--quick]",
+     "[-o DIR] [--threads N] [--quick] [--only LIST]",
      "Writes into DIR (default results): fig1b_* (as `vesflow fig1b`),\nfig2_etamb2.9.tsv, fig2_etamb4.1.tsv, fig2.png (f_tum/f_KS: exact flow,\nRK4 with the reset rule, noise ensembles with standard errors and seeds),\nfig3.tsv/png (amplitudes at V* 0.9, eta_in* 6, eta_mb* 0), fig3_inset.*\n(F(alpha_D)), fig4a.* and fig4b.* (as `vesflow phase-diagram` in the\neta-mb and eta-in planes), ks_points.tsv (the Kantsler-Steinberg points).\nEvery .png has its gnuplot script .gp.  --quick: low resolution, for tests.\n",
      cli_cmd_paper},
 };

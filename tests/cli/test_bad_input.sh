@@ -4,33 +4,8 @@
 # (nor a leftover temporary); --help exits 0 for every command.
 # Usage: bash test_bad_input.sh <path-to-vesflow>
 set -u
-bin=${1:?usage: test_bad_input.sh <path-to-vesflow>}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0 fail=0
-ok()   { echo "ok   $*"; pass=$((pass + 1)); }
-bad()  { echo "FAIL $*"; fail=$((fail + 1)); }
-
-# expect_usage <word that the message must contain> <args...>
-# Runs vesflow with -o into an empty directory; checks status 2, one stderr
-# line containing the word, an empty directory afterwards.
-expect_usage() {
-  local word=$1; shift
-  local dir="$work/case$((pass + fail))"
-  mkdir -p "$dir"
-  local cmd=$1; shift
-  "$bin" "$cmd" -o "$dir/out.tsv" "$@" >"$dir.stdout" 2>"$dir.stderr"
-  local rc=$? lines
-  lines=$(wc -l <"$dir.stderr")
-  local left
-  left=$(ls -A "$dir")
-  if [ "$rc" -eq 2 ] && [ "$lines" -eq 1 ] && grep -qF -- "$word" "$dir.stderr" \
-     && [ -z "$left" ] && [ ! -s "$dir.stdout" ]; then
-    ok "vesflow $cmd $* -> exit 2, one line naming '$word': $(cat "$dir.stderr")"
-  else
-    bad "vesflow $cmd $* -> exit $rc, $lines stderr line(s), files '$left': $(cat "$dir.stderr")"
-  fi
-}
+. "$(dirname "$0")/lib.sh"
+cli_test_init "$@"
 
 good_run=(run --vstar 0.78 --eta-in 1.37 --eta-mb 2.9 --shear 3.1 --t-end 0.5)
 good_shape=(shape --vstar 0.85 --points 7)
@@ -51,7 +26,11 @@ expect_usage "--eta-mb"    run --vstar 0.78 --eta-in 1 --eta-mb "" --shear 2
 expect_usage "--points"    shape --vstar 0.78 --points 2.5
 expect_usage "--seed"      "${good_run[@]}" --seed 12abc
 # --- values out of range -----------------------------------------------------
-expect_usage "--vstar must be in (0, 1), got 1.3" run --vstar 1.3 --eta-in 1 --eta-mb 0 --shear 2
+# the range is the library's VF_VSTAR_MIN, VF_VSTAR_MAX (shape_table.h)
+expect_usage "--vstar must be in [0.5, 0.995], got 1.3" run --vstar 1.3 --eta-in 1 --eta-mb 0 --shear 2
+expect_usage "--vstar must be in [0.5, 0.995], got 0.45" shape --vstar 0.45
+expect_usage "--vstar must be in [0.5, 0.995]" fixed-points --vstar 0.4999 --eta-in 1 --eta-mb 0 --shear 1
+expect_usage "--vstar must be in [0.5, 0.995]" continue --vstar 0.996 --vary shear --from 1 --to 2
 expect_usage "--vstar"     run --vstar 0 --eta-in 1 --eta-mb 0 --shear 2
 expect_usage "--vstar"     run --vstar 1 --eta-in 1 --eta-mb 0 --shear 2
 expect_usage "--vstar"     shape --vstar -0.5
@@ -102,6 +81,10 @@ for cmd in shape run fig1b; do
   if [ $rc -eq 0 ] && grep -q "usage: vesflow $cmd" <<<"$out"; then ok "vesflow $cmd --help exits 0"
   else bad "vesflow $cmd --help -> exit $rc"; fi
 done
+for cmd in shape run fixed-points continue; do
+  check "vesflow $cmd --help states the V* range [0.5, 0.995]" \
+    bash -c "'$bin' $cmd --help | grep -- '--vstar' | grep -qF '[0.5, 0.995]'"
+done
 out=$("$bin" --help); rc=$?
 if [ $rc -eq 0 ] && grep -q "^  shape" <<<"$out" && grep -q "^  run" <<<"$out"; then
   ok "vesflow --help exits 0 and lists shape and run"
@@ -110,5 +93,4 @@ out=$("$bin" --version); rc=$?
 if [ $rc -eq 0 ] && grep -Eq '^vesflow [0-9]+\.[0-9]+\.[0-9]+$' <<<"$out"; then ok "--version: $out"
 else bad "--version -> exit $rc '$out'"; fi
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+cli_test_done

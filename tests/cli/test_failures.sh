@@ -8,17 +8,9 @@
 # fail, so that path is exercised only this way.)
 # Usage: bash test_failures.sh <path-to-vesflow>
 set -u
-bin=${1:?usage: test_failures.sh <path-to-vesflow>}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0 fail=0
-check() {
-  local what=$1 out rc; shift
-  out=$("$@" 2>&1); rc=$?
-  [ -n "$out" ] && what="$what  ($(echo $out))"
-  if [ $rc -eq 0 ]; then echo "ok   $what"; pass=$((pass + 1));
-  else echo "FAIL $what"; fail=$((fail + 1)); fi
-}
+. "$(dirname "$0")/lib.sh"
+cli_test_init "$@"
+
 if [ ! -w /dev/full ]; then
   echo "# skipped: /dev/full is not available here"
   echo "0 passed, 0 failed"; exit 0
@@ -33,5 +25,4 @@ check "run to a full device: message names the write error" grep -q "write error
 rc=$?
 check "shape to a full device: exit status 1" test $rc -eq 1
 check "shape to a full device: one message line" test "$(wc -l <"$work/err")" -eq 1
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+cli_test_done

@@ -6,18 +6,8 @@
 # bounded theta); a missing gnuplot is reported.
 # Usage: bash test_fig1b.sh <path-to-vesflow>
 set -u
-bin=${1:?usage: test_fig1b.sh <path-to-vesflow>}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0 fail=0
-check() {
-  local what=$1 out rc; shift
-  out=$("$@" 2>&1); rc=$?
-  [ -n "$out" ] && what="$what  ($(echo $out))"
-  if [ $rc -eq 0 ]; then echo "ok   $what"; pass=$((pass + 1));
-  else echo "FAIL $what"; fail=$((fail + 1)); fi
-}
-param() { awk -v k="$2" '$1 == "#" && $2 == k && $3 == "=" { print $4 }' "$1"; }
+. "$(dirname "$0")/lib.sh"
+cli_test_init "$@"
 
 out="$work/fig"
 "$bin" fig1b --outdir "$out" >"$work/stdout" 2>"$work/stderr"
@@ -74,5 +64,4 @@ check "fig1b bad input: no directory created" test ! -e "$work/x"
 "$bin" fig1b --outdir /proc/nope 2>"$work/err"; rc=$?
 check "fig1b --outdir unwritable: exit 2 naming the option" bash -c "test $rc -eq 2 && grep -q -- --outdir '$work/err'"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+cli_test_done

@@ -13,18 +13,9 @@
 #     2e-3 (the RK4 error left at that step).
 # Usage: bash test_fig1b_methods.sh <path-to-vesflow>
 set -u
-bin=${1:?usage: test_fig1b_methods.sh <path-to-vesflow>}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0 fail=0
-check() {
-  local what=$1 out rc; shift
-  out=$("$@" 2>&1); rc=$?
-  [ -n "$out" ] && what="$what  ($(echo $out))"
-  if [ $rc -eq 0 ]; then echo "ok   $what"; pass=$((pass + 1));
-  else echo "FAIL $what"; fail=$((fail + 1)); fi
-}
-param() { awk -v k="$2" '$1 == "#" && $2 == k && $3 == "=" { print $4 }' "$1"; }
+. "$(dirname "$0")/lib.sh"
+cli_test_init "$@"
+
 # agree <file a> <file b> <column> <tol>: max |a - b| over rows <= tol
 agree() {
   paste <(grep -v '^#' "$1") <(grep -v '^#' "$2") | awk -F'\t' -v c="$3" -v tol="$4" '
@@ -65,5 +56,4 @@ check "shear 3: rk4 h = 1e-6 does not reset up to t = 5.36" test "$(cut -f4 "$wo
 check "shear 3: rk4 h = 1e-6 vs adaptive, theta(5.36) within 2e-3" \
   awk -v a="$(cut -f3 "$work/rk4_fine")" -v b="$(cut -f3 "$work/ad_fine")" \
   'BEGIN { d = a - b; if (d < 0) d = -d; printf "%s vs %s, |diff| %.3g", a, b, d; exit !(d <= 2e-3) }'
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+cli_test_done

@@ -6,23 +6,8 @@
 # written) and a numerical failure (exit 1, reason + last good point, rows kept).
 # Usage: bash test_fixed_points.sh <path-to-vesflow>
 set -u
-bin=${1:?usage: test_fixed_points.sh <path-to-vesflow>}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0 fail=0
-ok()   { echo "ok   $*"; pass=$((pass + 1)); }
-bad()  { echo "FAIL $*"; fail=$((fail + 1)); }
-check() { local what=$1; shift; if "$@"; then ok "$what"; else bad "$what"; fi; }
-
-rows()   { grep -v '^#' "$1" | grep -c .; }
-ncols()  { grep '^# columns:' "$1" | awk -F'\t' '{print NF - 1}'; }
-no_nan() { ! grep -v '^#' "$1" | grep -qiE 'nan|inf'; }
-fields_ok() { # every data row has the column count
-  local n; n=$(ncols "$1")
-  grep -v '^#' "$1" | awk -F'\t' -v n="$n" 'NF != n {bad = 1} END {exit bad}'
-}
-# |a - b| <= tol
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN {d = a - b; if (d < 0) d = -d; exit !(d <= t)}'; }
+. "$(dirname "$0")/lib.sh"
+cli_test_init "$@"
 
 # --- fixed-points ------------------------------------------------------------
 check "fixed-points --help exits 0" "$bin" fixed-points --help >/dev/null
@@ -34,6 +19,14 @@ check "fixed-points: header count = 3" grep -q '^# count = 3$' "$fp"
 check "fixed-points: 13 columns" test "$(ncols "$fp")" -eq 13
 check "fixed-points: every row has 13 fields" fields_ok "$fp"
 check "fixed-points: no nan/inf" no_nan "$fp"
+types_ok() { # column $1 of every data row is a fixed-point type word
+  grep -v '^#' "$2" | awk -F'\t' -v c="$1" '$c !~ /^(stable_node|unstable_node|stable_focus|unstable_focus|saddle|nonhyperbolic)$/ {bad = 1} END {exit bad}'
+}
+check "fixed-points: type column holds type words" types_ok 11 "$fp"
+check "fixed-points: types are unstable_focus, saddle, stable_node" \
+  test "$(grep -v '^#' "$fp" | cut -f11 | tr '\n' ' ')" = "unstable_focus saddle stable_node "
+check "fixed-points: stable = 1 exactly on stable_* types" \
+  awk -F'\t' '!/^#/ && (($10 == 1) != ($11 ~ /^stable_/)) {bad = 1} END {exit bad}' "$fp"
 nstable=$(grep -v '^#' "$fp" | awk -F'\t' '$10 == 1' | wc -l)
 check "fixed-points: exactly one stable point ($nstable)" test "$nstable" -eq 1
 check "fixed-points: residuals < 1e-12" \
@@ -59,10 +52,20 @@ check "continue: every branch row has 11 fields" fields_ok "$br"
 check "continue: special table 14 columns" test "$(ncols "$sp")" -eq 14
 check "continue: every special row has 14 fields" fields_ok "$sp"
 check "continue: no nan/inf in the branch table" no_nan "$br"
+check "continue: branch type column holds type words" types_ok 10 "$br"
+check "continue: branch labels are -, LP, BP, HB or EP" \
+  awk -F'\t' '!/^#/ && $11 !~ /^(-|LP|BP|HB|EP)$/ {bad = 1} END {exit bad}' "$br"
+check "continue: every branch starts and ends with EP" \
+  awk -F'\t' '!/^#/ { if ($2 == 0 && $11 != "EP") bad = 1; last[$1] = $11 }
+               END { for (b in last) if (last[b] != "EP") bad = 1; exit bad }' "$br"
+check "continue: special labels are LP, BP or HB" \
+  awk -F'\t' '!/^#/ && $3 !~ /^(LP|BP|HB)$/ {bad = 1} END {exit bad}' "$sp"
+check "continue: stable_* type exactly where n_unstable = 0 off the fold rows" \
+  awk -F'\t' '!/^#/ && $11 != "LP" && (($7 == 0) != ($10 ~ /^stable_/)) {bad = 1} END {exit bad}' "$br"
 check "continue: no nan/inf in the special table" no_nan "$sp"
-nlp=$(grep -v '^#' "$br" | awk -F'\t' '$11 == 1' | wc -l)
+nlp=$(grep -v '^#' "$br" | awk -F'\t' '$11 == "LP"' | wc -l)
 check "continue: two rows labelled LP in the branch table ($nlp)" test "$nlp" -eq 2
-mapfile -t folds < <(grep -v '^#' "$sp" | awk -F'\t' '$3 == 1 {printf "%.17g\n", $5}')
+mapfile -t folds < <(grep -v '^#' "$sp" | awk -F'\t' '$3 == "LP" {printf "%.17g\n", $5}')
 check "continue: two LP special points (${#folds[@]})" test "${#folds[@]}" -eq 2
 check "continue: LP from both branches agree (${folds[0]:-?} ${folds[1]:-?})" \
   near "${folds[0]:-0}" "${folds[1]:-1}" 1e-10
@@ -75,25 +78,11 @@ check "continue: fixed-points has 1 point just above the LP ($n_above)" test "$n
 "$bin" continue --vstar 0.78 --eta-in 1 --shear 10 --vary eta-mb --from 0 --to 3 \
   -o "$work/brh.tsv" --special "$work/sph.tsv"
 check "continue in eta-mb: exit 0" test $? -eq 0
-nhb=$(grep -v '^#' "$work/sph.tsv" | awk -F'\t' '$3 == 3 && $10 < 0' | wc -l)
+nhb=$(grep -v '^#' "$work/sph.tsv" | awk -F'\t' '$3 == "HB" && $10 < 0' | wc -l)
 check "continue in eta-mb: a supercritical HB (l1 < 0) in the special table ($nhb)" test "$nhb" -ge 1
 check "continue in eta-mb: no nan/inf" no_nan "$work/brh.tsv"
 
 # --- bad input: exit 2, one line naming the option, nothing written --------------
-expect_usage() {
-  local word=$1; shift
-  local dir="$work/case$((pass + fail))"
-  mkdir -p "$dir"
-  "$bin" "$@" -o "$dir/out.tsv" >"$dir.stdout" 2>"$dir.stderr"
-  local rc=$? lines left
-  lines=$(wc -l <"$dir.stderr")
-  left=$(ls -A "$dir")
-  if [ "$rc" -eq 2 ] && [ "$lines" -eq 1 ] && grep -qF -- "$word" "$dir.stderr" && [ -z "$left" ]; then
-    ok "vesflow $* -> exit 2 naming '$word'"
-  else
-    bad "vesflow $* -> exit $rc, $lines line(s), files '$left': $(cat "$dir.stderr")"
-  fi
-}
 expect_usage "--shear"  fixed-points --vstar 0.78 --eta-in 1 --eta-mb 0 --shear 0
 expect_usage "--vstar"  fixed-points --vstar 1.3 --eta-in 1 --eta-mb 0 --shear 1
 expect_usage "--eta-mb" fixed-points --vstar 0.78 --eta-in 1 --shear 1
@@ -123,5 +112,4 @@ check "continue failure: '# error:' line in the table" grep -q '^# error: branch
 check "continue failure: rows kept ($(rows "$work/fail.tsv"))" test "$(rows "$work/fail.tsv")" -gt 100
 check "continue failure: no nan/inf" no_nan "$work/fail.tsv"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+cli_test_done

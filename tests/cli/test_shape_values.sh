@@ -10,19 +10,9 @@
 #   B = f0 (f1 + 1/(f1 (1 + f2 (eta_in - 1) + f2 f3 eta_mb))) otherwise.
 # Usage: bash test_shape_values.sh <path-to-vesflow>
 set -u
-bin=${1:?usage: test_shape_values.sh <path-to-vesflow>}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0 fail=0
-# check <description> <command...>: one line per assertion; whatever the
-# command prints (a measured value) is appended in parentheses.
-check() {
-  local what=$1 out rc; shift
-  out=$("$@" 2>&1); rc=$?
-  [ -n "$out" ] && what="$what  ($(echo $out))"
-  if [ $rc -eq 0 ]; then echo "ok   $what"; pass=$((pass + 1));
-  else echo "FAIL $what"; fail=$((fail + 1)); fi
-}
+. "$(dirname "$0")/lib.sh"
+cli_test_init "$@"
+
 # header_close <file> <name> <want> <abs tol>
 header_close() {
   awk -v name="$2" -v want="$3" -v tol="$4" '
@@ -78,5 +68,4 @@ check "full f3 > deviatoric f3 on every row" bash -c "
   paste <(grep -v '^#' '$f' | cut -f11) <(grep -v '^#' '$work/dev.tsv' | cut -f11) |
   awk '{ if (!(\$1 > \$2)) bad = 1 } END { exit bad }'"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+cli_test_done

@@ -6,19 +6,8 @@
 # requested initial state.
 # Usage: bash test_tables.sh <path-to-vesflow>
 set -u
-bin=${1:?usage: test_tables.sh <path-to-vesflow>}
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-pass=0 fail=0
-# check <description> <command...>: one line per assertion; whatever the
-# command prints is appended in parentheses.
-check() {
-  local what=$1 out rc; shift
-  out=$("$@" 2>&1); rc=$?
-  [ -n "$out" ] && what="$what  ($(echo $out))"
-  if [ $rc -eq 0 ]; then echo "ok   $what"; pass=$((pass + 1));
-  else echo "FAIL $what"; fail=$((fail + 1)); fi
-}
+. "$(dirname "$0")/lib.sh"
+cli_test_init "$@"
 
 # columns_ok <file> <ncol>: header line count and every row's field count,
 # every field a finite number.
@@ -108,5 +97,4 @@ check "run --method adaptive: tolerances recorded" bash -c \
 check "run: the default method is adaptive (same table as --method adaptive)" \
   cmp "$work/run_def.tsv" "$work/run_ad.tsv"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+cli_test_done

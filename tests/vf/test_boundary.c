@@ -57,7 +57,10 @@ static int brute_stable_near(brute *b, double v, double shear, double s,
   int st = -1;
   for (size_t k = 0; k < n; k++) {
     double d = hypot(fp[k].s - s, fp[k].theta - th);
-    if (d < best) { best = d; st = fp[k].stable; }
+    if (d < best) {
+      best = d;
+      st = fp[k].stable;
+    }
   }
   return st;
 }
@@ -67,19 +70,22 @@ static int brute_stable_near(brute *b, double v, double shear, double s,
 static double brute_fold(brute *b, double v, double shear, double h) {
   vf_fixed_point fp[VF_FP_MAX_POINTS];
   double lo = v - h, hi = v + h;
-  size_t nlo = brute_count(b, lo, shear, fp), nhi = brute_count(b, hi, shear, fp);
+  size_t nlo = brute_count(b, lo, shear, fp),
+         nhi = brute_count(b, hi, shear, fp);
   if (nlo == nhi) return NAN;
   while (hi - lo > 1e-13 * fmax(1.0, v)) {
     double mid = 0.5 * (lo + hi);
-    if (brute_count(b, mid, shear, fp) == nlo) lo = mid;
-    else hi = mid;
+    if (brute_count(b, mid, shear, fp) == nlo)
+      lo = mid;
+    else
+      hi = mid;
   }
   return 0.5 * (lo + hi);
 }
 
 /* Hopf: bisect on the stability of the fixed point near (s, theta). */
-static double brute_hopf(brute *b, double v, double shear, double s,
-                         double th, double h) {
+static double brute_hopf(brute *b, double v, double shear, double s, double th,
+                         double h) {
   double lo = v - h, hi = v + h;
   int slo = brute_stable_near(b, lo, shear, s, th);
   int shi = brute_stable_near(b, hi, shear, s, th);
@@ -88,8 +94,10 @@ static double brute_hopf(brute *b, double v, double shear, double s,
     double mid = 0.5 * (lo + hi);
     int sm = brute_stable_near(b, mid, shear, s, th);
     if (sm < 0) return NAN;
-    if (sm == slo) lo = mid;
-    else hi = mid;
+    if (sm == slo)
+      lo = mid;
+    else
+      hi = mid;
   }
   return 0.5 * (lo + hi);
 }
@@ -135,22 +143,26 @@ static void check_plane(check_tally *t, const vf_shape_table *table,
   vf_params p;
   vf_params_default(&p);
   p.vstar = vstar;
-  if (plane == VF_BD_PLANE_ETA_IN) p.eta_mb = fixed;
-  else p.eta_in = fixed;
+  if (plane == VF_BD_PLANE_ETA_IN)
+    p.eta_mb = fixed;
+  else
+    p.eta_in = fixed;
   vf_bd_params bp;
   vf_bd_params_default(&bp);
   int st;
   char msg[256];
   vf_bd_workspace *w = vf_bd_alloc(table, &p, plane, &bp, &st, msg, sizeof msg);
-  if (!check_true(t, w != NULL, "V*=%g %s: workspace allocated (%s)", vstar,
-                  pn, w ? "" : msg))
+  if (!check_true(t, w != NULL, "V*=%g %s: workspace allocated (%s)", vstar, pn,
+                  w ? "" : msg))
     return;
   st = vf_bd_run(w);
   check_true(t, st == VF_SUCCESS, "V*=%g %s: vf_bd_run succeeds (%s)", vstar,
              pn, vf_bd_message(w));
   size_t nc = vf_bd_ncurves(w);
-  check_true(t, nc >= 2, "V*=%g %s: at least one fold and one Hopf curve "
-             "(%zu curves)", vstar, pn, nc);
+  check_true(t, nc >= 2,
+             "V*=%g %s: at least one fold and one Hopf curve "
+             "(%zu curves)",
+             vstar, pn, nc);
 
   brute b;
   b.vid = vf_bd_visc_param(plane);
@@ -166,20 +178,24 @@ static void check_plane(check_tally *t, const vf_shape_table *table,
     const vf_bd_curve *cv = vf_bd_get_curve(w, c);
     for (int e = 0; e < 2; e++)
       if (cv->stop[e] == VF_BD_STOP_FAILED) failed_ends++;
-    if (cv->kind == VF_BD_FOLD) nfold++;
-    else nhopf++;
+    if (cv->kind == VF_BD_FOLD)
+      nfold++;
+    else
+      nhopf++;
     for (size_t i = 0; i < cv->npoints; i++) {
       const vf_bd_point *q = vf_bd_get_point(w, c, i);
-      double vals[] = {q->visc, q->shear, q->alpha, q->theta, q->s, q->trace,
-                       q->det, q->eig_re[0], q->eig_re[1], q->eig_im[0],
-                       q->eig_im[1], q->l1, q->a};
+      double vals[] = {q->visc,      q->shear,     q->alpha,     q->theta,
+                       q->s,         q->trace,     q->det,       q->eig_re[0],
+                       q->eig_re[1], q->eig_im[0], q->eig_im[1], q->l1,
+                       q->a};
       for (size_t k = 0; k < sizeof vals / sizeof vals[0]; k++)
         if (!isfinite(vals[k])) nonfinite++;
       if (q->bistable_edge) nbistable++;
       if (!q->boundary) continue;
       if (q->shear < low_shear) {
         low_shear = q->shear;
-        low_is_fold = q->kind == VF_BD_FOLD && q->label == VF_BD_LABEL_SN_THETA0;
+        low_is_fold =
+            q->kind == VF_BD_FOLD && q->label == VF_BD_LABEL_SN_THETA0;
       }
       if (q->shear > high_shear) {
         high_shear = q->shear;
@@ -188,12 +204,16 @@ static void check_plane(check_tally *t, const vf_shape_table *table,
       /* every 7th boundary point against the brute-force bisection */
       if (i % 7 != 3) continue;
       double vb = brute_point(&b, q);
-      if (!isfinite(vb)) { nbrute_missing++; continue; }
+      if (!isfinite(vb)) {
+        nbrute_missing++;
+        continue;
+      }
       nchecked++;
       worst = fmax(worst, fabs(vb - q->visc));
     }
   }
-  check_true(t, failed_ends == 0, "V*=%g %s: no curve end failed", vstar, pn);
+  check_true(t, failed_ends == 0 && vf_bd_nseed_failures(w) == 0,
+             "V*=%g %s: no curve end failed, every seed corrected", vstar, pn);
   check_true(t, nonfinite == 0, "V*=%g %s: every stored value finite", vstar,
              pn);
   check_true(t, nfold >= 1 && nhopf >= 1, "V*=%g %s: %d fold, %d Hopf curves",
@@ -201,16 +221,20 @@ static void check_plane(check_tally *t, const vf_shape_table *table,
   check_true(t, nchecked >= 10 && nbrute_missing == 0,
              "V*=%g %s: %d boundary points bracketed by the finder (%d not)",
              vstar, pn, nchecked, nbrute_missing);
-  check_le(t, worst, 1e-8, "V*=%g %s: boundary viscosity = brute-force "
-           "bisection of fixed-point count / stability", vstar, pn);
+  check_le(t, worst, 1e-8,
+           "V*=%g %s: boundary viscosity = brute-force "
+           "bisection of fixed-point count / stability",
+           vstar, pn);
   check_true(t, low_is_fold && low_shear == bp.shear_lo,
              "V*=%g %s: boundary at shear %g is a saddle-node at theta ~ 0",
              vstar, pn, bp.shear_lo);
   check_true(t, high_is_hopf && high_shear == bp.shear_hi,
              "V*=%g %s: boundary at shear %g is a Hopf bifurcation", vstar, pn,
              bp.shear_hi);
-  check_true(t, nbistable > 0, "V*=%g %s: bistable window (two stable fixed "
-             "points) found: %d edge points", vstar, pn, nbistable);
+  check_true(t, nbistable > 0,
+             "V*=%g %s: bistable window (two stable fixed "
+             "points) found: %d edge points",
+             vstar, pn, nbistable);
 
   /* special points */
   int nbt = 0, ncusp = 0, nswitch = 0;
@@ -233,39 +257,47 @@ static void check_plane(check_tally *t, const vf_shape_table *table,
       const vf_bd_curve *c1 = vf_bd_get_curve(w, (size_t)s->curve);
       const vf_bd_curve *c2 = vf_bd_get_curve(w, (size_t)s->curve2);
       vf_bd_point p1 = {0}, p2 = {0};
-      p1.kind = c1->kind; p1.visc = s->visc; p1.shear = s->shear;
-      p1.s = vf_model_s_of_alpha(b.m, s->alpha); p1.theta = s->theta;
+      p1.kind = c1->kind;
+      p1.visc = s->visc;
+      p1.shear = s->shear;
+      p1.s = vf_model_s_of_alpha(b.m, s->alpha);
+      p1.theta = s->theta;
       p2 = p1;
       p2.kind = c2->kind;
-      p2.s = vf_model_s_of_alpha(b.m, s->alpha2); p2.theta = s->theta2;
+      p2.s = vf_model_s_of_alpha(b.m, s->alpha2);
+      p2.theta = s->theta2;
       double v1 = brute_point(&b, &p1), v2 = brute_point(&b, &p2);
       if (!(isfinite(v1) && isfinite(v2)))
         printf("  crossing at visc %.10g shear %.10g: brute fold/Hopf %g %g\n",
                s->visc, s->shear, v1, v2);
       if (isfinite(v1) && isfinite(v2)) {
         ncross_checked++;
-        cross_err = fmax(cross_err, fmax(fabs(v1 - s->visc), fabs(v2 - s->visc)));
+        cross_err =
+            fmax(cross_err, fmax(fabs(v1 - s->visc), fabs(v2 - s->visc)));
       }
     }
   }
-  check_true(t, nbt >= 1, "V*=%g %s: Bogdanov-Takens point located (%d)",
-             vstar, pn, nbt);
+  check_true(t, nbt >= 1, "V*=%g %s: Bogdanov-Takens point located (%d)", vstar,
+             pn, nbt);
   check_le(t, bt_res, 1e-8, "V*=%g %s: at BT |tr J|/|J| and |det J|/|J|^2",
            vstar, pn);
   check_true(t, ncusp >= 1, "V*=%g %s: cusp located (%d)", vstar, pn, ncusp);
   check_true(t, nswitch >= 1 && ncross_checked == nswitch,
              "V*=%g %s: boundary switch from fold to Hopf curve at a "
-             "crossing (%d), bracketed on both curves", vstar, pn, nswitch);
-  check_le(t, cross_err, 1e-8, "V*=%g %s: crossing viscosity = brute-force "
-           "fold and Hopf bisections at its shear", vstar, pn);
+             "crossing (%d), bracketed on both curves",
+             vstar, pn, nswitch);
+  check_le(t, cross_err, 1e-8,
+           "V*=%g %s: crossing viscosity = brute-force "
+           "fold and Hopf bisections at its shear",
+           vstar, pn);
 
   /* the same curves from independent seeds: the all-fixed-points finder
    * scanned in viscosity instead of the closed-form manifold */
   {
     vf_bd_params fp_par = bp;
     fp_par.seed_method = VF_BD_SEED_FINDER;
-    vf_bd_workspace *w2 = vf_bd_alloc(table, &p, plane, &fp_par, &st, msg,
-                                      sizeof msg);
+    vf_bd_workspace *w2 =
+        vf_bd_alloc(table, &p, plane, &fp_par, &st, msg, sizeof msg);
     int st2 = w2 ? vf_bd_run(w2) : VF_EFAILED;
     int nmatch = 0, nsp2 = 0;
     double worst_sp = 0;
@@ -277,16 +309,23 @@ static void check_plane(check_tally *t, const vf_shape_table *table,
       for (size_t j = 0; j < vf_bd_nspecial(w); j++) {
         const vf_bd_special *b2 = vf_bd_get_special(w, j);
         if (b2->type != a->type) continue;
-        double d = fmax(fabs(a->visc - b2->visc), fabs(log(a->shear / b2->shear)));
+        double d =
+            fmax(fabs(a->visc - b2->visc), fabs(log(a->shear / b2->shear)));
         if (d < best) best = d;
       }
-      if (best < 1e-6) { nmatch++; worst_sp = fmax(worst_sp, best); }
+      if (best < 1e-6) {
+        nmatch++;
+        worst_sp = fmax(worst_sp, best);
+      }
     }
     check_true(t, st2 == VF_SUCCESS && nsp2 >= 3 && nmatch == nsp2,
                "V*=%g %s: finder-seeded run finds the same BT/cusp/crossing "
-               "points (%d of %d matched)", vstar, pn, nmatch, nsp2);
-    check_le(t, worst_sp, 1e-9, "V*=%g %s: special points of the two seed "
-             "methods agree (max |d visc|, |d ln shear|)", vstar, pn);
+               "points (%d of %d matched)",
+               vstar, pn, nmatch, nsp2);
+    check_le(t, worst_sp, 1e-9,
+             "V*=%g %s: special points of the two seed "
+             "methods agree (max |d visc|, |d ln shear|)",
+             vstar, pn);
     vf_bd_free(w2);
   }
 
@@ -314,17 +353,20 @@ static void check_plane(check_tally *t, const vf_shape_table *table,
       if (kin == VF_ATTR_TANK_TREADING) inside_ok++;
       if (kout > VF_ATTR_TANK_TREADING) outside_ok++;
       printf("  curve %zu (%s) at shear %.4g visc %.6g: inside -> %s, "
-             "outside -> %s\n", c, cv->kind == VF_BD_FOLD ? "fold" : "Hopf",
-             q->shear, q->visc, vf_attractor_name(kin),
-             vf_attractor_name(kout));
+             "outside -> %s\n",
+             c, cv->kind == VF_BD_FOLD ? "fold" : "Hopf", q->shear, q->visc,
+             vf_attractor_name(kin), vf_attractor_name(kout));
     }
     check_true(t, tested >= 2, "V*=%g %s: dynamics tested on %d curves", vstar,
                pn, tested);
-    check_true(t, inside_ok == tested, "V*=%g %s: just inside -> "
-               "tank-treading by direct integration (%d/%d)", vstar, pn,
-               inside_ok, tested);
-    check_true(t, outside_ok == tested, "V*=%g %s: just outside -> not "
-               "tank-treading (%d/%d)", vstar, pn, outside_ok, tested);
+    check_true(t, inside_ok == tested,
+               "V*=%g %s: just inside -> "
+               "tank-treading by direct integration (%d/%d)",
+               vstar, pn, inside_ok, tested);
+    check_true(t, outside_ok == tested,
+               "V*=%g %s: just outside -> not "
+               "tank-treading (%d/%d)",
+               vstar, pn, outside_ok, tested);
     vf_classify_free(cw);
   }
   vf_fp_free(b.fpw);
@@ -342,13 +384,17 @@ static void check_bad_input(check_tally *t, const vf_shape_table *table) {
   vf_bd_workspace *w;
   bp.shear_lo = -0.3;
   w = vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_IN, &bp, &st, msg, sizeof msg);
-  check_true(t, w == NULL && st == VF_EINVAL, "negative shear range refused "
-             "(%s)", msg);
+  check_true(t, w == NULL && st == VF_EINVAL,
+             "negative shear range refused "
+             "(%s)",
+             msg);
   vf_bd_params_default(&bp);
   bp.visc_hi = bp.visc_lo;
   w = vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_IN, &bp, &st, msg, sizeof msg);
-  check_true(t, w == NULL && st == VF_EINVAL, "empty viscosity range refused "
-             "(%s)", msg);
+  check_true(t, w == NULL && st == VF_EINVAL,
+             "empty viscosity range refused "
+             "(%s)",
+             msg);
   vf_bd_params_default(&bp);
   bp.visc_hi = NAN;
   w = vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_IN, &bp, &st, msg, sizeof msg);
@@ -371,8 +417,8 @@ static void check_high_shear(check_tally *t, const vf_shape_table *table) {
   vf_bd_params_default(&bp);
   bp.shear_hi = 1e6;
   int st;
-  vf_bd_workspace *w = vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_MB, &bp, &st,
-                                   NULL, 0);
+  vf_bd_workspace *w =
+      vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_MB, &bp, &st, NULL, 0);
   st = w ? vf_bd_run(w) : VF_EFAILED;
   check_true(t, st == VF_SUCCESS, "shear to 1e6: run succeeds");
   double amax = vf_shape_table_alpha_max(table), closest = INFINITY;
@@ -393,8 +439,69 @@ static void check_high_shear(check_tally *t, const vf_shape_table *table) {
   check_true(t, bad_end == 0 && nonfinite == 0 && negative_s == 0,
              "shear to 1e6: every curve ends on the box, all values finite, "
              "s >= 0");
-  check_le(t, closest, 1e-4, "shear to 1e6: a fold curve reaches alpha_max "
+  check_le(t, closest, 1e-4,
+           "shear to 1e6: a fold curve reaches alpha_max "
            "(alpha_max - alpha_D)");
+  vf_bd_free(w);
+}
+
+/* A continuation that cannot proceed (every step rejected: the tangent may
+ * turn by at most 1e-7 rad, and the step may not shrink below 1e-3) is
+ * reported per curve with its reason; the points computed up to there are
+ * kept and finite.  A seed that cannot even be corrected onto its curve is
+ * counted (vf_bd_nseed_failures). */
+static void check_failure_report(check_tally *t, const vf_shape_table *table) {
+  vf_params p;
+  vf_params_default(&p);
+  vf_bd_params bp;
+  vf_bd_params_default(&bp);
+  bp.visc_lo = 1.0;
+  bp.curve.max_angle = 1e-7;
+  bp.curve.hmin = 1e-3;
+  int st;
+  vf_bd_workspace *w =
+      vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_IN, &bp, &st, NULL, 0);
+  st = w ? vf_bd_run(w) : VF_EFAILED;
+  int failed = 0, with_reason = 0, nonfinite = 0;
+  for (size_t c = 0; w && c < vf_bd_ncurves(w); c++) {
+    const vf_bd_curve *cv = vf_bd_get_curve(w, c);
+    for (int e = 0; e < 2; e++)
+      if (cv->stop[e] == VF_BD_STOP_FAILED) {
+        failed++;
+        with_reason += cv->message[e][0] != 0;
+      }
+    for (size_t i = 0; i < cv->npoints; i++) {
+      const vf_bd_point *q = vf_bd_get_point(w, c, i);
+      if (!isfinite(q->visc) || !isfinite(q->shear) || !isfinite(q->alpha))
+        nonfinite++;
+    }
+  }
+  size_t nseeds = w ? vf_bd_nseeds(w) : 0;
+  printf("  forced failure: run status %d, %zu seeds, %zu curves, %d failed "
+         "ends\n",
+         st, nseeds, w ? vf_bd_ncurves(w) : 0, failed);
+  check_true(
+      t, st == VF_SUCCESS && nseeds > 0 && w && vf_bd_nseed_failures(w) == 0,
+      "forced failure: the run itself completes, seeds corrected");
+  check_true(t, failed > 0 && with_reason == failed && nonfinite == 0,
+             "forced failure: %d failed curve ends, each with a reason, "
+             "points finite",
+             failed);
+  vf_bd_free(w);
+  /* a corrector limited to one iteration at an unreachable tolerance:
+   * no seed can be corrected, and that is counted, not hidden */
+  vf_bd_params_default(&bp);
+  bp.visc_lo = 1.0;
+  bp.curve.newton_maxit = 1;
+  bp.curve.tol_res = 1e-30;
+  bp.curve.tol_step = 1e-30;
+  w = vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_IN, &bp, &st, NULL, 0);
+  st = w ? vf_bd_run(w) : VF_EFAILED;
+  check_true(t,
+             w && vf_bd_ncurves(w) == 0 && vf_bd_nseed_failures(w) > 0 &&
+                 vf_bd_nseed_failures(w) == vf_bd_nseeds(w),
+             "seeds that cannot be corrected are counted (%zu of %zu)",
+             w ? vf_bd_nseed_failures(w) : 0, w ? vf_bd_nseeds(w) : 0);
   vf_bd_free(w);
 }
 
@@ -418,7 +525,8 @@ static void check_cli(check_tally *t) {
              "cli: --shear-range 5:1 -> exit 2");
   check_true(t, run_cmd(bin, "--vstar 0.9 --visc-range a:b") == 2,
              "cli: --visc-range a:b -> exit 2");
-  check_true(t, run_cmd(bin, "--vstar 0.9 --plane eta-in:shear --eta-in 3") == 2,
+  check_true(t,
+             run_cmd(bin, "--vstar 0.9 --plane eta-in:shear --eta-in 3") == 2,
              "cli: --eta-in in the eta-in plane -> exit 2");
   check_true(t, run_cmd(bin, "--vstar 0.9 --plane foo") == 2,
              "cli: unknown plane -> exit 2");
@@ -428,8 +536,10 @@ static void check_cli(check_tally *t) {
   int fd = mkstemp(prefix);
   if (fd >= 0) close(fd);
   char args[256], path[300];
-  snprintf(args, sizeof args, "--vstar 0.95 --plane eta-mb:shear -o %s", prefix);
-  check_true(t, run_cmd(bin, args) == 0, "cli: V* = 0.95 eta-mb plane -> exit 0");
+  snprintf(args, sizeof args, "--vstar 0.95 --plane eta-mb:shear -o %s",
+           prefix);
+  check_true(t, run_cmd(bin, args) == 0,
+             "cli: V* = 0.95 eta-mb plane -> exit 0");
   int rows = 0, nonfinite = 0;
   for (int k = 0; k < 2; k++) {
     snprintf(path, sizeof path, "%s_%s.tsv", prefix, k ? "special" : "curves");
@@ -445,8 +555,10 @@ static void check_cli(check_tally *t) {
     remove(path);
   }
   remove(prefix);
-  check_true(t, rows > 100 && nonfinite == 0, "cli: %d rows written, %d with "
-             "nan/inf", rows, nonfinite);
+  check_true(t, rows > 100 && nonfinite == 0,
+             "cli: %d rows written, %d with "
+             "nan/inf",
+             rows, nonfinite);
 }
 
 int main(void) {
@@ -459,6 +571,7 @@ int main(void) {
   check_plane(&t, t78, 0.78, VF_BD_PLANE_ETA_MB, 1.0, 1);
   check_bad_input(&t, t78);
   check_high_shear(&t, t78);
+  check_failure_report(&t, t78);
   check_cli(&t);
   vf_shape_table_free(t78);
   vf_shape_table *t90 = vf_shape_table_alloc(0.9, NULL, &st);

@@ -28,7 +28,10 @@ static const vf_bd_point *point_near(const vf_bd_workspace *w, size_t c,
     const vf_bd_point *q = vf_bd_get_point(w, c, i);
     if (!q->boundary) continue;
     double e = fabs(log(q->shear / g));
-    if (e < d) { d = e; best = q; }
+    if (e < d) {
+      d = e;
+      best = q;
+    }
   }
   return best;
 }
@@ -67,16 +70,24 @@ static void compare(check_tally *t, const vf_problem *pr, int kind,
     cont_curve2_special(W, k, &sp);
     if (sp.label != label || sp.status != CONT_SUCCESS) continue;
     double e1 = fabs(sp.p1 - ref->visc), e2 = fabs(sp.p2 / ref->shear - 1.0);
-    if (fmax(e1, e2) < fmax(dv, dg)) { dv = e1; dg = e2; found = 1; }
+    if (fmax(e1, e2) < fmax(dv, dg)) {
+      dv = e1;
+      dg = e2;
+      found = 1;
+    }
   }
-  check_true(t, found, "V*=%g: engine %s curve locates the %s (run status "
-             "%s, %d points)", vstar, kind == CONT_CURVE2_FOLD ? "fold" : "Hopf",
-             what, cont_strerror(st), cont_curve2_npoints(W));
+  check_true(t, found,
+             "V*=%g: engine %s curve locates the %s (run status "
+             "%s, %d points)",
+             vstar, kind == CONT_CURVE2_FOLD ? "fold" : "Hopf", what,
+             cont_strerror(st), cont_curve2_npoints(W));
   if (found) {
     check_le(t, dv, 1e-10, "V*=%g: %s eta_in*: boundary.h %.10f vs engine",
              vstar, what, ref->visc);
-    check_le(t, dg, 1e-10, "V*=%g: %s shear (relative): boundary.h %.10f vs "
-             "engine", vstar, what, ref->shear);
+    check_le(t, dg, 1e-10,
+             "V*=%g: %s shear (relative): boundary.h %.10f vs "
+             "engine",
+             vstar, what, ref->shear);
   }
   cont_curve2_free(W);
 }
@@ -92,8 +103,8 @@ static void run(check_tally *t, double vstar, double g_fold, double g_hopf) {
   vf_bd_params bp;
   vf_bd_params_default(&bp);
   bp.visc_lo = 1.0;
-  vf_bd_workspace *w = vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_IN, &bp, &st,
-                                   NULL, 0);
+  vf_bd_workspace *w =
+      vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_IN, &bp, &st, NULL, 0);
   st = w ? vf_bd_run(w) : VF_EFAILED;
   check_true(t, st == VF_SUCCESS, "V*=%g: boundary computed", vstar);
   const vf_bd_special *bt = w ? special_of(w, VF_BD_SP_BT) : NULL;

@@ -30,8 +30,8 @@ int main(void) {
   vf_bd_params bp;
   vf_bd_params_default(&bp);
   bp.classify_outside = 1;
-  vf_bd_workspace *w = vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_MB, &bp, &st,
-                                   NULL, 0);
+  vf_bd_workspace *w =
+      vf_bd_alloc(table, &p, VF_BD_PLANE_ETA_MB, &bp, &st, NULL, 0);
   st = w ? vf_bd_run(w) : VF_EFAILED;
   check_true(&t, st == VF_SUCCESS, "boundary with outside classification");
   const vf_bd_special *ts = NULL;
@@ -41,9 +41,15 @@ int main(void) {
       ts = vf_bd_get_special(w, k);
       nts++;
     }
-  check_true(&t, nts == 1, "one tumbling/swinging change on the saddle-node "
-             "boundary (%d)", nts);
-  if (!ts) { vf_bd_free(w); vf_shape_table_free(table); return check_done(&t); }
+  check_true(&t, nts == 1,
+             "one tumbling/swinging change on the saddle-node "
+             "boundary (%d)",
+             nts);
+  if (!ts) {
+    vf_bd_free(w);
+    vf_shape_table_free(table);
+    return check_done(&t);
+  }
   printf("  TS at eta_mb* = %.8f, shear = %.6f\n", ts->visc, ts->shear);
 
   /* every classified boundary fold point: tumbling below, swinging above */
@@ -63,7 +69,8 @@ int main(void) {
   }
   check_true(&t, nbelow >= 5 && nabove >= 3 && bad == 0,
              "outside: tumbling at all %d points below, swinging at all %d "
-             "above (%d wrong)", nbelow, nabove, bad);
+             "above (%d wrong)",
+             nbelow, nabove, bad);
 
   /* independent: vf_tsline at the outside viscosity of the TS point */
   vf_model *m = vf_model_alloc(table, &p, &st);
@@ -85,8 +92,10 @@ int main(void) {
   char msg[256] = "";
   st = vf_tsline(cw, 0.8 * ts->shear, 1.25 * ts->shear, &tp, &res, msg,
                  sizeof msg);
-  check_true(&t, st == VF_SUCCESS, "vf_tsline at eta_mb* = %.6f brackets the "
-             "line (%s)", vout, msg);
+  check_true(&t, st == VF_SUCCESS,
+             "vf_tsline at eta_mb* = %.6f brackets the "
+             "line (%s)",
+             vout, msg);
   if (st == VF_SUCCESS) {
     printf("  vf_tsline: shear %.6f (kind above: %s)\n", res.shear,
            vf_attractor_name(res.kind_hi));

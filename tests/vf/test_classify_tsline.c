@@ -4,7 +4,11 @@
  * tolerances, the classes on both sides, the alpha_D minimum of the
  * tumbling orbit tending to 0 at the line (orbits begin to reach
  * alpha_D = 0), the paper's trend (the line rises with eta_mb*), the
- * bracket search vf_tsline_find, bad brackets. */
+ * bracket search vf_tsline_find, the reset rule: with VF_RESET_NEAREST
+ * (default) the line does not depend on the reset resolution alpha_reset,
+ * with the paper's upward rule it lies below and tends to it as
+ * alpha_reset -> 0 (and vf_tsline's resolution check reports it), bad
+ * brackets. */
 #include <math.h>
 #include <string.h>
 
@@ -77,6 +81,43 @@ int main(void) {
   check_true(&T, st == VF_SUCCESS && r41.verified && r41.shear > r.shear,
              "eta_mb 4.1: line %.6f above that of eta_mb 2.9 (%s)",
              r41.shear, msg);
+  /* the reset rule and resolution */
+  vf_model_set_param(m, VF_PAR_ETA_MB, 2.9);
+  vf_tsline_result rn7, rp9, rp7, rpf;
+  vf_classify_params_default(&cp);
+  cp.alpha_reset = 1e-7;
+  vf_classify_set_params(w, &cp);
+  st = vf_tsline(w, 1.8, 10.0, &tp, &rn7, msg, sizeof msg);
+  check_true(&T, st == VF_SUCCESS && rn7.shear_lo < r.shear_hi &&
+                     r.shear_lo < rn7.shear_hi,
+             "nearest rule: alpha_reset 1e-7 and 1e-9 give overlapping "
+             "brackets (%.8f, %.8f)", rn7.shear, r.shear);
+  vf_tsline_params tp1 = tp;
+  tp1.reset_factor = 1.0;
+  cp.reset_rule = VF_RESET_PAPER;
+  vf_classify_set_params(w, &cp);
+  st = vf_tsline(w, 1.8, 10.0, &tp1, &rp7, msg, sizeof msg);
+  cp.alpha_reset = 1e-9;
+  vf_classify_set_params(w, &cp);
+  st |= vf_tsline(w, 1.8, 10.0, &tp1, &rp9, msg, sizeof msg);
+  check_true(&T, st == VF_SUCCESS && rp7.shear_hi < rp9.shear_lo &&
+                     rp9.shear_hi < r.shear_lo,
+             "paper rule: line %.6f (1e-7) < %.6f (1e-9) < %.6f (exact "
+             "flow): converging from below as alpha_reset -> 0",
+             rp7.shear, rp9.shear, r.shear);
+  vf_model_set_param(m, VF_PAR_SHEAR, rp9.shear_lo);
+  vf_attractor lo9;
+  vf_classify(w, a0, th0, &lo9);
+  check_le(&T, lo9.alpha_min, 1e-9 * 1.5,
+           "paper rule: at its line the tumbling orbit's alpha_D min "
+           "reaches alpha_reset (%.3g)", lo9.alpha_min);
+  st = vf_tsline(w, 1.8, 10.0, &tp, &rpf, msg, sizeof msg);
+  check_true(&T, st == VF_EFAILED && rpf.verified_tol && !rpf.verified_reset,
+             "paper rule: the resolution check reports the dependence (%s)",
+             msg);
+  vf_classify_params_default(&cp);
+  vf_classify_set_params(w, &cp);
+  vf_model_set_param(m, VF_PAR_SHEAR, 1.8);
   /* the bracket search finds the same line */
   vf_model_set_param(m, VF_PAR_ETA_MB, 2.9);
   vf_tsline_result rf;

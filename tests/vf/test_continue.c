@@ -19,6 +19,7 @@
 #include <stdio.h>
 
 #include "check.h"
+#include "model_rk4.h"
 #include "cont/cont_codim1.h"
 #include "cont/cont_curve.h"
 #include "cont/cont_equilibrium.h"
@@ -149,15 +150,7 @@ static double cycle_amplitude(const vf_model *m, double s, double th, double t_e
   double tmin = INFINITY, tmax = -INFINITY;
   long steps = (long)(t_end / dt);
   for (long k = 0; k < steps; k++) {
-    double k1[2], k2[2], k3[2], k4[2], t[2];
-    if (vf_model_rhs(m, y, k1) != VF_SUCCESS) return NAN;
-    for (int i = 0; i < 2; i++) t[i] = y[i] + 0.5 * dt * k1[i];
-    vf_model_rhs(m, t, k2);
-    for (int i = 0; i < 2; i++) t[i] = y[i] + 0.5 * dt * k2[i];
-    vf_model_rhs(m, t, k3);
-    for (int i = 0; i < 2; i++) t[i] = y[i] + dt * k3[i];
-    vf_model_rhs(m, t, k4);
-    for (int i = 0; i < 2; i++) y[i] += dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+    if (model_rk4_step(m, y, dt) != VF_SUCCESS) return NAN;
     if ((k + 1) * dt > t_end - t_window) {
       tmin = fmin(tmin, y[1]);
       tmax = fmax(tmax, y[1]);

@@ -151,6 +151,23 @@ static void test_fig2_noise(check_tally *T, const vf_shape_table *t78) {
            "fig2 noise: f/f_KS(2.5) + 3 s.e. < f/f_KS(0.5)");
   vf_fig_table_free(a);
   vf_fig_table_free(b);
+  /* kT -> 0: the ensemble (Heun, stratified window phases) tends to the
+   * deterministic frequency; the stratification over one period bounds
+   * the count error by one half-turn over all members: |df/f| <= 1/(n f T) */
+  p.kT_ratio = 1e12;
+  p.noise_runs = 16;
+  p.shear_lo = 0.5;
+  p.shear_hi = 1.25;
+  st = vf_fig2_compute(t78, &p, &a, msg, sizeof msg);
+  check_true(T, st == VF_SUCCESS, "fig2 kT->0: computed (%s)", msg);
+  for (size_t i = 0; st == VF_SUCCESS && i < 2; i++) {
+    double g = col(a, i, "shear"), fe = col(a, i, "f_exact");
+    double bound = 1.0 / (16 * fe * p.noise_strain_measure / g);
+    check_close(T, col(a, i, "f_noise"), fe, bound, 0,
+                "fig2 kT->0: shear %g ensemble mean = exact frequency "
+                "(rel. bound %.3g)", g, bound);
+  }
+  vf_fig_table_free(a);
 }
 
 /* alpha_D range of a long adaptive trajectory (dense samples), for an
@@ -359,6 +376,18 @@ static void test_phase_diagram(check_tally *T, const vf_shape_table *t90) {
   check_true(T, sides, "pd: every line point has tumbling / swinging on its "
                        "two sides");
   check_true(T, monotone, "pd: gamma_os non-decreasing with eta_in along the line");
+  /* thread count: every sample is independent, so the table is identical */
+  vf_fig_table *t1 = NULL;
+  int next1 = 0;
+  p.n_threads = 1;
+  st = vf_pd_compute(t90, &p, 0, &next1, &t1, NULL, msg, sizeof msg);
+  int same = st == VF_SUCCESS && next1 == next &&
+             vf_fig_table_nrow(t1) == vf_fig_table_nrow(t);
+  for (size_t i = 0; same && i < vf_fig_table_nrow(t); i++)
+    for (size_t j = 0; j < vf_fig_table_ncol(t); j++)
+      same &= vf_fig_table_get(t, i, j) == vf_fig_table_get(t1, i, j);
+  check_true(T, same, "pd: 1 and 2 threads give identical tables");
+  vf_fig_table_free(t1);
   vf_fig_table_free(t);
   p.visc_hi = p.visc_lo;
   t = NULL;

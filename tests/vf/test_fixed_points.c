@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "model_rk4.h"
 #include "vesflow/fixed_points.h"
 #include "vesflow/status.h"
 
@@ -244,18 +245,9 @@ static void check_near_tangent(check_tally *T, vf_fp_workspace *w, vf_shape_tabl
   vf_model_free(m);
 }
 
-/* Local RK4 integration of the (s, theta) field. */
+/* Local RK4 integration of the (s, theta) field (model_rk4.h). */
 static void rk4(const vf_model *m, double y[2], double dt, int nsteps) {
-  for (int k = 0; k < nsteps; k++) {
-    double k1[2], k2[2], k3[2], k4[2], t[2];
-    vf_model_rhs(m, y, k1);
-    for (int i = 0; i < 2; i++) t[i] = y[i] + 0.5 * dt * k1[i];
-    vf_model_rhs(m, t, k2);
-    for (int i = 0; i < 2; i++) t[i] = y[i] + 0.5 * dt * k2[i];
-    vf_model_rhs(m, t, k3);
-    for (int i = 0; i < 2; i++) t[i] = y[i] + dt * k3[i];
-    vf_model_rhs(m, t, k4);
-    for (int i = 0; i < 2; i++) y[i] += dt / 6.0 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+  for (int k = 0; k < nsteps && model_rk4_step(m, y, dt) == VF_SUCCESS; k++) {
   }
 }
 

@@ -208,6 +208,19 @@ static void bad_input(check_tally *t, const vf_shape_table *tab) {
   check_true(t, vf_params_check(&p, msg, sizeof msg) == VF_SUCCESS, "default parameters valid");
   p.vstar = 1.2;
   check_true(t, vf_params_check(&p, msg, sizeof msg) == VF_EINVAL && strstr(msg, "vstar"), "vstar 1.2 rejected: %s", msg);
+  /* the range is the shape table's: both limits accepted, the doubles just
+   * outside rejected, and the message states the limits */
+  char want[64];
+  snprintf(want, sizeof want, "[%g, %g]", VF_VSTAR_MIN, VF_VSTAR_MAX);
+  check_true(t, strstr(msg, want) != NULL, "vstar message names the range %s", want);
+  p.vstar = VF_VSTAR_MIN;
+  check_true(t, vf_params_check(&p, msg, sizeof msg) == VF_SUCCESS, "vstar = VF_VSTAR_MIN accepted");
+  p.vstar = VF_VSTAR_MAX;
+  check_true(t, vf_params_check(&p, msg, sizeof msg) == VF_SUCCESS, "vstar = VF_VSTAR_MAX accepted");
+  p.vstar = nextafter(VF_VSTAR_MIN, 0.0);
+  check_true(t, vf_params_check(&p, msg, sizeof msg) == VF_EINVAL, "vstar just below VF_VSTAR_MIN rejected");
+  p.vstar = nextafter(VF_VSTAR_MAX, 1.0);
+  check_true(t, vf_params_check(&p, msg, sizeof msg) == VF_EINVAL, "vstar just above VF_VSTAR_MAX rejected");
   vf_params_default(&p);
   p.eta_in = -0.5;
   check_true(t, vf_params_check(&p, msg, sizeof msg) == VF_EINVAL && strstr(msg, "eta_in"), "eta_in < 0 rejected: %s", msg);

@@ -163,15 +163,57 @@ static void accuracy(check_tally *t, const gl_rule *gl, double vstar) {
   vf_shape_table_free(tab);
 }
 
+/* The adaptive surface rule (vf_table_params quad_tol): the default 96 x 96
+ * is kept where it is converged (V* 0.78), raised at the lower V* limit,
+ * and the raised table differs from the fixed 96 x 96 one by no more than
+ * the accuracy claimed for it (both are accurate there; this checks the
+ * raise changes nothing but the last digits). */
+static void adaptive_quadrature(check_tally *t) {
+  int st;
+  size_t nu, nv, nu0, nv0;
+  vf_shape_table *a = vf_shape_table_alloc(0.78, NULL, &st);
+  vf_shape_table_quad(a, &nu, &nv);
+  check_true(t, nu == 96 && nv == 96, "V* 0.78: default 96 x 96 rule kept (%zu x %zu)", nu, nv);
+  vf_shape_table_free(a);
+  vf_table_params tp;
+  vf_table_params_default(&tp);
+  tp.quad_tol = 0.0;
+  a = vf_shape_table_alloc(VF_VSTAR_MIN, NULL, &st);
+  vf_shape_table *b = vf_shape_table_alloc(VF_VSTAR_MIN, &tp, &st);
+  vf_shape_table_quad(a, &nu, &nv);
+  vf_shape_table_quad(b, &nu0, &nv0);
+  check_true(t, nu > 96 && nv > 96 && nu0 == 96 && nv0 == 96,
+             "V* %.3g: rule raised to %zu x %zu (quad_tol 0: %zu x %zu)", VF_VSTAR_MIN, nu, nv, nu0, nv0);
+  double worst = 0, sm = vf_shape_table_s_max(a);
+  for (int k = -10; k <= 10; k++) {
+    vf_shape_point pa, pb;
+    vf_shape_table_eval(a, sm * k / 10.0 * 0.9973, &pa);
+    vf_shape_table_eval(b, sm * k / 10.0 * 0.9973, &pb);
+    worst = fmax(worst, fabs(pa.F - pb.F) / pa.F);
+  }
+  check_le(t, worst, 1e-10, "V* %.3g: F of the raised and the 96 x 96 table agree (21 points)", VF_VSTAR_MIN);
+  vf_shape_table_free(a);
+  vf_shape_table_free(b);
+}
+
 static void bad_input(check_tally *t) {
   int st;
   check_true(t, vf_shape_table_alloc(1.0, NULL, &st) == NULL && st == VF_EINVAL, "V* = 1 -> EINVAL");
   check_true(t, vf_shape_table_alloc(0.3, NULL, &st) == NULL && st == VF_EINVAL, "V* = 0.3 -> EINVAL");
+  check_true(t, vf_shape_table_alloc(nextafter(VF_VSTAR_MIN, 0), NULL, &st) == NULL && st == VF_EINVAL,
+             "V* just below VF_VSTAR_MIN -> EINVAL");
+  check_true(t, vf_shape_table_alloc(nextafter(VF_VSTAR_MAX, 1), NULL, &st) == NULL && st == VF_EINVAL,
+             "V* just above VF_VSTAR_MAX -> EINVAL");
   check_true(t, vf_shape_table_alloc(NAN, NULL, &st) == NULL && st == VF_EINVAL, "V* = NaN -> EINVAL");
   vf_table_params tp;
   vf_table_params_default(&tp);
   tp.nodes = 7;
   check_true(t, vf_shape_table_alloc(0.78, &tp, &st) == NULL && st == VF_EINVAL, "odd node count -> EINVAL");
+  vf_table_params_default(&tp);
+  tp.quad_tol = NAN;
+  check_true(t, vf_shape_table_alloc(0.78, &tp, &st) == NULL && st == VF_EINVAL, "quad_tol NaN -> EINVAL");
+  tp.quad_tol = -1e-13;
+  check_true(t, vf_shape_table_alloc(0.78, &tp, &st) == NULL && st == VF_EINVAL, "quad_tol < 0 -> EINVAL");
   vf_table_params_default(&tp);
   tp.nodes = 32; /* fixed order: coarser but still valid */
   vf_shape_table *tab = vf_shape_table_alloc(0.85, &tp, &st);
@@ -191,8 +233,10 @@ int main(void) {
   for (int i = 0; i < NU; i++) gsl_integration_glfixed_point(-1, 1, i, &gl.x[i], &gl.w[i], tb);
   gsl_integration_glfixed_table_free(tb);
   reference_values(&t);
+  accuracy(&t, &gl, VF_VSTAR_MIN); /* the lower limit of the accepted range */
   accuracy(&t, &gl, 0.78);
   accuracy(&t, &gl, 0.90);
+  adaptive_quadrature(&t);
   bad_input(&t);
   return check_done(&t);
 }

@@ -67,6 +67,8 @@ typedef struct {
   double polish_tol_res; /* residual test |f|_inf <= polish_tol_res, absolute,
                           in the units of f (raise it for badly scaled f
                           whose rounding floor is above it) [1e-10] */
+  int sparse_band_max; /* sparse problems: band path of the LU for banded
+                          J (cont_splu_params.band_max) [32]; 0 = UMFPACK */
 } cont_codim1_params;
 
 void cont_codim1_params_default(cont_codim1_params *par);

@@ -99,6 +99,10 @@ typedef struct {
                               point) is not located on the first step
                               [1e-7] */
   int max_special;         /* capacity for located points per run [64] */
+  double bt_same_tol;      /* cont_curve2_chain: a BT point counts as already
+                              followed when a traced fold curve located a BT
+                              with |dp1| + |dp2| <= bt_same_tol (1 + |p1| +
+                              |p2|) [1e-6] */
 } cont_curve2_params;
 
 void cont_curve2_params_default(cont_curve2_params *par);
@@ -191,6 +195,61 @@ int cont_curve2_write_tsv(FILE *fp, const cont_curve2 *W,
 int cont_curve2_write_special_tsv(FILE *fp, const cont_curve2 *W,
                                   const char *const *xnames,
                                   const char *const *pnames);
+
+/* ---- driver: a curve and every BT hand-over from it ----------------------
+ *
+ * cont_curve2_chain traces a fold or Hopf curve and, each time a Hopf curve
+ * stops at a Bogdanov-Takens point (stop_at_bt = 1, stop reason
+ * CONT_CURVE2_STOP_BT), hands over to the fold curve there
+ * (cont_curve2_handover) and traces it in both directions away from BT.
+ * Fold curves pass through BT points (located, not stopped) and are not
+ * handed over to Hopf curves: a Hopf curve cannot start at BT (omega = 0
+ * there); start it from a Hopf point.  A BT point already located on a
+ * fold curve of the chain (within bt_same_tol) is not handed over again, so
+ * a fold curve joining two BT points is traced once.  Curves are kept in
+ * the order they were started (breadth first): curve 0 is the start curve
+ * (direction +1 or -1), or curves 0 and 1 its two directions (direction 0).
+ *
+ * Ownership: every curve is a cont_curve2 owned by the chain (read it with
+ * the cont_curve2_* accessors and writers above; valid until the next run
+ * or _free).  The run allocates the curve workspaces it needs (the chain's
+ * only allocations).  No global state. */
+typedef struct cont_curve2_chain cont_curve2_chain;
+
+/* Chain for problem P (copied; its user data must outlive the chain) in the
+ * free parameters ip1 != ip2, at most max_curves >= 1 curves per run.  par
+ * (NULL = defaults) is used for every curve.  NULL on bad input. */
+cont_curve2_chain *cont_curve2_chain_alloc(const cont_problem *P, int ip1,
+                                           int ip2,
+                                           const cont_curve2_params *par,
+                                           int max_curves);
+void cont_curve2_chain_free(cont_curve2_chain *C);
+
+/* Box for component k of (x, p[ip1], p[ip2]) (as cont_curve2_set_box),
+ * applied to every curve of the chain. */
+int cont_curve2_chain_set_box(cont_curve2_chain *C, int k, double lo,
+                              double hi);
+
+/* Trace the start curve of the given kind (CONT_CURVE2_FOLD / _HOPF) from
+ * (x, p, vec) as cont_curve2_run (direction +1 / -1; 0 = both directions)
+ * and every hand-over that follows.  Returns CONT_SUCCESS when every curve
+ * ended by a stop condition, else the status of the first curve that failed
+ * (the other curves are still traced and every point is kept; per-curve
+ * statuses from cont_curve2_chain_status). */
+int cont_curve2_chain_run(cont_curve2_chain *C, int kind, const double *x,
+                          const double *p, const double *vec, int direction);
+
+/* Curves of the last run: count, curve i (NULL if out of range), its kind,
+ * the curve it was handed over from (-1 for a start curve), the direction
+ * it was started in, and the status its run returned. */
+int cont_curve2_chain_ncurves(const cont_curve2_chain *C);
+const cont_curve2 *cont_curve2_chain_curve(const cont_curve2_chain *C, int i);
+int cont_curve2_chain_kind(const cont_curve2_chain *C, int i);
+int cont_curve2_chain_parent(const cont_curve2_chain *C, int i);
+int cont_curve2_chain_direction(const cont_curve2_chain *C, int i);
+int cont_curve2_chain_status(const cont_curve2_chain *C, int i);
+/* 1 if a hand-over was skipped because max_curves curves were traced. */
+int cont_curve2_chain_truncated(const cont_curve2_chain *C);
 
 #ifdef __cplusplus
 }

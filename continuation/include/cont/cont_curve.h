@@ -29,7 +29,9 @@
  *
  * API: cont_curve_alloc / _set / _iterate / _test / _free, plus the driver
  * cont_curve_run.  Dense path: no allocation after _alloc; sparse path: only
- * what cont_sparse.h does (bordered pattern once, UMFPACK numeric factors).
+ * what cont_sparse.h does (bordered pattern once; for a banded DH the band
+ * LU with block elimination allocates nothing per factorisation, otherwise
+ * UMFPACK's numeric factors; par.sparse_band_max).
  * No global state. */
 #ifndef CONT_CURVE_H
 #define CONT_CURVE_H
@@ -113,6 +115,10 @@ typedef struct {
   double closed_frac; /* closed curve: the start point lies within
                          closed_frac * (last step) of the last segment, after
                          the curve went at least 3 steps away [0.5] */
+  int sparse_band_max; /* sparse path: band LU + block elimination for a
+                         DH whose N x N block has bandwidth <= this
+                         (cont_splu_params.band_max, cont_sparse.h) [32];
+                         0 = always UMFPACK */
 } cont_curve_params;
 
 void cont_curve_params_default(cont_curve_params *par);

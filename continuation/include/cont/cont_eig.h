@@ -28,6 +28,9 @@ typedef struct {
   double sigma;        /* sparse path: shift [0] */
   double sigma_retry;  /* sparse path: if A - sigma I is singular, retry at
                           sigma + sigma_retry [1e-3] */
+  int sparse_band_max; /* sparse path: band LU of J - sigma I when J has
+                          bandwidth <= this (cont_eigs_params.band_max)
+                          [32]; 0 = UMFPACK */
 } cont_eig_params;
 
 void cont_eig_params_default(cont_eig_params *par);

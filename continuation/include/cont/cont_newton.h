@@ -23,6 +23,8 @@ typedef struct {
   int maxit;        /* iteration limit of cont_newton_solve [50] */
   double min_damp;  /* smallest lambda tried before CONT_EMAXITER [1e-4] */
   double armijo;    /* sufficient-decrease constant c [1e-4] */
+  int sparse_band_max; /* sparse problems: band path of the LU for banded
+                          J (cont_splu_params.band_max) [32]; 0 = UMFPACK */
 } cont_newton_params;
 
 void cont_newton_params_default(cont_newton_params *par);

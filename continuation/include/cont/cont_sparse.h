@@ -70,6 +70,14 @@ typedef struct {
                         1e-14 (about 50 machine epsilons) */
   int refine_steps;  /* iterative-refinement steps per solve (UMFPACK's
                         Control[UMFPACK_IRSTEP]); default 2, 0 = none */
+  int band_max;      /* banded path (below): used when the matrix, or its
+                        leading (n-1) x (n-1) block, has lower and upper
+                        bandwidth <= band_max; default 32, 0 = never (always
+                        UMFPACK) */
+  double band_rcond_min; /* bordered banded path: if the pivot ratio of the
+                        leading block A is below this (A nearly singular, e.g.
+                        J at a fold), that factorisation goes to UMFPACK
+                        instead; default 1e-10 */
 } cont_splu_params;
 
 void cont_splu_params_default(cont_splu_params *p);
@@ -95,7 +103,41 @@ int cont_splu_solve(cont_splu *lu, int trans, const double *b, double *x);
  *   or for a non-finite b, CONT_ESING after a refused factorisation or if the
  *   solution overflowed. */
 
-/* UMFPACK's pivot-ratio estimate of the last factorisation (0 if none). */
+/* Banded path.  When the pattern (analysed once) is banded, or banded but
+ * for its last row and column -- the bordered matrices [J b; c^T d] of the
+ * pseudo-arclength and minimally augmented systems with a banded J, e.g. a
+ * 1-D discretisation -- the factorisation avoids UMFPACK:
+ *   - banded A: LAPACK dgbtrf / dgbtrs;
+ *   - bordered M = [A b; c^T d], A banded: block elimination on the band LU
+ *     of A (Govaerts, Numerical Methods for Bifurcations of Dynamical
+ *     Equilibria, 2000, ch. 3): x_b = A^{-1} b, the Schur complement
+ *     delta = d - c^T x_b, and M z = h by  w = A^{-1} h_1,
+ *     y = (h_2 - c^T w) / delta,  x = w - y x_b  (M^T alike with A^{-T} c);
+ *     every solve is followed by iterative refinement on the full M
+ *     (residual with M itself, up to max(refine_steps, 2) steps, stopping at
+ *     the rounding level), which makes block elimination stable also when A
+ *     is ill-conditioned but M is not (Govaerts & Pryce 1993: block
+ *     elimination plus one refinement step); a solution whose residual
+ *     stays above sqrt(eps) (|M| |z| + |h|) is recomputed with UMFPACK.
+ *   The band path only keeps matrices that are clearly regular: a zero
+ *   pivot in A (dgbtrf info > 0), a pivot ratio min|u_ii| / max|u_ii| of
+ *   the band LU below rcond_min (banded) or band_rcond_min (bordered), or
+ *   |delta| <= rcond_min (|d| + sum |c_i x_b,i|) (delta at its rounding
+ *   level) send that factorisation to UMFPACK, which then decides about
+ *   singularity exactly as without the band path.  det M = det A * delta.
+ *   cont_splu_rcond on the band path: the pivot ratio of A (bordered: the
+ *   smaller of that and |delta| / (|d| + sum |c_i x_b,i|)).
+ * The results agree with UMFPACK's to rounding (tests/cont/test_sparse.c);
+ * the gain is speed: no per-factorisation allocation, O(n bw^2) work. */
+
+/* Which path the last successful (or singular) factorisation took. */
+enum { CONT_SPLU_UMFPACK = 0, CONT_SPLU_BAND = 1, CONT_SPLU_BAND_BORDERED = 2 };
+/* CONT_SPLU_* of the last factorisation; -1 if none.  (Diagnostics and
+ * tests: the caller never needs it.) */
+int cont_splu_path(const cont_splu *lu);
+
+/* UMFPACK's pivot-ratio estimate of the last factorisation (0 if none;
+ * banded path: see above). */
 double cont_splu_rcond(const cont_splu *lu);
 /* det A = mantissa * 10^exponent of the last factorisation (1 <= |mantissa|
  * < 10, or mantissa = 0 for an exactly singular matrix); also available after
@@ -115,6 +157,8 @@ typedef struct {
   unsigned seed;   /* starting vector seed (deterministic); default 1 */
   int refine_steps; /* iterative refinement per LU solve inside the Arnoldi
                        loop (cont_splu_params.refine_steps); default 0 */
+  int band_max;     /* band path of that LU (cont_splu_params.band_max);
+                       default 32, 0 = UMFPACK */
 } cont_eigs_params;
 
 void cont_eigs_params_default(cont_eigs_params *p);
