@@ -464,12 +464,10 @@ static double reset_event(double t, const double y[], void *params) {
  * points (alpha_D ~ 0) join the period's extremes. */
 static int reset_apply(double t, double y[], void *params) {
   vf_classify_workspace *w = params;
-  double k = w->p.reset_rule == VF_RESET_NEAREST
-                 ? nearbyint((y[1] - M_PI / 4) / M_PI)
-                 : floor((y[1] + M_PI / 2) / M_PI);
+  double theta_new = vf_reset_theta(w->p.reset_rule, y[1]);
   section_extend_point(&w->rot, 0.0, y[1]);
   section_extend_point(&w->shp, 0.0, y[1]);
-  y[1] = M_PI / 4 + k * M_PI;
+  y[1] = theta_new;
   y[0] = w->s_reset;
   section_extend_point(&w->rot, 0.0, y[1]);
   section_extend_point(&w->shp, 0.0, y[1]);

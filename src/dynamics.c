@@ -37,7 +37,15 @@ void vf_dyn_params_default(vf_dyn_params *p) {
   p->dt_out = 0.05;
   p->reset_alpha = 1e-10;
   p->fixed_shape = 0;
+  p->reset_rule = VF_RESET_NEAREST;
   p->seed = 1;
+}
+
+double vf_reset_theta(int rule, double theta) {
+  double k = rule == VF_RESET_PAPER
+                 ? floor((theta + 0.5 * VF_DYN_PI) / VF_DYN_PI)
+                 : nearbyint((theta - 0.25 * VF_DYN_PI) / VF_DYN_PI);
+  return 0.25 * VF_DYN_PI + k * VF_DYN_PI;
 }
 
 static int bad(char *msg, size_t n, const char *text) {
@@ -54,6 +62,8 @@ int vf_dyn_params_check(const vf_dyn_params *p, char *msg, size_t n) {
   if (!(p->reset_alpha >= 1e-14 && p->reset_alpha <= 1e-4))
     return bad(msg, n, "reset_alpha must lie in [1e-14, 1e-4]");
   if (p->fixed_shape != 0 && p->fixed_shape != 1) return bad(msg, n, "fixed_shape must be 0 or 1");
+  if (p->reset_rule != VF_RESET_PAPER && p->reset_rule != VF_RESET_NEAREST)
+    return bad(msg, n, "reset_rule must be VF_RESET_PAPER or VF_RESET_NEAREST");
   return vf_ode_params_check(&p->ode, msg, n);
 }
 
@@ -125,15 +135,7 @@ static int dyn_reset(double t, double y[], void *p) {
   info.s_located = y[0];
   info.alpha_located = d->am - y[0] * y[0];
   info.theta_before = y[1];
-  /* theta <- pi/4 (model.md 5), read in the paper's branch theta in
-   * [-pi/2, pi/2) shifted by the whole turns k pi the unwrapped theta has
-   * made.  alpha_D decreases only where sin 2 theta < 0, so the orbit reaches
-   * alpha_D = 0 with theta in (-pi/2, 0) + k pi and the jump is always upward
-   * (+pi/4 .. +3pi/4): the swinging-with-jumps of the paper's Fig. 1b.  (A
-   * "nearest representative" rule would be ambiguous here: theta ~ -pi/4 is
-   * equidistant from pi/4 and -3pi/4.) */
-  double k = floor((y[1] + 0.5 * VF_DYN_PI) / VF_DYN_PI);
-  y[1] = 0.25 * VF_DYN_PI + k * VF_DYN_PI;
+  y[1] = vf_reset_theta(d->par.reset_rule, y[1]); /* model.md 5 */
   y[0] = d->s_reset;
   info.theta_after = y[1];
   info.index = ++d->resets;

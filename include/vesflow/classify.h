@@ -68,6 +68,7 @@
 #define VESFLOW_CLASSIFY_H
 
 #include <stddef.h>
+#include "vesflow/dynamics.h"
 #include "vesflow/model.h"
 
 #ifdef __cplusplus
@@ -87,15 +88,8 @@ typedef enum {
  * "swinging-smooth"; "unknown" for anything else.  Never NULL. */
 const char *vf_attractor_name(int kind);
 
-/* The two readings of the reset rule theta <- pi/4 + k pi (see "Reset
- * resolution" above). */
-typedef enum {
-  VF_RESET_PAPER = 0,  /* k = floor((theta + pi/2)/pi): pi/4 in the paper's
-                          branch [-pi/2, pi/2), i.e. always an upward jump;
-                          identical to dynamics.h */
-  VF_RESET_NEAREST = 1 /* the pi/4 + k pi nearest to theta: the side the
-                          flow's own flip near alpha_D = 0 takes (default) */
-} vf_reset_rule;
+/* The reset rule (vf_reset_rule: VF_RESET_NEAREST / VF_RESET_PAPER) and
+ * vf_reset_theta are dynamics.h's; see "Reset resolution" above. */
 
 /* Every tolerance, step factor and cap of the classification. */
 typedef struct {

@@ -12,14 +12,9 @@
  * located inside the step (ode.h: RK4 dense output, Heun straight line,
  * adaptive re-stepping) to params.ode.event_ttol (default 1e-13) in t; it is
  * not a clamp of the step end.  At the located event
- *   theta <- pi/4 + k pi,  k = floor((theta + pi/2)/pi)
- * i.e. pi/4 in the paper's branch theta in [-pi/2, pi/2), shifted by the
- * whole turns the unwrapped theta has made.  alpha_D decreases only where
- * sin 2theta < 0, so the event is met with theta in (-pi/2, 0) + k pi and the
- * jump is always upward (the swinging-with-jumps of the paper's Fig. 1b).
- * A "nearest representative" rule would be ill-posed here: theta ~ -pi/4 is
- * equidistant from pi/4 and -3pi/4, and the unwrapped angle (tumbling versus
- * swinging) would depend on round-off.  The reset counter increases by one.
+ *   theta <- vf_reset_theta(params.reset_rule, theta)
+ * (pi/4 + k pi; the two readings of k are documented at vf_reset_rule) and
+ * the reset counter increases by one.
  *   alpha_D = 0 itself cannot be integrated from: B ~ 1/alpha_D there, and at
  * theta = pi/4 the product B cos 2theta is 0 * inf.  Its limit along the
  * flow is finite (theta relaxes onto cos 2theta = 1/B, i.e. theta ~ pi/4 -
@@ -73,6 +68,29 @@
 extern "C" {
 #endif
 
+/* The two readings of the reset rule theta <- pi/4 + k pi (model.md
+ * section 5).  At alpha_D = 0 the cross-section is a circle, so both give
+ * the same orbit mod pi; they differ in whether the flip counts as a
+ * rotation (tumbling) or a jump back (swinging).
+ *   VF_RESET_NEAREST (default): the pi/4 + k pi nearest to theta.  Near
+ *     alpha_D = 0 the exact flow itself flips theta by -pi/2 or +pi/2
+ *     within O(alpha_D / shear); the nearest representative is the side that
+ *     flip takes (up to O(reset_alpha)), so results converge as the reset
+ *     resolution is refined: the exact flow's limit.
+ *   VF_RESET_PAPER: k = floor((theta + pi/2)/pi), the paper's literal
+ *     "set theta = pi/4" in its branch [-pi/2, pi/2): the event is met with
+ *     theta in (-pi/2, 0) + k pi, so the jump is always upward.  Orbits that
+ *     the flow would flip downward are then counted as swinging whenever the
+ *     integrator resolves alpha_D = 0 coarsely enough to meet the event:
+ *     results depend on the step / reset resolution (see results/README.md). */
+typedef enum {
+  VF_RESET_PAPER = 0,
+  VF_RESET_NEAREST = 1
+} vf_reset_rule;
+
+/* theta after a reset at unwrapped theta under rule (VF_RESET_*). */
+double vf_reset_theta(int rule, double theta);
+
 typedef struct {
   vf_ode_method method; /* VF_ODE_RK4 (default), VF_ODE_ADAPTIVE, VF_ODE_HEUN */
   vf_ode_params ode;    /* step, tolerances, event tolerance (ode.h defaults,
@@ -83,6 +101,7 @@ typedef struct {
   double reset_alpha;   /* alpha_D restarted from after a reset, in
                            [1e-14, 1e-4]; default 1e-10 */
   int fixed_shape;      /* 0 (default): full model; 1: alpha_D frozen */
+  int reset_rule;       /* vf_reset_rule; default VF_RESET_NEAREST */
   unsigned long seed;   /* Heun RNG seed; default 1 */
 } vf_dyn_params;
 

@@ -61,16 +61,17 @@ typedef struct {
                           default 96 */
   size_t quad_v;       /* midpoint points in v on [0, pi/2] (equivalent to the
                           periodic trapezoid rule), [8, 512]; default 96 */
-  double quad_tol;     /* adaptive quadrature order: quad_u, quad_v are raised
+  double root_tol;     /* relative tolerance of the fold and root solves;
+                          in [1e-16, 1e-6]; default 1e-15 */
+  size_t root_maxiter; /* iteration cap of each 1-D root solve; default 200 */
+  double quad_tol;     /* adaptive order of the quad_u x quad_v rule (last
+                          member, added later): quad_u, quad_v are raised
                           by factors 1.5 until one more raise changes F, q,
                           f2, f3 at both ends of the interpolation interval
                           (the most deformed shapes sampled) by at most
                           quad_tol relative (absolute below 1); the order
                           used is vf_shape_table_quad().  In [0, 1e-6],
                           0 = use quad_u x quad_v as given; default 1e-13 */
-  double root_tol;     /* relative tolerance of the fold and root solves;
-                          in [1e-16, 1e-6]; default 1e-15 */
-  size_t root_maxiter; /* iteration cap of each 1-D root solve; default 200 */
 } vf_table_params;
 
 /* Largest surface-rule order in either direction (vf_table_params). */

@@ -86,6 +86,12 @@ typedef struct {
   {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", VF_VSTAR_MIN, VF_VSTAR_MAX, \
    CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, (target), 1, 0, NULL}
 
+/* The --f3 entry (target an int*, index into cli_f3_names of cli_model.h:
+ * 0 deviatoric, 1 full, i.e. a vf_f3_reading). */
+#define CLI_OPTION_F3(target)                                                            \
+  {"f3", 0, CLI_OPT_CHOICE, "R", "membrane-dissipation reading of f3: deviatoric or full", \
+   0, 0, 0, cli_f3_names, (target), 0, 0, NULL}
+
 /* Result of cli_parse. */
 enum {
   CLI_PARSE_OK = 0,   /* run the command */

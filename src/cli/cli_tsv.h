@@ -12,6 +12,9 @@
  * the numbers directly; the column names are the tab-separated fields after
  * "# columns:".  A number is printed with the fewest digits (15, 16 or 17
  * significant) that read back to the same double, so tables are exact.
+ * A column may instead hold words naming a category (cli_tsv_row_cells:
+ * fixed-point type "saddle", special-point label "HB", "-" for none), one
+ * whitespace-free token per cell, so awk '$11 == "LP"' selects rows.
  * Non-finite values are refused: cli_tsv_row returns an error and writes
  * nothing for that row.  A command that stops on a numerical failure adds a
  * "# error: ..." line and still commits what it computed.

@@ -30,9 +30,7 @@ static int parse_fp(const cli_command *cmd, int argc, char **argv, fp_options *o
        CLI_LO_CLOSED, NULL, &o->params.eta_mb, 1, 0, NULL},
       {"shear", 0, CLI_OPT_DOUBLE, "G", "reduced shear rate gamma_dot* (> 0)", 0, 0,
        CLI_LO_OPEN, NULL, &o->params.shear, 1, 0, NULL},
-      {"f3", 0, CLI_OPT_CHOICE, "R",
-       "membrane-dissipation reading of f3: deviatoric or full", 0, 0, 0,
-       cli_f3_names, &f3, 0, 0, NULL},
+      CLI_OPTION_F3(&f3),
       {"output", 'o', CLI_OPT_STRING, "FILE",
        "write the table to FILE (atomically)", 0, 0, 0, NULL, &o->output, 0, 0,
        "stdout"},
@@ -74,6 +72,24 @@ static void fill_row(const vf_fixed_point *fp, cli_tsv_cell row[FP_NCOL]) {
   row[j++] = cli_tsv_num(fp->residual);
 }
 
+/* Header and one row per point; -1 (message printed) if the writer refused. */
+static int write_table(const cli_command *self, cli_tsv *w, const vf_params *p,
+                       const vf_fixed_point *fp, size_t n) {
+  if (write_header(w, p, n) != 0) {
+    cli_error(self, "header: %s", cli_tsv_message(w));
+    return -1;
+  }
+  for (size_t i = 0; i < n; i++) {
+    cli_tsv_cell row[FP_NCOL];
+    fill_row(&fp[i], row);
+    if (cli_tsv_row_cells(w, row) != 0) {
+      cli_error(self, "%s", cli_tsv_message(w));
+      return -1;
+    }
+  }
+  return 0;
+}
+
 int cli_cmd_fixed_points(const cli_command *self, int argc, char **argv) {
   fp_options o;
   char err[512];
@@ -107,19 +123,7 @@ int cli_cmd_fixed_points(const cli_command *self, int argc, char **argv) {
     code = CLI_EXIT_NUMERIC;
     n = VF_FP_MAX_POINTS;
   }
-  if (write_header(w, &o.params, n) != 0) {
-    cli_error(self, "header: %s", cli_tsv_message(w));
-    code = CLI_EXIT_NUMERIC;
-  }
-  for (size_t i = 0; i < n; i++) {
-    cli_tsv_cell row[FP_NCOL];
-    fill_row(&fp[i], row);
-    if (cli_tsv_row_cells(w, row) != 0) {
-      cli_error(self, "%s", cli_tsv_message(w));
-      code = CLI_EXIT_NUMERIC;
-      break;
-    }
-  }
+  if (write_table(self, w, &o.params, fp, n) != 0) code = CLI_EXIT_NUMERIC;
   if (code != CLI_EXIT_OK) cli_tsv_comment(w, "error: %s", st != VF_SUCCESS ? vf_strerror(st) : "see stderr");
   if (cli_tsv_commit(w, err, sizeof err) != 0) {
     cli_error(self, "%s", err);

@@ -361,10 +361,21 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
                {"fig3", paper_fig3},        {"fig3-inset", paper_inset},
                {"fig4a", step_fig4a},       {"fig4b", step_fig4b},
                {"ks-points", paper_ks_points}};
-  size_t nsteps = sizeof steps / sizeof steps[0], nsel = 0;
-  for (size_t k = 0; k < nsteps; k++) nsel += selected(&o, steps[k].name);
-  if (nsel == 0) {
-    cli_error(self, "--only: no known step in '%s'", o.only);
+  size_t nsteps = sizeof steps / sizeof steps[0];
+  for (const char *p = o.only; p && *p;) { /* every name must be a step */
+    const char *e = strchr(p, ',');
+    size_t len = e ? (size_t)(e - p) : strlen(p), known = 0;
+    for (size_t k = 0; k < nsteps; k++)
+      known |= strlen(steps[k].name) == len && strncmp(p, steps[k].name, len) == 0;
+    if (!known) {
+      cli_error(self, "--only: unknown step '%.*s' (steps: fig1b, fig2, fig3, "
+                      "fig3-inset, fig4a, fig4b, ks-points)", (int)len, p);
+      return CLI_EXIT_USAGE;
+    }
+    p += len + (e ? 1 : 0);
+  }
+  if (o.only && !o.only[0]) {
+    cli_error(self, "--only: empty list");
     return CLI_EXIT_USAGE;
   }
   code = cli_fig_ensure_dir(self, "--outdir", o.dir);

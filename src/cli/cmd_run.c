@@ -219,7 +219,7 @@ int cli_cmd_run(const cli_command *self, int argc, char **argv) {
       {"theta0", 0, CLI_OPT_DOUBLE, "T0", "initial theta in radians", 0, 0,
        0, NULL, &c.theta0, 0, 0, "pi/4 (the spherical-limit angle)"},
       {"output-every", 0, CLI_OPT_DOUBLE, "DT", "output interval in tau", 0, 0, CLI_LO_OPEN, NULL, &c.dyn.dt_out, 0, 0, NULL},
-      {"f3", 0, CLI_OPT_CHOICE, "R", "f3 reading: deviatoric or full", 0, 0, 0, cli_f3_names, &f3, 0, 0, NULL},
+      CLI_OPTION_F3(&f3),
       {"output", 'o', CLI_OPT_STRING, "FILE",
        "write the table to FILE (atomically)", 0, 0, 0, NULL,
        &output, 0, 0, "stdout"},

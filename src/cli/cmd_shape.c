@@ -112,9 +112,7 @@ static int parse_shape(const cli_command *cmd, int argc, char **argv,
   int f3 = VF_F3_DEVIATORIC;
   cli_option opts[] = {
       CLI_OPTION_VSTAR(&o->params.vstar),
-      {"f3", 0, CLI_OPT_CHOICE, "R",
-       "membrane-dissipation reading of f3: deviatoric or full",
-       0, 0, 0, cli_f3_names, &f3, 0, 0, NULL},
+      CLI_OPTION_F3(&f3),
       {"points", 0, CLI_OPT_LONG, "N", "number of rows", 2,
        1000000, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->points, 0, 0, NULL},
       {"eta-in", 0, CLI_OPT_DOUBLE, "X",

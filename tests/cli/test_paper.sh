@@ -81,6 +81,8 @@ bad() { # description, args...
 bad "paper --threads -1" paper -o "$work/bad1" --threads -1
 check "paper --threads -1 wrote nothing" test ! -e "$work/bad1"
 bad "paper --outdir under a file" paper -o "$work/stdout/x" --quick
+bad "paper --only with an unknown step" paper -o "$work/bad2" --only fig2,fig9
+check "paper --only fig9 wrote nothing" test ! -e "$work/bad2"
 bad "phase-diagram --vstar 0.3" phase-diagram --vstar 0.3 -o "$work/pd1"
 bad "phase-diagram --vstar 0.9,abc" phase-diagram --vstar 0.9,abc -o "$work/pd2"
 bad "phase-diagram --visc-range 5:2" phase-diagram --visc-range 5:2 -o "$work/pd3"

@@ -163,10 +163,12 @@ static void on_reset(const vf_dyn_reset_info *r, void *p) {
   l->n++;
 }
 
-static int run_reset(const vf_model *m, vf_ode_method meth, double h, double t_end, double reset_alpha,
-                     double ttol, reset_log *log, vf_dyn_sample *out, unsigned long *counter_resets) {
+static int run_reset_rule(const vf_model *m, vf_ode_method meth, double h, double t_end, double reset_alpha,
+                          double ttol, int rule, reset_log *log, vf_dyn_sample *out,
+                          unsigned long *counter_resets) {
   vf_dyn_params dp;
   base_params(&dp, meth, h, t_end);
+  dp.reset_rule = rule;
   dp.reset_alpha = reset_alpha;
   dp.ode.event_ttol = ttol;
   dp.seed = 777;
@@ -179,6 +181,12 @@ static int run_reset(const vf_model *m, vf_ode_method meth, double h, double t_e
   *counter_resets = vf_ode_solver_nevents(vf_dyn_solver(d));
   vf_dyn_free(d);
   return st;
+}
+
+static int run_reset(const vf_model *m, vf_ode_method meth, double h, double t_end, double reset_alpha,
+                     double ttol, reset_log *log, vf_dyn_sample *out, unsigned long *counter_resets) {
+  return run_reset_rule(m, meth, h, t_end, reset_alpha, ttol, VF_RESET_NEAREST, log, out,
+                        counter_resets);
 }
 
 /* RK4 at h = 1e-3 steps past alpha_D = 0 at shear 3 (the exact flow passes
@@ -195,11 +203,26 @@ static void test_reset(check_tally *T, const vf_shape_table *tab) {
              "reset: counter = hook calls = solver events (%lu)", s1.resets);
   check_le(T, l1.max_alpha, 1e-12, "reset: located alpha_D = 0 to 1e-12");
   check_true(T, l1.bad_theta == 0, "reset: theta set to pi/4 + k pi");
-  /* alpha_D falls only where sin 2theta < 0, so the event meets theta in
-   * (-pi/2, 0) + k pi and the paper's theta = pi/4 is an upward jump of
-   * (pi/4, 3pi/4). */
-  check_true(T, l1.min_jump > 0.25 * PI - 1e-9, "reset: every jump is upward, > pi/4 (min %.6f)", l1.min_jump);
-  check_le(T, l1.max_jump, 0.75 * PI + 1e-9, "reset: every jump is at most 3pi/4");
+  /* Default rule: the nearest representative, a jump of at most pi/2. */
+  check_le(T, fmax(fabs(l1.min_jump), fabs(l1.max_jump)), 0.5 * PI + 1e-12,
+           "reset: nearest rule moves theta by at most pi/2");
+  /* Paper rule: alpha_D falls only where sin 2theta < 0, so the event meets
+   * theta in (-pi/2, 0) + k pi and theta = pi/4 of the branch [-pi/2, pi/2)
+   * is an upward jump of (pi/4, 3pi/4). */
+  {
+    reset_log lp;
+    vf_dyn_sample sp;
+    unsigned long np;
+    int stp = run_reset_rule(m, VF_ODE_RK4, 1e-3, 10.0, 1e-10, 1e-13, VF_RESET_PAPER, &lp, &sp, &np);
+    check_true(T, stp == VF_SUCCESS && lp.n >= 1, "reset: paper rule run resets (%d)", lp.n);
+    check_true(T, lp.min_jump > 0.25 * PI - 1e-9, "reset: paper rule jumps upward, > pi/4 (min %.6f)",
+               lp.min_jump);
+    check_le(T, lp.max_jump, 0.75 * PI + 1e-9, "reset: paper rule jumps at most 3pi/4");
+    check_true(T, vf_reset_theta(VF_RESET_PAPER, -0.8123) == 0.25 * PI &&
+                      vf_reset_theta(VF_RESET_NEAREST, -0.8123) == -0.75 * PI &&
+                      vf_reset_theta(VF_RESET_NEAREST, -0.7523) == 0.25 * PI,
+               "reset: vf_reset_theta reads both rules (theta -0.8123, -0.7523)");
+  }
   check_true(T, l1.first.t > 2.5 && l1.first.t < 2.7,
              "reset: first reset near the exact close approach t ~ 2.587 (got %.9f)", l1.first.t);
   /* A coarse event tolerance moves the located time by at most that

@@ -1,7 +1,8 @@
 /* tests/vf/test_figures_slow.c -- the trends of the paper's Fig. 4 in the
  * phase-diagram driver (vf_pd_compute, figures.h) at reduced resolution:
  *   - gamma_os (the smallest shear of the swinging region) decreases with
- *     V* and the swinging region shifts to higher viscosity with V*;
+ *     V* and the swinging region, which begins at the tank-treading
+ *     boundary, shifts to higher viscosity with V*;
  *   - gamma_os increases monotonically with the viscosity;
  *   - the increase is much less pronounced for eta_mb* than for eta_in*;
  *   - every table is free of NaN.
@@ -15,6 +16,7 @@
 
 typedef struct {
   double shear_min, shear_max, visc_min, visc_max;
+  double bd_shear_min, bd_visc; /* tank-treading boundary at its lowest shear */
   size_t n_line;
   int monotone, finite;
 } line_stats;
@@ -43,11 +45,15 @@ static int line_of(double vstar, vf_bd_plane plane, line_stats *ls) {
   int next = 0;
   char msg[256];
   st = vf_pd_compute(tab, &p, 0, &next, &t, NULL, msg, sizeof msg);
-  *ls = (line_stats){INFINITY, 0, INFINITY, 0, 0, 1, 1};
+  *ls = (line_stats){INFINITY, 0, INFINITY, 0, INFINITY, 0, 0, 1, 1};
   double prev = 0;
   for (size_t i = 0; st == VF_SUCCESS && i < vf_fig_table_nrow(t); i++) {
     for (size_t j = 0; j < vf_fig_table_ncol(t); j++)
       ls->finite &= isfinite(vf_fig_table_get(t, i, j)) != 0;
+    if (col(t, i, "line") == 1 && col(t, i, "shear") < ls->bd_shear_min) {
+      ls->bd_shear_min = col(t, i, "shear");
+      ls->bd_visc = col(t, i, "visc");
+    }
     if (col(t, i, "line") != 2) continue;
     double g = col(t, i, "shear"), v = col(t, i, "visc");
     ls->n_line++;
@@ -79,9 +85,10 @@ int main(void) {
     check_true(&T, mb[k].shear_min > mb[k + 1].shear_min,
                "gamma_os decreases with V*: %.4g (V* %g) > %.4g (V* %g)",
                mb[k].shear_min, vs[k], mb[k + 1].shear_min, vs[k + 1]);
-    check_true(&T, mb[k].visc_min < mb[k + 1].visc_min,
-               "swinging shifts to higher eta_mb* with V*: %.4g < %.4g",
-               mb[k].visc_min, mb[k + 1].visc_min);
+    /* the swinging region begins at the tank-treading boundary */
+    check_true(&T, mb[k].bd_visc < mb[k + 1].bd_visc,
+               "swinging shifts to higher eta_mb* with V* (boundary at "
+               "shear 0.1): %.4g < %.4g", mb[k].bd_visc, mb[k + 1].bd_visc);
   }
   int st = line_of(0.9, VF_BD_PLANE_ETA_IN, &in90);
   check_true(&T, st == VF_SUCCESS && in90.n_line >= 3 && in90.monotone,
