@@ -1,8 +1,8 @@
-/* boundary.c -- fold and Hopf curves bounding the tank-treading region, by
- * two-parameter continuation (see vesflow/boundary.h): parameters, the
- * defining systems and their test functions, tracing, the driver.  Seeds
- * are in boundary_seed.c, crossings and classification in
- * boundary_classify.c. */
+/* boundary.c -- fold and Hopf curves bounding the tank-treading region (see
+ * vesflow/boundary.h): parameters, tracing on the engine's two-parameter
+ * curves (cont/cont_codim2.h) with the box-edge and seed-line location on
+ * top, the driver.  The engine problem is in boundary_problem.c, seeds in
+ * boundary_seed.c, crossings and classification in boundary_classify.c. */
 #include "vesflow/boundary.h"
 
 #include <math.h>
@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "boundary_internal.h"
+#include "cont/cont_codim2.h"
 #include "cont/cont_status.h"
 #include "vesflow/status.h"
 
@@ -152,8 +153,8 @@ int vf_bdi_set_vu(vf_bd_workspace *w, double v, double u) {
   return vf_model_set_param(w->model, VF_PAR_SHEAR, exp(u));
 }
 
-/* The test function of a curve kind at the model's parameters, scaled to be
- * shear-free (boundary.h "Defining systems"). */
+/* The curve's test function scaled to be shear-free (det J / shear^2 or
+ * tr J / shear): used by the crossing system of boundary_classify.c. */
 int vf_bdi_test_value(vf_bd_workspace *w, vf_bd_kind kind, const double x[2],
                       double *T) {
   double J[4];
@@ -164,211 +165,88 @@ int vf_bdi_test_value(vf_bd_workspace *w, vf_bd_kind kind, const double x[2],
   return isfinite(*T) ? VF_SUCCESS : VF_EDOM;
 }
 
-static int test_at(vf_bd_workspace *w, vf_bd_kind kind, const double *y,
-                   double *T) {
-  int st = vf_bdi_set_vu(w, y[Y_V], y[Y_U]);
-  if (st) return st;
-  return vf_bdi_test_value(w, kind, y, T);
+/* ---- engine coordinates ---------------------------------------------------
+ * The engine's curve lives in (s, theta, p[ip1] = ln shear, p[ip2] = visc);
+ * ours in y = (s, theta, visc, u).  ip1 = shear, so the engine's direction
+ * +1 is "shear increasing" (the seed lines are lines of constant shear). */
+static void engine_start(const vf_bd_workspace *w, const double *y, double *x,
+                         double *p) {
+  x[0] = y[Y_S];
+  x[1] = y[Y_TH];
+  vf_problem_param_vector(w->prob, p);
+  p[VF_PAR_SHEAR] = y[Y_U];
+  p[w->vid] = y[Y_V];
 }
 
-/* SUNDIALS-style mapping for the tracer: domain problems are recoverable. */
-static int cb_code(int st) {
-  if (st == VF_SUCCESS) return 0;
-  return (st == VF_EDOM || st == VF_EINVAL) ? 1 : -1;
+static void record_y(const cont_curve2_record *r, double *y) {
+  y[Y_S] = r->x[0];
+  y[Y_TH] = r->x[1];
+  y[Y_U] = r->p1;
+  y[Y_V] = r->p2;
 }
 
-static int bd_H(const double *y, double *h, void *user) {
-  bd_tracer_user *tu = user;
-  vf_bd_workspace *w = tu->w;
-  int st = vf_bdi_set_vu(w, y[Y_V], y[Y_U]);
-  if (st) return cb_code(st);
-  double f[2];
-  if ((st = vf_model_rhs(w->model, y, f))) return cb_code(st);
-  double g = exp(y[Y_U]);
-  h[0] = f[0] / g;
-  h[1] = f[1] / g;
-  return cb_code(vf_bdi_test_value(w, tu->kind, y, &h[2]));
+static cont_curve2 *engine_curve(vf_bd_workspace *w, vf_bd_kind kind) {
+  return w->c2[kind == VF_BD_FOLD ? 0 : 1];
 }
 
-/* DH = [f_x/g, f_v/g, d(f/g)/du ; grad T], 3 x 4 column-major.  The f rows
- * are analytic (vf_model_jac, vf_model_dparam); the T row is by central
- * differences of the analytic Jacobian. */
-static int bd_DH(const double *y, double *DH, void *user) {
-  bd_tracer_user *tu = user;
-  vf_bd_workspace *w = tu->w;
-  int st = vf_bdi_set_vu(w, y[Y_V], y[Y_U]);
-  if (st) return cb_code(st);
-  double J[4], fv[2], fg[2], f[2], g = exp(y[Y_U]);
-  if ((st = vf_model_jac(w->model, y, J)) ||
-      (st = vf_model_rhs(w->model, y, f)) ||
-      (st = vf_model_dparam(w->model, y, w->vid, fv)) ||
-      (st = vf_model_dparam(w->model, y, VF_PAR_SHEAR, fg)))
-    return cb_code(st);
-  for (int i = 0; i < 2; i++) {
-    DH[i + 0 * BD_N] = J[2 * i + 0] / g;
-    DH[i + 1 * BD_N] = J[2 * i + 1] / g;
-    DH[i + 2 * BD_N] = fv[i] / g;
-    /* d/du (f/g) with g = e^u: df/dg - f/g */
-    DH[i + 3 * BD_N] = fg[i] - f[i] / g;
-  }
-  double yy[BD_M];
-  for (int j = 0; j < BD_M; j++) {
-    double hj = w->par.jac_step * fmax(1.0, fabs(y[j])), Tp, Tm;
-    memcpy(yy, y, sizeof yy);
-    yy[j] = y[j] + hj;
-    if ((st = test_at(w, tu->kind, yy, &Tp))) return cb_code(st);
-    if (j == Y_V && y[j] - hj < 0.0) {
-      /* at the edge visc = 0 (negative viscosities are rejected by the
-       * model): second-order one-sided difference */
-      double T0, T2;
-      yy[j] = y[j];
-      if ((st = test_at(w, tu->kind, yy, &T0))) return cb_code(st);
-      yy[j] = y[j] + 2.0 * hj;
-      if ((st = test_at(w, tu->kind, yy, &T2))) return cb_code(st);
-      DH[2 + j * BD_N] = (-3.0 * T0 + 4.0 * Tp - T2) / (2.0 * hj);
-      continue;
+/* Newton-correct y onto the curve of `kind` (the engine's corrector, run by
+ * cont_curve2_set: in the hyperplane through y normal to the tangent) and
+ * return the engine's record of the corrected point in *r.  Clears the
+ * engine workspace's stored points. */
+int vf_bdi_correct(vf_bd_workspace *w, vf_bd_kind kind, double *y,
+                   cont_curve2_record *r) {
+  cont_curve2 *W = engine_curve(w, kind);
+  double x[2], p[VF_PROBLEM_NP];
+  engine_start(w, y, x, p);
+  int st = cont_curve2_set(W, x, p, NULL, +1);
+  if (st || cont_curve2_point(W, 0, r)) return VF_EFAILED;
+  record_y(r, y);
+  return VF_SUCCESS;
+}
+
+/* The point of the curve through ya and yb (neighbours on the curve) with
+ * y[k] = target: secant on the chord fraction, each iterate corrected onto
+ * the curve by the engine.  ya[k] - target and yb[k] - target must differ
+ * in sign (or one be zero). */
+static int locate_on_curve(vf_bd_workspace *w, vf_bd_kind kind,
+                           const double *ya, const double *yb, int k,
+                           double target, double *y, cont_curve2_record *r) {
+  double f0 = 0.0, r0 = ya[k] - target, f1 = 1.0, r1 = yb[k] - target;
+  double tol = w->par.cross_tol * (1.0 + fabs(target));
+  for (int it = 0; it < w->par.cross_maxit; it++) {
+    if (!(fabs(r1 - r0) > 0)) return VF_EFAILED;
+    double f = f1 - r1 * (f1 - f0) / (r1 - r0);
+    for (int j = 0; j < BD_M; j++) y[j] = ya[j] + f * (yb[j] - ya[j]);
+    if (vf_bdi_correct(w, kind, y, r)) return VF_EFAILED;
+    double rf = y[k] - target;
+    if (fabs(rf) <= tol) {
+      y[k] = target; /* exactly on the line / edge (within tol) */
+      return VF_SUCCESS;
     }
-    yy[j] = y[j] - hj;
-    if ((st = test_at(w, tu->kind, yy, &Tm))) return cb_code(st);
-    DH[2 + j * BD_N] = (Tp - Tm) / (2.0 * hj);
+    f0 = f1;
+    r0 = r1;
+    f1 = f;
+    r1 = rf;
   }
-  return 0;
-}
-
-/* Right / left null vectors of a (nearly) singular 2x2 J, unit length:
- * J v = 0 from the row of larger norm, w^T J = 0 from the larger column. */
-static void null_vectors(const double J[4], double v[2], double wv[2]) {
-  double r0 = hypot(J[0], J[1]), r1 = hypot(J[2], J[3]);
-  if (r0 >= r1) {
-    v[0] = -J[1];
-    v[1] = J[0];
-  } else {
-    v[0] = -J[3];
-    v[1] = J[2];
-  }
-  double c0 = hypot(J[0], J[2]), c1 = hypot(J[1], J[3]);
-  if (c0 >= c1) {
-    wv[0] = -J[2];
-    wv[1] = J[0];
-  } else {
-    wv[0] = -J[3];
-    wv[1] = J[1];
-  }
-  double nv = hypot(v[0], v[1]), nw = hypot(wv[0], wv[1]);
-  if (nv > 0) {
-    v[0] /= nv;
-    v[1] /= nv;
-  }
-  if (nw > 0) {
-    wv[0] /= nw;
-    wv[1] /= nw;
-  }
-}
-
-/* Fold normal-form coefficient a = w^T B(v,v) / (|w||v|^2) (Kuznetsov
- * sec. 10.2.1 with unit vectors), B(v,v) = d/de [J(x + e v)] v by central
- * differences; the sign of w follows *wref (orientation along a curve). */
-static int fold_coefficient(vf_bd_workspace *w, const double x[2], double *wref,
-                            int *have_ref, double *a) {
-  double J[4], Jp[4], Jm[4], v[2], wv[2], xp[2], xm[2];
-  int st = vf_model_jac(w->model, x, J);
-  if (st) return st;
-  null_vectors(J, v, wv);
-  if (*have_ref && wv[0] * wref[0] + wv[1] * wref[1] < 0) {
-    wv[0] = -wv[0];
-    wv[1] = -wv[1];
-  }
-  double h = w->par.jac_step * fmax(1.0, fabs(x[0]) + fabs(x[1])) * 10.0;
-  for (int i = 0; i < 2; i++) {
-    xp[i] = x[i] + h * v[i];
-    xm[i] = x[i] - h * v[i];
-  }
-  if ((st = vf_model_jac(w->model, xp, Jp)) ||
-      (st = vf_model_jac(w->model, xm, Jm)))
-    return st;
-  double Bv[2], g = vf_model_params(w->model)->shear;
-  for (int i = 0; i < 2; i++)
-    Bv[i] = ((Jp[2 * i] - Jm[2 * i]) * v[0] +
-             (Jp[2 * i + 1] - Jm[2 * i + 1]) * v[1]) /
-            (2.0 * h);
-  *a = (wv[0] * Bv[0] + wv[1] * Bv[1]) / g;
-  wref[0] = wv[0];
-  wref[1] = wv[1];
-  *have_ref = 1;
-  return isfinite(*a) ? VF_SUCCESS : VF_EDOM;
-}
-
-/* First Lyapunov coefficient at a Hopf point of the model (problem.h
- * adapter, c1's cont_hopf_l1); the model's parameters must be set. */
-static int lyapunov(vf_bd_workspace *w, const double x[2], double *l1) {
-  const vf_params *mp = vf_model_params(w->model);
-  double p[VF_PROBLEM_NP] = {mp->shear, mp->eta_in, mp->eta_mb}, omega;
-  int st = cont_hopf_l1(w->cd1, x, p, 0.0, &omega, l1);
-  if (st) return VF_EFAILED;
-  return isfinite(*l1) ? VF_SUCCESS : VF_EFAILED;
-}
-
-/* Monitor: tf[0] BT test, tf[1] cusp (fold) or GH (Hopf), tf[2 + i] = u -
- * u_i (crossing of seed line i, for deduplication of seeds). */
-static int bd_monitor(const cont_curve_point *pt, double *tf, int *want,
-                      void *user) {
-  bd_tracer_user *tu = user;
-  vf_bd_workspace *w = tu->w;
-  const double *y = pt->y;
-  int st = vf_bdi_set_vu(w, y[Y_V], y[Y_U]);
-  if (st) return cb_code(st);
-  double J[4], g = exp(y[Y_U]);
-  if ((st = vf_model_jac(w->model, y, J))) return cb_code(st);
-  if (tu->kind == VF_BD_FOLD) {
-    double wref[2] = {tu->wprev[0], tu->wprev[1]};
-    int have = tu->have_wprev;
-    tf[0] = (J[0] + J[3]) / g;
-    if ((st = fold_coefficient(w, y, wref, &have, &tf[1]))) return cb_code(st);
-    if (pt->index >= 0) { /* accepted point: new orientation reference */
-      tu->wprev[0] = wref[0];
-      tu->wprev[1] = wref[1];
-      tu->have_wprev = 1;
-    }
-  } else {
-    double det = vf_bdi_det2(J);
-    tf[0] = det / (g * g);
-    if (det > 0) {
-      double l1;
-      if (lyapunov(w, y, &l1) == VF_SUCCESS)
-        tf[1] = l1;
-      else {
-        tf[1] = tu->last_l1;
-        want[1] = 0;
-      }
-    } else {
-      tf[1] = tu->last_l1;
-      want[1] = 0;
-    }
-    if (!(tu->prev_det > 0)) want[1] = 0;
-    if (pt->index >= 0) {
-      tu->last_l1 = tf[1];
-      tu->prev_det = det;
-    }
-  }
-  for (size_t i = 0; i < w->par.seed_lines; i++)
-    tf[BD_NCD2 + i] = y[Y_U] - w->lines[i];
-  return 0;
+  return VF_EFAILED;
 }
 
 /* ---- allocation -------------------------------------------------------- */
-static cont_curve *make_tracer(vf_bd_workspace *w, vf_bd_kind kind) {
-  bd_tracer_user *tu = &w->tu[kind == VF_BD_FOLD ? 0 : 1];
-  tu->w = w;
-  tu->kind = kind;
-  cont_curve_fns fns;
-  memset(&fns, 0, sizeof fns);
-  fns.N = BD_N;
-  fns.H = bd_H;
-  fns.DH = bd_DH;
-  fns.ntf = BD_NCD2 + (int)w->par.seed_lines;
-  fns.monitor = bd_monitor;
-  fns.user = tu;
-  return cont_curve_alloc(&fns, &w->par.curve);
+static cont_curve2 *make_curve(vf_bd_workspace *w, int kind) {
+  cont_curve2_params cp;
+  cont_curve2_params_default(&cp);
+  cp.curve = w->par.curve;
+  cp.jp_step = w->par.jac_step;
+  cp.stop_at_bt = 0; /* Hopf curves go on into the neutral saddles */
+  cp.max_special = (int)w->par.max_special;
+  cont_curve2 *W =
+      cont_curve2_alloc(&w->wrapped, kind, VF_PAR_SHEAR, (int)w->vid, &cp);
+  if (!W) return NULL;
+  /* the box (boundary.h): s in [0, s_edge s_max], ln shear, visc */
+  cont_curve2_set_box(W, Y_S, 0.0, w->par.s_edge_frac * w->s_max);
+  cont_curve2_set_box(W, 2, w->u_lo, w->u_hi);
+  cont_curve2_set_box(W, 3, w->par.visc_lo, w->par.visc_hi);
+  return W;
 }
 
 vf_bd_workspace *vf_bd_alloc(const vf_shape_table *table, const vf_params *base,
@@ -413,8 +291,10 @@ vf_bd_workspace *vf_bd_alloc(const vf_shape_table *table, const vf_params *base,
   if (w->model && par.classify_outside)
     w->cw = vf_classify_alloc(w->model, NULL, &st);
   w->prob = vf_problem_alloc(table, &w->base, NULL, &st);
-  if (w->prob) w->E = cont_eval_alloc(vf_problem_cont(w->prob), NULL);
-  if (w->E) w->cd1 = cont_codim1_alloc(w->E, NULL);
+  if (w->prob && vf_problem_set_log(w->prob, VF_PAR_SHEAR, 1)) {
+    vf_problem_free(w->prob);
+    w->prob = NULL;
+  }
   w->lines = calloc(par.seed_lines, sizeof(double));
   w->cap_seeds = par.seed_lines * (par.seed_samples + 64) * 2 + 16;
   w->seeds = calloc(w->cap_seeds, sizeof(bd_seed));
@@ -431,14 +311,15 @@ vf_bd_workspace *vf_bd_alloc(const vf_shape_table *table, const vf_params *base,
   w->sps = calloc(par.max_special, sizeof(bd_special));
   w->cap_ms = par.manifold_max_samples;
   w->ms = calloc(w->cap_ms, sizeof(bd_msample));
-  if (w->model && w->fpw && w->cd1 && w->lines && w->seeds && w->hits &&
+  if (w->model && w->fpw && w->prob && w->lines && w->seeds && w->hits &&
       w->curves && w->pts && w->tags && w->dirbuf[0] && w->dirbuf[1] &&
       w->dirtag[0] && w->dirtag[1] && w->sps && w->ms &&
       (w->cw || !par.classify_outside)) {
-    w->tracer[0] = make_tracer(w, VF_BD_FOLD);
-    w->tracer[1] = make_tracer(w, VF_BD_HOPF);
+    vf_bdi_wrap_problem(w, &w->wrapped);
+    w->c2[0] = make_curve(w, CONT_CURVE2_FOLD);
+    w->c2[1] = make_curve(w, CONT_CURVE2_HOPF);
   }
-  if (!w->tracer[0] || !w->tracer[1]) {
+  if (!w->c2[0] || !w->c2[1]) {
     vf_bd_free(w);
     *status = VF_ENOMEM;
     if (msg && msglen) snprintf(msg, msglen, "boundary: out of memory");
@@ -454,12 +335,10 @@ vf_bd_workspace *vf_bd_alloc(const vf_shape_table *table, const vf_params *base,
 void vf_bd_free(vf_bd_workspace *w) {
   if (!w) return;
   for (int d = 0; d < 2; d++) {
-    cont_curve_free(w->tracer[d]);
+    cont_curve2_free(w->c2[d]);
     free(w->dirbuf[d]);
     free(w->dirtag[d]);
   }
-  cont_codim1_free(w->cd1);
-  cont_eval_free(w->E);
   vf_problem_free(w->prob);
   vf_classify_free(w->cw);
   vf_fp_free(w->fpw);
@@ -541,15 +420,15 @@ static void add_hit(vf_bd_workspace *w, vf_bd_kind kind, int line,
   memcpy(h->y, y, sizeof h->y);
 }
 
-static void add_hit(vf_bd_workspace *w, vf_bd_kind kind, int line,
-                    const double *y);
-
-/* Fill the derived fields of a curve point at y (eigenvalues, l1, a). */
-static int fill_point(vf_bd_workspace *w, vf_bd_kind kind, const double *y,
-                      bd_tracer_user *tu, vf_bd_point *pt) {
+/* Fill a curve point from the engine's record r (eigenvalues from the
+ * model's analytic J; l1 and the fold coefficient from the engine, which
+ * works on f / shear, so a is that of the shear-free field). */
+static int fill_point(vf_bd_workspace *w, vf_bd_kind kind,
+                      const cont_curve2_record *r, vf_bd_point *pt) {
+  double y[BD_M], J[4];
+  record_y(r, y);
   int st = vf_bdi_set_vu(w, y[Y_V], y[Y_U]);
   if (st) return st;
-  double J[4];
   if ((st = vf_model_jac(w->model, y, J))) return st;
   memset(pt, 0, sizeof *pt);
   pt->outside = -1;
@@ -559,9 +438,15 @@ static int fill_point(vf_bd_workspace *w, vf_bd_kind kind, const double *y,
   pt->theta = y[Y_TH];
   pt->alpha = vf_model_alpha_of_s(w->model, y[Y_S]);
   pt->visc = y[Y_V];
-  pt->shear = y[Y_U] == w->u_lo   ? w->par.shear_lo
-              : y[Y_U] == w->u_hi ? w->par.shear_hi
-                                  : exp(y[Y_U]);
+  /* on the box edge (to rounding): exactly the requested end */
+  double etol = BD_EDGE_SNAP * (1.0 + fabs(y[Y_U]));
+  pt->shear = fabs(y[Y_U] - w->u_lo) <= etol   ? w->par.shear_lo
+              : fabs(y[Y_U] - w->u_hi) <= etol ? w->par.shear_hi
+                                               : exp(y[Y_U]);
+  if (fabs(pt->visc - w->par.visc_lo) <= BD_EDGE_SNAP * (1.0 + pt->visc))
+    pt->visc = w->par.visc_lo;
+  if (fabs(pt->visc - w->par.visc_hi) <= BD_EDGE_SNAP * (1.0 + pt->visc))
+    pt->visc = w->par.visc_hi;
   vf_fixed_point fp;
   vf_fp_classify(J, w->par.hyperbolic_tol, &fp);
   pt->trace = fp.trace;
@@ -570,173 +455,208 @@ static int fill_point(vf_bd_workspace *w, vf_bd_kind kind, const double *y,
     pt->eig_re[i] = fp.eig_re[i];
     pt->eig_im[i] = fp.eig_im[i];
   }
+  double J2 = J[0] * J[0] + J[1] * J[1] + J[2] * J[2] + J[3] * J[3];
   if (kind == VF_BD_FOLD) {
-    double wref[2] = {tu->wprev[0], tu->wprev[1]};
-    int have = tu->have_wprev;
-    if ((st = fold_coefficient(w, y, wref, &have, &pt->a))) return st;
-  } else if (pt->det > w->par.hyperbolic_tol * (J[0] * J[0] + J[1] * J[1] +
-                                                J[2] * J[2] + J[3] * J[3])) {
-    /* l1 ~ 1/omega diverges at BT (det = omega^2 -> 0): only computed
-     * where omega is resolved; at the BT point itself it is left at 0 */
-    if (lyapunov(w, y, &pt->l1)) pt->l1 = 0;
+    pt->a = isfinite(r->tf[1]) ? r->tf[1] : 0.0;
+  } else if (pt->det > w->par.hyperbolic_tol * J2 && isfinite(r->l1)) {
+    /* l1 ~ 1/omega diverges at BT (det = omega^2 -> 0): only where omega
+     * is resolved; at the BT point itself it is left at 0 */
+    pt->l1 = r->l1;
   }
   return VF_SUCCESS;
 }
 
 static int store_dir(vf_bd_workspace *w, int d, vf_bd_kind kind,
-                     const double *y, int tag, bd_tracer_user *tu) {
+                     const cont_curve2_record *r, int tag) {
   if (w->ndir[d] >= w->par.max_curve_points / 2) return VF_ENOMEM;
-  int st = fill_point(w, kind, y, tu, &w->dirbuf[d][w->ndir[d]]);
+  int st = fill_point(w, kind, r, &w->dirbuf[d][w->ndir[d]]);
   if (st) return st;
   w->dirtag[d][w->ndir[d]] = tag;
   w->ndir[d]++;
-  /* a point ending exactly on a seed line (box edge) counts as a hit */
-  for (size_t i = 0; i < w->par.seed_lines; i++)
-    if (fabs(y[Y_U] - w->lines[i]) <= 1e-12 * (1.0 + fabs(y[Y_U])))
-      add_hit(w, kind, (int)i, y);
   return VF_SUCCESS;
 }
 
-/* If the next step would leave the box, correct onto the edge and return 1
- * (point stored).  Components checked: visc, u, s. */
-static int edge_stop(vf_bd_workspace *w, cont_curve *c, int d, vf_bd_kind kind,
-                     bd_tracer_user *tu, int force) {
-  const double *y = cont_curve_y(c), *t = cont_curve_tangent(c);
-  double h = fmin(cont_curve_step(c) * w->par.curve.grow, w->par.curve.hmax);
+static int tag_of(int label) {
+  switch (label) {
+  case CONT_CD2_BT:
+    return TAG_BT;
+  case CONT_CD2_CUSP:
+    return TAG_CUSP;
+  case CONT_CD2_GH:
+    return TAG_GH;
+  default:
+    return TAG_REGULAR;
+  }
+}
+
+static void point_y(const vf_bd_point *p, double *y) {
+  y[Y_S] = p->s;
+  y[Y_TH] = p->theta;
+  y[Y_V] = p->visc;
+  y[Y_U] = log(p->shear);
+}
+
+/* The box component k that y leaves first on the way from yin (inside),
+ * and its edge value; -1 if y is inside. */
+static int box_exit(const vf_bd_workspace *w, const double *yin,
+                    const double *y, double *edge) {
   double lo[BD_M] = {0.0, -INFINITY, w->par.visc_lo, w->u_lo};
   double hi[BD_M] = {w->par.s_edge_frac * w->s_max, INFINITY, w->par.visc_hi,
                      w->u_hi};
   int kbest = -1;
-  double sbest = INFINITY, edge = 0;
+  double fbest = INFINITY;
   for (int k = 0; k < BD_M; k++) {
-    if (!isfinite(lo[k])) continue;
-    double e = t[k] > 0 ? hi[k] : lo[k];
-    if (t[k] == 0) continue;
-    double sk = (e - y[k]) / t[k]; /* arclength to the edge */
-    if (sk >= 0 && sk < sbest) {
-      sbest = sk;
+    double e = y[k] > hi[k] ? hi[k] : y[k] < lo[k] ? lo[k] : NAN;
+    if (isnan(e) || !(fabs(y[k] - yin[k]) > 0)) continue;
+    double f = (e - yin[k]) / (y[k] - yin[k]);
+    if (f < fbest) {
+      fbest = f;
       kbest = k;
-      edge = e;
+      *edge = e;
     }
   }
-  if (kbest < 0 || (!force && sbest > h)) return 0;
-  if (force && sbest > 10.0 * h + 1e-3) return 0;
-  /* already on the edge and heading out (a seed on the box edge): the
-   * point is stored, nothing to add */
-  if (sbest <= 1e-12 * (1.0 + fabs(edge))) return 1;
-  double ye[BD_M], anchor[BD_M] = {0, 0, 0, 0}, ek[BD_M] = {0, 0, 0, 0};
-  for (int k = 0; k < BD_M; k++) ye[k] = y[k] + sbest * t[k];
-  ek[kbest] = 1.0;
-  int iters;
-  if (cont_curve_correct(c, ye, anchor, ek, edge, &iters)) return 0;
-  double dist = 0;
-  for (int k = 0; k < BD_M; k++) dist += (ye[k] - y[k]) * (ye[k] - y[k]);
-  if (sqrt(dist) > 2.0 * sbest + 1e-6) return 0; /* jumped elsewhere */
-  if (store_dir(w, d, kind, ye, TAG_REGULAR, tu)) return 0;
-  if (kbest == Y_U) /* exactly the requested end, not exp(log(.)) */
-    w->dirbuf[d][w->ndir[d] - 1].shear =
-        t[Y_U] > 0 ? w->par.shear_hi : w->par.shear_lo;
-  /* seed lines crossed on the way to the edge: record them (dedup) */
-  double eu[BD_M] = {0, 0, 0, 1.0};
-  for (size_t i = 0; i < w->par.seed_lines; i++) {
-    double l = w->lines[i];
-    if ((y[Y_U] - l) * (ye[Y_U] - l) >= 0) continue;
-    double f = (l - y[Y_U]) / (ye[Y_U] - y[Y_U]), yl[BD_M];
-    for (int k = 0; k < BD_M; k++) yl[k] = y[k] + f * (ye[k] - y[k]);
-    if (cont_curve_correct(c, yl, anchor, eu, l, &iters) == CONT_SUCCESS)
-      add_hit(w, kind, (int)i, yl);
-  }
+  return kbest;
+}
+
+/* The run left the box between yin (inside) and yout: locate the point on
+ * the box edge and store it.  0 if that fails. */
+static int store_edge(vf_bd_workspace *w, int d, vf_bd_kind kind,
+                      const double *yin, const double *yout) {
+  double y[BD_M], edge = 0;
+  int k = box_exit(w, yin, yout, &edge);
+  if (k < 0) return 0;
+  cont_curve2_record r;
+  if (fabs(yin[k] - edge) <= BD_EDGE_SNAP * (1.0 + fabs(edge)))
+    return 1; /* already on the edge (a seed on the box edge) */
+  if (locate_on_curve(w, kind, yin, yout, k, edge, y, &r)) return 0;
+  if (k == Y_U) r.p1 = edge; /* exactly the requested end */
+  if (k == Y_V) r.p2 = edge;
+  if (store_dir(w, d, kind, &r, TAG_REGULAR)) return 0;
   return 1;
 }
 
-static int event_tag(int which, vf_bd_kind kind) {
-  if (which == 0) return TAG_BT;
-  return kind == VF_BD_FOLD ? TAG_CUSP : TAG_GH;
+/* Copy the engine's run into dirbuf[d] (without its first point for the
+ * backward run: that is the seed, stored by the forward run), up to the
+ * first point outside the box.  Returns 1 if the run left the box (yin,
+ * yout: the last point inside and the first outside), 0 if not, <0 if the
+ * store is full. */
+static int copy_run(vf_bd_workspace *w, int d, vf_bd_kind kind, double *yin,
+                    double *yout) {
+  cont_curve2 *W = engine_curve(w, kind);
+  int n = cont_curve2_npoints(W);
+  for (int i = 0; i < n; i++) {
+    cont_curve2_record r;
+    double e;
+    cont_curve2_point(W, i, &r);
+    if (r.label == CONT_CD2_TURN1 || r.label == CONT_CD2_TURN2) continue;
+    if (r.status != CONT_SUCCESS) continue; /* failed location */
+    record_y(&r, yout);
+    if (i > 0 && box_exit(w, yin, yout, &e) >= 0) return 1;
+    memcpy(yin, yout, sizeof(double) * BD_M);
+    if ((d == 0 || i > 0) && store_dir(w, d, kind, &r, tag_of(r.label)))
+      return -1;
+  }
+  return 0;
 }
 
-/* Trace from the seed in direction sgn (+1: shear increasing) into dirbuf[d].
- * Records the stop reason and status in the curve summary. */
-static void trace_dir(vf_bd_workspace *w, const bd_seed *sd, int d, double sgn,
+/* Seed lines crossed by dirbuf[d] (and points on a line): record them as
+ * hits, so that seeds on a traced curve are not traced again. */
+static void record_hits(vf_bd_workspace *w, int d, vf_bd_kind kind) {
+  const vf_bd_point *b = w->dirbuf[d];
+  for (size_t i = 0; i < w->ndir[d]; i++) {
+    double y1[BD_M];
+    point_y(&b[i], y1);
+    for (size_t l = 0; l < w->par.seed_lines; l++) {
+      double line = w->lines[l];
+      if (fabs(y1[Y_U] - line) <= 1e-12 * (1.0 + fabs(line))) {
+        add_hit(w, kind, (int)l, y1);
+        continue;
+      }
+      if (i == 0) continue;
+      double y0[BD_M], y[BD_M];
+      point_y(&b[i - 1], y0);
+      if ((y0[Y_U] - line) * (y1[Y_U] - line) >= 0) continue;
+      cont_curve2_record r;
+      if (locate_on_curve(w, kind, y0, y1, Y_U, line, y, &r) == VF_SUCCESS)
+        add_hit(w, kind, (int)l, y);
+    }
+  }
+}
+
+static void set_failure(vf_bd_curve *cv, int d, int st, const char *what) {
+  cv->stop[d] = VF_BD_STOP_FAILED;
+  cv->status[d] = st;
+  snprintf(cv->message[d], sizeof cv->message[d], "%s", what);
+}
+
+/* Trace from the seed in direction sgn (+1: shear increasing) into dirbuf[d]
+ * with the engine's curve of the seed's kind.  Records the stop reason and
+ * status in the curve summary. */
+static void trace_dir(vf_bd_workspace *w, const bd_seed *sd, int d, int sgn,
                       vf_bd_curve *cv) {
-  int ti = sd->kind == VF_BD_FOLD ? 0 : 1;
-  cont_curve *c = w->tracer[ti];
-  bd_tracer_user *tu = &w->tu[ti];
-  tu->have_wprev = 0;
-  tu->last_l1 = 0;
-  tu->prev_det = 0;
+  cont_curve2 *W = engine_curve(w, sd->kind);
   w->ndir[d] = 0;
   cv->stop[d] = VF_BD_STOP_FAILED;
   cv->status[d] = VF_SUCCESS;
   cv->message[d][0] = 0;
-  double dir[BD_M] = {0, 0, 0, sgn};
-  int st = cont_curve_set(c, sd->y, dir);
+  double x[2], p[VF_PROBLEM_NP], yout[BD_M];
+  engine_start(w, sd->y, x, p);
+  int st = cont_curve2_set(W, x, p, NULL, sgn), run = CONT_SUCCESS;
   if (st) {
-    cv->status[d] = VF_EFAILED;
-    snprintf(cv->message[d], sizeof cv->message[d], "start: %s (%s)",
-             cont_strerror(st), cont_curve_failure(c)->what);
+    char m[96];
+    snprintf(m, sizeof m, "start: %s (%s)", cont_strerror(st),
+             cont_curve2_failure(W)->what);
+    set_failure(cv, d, VF_EFAILED, m);
     return;
   }
-  tu->prev_det = sd->kind == VF_BD_HOPF ? 1.0 : 0.0;
-  if (d == 0 && store_dir(w, d, sd->kind, cont_curve_y(c), TAG_REGULAR, tu)) {
-    cv->status[d] = VF_EFAILED;
-    snprintf(cv->message[d], sizeof cv->message[d], "start point invalid");
+  if (d == 0 && sd->line >= 0) add_hit(w, sd->kind, sd->line, sd->y);
+  while (cont_curve2_test(W) == CONT_SUCCESS)
+    if ((run = cont_curve2_iterate(W))) break;
+  int reason = cont_curve2_stop_reason(W);
+  char fail[96] = "";
+  if (run)
+    snprintf(fail, sizeof fail, "%s: %s", cont_strerror(run),
+             cont_curve2_failure(W)->what);
+  double yin[BD_M];
+  int left = copy_run(w, d, sd->kind, yin, yout); /* W is reused below */
+  if (left < 0) {
+    set_failure(cv, d, VF_ENOMEM, "point store full");
+    cv->stop[d] = VF_BD_STOP_MAXPTS;
     return;
   }
-  add_hit(w, sd->kind, sd->line, cont_curve_y(c));
-  for (;;) {
-    if (edge_stop(w, c, d, sd->kind, tu, 0)) {
+  if (left) {
+    if (store_edge(w, d, sd->kind, yin, yout))
       cv->stop[d] = VF_BD_STOP_BOX;
-      return;
-    }
-    if (cont_curve_test(c) != CONT_SUCCESS) {
-      int r = cont_curve_stop_reason(c);
-      cv->stop[d] = r == CONT_CURVE_CLOSED ? VF_BD_STOP_CLOSED
-                    : r == CONT_CURVE_BOX  ? VF_BD_STOP_BOX
-                                           : VF_BD_STOP_MAXPTS;
-      return;
-    }
-    st = cont_curve_iterate(c);
-    if (st) {
-      if (edge_stop(w, c, d, sd->kind, tu, 1)) {
-        cv->stop[d] = VF_BD_STOP_BOX;
-        return;
-      }
-      cv->status[d] = VF_EFAILED;
-      snprintf(cv->message[d], sizeof cv->message[d], "%s: %s",
-               cont_strerror(st), cont_curve_failure(c)->what);
-      return;
-    }
-    for (int k = 0; k < cont_curve_nevents(c); k++) {
-      int which, est;
-      const double *ye, *te, *tfe;
-      cont_curve_event(c, k, &which, &est, &ye, &te, &tfe);
-      if (est != CONT_SUCCESS) continue;
-      if (which >= BD_NCD2) {
-        add_hit(w, sd->kind, which - BD_NCD2, ye);
-      } else if (store_dir(w, d, sd->kind, ye, event_tag(which, sd->kind),
-                           tu)) {
-        cv->status[d] = VF_ENOMEM;
-        snprintf(cv->message[d], sizeof cv->message[d], "point store full");
-        return;
-      }
-    }
-    if (store_dir(w, d, sd->kind, cont_curve_y(c), TAG_REGULAR, tu)) {
-      cv->status[d] = VF_ENOMEM;
-      cv->stop[d] = VF_BD_STOP_MAXPTS;
-      snprintf(cv->message[d], sizeof cv->message[d], "point store full");
-      return;
-    }
+    else
+      set_failure(cv, d, VF_EFAILED, "edge point not located");
+  } else if (run) {
+    set_failure(cv, d, VF_EFAILED, fail);
+  } else {
+    cv->stop[d] = reason == CONT_CURVE_CLOSED ? VF_BD_STOP_CLOSED
+                  : reason == CONT_CURVE_BOX  ? VF_BD_STOP_BOX
+                                              : VF_BD_STOP_MAXPTS;
   }
+  record_hits(w, d, sd->kind);
 }
 
-/* Newton-correct a seed onto its curve at fixed ln shear (the seed
- * methods give approximate points); 0 if that fails. */
+/* Newton-correct a seed onto its curve (the seed methods give approximate
+ * points) and, for a seed of a seed line, onto that line: the curve points
+ * corrected from the seed and from the seed shifted by seed_du in ln shear
+ * bracket the line for locate_on_curve.  0 if that fails. */
 static int polish_seed(vf_bd_workspace *w, bd_seed *sd) {
-  cont_curve *c = w->tracer[sd->kind == VF_BD_FOLD ? 0 : 1];
-  double eu[BD_M] = {0, 0, 0, 1.0}, y[BD_M];
-  memcpy(y, sd->y, sizeof y);
-  int iters;
-  if (cont_curve_correct(c, y, sd->y, eu, 0.0, &iters) != CONT_SUCCESS)
+  double ya[BD_M], yb[BD_M], y[BD_M];
+  cont_curve2_record r;
+  memcpy(ya, sd->y, sizeof ya);
+  if (vf_bdi_correct(w, sd->kind, ya, &r)) return 0;
+  if (sd->line < 0) {
+    memcpy(sd->y, ya, sizeof ya);
+    return 1;
+  }
+  double line = w->lines[sd->line];
+  memcpy(yb, sd->y, sizeof yb);
+  yb[Y_U] += line > w->u_lo ? -BD_SEED_DU : BD_SEED_DU;
+  if (vf_bdi_correct(w, sd->kind, yb, &r) ||
+      locate_on_curve(w, sd->kind, ya, yb, Y_U, line, y, &r))
     return 0;
   memcpy(sd->y, y, sizeof y);
   return 1;
@@ -764,9 +684,9 @@ int vf_bd_iterate(vf_bd_workspace *w) {
   vf_bd_curve *cv = &w->curves[w->ncurves];
   memset(cv, 0, sizeof *cv);
   cv->kind = sd->kind;
-  trace_dir(w, sd, 0, +1.0, cv); /* forward: dirbuf[0] starts at the seed */
+  trace_dir(w, sd, 0, +1, cv); /* forward: dirbuf[0] starts at the seed */
   if (cv->stop[0] != VF_BD_STOP_CLOSED)
-    trace_dir(w, sd, 1, -1.0, cv);
+    trace_dir(w, sd, 1, -1, cv);
   else {
     w->ndir[1] = 0;
     cv->stop[1] = VF_BD_STOP_CLOSED;

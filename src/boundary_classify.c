@@ -395,28 +395,20 @@ static int point_outside(vf_bd_workspace *w, size_t c, size_t i) {
 }
 
 /* Between neighbouring points i, i+1 whose outside classes differ: bisect
- * along the chord (points corrected onto the fold curve) to ts_tol in
+ * along the chord (points corrected onto the fold curve by the engine) to ts_tol in
  * ln shear and record a TS point. */
 static int locate_ts(vf_bd_workspace *w, size_t c, size_t i) {
   const vf_bd_point *p0 = vf_bdi_cpt(w, c, i), *p1 = vf_bdi_cpt(w, c, i + 1);
   double y0[BD_M] = {p0->s, p0->theta, p0->visc, log(p0->shear)};
   double y1[BD_M] = {p1->s, p1->theta, p1->visc, log(p1->shear)};
-  double d[BD_M], len = 0;
-  for (int k = 0; k < BD_M; k++) {
-    d[k] = y1[k] - y0[k];
-    len += d[k] * d[k];
-  }
-  len = sqrt(len);
-  if (!(len > 0)) return VF_SUCCESS;
-  for (int k = 0; k < BD_M; k++) d[k] /= len;
   int c0 = ts_class(p0->outside);
   double flo = 0, fhi = 1, y[BD_M];
   memcpy(y, y0, sizeof y);
   while (fabs(y1[Y_U] - y0[Y_U]) * (fhi - flo) > w->par.ts_tol) {
     double fm = 0.5 * (flo + fhi), ym[BD_M];
-    int iters;
+    cont_curve2_record r;
     for (int k = 0; k < BD_M; k++) ym[k] = y0[k] + fm * (y1[k] - y0[k]);
-    if (cont_curve_correct(w->tracer[0], ym, y0, d, fm * len, &iters)) break;
+    if (vf_bdi_correct(w, VF_BD_FOLD, ym, &r)) break;
     int cm =
         ts_class(outside_kind(w, ym[Y_V], exp(ym[Y_U]), ym[Y_S], ym[Y_TH]));
     if (cm == 0) break; /* undecided: keep the bracket found so far */

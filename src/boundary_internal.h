@@ -1,5 +1,6 @@
 /* boundary_internal.h -- shared internals of the boundary module
- * (boundary.c: defining systems, tracing, driver; boundary_seed.c: seeds;
+ * (boundary.c: tracing on the engine's curves, driver;
+ * boundary_problem.c: the engine problem; boundary_seed.c: seeds;
  * boundary_classify.c: crossings, classification, special points).  Not a
  * public header: nothing outside src/boundary*.c includes it. */
 #ifndef VESFLOW_BOUNDARY_INTERNAL_H
@@ -8,7 +9,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "cont/cont_codim1.h"
+#include "cont/cont_codim2.h"
 #include "cont/cont_curve.h"
 #include "cont/cont_problem.h"
 #include "vesflow/boundary.h"
@@ -17,9 +18,13 @@
 #include "vesflow/problem.h"
 
 #define BD_PI 3.14159265358979323846
-#define BD_N 3    /* equations: f_s, f_theta, test function */
-#define BD_M 4    /* unknowns: s, theta, visc, u = ln shear */
-#define BD_NCD2 2 /* codim-2 test functions per curve (before seed lines) */
+#define BD_M 4 /* curve coordinates: s, theta, visc, u = ln shear */
+/* Points within this relative distance of a box edge are on it (rounding
+ * of the engine's corrector); not a tolerance of any result. */
+#define BD_EDGE_SNAP 1e-12
+/* Shift in ln shear of the second corrected point bracketing a seed line
+ * (polish_seed); any small value: the located point is exact. */
+#define BD_SEED_DU 1e-3
 #define BD_CROSS_N 6
 
 enum { Y_S = 0, Y_TH = 1, Y_V = 2, Y_U = 3 };
@@ -56,15 +61,6 @@ typedef struct {
              point at a viscosity outside the model's domain (no J) */
 } bd_msample;
 
-typedef struct {
-  vf_bd_workspace *w;
-  vf_bd_kind kind;
-  double wprev[2]; /* left null vector at the last point (orientation) */
-  int have_wprev;
-  double last_l1;
-  double prev_det; /* det at the last accepted point (Hopf curve) */
-} bd_tracer_user;
-
 struct vf_bd_workspace {
   const vf_shape_table *table;
   vf_params base;
@@ -76,11 +72,10 @@ struct vf_bd_workspace {
   vf_fp_workspace *fpw;
   vf_classify_workspace *cw; /* classify_outside only */
   vf_fixed_point fp[VF_FP_MAX_POINTS], fp2[VF_FP_MAX_POINTS];
-  vf_problem *prob;
-  cont_eval *E;
-  cont_codim1 *cd1;
-  cont_curve *tracer[2];
-  bd_tracer_user tu[2];
+  vf_problem *prob;      /* the model as an engine problem, ln shear */
+  cont_problem wrapped;  /* prob scaled by 1/shear, extended through
+                            visc = 0 (boundary_problem.c) */
+  cont_curve2 *c2[2];    /* the engine's fold and Hopf curves */
   double *lines; /* u of the seed lines */
   bd_seed *seeds;
   size_t nseeds, cap_seeds, next_seed;
@@ -131,5 +126,12 @@ int vf_bdi_find_all(vf_bd_workspace *w, double v, double u, vf_fixed_point *out,
 /* Seeds of seed line `line` (boundary.h "Seeds"). */
 int vf_bdi_scan_manifold(vf_bd_workspace *w, int line);
 int vf_bdi_scan_finder(vf_bd_workspace *w, int line);
+/* The engine problem the curves are traced on (boundary_problem.c). */
+void vf_bdi_wrap_problem(vf_bd_workspace *w, cont_problem *P);
+/* Correct y = (s, theta, visc, u) onto the curve of `kind` by the engine's
+ * corrector; *r is the engine's record there.  Clears that curve's stored
+ * points.  VF_SUCCESS or VF_EFAILED. */
+int vf_bdi_correct(vf_bd_workspace *w, vf_bd_kind kind, double *y,
+                   cont_curve2_record *r);
 
 #endif

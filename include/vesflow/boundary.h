@@ -7,36 +7,46 @@
  * is the plane's viscosity and u = ln(shear) is the second coordinate (the
  * curves are traced in ln shear, the paper's log axis).
  *
- * Defining systems (state x = (s, theta), s = sqrt(alpha_max - alpha_D), the
- * regular coordinate of model.h; n = 2, so the test functions are closed
- * forms of the 2x2 Jacobian J):
- *   fold (saddle-node) curve:  f(x)/shear = 0,  det J / shear^2 = 0;
- *   Hopf curve:                f(x)/shear = 0,  tr J / shear = 0.
- * (Dividing by the shear makes the system scale free: f and J grow like
- * shear.)  Each is a curve in y = (s, theta, visc, u) in R^4, traced by the
- * engine's generic pseudo-arclength tracer (cont/cont_curve.h; the engine's
- * own minimally augmented fold / Hopf curves of cont/cont_codim2.h are used
- * as an independent cross-check in tests/vf/test_boundary_codim2.c) with
- * the analytic
- * Jacobian of the model in the f rows and central differences of the
- * analytic J in the test-function row.  The tr J = 0 curve also contains
- * neutral saddles (det J < 0: real eigenvalues +-k); those points are kept
- * and labelled VF_BD_LABEL_NEUTRAL, never Hopf.
+ * Curves (state x = (s, theta), s = sqrt(alpha_max - alpha_D), the regular
+ * coordinate of model.h).  The fold (det J = 0) and Hopf (tr J = 0) curves
+ * are the engine's two-parameter curves, cont/cont_codim2.h (minimally
+ * augmented systems, the engine's corrector, step control and location of
+ * codim-2 points), in the free parameters (ln shear, visc) of the model's
+ * cont_problem (vesflow/problem.h, shear logarithmic: the paper's log
+ * axis), with two changes made by src/boundary_problem.c:
+ *   - the field is divided by the shear (f / shear; the curves are
+ *     unchanged, but residuals and J are O(1) up to shear 1e6, so the
+ *     engine's absolute Newton tolerance means the same along a curve);
+ *   - through the model's domain edge visc = 0 the field is continued by
+ *     its odd reflection F(-q) = 2 F(0) - F(q), so that the engine's
+ *     central differences in the viscosity exist at visc = 0 (the eta_mb
+ *     plane starts there); no point with visc < 0 is stored.
+ * Hopf curves are continued through BT (stop_at_bt = 0): the part with
+ * det J < 0 is neutral saddles (real eigenvalues +-k), labelled
+ * VF_BD_LABEL_NEUTRAL, never Hopf.
  *
- * Codim-2 points located along the curves (zeros of test functions, by the
- * tracer's regula falsi, each corrected onto the curve):
- *   fold curve: BT   tr J = 0 (double zero eigenvalue)
- *               cusp a = w^T B(v,v) / (|w| |v|^2) = 0 (fold normal-form
- *                    coefficient; v, w right / left null vectors of J,
- *                    B(v,v) by central differences of the analytic J)
- *   Hopf curve: BT   det J = 0
- *               GH   l1 = 0 where det J > 0 (first Lyapunov coefficient,
- *                    cont_hopf_l1 of cont/cont_codim1.h on the model's
- *                    cont_problem, vesflow/problem.h)
+ * Codim-2 points are the engine's located points (test functions of
+ * cont_codim2.h): BT (on both curves), cusp (fold curve; its normalised
+ * normal-form coefficient w^T B(v,v) / (|w| |v|^2) of f / shear is the `a`
+ * column), GH (l1 = 0 where det J > 0; l1 is the engine's first Lyapunov
+ * coefficient, invariant under the division by the shear).  The engine's
+ * TURN points are not stored.
+ *
+ * Box edges and seed lines.  The engine stops a curve at its first point
+ * outside the box; the point ON the edge (and, for the dedup of seeds, the
+ * point on each seed line the curve crosses) is then located by a secant
+ * iteration on the chord between the neighbouring points, every iterate
+ * corrected onto the curve by the engine's own corrector (cont_curve2_set
+ * from that point), to cross_tol relative in the edge coordinate, at most
+ * cross_maxit iterates.  The same corrector polishes seeds (onto their seed
+ * line) and the TS bisection points.
+ *
  * Crossings: two curves (or two branches of one curve) that cross in the
  * parameter plane at two DIFFERENT fixed points are located as a polyline
  * intersection and polished by Newton on the 6x6 system
- *   f(x1) = 0, T_A(x1) = 0, f(x2) = 0, T_B(x2) = 0   in (x1, x2, visc, u).
+ *   f(x1) = 0, T_A(x1) = 0, f(x2) = 0, T_B(x2) = 0   in (x1, x2, visc, u)
+ * (T = det J / shear^2 or tr J / shear: for n = 2 these are the fold and
+ * Hopf test functions in closed form; the engine has no crossing system).
  *
  * Seeds.  Curves are started from codim-1 points found independently of the
  * continuation on seed_lines shear values (log-spaced over the range, both
@@ -93,7 +103,8 @@
  *
  * Ownership and threads.  The workspace borrows the shape table (which must
  * outlive it), owns its model, finder, problem adapter and tracers, and
- * allocates everything in vf_bd_alloc.  One thread per workspace. */
+ * allocates everything in vf_bd_alloc (the engine's curve workspaces
+ * allocate nothing afterwards).  One thread per workspace. */
 #ifndef VESFLOW_BOUNDARY_H
 #define VESFLOW_BOUNDARY_H
 
@@ -181,10 +192,12 @@ typedef struct {
   double s_edge_frac;          /* curves stop at s = s_edge_frac s_max (the
                                   oblate end alpha_D -> 0, where B diverges)
                                   [0.98] */
-  double jac_step;             /* central-difference step of J along a
-                                  direction (test-function row, B(v,v))
-                                  [1e-6] */
-  double cross_tol;            /* Newton tolerance of crossings [1e-12] */
+  double jac_step;             /* relative central-difference step of the
+                                  engine's parameter derivatives of J
+                                  (cont_curve2_params.jp_step) [1e-6] */
+  double cross_tol;            /* Newton tolerance of crossings; also of
+                                  the edge / seed-line location ("Box
+                                  edges") [1e-12] */
   int cross_maxit;             /* [30] */
   double cross_fd_step;        /* relative central-difference step of the
                                   crossing Jacobian [1e-7] */
@@ -213,9 +226,12 @@ typedef struct {
   size_t outside_stride;       /* integrate at every this-th boundary point,
                                   then bisect between differing ones [8] */
   double ts_tol;               /* TS location tolerance in ln shear [1e-3] */
-  cont_curve_params curve;     /* tracer; defaults of cont_curve_params_default
-                                  except h0 = 0.02, hmax = 0.08, tol_res =
-                                  1e-12, max_points = 2000 per direction */
+  cont_curve_params curve;     /* the engine's tracer (cont_curve2_params
+                                  .curve); defaults of
+                                  cont_curve_params_default except h0 =
+                                  0.02, hmax = 0.08, tol_res = 1e-12,
+                                  tol_step = 1e-10, max_points = 2000 per
+                                  direction */
 } vf_bd_params;
 
 void vf_bd_params_default(vf_bd_params *p);

@@ -93,7 +93,12 @@ static double brute_hopf(brute *b, double v, double shear, double s, double th,
   while (hi - lo > 1e-13 * fmax(1.0, v)) {
     double mid = 0.5 * (lo + hi);
     int sm = brute_stable_near(b, mid, shear, s, th);
-    if (sm < 0) return NAN;
+    /* the finder can fail in a window ~1e-11 wide right next to a fold of
+     * ANOTHER pair of fixed points (at a crossing: vf_fp_find VF_ESTEP);
+     * the bracket, which holds the stability change, is then the answer
+     * if it is already far below the 1e-8 the tests ask for */
+    if (sm < 0)
+      return hi - lo <= 1e-10 * fmax(1.0, v) ? 0.5 * (lo + hi) : NAN;
     if (sm == slo)
       lo = mid;
     else

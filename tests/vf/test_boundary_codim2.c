@@ -1,12 +1,16 @@
-/* test_boundary_codim2.c -- two independent two-parameter continuations of
- * the same curves must give the same codim-2 points:
- *   vesflow/boundary.h: standard defining systems (f, det J) and (f, tr J)
- *     in (s, theta, visc, ln shear) on the generic tracer, BT by tr J / det J,
- *     cusp by the normalised fold coefficient;
- *   cont/cont_codim2.h (the engine's own fold / Hopf curves): minimally
- *     augmented systems on the bordered Jacobian / bialternate product in
- *     (x, p_visc, p_shear) with linear shear, BT and cusp by its own test
- *     functions, started from a fold / Hopf point of the first method.
+/* test_boundary_codim2.c -- the codim-2 points of vesflow/boundary.h must
+ * be those of the engine's own curves on the model's unmodified problem:
+ *   vesflow/boundary.h: cont/cont_codim2.h curves on the boundary's problem
+ *     (ln shear, the field divided by the shear, continued through
+ *     visc = 0; src/boundary_problem.c), started from the closed-form
+ *     manifold seeds, with edge and seed-line location on top;
+ *   here: cont/cont_codim2.h directly on vesflow/problem.h with LINEAR
+ *     shear and the unscaled field, started from a regular boundary point.
+ * The two defining systems differ (scaling and parametrisation of f and of
+ * the test functions), so agreement to 1e-10 checks the wrapper.  (Before
+ * boundary.h moved onto the engine, this compared it with boundary.h's own
+ * defining systems (f, det J), (f, tr J); the results/boundary_* tables of
+ * both versions agree: BT, cusp and crossings to < 3e-14 in the parameters.)
  * V* = 0.78 and 0.9, plane (eta_in*, shear) at eta_mb* = 0. */
 #include <math.h>
 #include <stdio.h>
