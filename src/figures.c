@@ -157,6 +157,7 @@ void vf_fig2_params_default(vf_fig2_params *p) {
   p->noise_strain_measure = 100.0;
   p->kT_ratio = 36.8;
   p->with_noise = 1;
+  p->reset_rule = VF_RESET_NEAREST;
   p->n_threads = 0;
 }
 
@@ -184,6 +185,8 @@ int vf_fig2_params_check(const vf_fig2_params *p, char *msg, size_t len) {
     return fail(msg, len, VF_EINVAL, "fig2: kT_ratio must be > 0");
   if (p->with_noise != 0 && p->with_noise != 1)
     return fail(msg, len, VF_EINVAL, "fig2: with_noise must be 0 or 1");
+  if (p->reset_rule != VF_RESET_NEAREST && p->reset_rule != VF_RESET_PAPER)
+    return fail(msg, len, VF_EINVAL, "fig2: unknown reset_rule");
   /* the longest run, in steps: strain / (shear_lo h) */
   double steps = (p->rk4_strain_transient + p->rk4_strain_measure) /
                  (p->shear_lo * p->rk4_h);
@@ -265,6 +268,7 @@ static int fig2_rk4(const vf_model *m, const vf_fig2_params *p, double shear,
   vf_dyn_params_default(&dp);
   dp.method = VF_ODE_RK4;
   dp.ode.h = p->rk4_h;
+  dp.reset_rule = p->reset_rule;
   double t_tr = p->rk4_strain_transient / shear;
   double t_meas = p->rk4_strain_measure / shear;
   dp.t_end = t_tr + t_meas;
@@ -345,6 +349,7 @@ static int noise_member(const vf_model *m, const vf_fig2_params *p,
   vf_dyn_params_default(&dp);
   dp.method = VF_ODE_HEUN;
   dp.ode.h = p->noise_dt;
+  dp.reset_rule = p->reset_rule;
   dp.seed = seed;
   double t_tr = p->noise_strain_transient / shear + t_shift;
   double t_meas = p->noise_strain_measure / shear;

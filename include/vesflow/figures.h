@@ -103,6 +103,10 @@ typedef struct {
   double noise_strain_measure;  /* default 100 */
   double kT_ratio;              /* shear / kT; default 36.8 */
   int with_noise;               /* 0: skip the ensembles (columns 0); 1 */
+  int reset_rule;               /* dynamics.h vf_reset_rule of the rk4 and
+                                   noise runs; default VF_RESET_NEAREST (the
+                                   exact flow's limit); VF_RESET_PAPER = the
+                                   paper's literal upward jump */
   int n_threads;                /* default 0 */
 } vf_fig2_params;
 

@@ -17,6 +17,7 @@
 #include "cli.h"
 #include "cli_figplot.h"
 #include "cli_figtable.h"
+#include "vesflow/dynamics.h"
 #include "vesflow/figures.h"
 #include "vesflow/status.h"
 
@@ -26,8 +27,13 @@ typedef struct {
   const char *dir;
   long threads;
   int quick;         /* low resolution (tests, smoke runs) */
+  int reset_rule;    /* index into paper_reset_rules (Fig. 2 runs) */
   const char *only;  /* comma-separated step names, or NULL for all */
 } paper_options;
+
+/* --reset-rule choices, indexed like vf_reset_rule values below */
+static const char *const paper_reset_rules[] = {"nearest", "paper", NULL};
+static const int paper_reset_values[] = {VF_RESET_NEAREST, VF_RESET_PAPER};
 
 /* Is step `name` selected by --only (a comma-separated list)? */
 static int selected(const paper_options *o, const char *name) {
@@ -71,6 +77,7 @@ static void fig2_params(const paper_options *o, double eta_mb,
   vf_fig2_params_default(p);
   p->eta_mb = eta_mb;
   p->n_threads = (int)o->threads;
+  p->reset_rule = paper_reset_values[o->reset_rule];
   if (o->quick) {
     p->shear_lo = 0.5;
     p->shear_hi = 5;
@@ -99,6 +106,7 @@ static int fig2_write(const cli_command *cmd, const vf_fig2_params *p,
       {"noise_strain_transient", p->noise_strain_transient, NULL},
       {"noise_strain_measure", p->noise_strain_measure, NULL},
       {"kT_ratio", p->kT_ratio, NULL},
+      {"reset_rule", 0, p->reset_rule == VF_RESET_PAPER ? "paper" : "nearest"},
   };
   const char *comments[] = {
       "f_KS = shear sqrt(1 - B_rest^2)/(2 pi), B_rest = Keller-Skalak B of the prolate rest shape (model.md section 5)",
@@ -334,7 +342,7 @@ static int step_fig4b(const cli_command *c, const paper_options *o) {
 }
 
 int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
-  paper_options o = {"results", 0, 0, NULL};
+  paper_options o = {"results", 0, 0, 0, NULL};
   cli_option opts[] = {
       {"outdir", 'o', CLI_OPT_STRING, "DIR", "directory for every table and "
        "figure", 0, 0, 0, NULL, &o.dir, 0, 0, NULL},
@@ -343,6 +351,9 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
        NULL, &o.threads, 0, 0, NULL},
       {"quick", 0, CLI_OPT_FLAG, "", "low resolution (seconds; for tests), "
        "NOT the published tables", 0, 0, 0, NULL, &o.quick, 0, 0, ""},
+      {"reset-rule", 0, CLI_OPT_CHOICE, "R", "reset rule of the Fig. 2 RK4 "
+       "and noise runs (dynamics.h): nearest pi/4 + k pi, or the paper's "
+       "upward jump", 0, 0, 0, paper_reset_rules, &o.reset_rule, 0, 0, NULL},
       {"only", 0, CLI_OPT_STRING, "LIST", "only these steps (comma-separated: "
        "fig1b,fig2,fig3,fig3-inset,fig4a,fig4b,ks-points)", 0, 0, 0, NULL,
        &o.only, 0, 0, "all"},

@@ -80,7 +80,7 @@ static const cli_command commands[] = {
      "One table PREFIX.tsv and one plot PREFIX.png (+ PREFIX.gp), laid out like\nthe paper's Fig. 4: viscosity across, gamma_dot* up (log).  line 1 (dashed):\nthe tank-treading boundary, the fold/Hopf curve segments of `vesflow\nboundary` that bound the tank-treading region; line 2 (solid): the\ntumbling-to-swinging line, by bisection in shear at fixed viscosity\n(vf_tsline) and in viscosity at fixed shear, each to 1e-4 relative and\nchecked under 100x tighter integration tolerances.  One colour per V*.\nDefaults: V* 0.78,0.85,0.9, eta-in plane at eta_mb* = 0, eta_in* 1..10\n(eta-mb plane: eta_in* = 1, eta_mb* 0..10), gamma_dot* 0.1..100.\n",
      cli_cmd_phase_diagram},
     {"paper", "regenerate every figure of the paper (Figs 1b, 2, 3 + inset, 4a, 4b) as TSV + PNG",
-     "[-o DIR] [--threads N] [--quick] [--only LIST]",
+     "[-o DIR] [--threads N] [--reset-rule nearest|paper] [--quick] [--only LIST]",
      "Writes into DIR (default results): fig1b_* (as `vesflow fig1b`),\nfig2_etamb2.9.tsv, fig2_etamb4.1.tsv, fig2.png (f_tum/f_KS: exact flow,\nRK4 with the reset rule, noise ensembles with standard errors and seeds),\nfig3.tsv/png (amplitudes at V* 0.9, eta_in* 6, eta_mb* 0), fig3_inset.*\n(F(alpha_D)), fig4a.* and fig4b.* (as `vesflow phase-diagram` in the\neta-mb and eta-in planes), ks_points.tsv (the Kantsler-Steinberg points).\nEvery .png has its gnuplot script .gp.  --quick: low resolution, for tests.\n",
      cli_cmd_paper},
 };

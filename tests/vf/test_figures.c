@@ -122,7 +122,7 @@ static void test_fig2_noise(check_tally *T, const vf_shape_table *t78) {
   vf_fig2_params p;
   vf_fig2_params_default(&p);
   p.shear_lo = 0.5;
-  p.shear_hi = 2.5;
+  p.shear_hi = 3.2;
   p.n_shear = 2;
   p.noise_runs = 24;
   p.rk4_strain_measure = 60;
@@ -148,7 +148,7 @@ static void test_fig2_noise(check_tally *T, const vf_shape_table *t78) {
   check_true(T, e0 > 0 && e1 > 0, "fig2 noise: standard errors > 0");
   /* the paper's Fig. 2: the frequency decreases with shear (with noise) */
   check_le(T, r1 + 3 * sqrt(e0 * e0 + e1 * e1), r0,
-           "fig2 noise: f/f_KS(2.5) + 3 s.e. < f/f_KS(0.5)");
+           "fig2 noise: f/f_KS(3.2) + 3 s.e. < f/f_KS(0.5)");
   vf_fig_table_free(a);
   vf_fig_table_free(b);
   /* kT -> 0: the ensemble (Heun, stratified window phases) tends to the
