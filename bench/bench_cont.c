@@ -73,7 +73,7 @@ static double now(void) {
 static void bench_branch(const char *what, int analytic, int detect,
                          double min_sec) {
   cont_problem P = {2, 3, ab_f, analytic ? ab_jac : NULL, NULL, NULL, 0, NULL,
-                    NULL, NULL};
+                    NULL, NULL, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq_params par;
   cont_eq_params_default(&par);
@@ -112,7 +112,7 @@ static void bench_branch(const char *what, int analytic, int detect,
 static double bench_bratu(int N, int stability, int band, double min_sec,
                           double *lam_fold) {
   bratu B = {N};
-  cont_problem P = {N, 1, br_f, NULL, br_fp, br_jac, 3 * N - 2, NULL, NULL, &B};
+  cont_problem P = {N, 1, br_f, NULL, br_fp, br_jac, 3 * N - 2, NULL, NULL, &B, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq_params par;
   cont_eq_params_default(&par);

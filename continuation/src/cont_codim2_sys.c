@@ -170,9 +170,84 @@ int cont_cd2_H(cont_cd2_sys *S, const double *y, double *h) {
   return CONT_SUCCESS;
 }
 
+/* Stencil of a parameter difference (cont_problem.h, parameter domain):
+ * dF/dp ~ sum_j wt[j] F(p0 + off[j] h) / (den h).  Central: off (-1, 1),
+ * wt (-1, 1), den 2; one-sided (side s = +-1, the central stencil would
+ * leave the domain): off (0, s, 2s), wt (-3, 4, -1), den 2s; both O(h^2). */
+typedef struct {
+  int npt;
+  double off[3], wt[3], den;
+} jp_stencil;
+
+static jp_stencil param_stencil(const cont_problem *P, int ip, double p0,
+                                double h) {
+  int side = cont_problem_param_side(P, ip, p0, h);
+  jp_stencil c = {2, {-1.0, 1.0, 0.0}, {-1.0, 1.0, 0.0}, 2.0};
+  if (side) {
+    jp_stencil o = {3, {0.0, side, 2.0 * side}, {-3.0, 4.0, -1.0},
+                    2.0 * side};
+    return o;
+  }
+  return c;
+}
+
+/* out = J_p U, J_p by the stencil on the problem's Jacobian. */
+static int jp_from_jac(cont_cd2_sys *S, int ip, const jp_stencil *c,
+                       double h, int ncol, const double *U, double *out) {
+  int n = S->n, st = CONT_SUCCESS;
+  size_t nn = (size_t)n * n;
+  double *Jp = S->Jz, *Jt = S->Jz + nn, p0 = S->p[ip];
+  memset(Jp, 0, sizeof(double) * nn);
+  for (int j = 0; j < c->npt && !st; j++) {
+    S->p[ip] = p0 + c->off[j] * h;
+    st = cont_eval_jac(S->E, S->x, S->p, Jt);
+    for (size_t k = 0; k < nn && !st; k++) Jp[k] += c->wt[j] * Jt[k];
+  }
+  S->p[ip] = p0;
+  if (st) return st;
+  for (size_t k = 0; k < nn; k++) Jp[k] /= c->den * h;
+  for (int k = 0; k < ncol; k++) {
+    const double *u = &U[(size_t)k * n];
+    double *o = &out[(size_t)k * n];
+    for (int i = 0; i < n; i++) {
+      double s = 0.0;
+      for (int j = 0; j < n; j++) s += Jp[i + (size_t)j * n] * u[j];
+      o[i] = s;
+    }
+  }
+  return CONT_SUCCESS;
+}
+
+/* No Jacobian: d2f/(dp du) = sum_j wt[j] [f(x+du, p_j) - f(x-du, p_j)]
+ * / (2 d den h), u normalised, d = jp_step max(1, |x|_inf). */
+static int jp_from_f(cont_cd2_sys *S, int ip, const jp_stencil *c, double h,
+                     int ncol, const double *U, double *out) {
+  int n = S->n, st;
+  double *xt = S->s4, *f1 = S->s5, *acc = S->s3, p0 = S->p[ip];
+  double d = S->jp_step * scale1(cont_norm_inf(n, S->x));
+  for (int k = 0; k < ncol; k++) {
+    const double *u = &U[(size_t)k * n];
+    double *o = &out[(size_t)k * n], nu = cont_norm2(n, u);
+    memset(acc, 0, sizeof(double) * n);
+    for (int j = 0; j < c->npt && nu > 0; j++)
+      for (int sx = -1; sx <= 1; sx += 2) {
+        for (int i = 0; i < n; i++) xt[i] = S->x[i] + sx * d * u[i] / nu;
+        S->p[ip] = p0 + c->off[j] * h;
+        st = cont_eval_f(S->E, xt, S->p, f1);
+        S->p[ip] = p0;
+        if (st) return st;
+        for (int i = 0; i < n; i++) acc[i] += c->wt[j] * sx * f1[i];
+      }
+    for (int i = 0; i < n; i++)
+      o[i] = nu > 0 ? acc[i] * nu / (2 * d * c->den * h) : 0.0;
+  }
+  return CONT_SUCCESS;
+}
+
 /* J_z u: z < n by the second derivative B(u, e_z); z = n, n+1 (the free
- * parameters) by central differences of J (analytic J) or a 4-point mixed
- * difference of f (no J), step h = jp_step max(1, |p|), error O(h^2). */
+ * parameters) by differences of J (analytic J) or mixed differences of f
+ * (no J), step h = jp_step max(1, |p|), error O(h^2): central, or one-sided
+ * at an edge of the problem's parameter domain (param_stencil). */
 int cont_cd2_jz_apply(cont_cd2_sys *S, int z, int ncol, const double *U, double *out) {
   int n = S->n, st;
   const cont_problem *P = cont_eval_problem(S->E);
@@ -188,46 +263,9 @@ int cont_cd2_jz_apply(cont_cd2_sys *S, int z, int ncol, const double *U, double 
   }
   int ip = z == n ? S->ip1 : S->ip2;
   double p0 = S->p[ip], h = S->jp_step * scale1(p0);
-  if (P->jac || P->jac_sparse) {
-    double *Jp = S->Jz, *Jm = S->Jz + (size_t)n * n;
-    S->p[ip] = p0 + h;
-    st = cont_eval_jac(S->E, S->x, S->p, Jp);
-    S->p[ip] = p0 - h;
-    if (!st) st = cont_eval_jac(S->E, S->x, S->p, Jm);
-    S->p[ip] = p0;
-    if (st) return st;
-    for (size_t k = 0; k < (size_t)n * n; k++) Jp[k] = (Jp[k] - Jm[k]) / (2 * h);
-    for (int k = 0; k < ncol; k++) {
-      const double *u = &U[(size_t)k * n];
-      double *o = &out[(size_t)k * n];
-      for (int i = 0; i < n; i++) {
-        double s = 0.0;
-        for (int j = 0; j < n; j++) s += Jp[i + (size_t)j * n] * u[j];
-        o[i] = s;
-      }
-    }
-    return CONT_SUCCESS;
-  }
-  /* no Jacobian: d2f/(dp du) = [f(x+du,p+h) - f(x-du,p+h) - f(x+du,p-h)
-   * + f(x-du,p-h)] / (4 d h), u normalised, d = h in units of max(1,|x|) */
-  double *xt = S->s4, *f1 = S->s5, *acc = S->s3;
-  double d = S->jp_step * scale1(cont_norm_inf(n, S->x));
-  for (int k = 0; k < ncol; k++) {
-    const double *u = &U[(size_t)k * n];
-    double *o = &out[(size_t)k * n], nu = cont_norm2(n, u);
-    memset(acc, 0, sizeof(double) * n);
-    for (int sp = -1; sp <= 1 && nu > 0; sp += 2)
-      for (int sx = -1; sx <= 1; sx += 2) {
-        for (int i = 0; i < n; i++) xt[i] = S->x[i] + sx * d * u[i] / nu;
-        S->p[ip] = p0 + sp * h;
-        st = cont_eval_f(S->E, xt, S->p, f1);
-        S->p[ip] = p0;
-        if (st) return st;
-        for (int i = 0; i < n; i++) acc[i] += sp * sx * f1[i];
-      }
-    for (int i = 0; i < n; i++) o[i] = nu > 0 ? acc[i] * nu / (4 * d * h) : 0.0;
-  }
-  return CONT_SUCCESS;
+  jp_stencil c = param_stencil(P, ip, p0, h);
+  if (P->jac || P->jac_sparse) return jp_from_jac(S, ip, &c, h, ncol, U, out);
+  return jp_from_f(S, ip, &c, h, ncol, U, out);
 }
 
 /* -w^T L_z v: fold  -w^T J_z v;  Hopf  -<Wm, J_z Vm>_F, since for

@@ -30,10 +30,32 @@ void cont_fd_params_default(cont_fd_params *fd) {
   fd->BC_from_jac = 1;
 }
 
+static double bound_lo(const cont_problem *P, int k) {
+  return P->p_lo ? P->p_lo[k] : -INFINITY;
+}
+
+static double bound_hi(const cont_problem *P, int k) {
+  return P->p_hi ? P->p_hi[k] : INFINITY;
+}
+
 int cont_problem_check(const cont_problem *P) {
   if (!P || P->n < 1 || P->np < 1 || !P->f) return CONT_EINVAL;
   if (P->jac_sparse && P->nnz < 1) return CONT_EINVAL;
+  for (int k = 0; k < P->np && (P->p_lo || P->p_hi); k++) {
+    double lo = bound_lo(P, k), hi = bound_hi(P, k);
+    if (isnan(lo) || isnan(hi) || !(lo < hi)) return CONT_EINVAL;
+  }
   return CONT_SUCCESS;
+}
+
+int cont_problem_param_side(const cont_problem *P, int k, double pk,
+                            double h) {
+  if (!P || k < 0 || k >= P->np) return 0;
+  double lo = bound_lo(P, k), hi = bound_hi(P, k);
+  if (pk - h >= lo && pk + h <= hi) return 0;
+  if (pk + 2 * h <= hi && pk - h < lo) return 1;
+  if (pk - 2 * h >= lo && pk + h > hi) return -1;
+  return hi - pk >= pk - lo ? 1 : -1;
 }
 
 static int fd_params_ok(const cont_fd_params *fd) {
@@ -189,6 +211,24 @@ int cont_eval_jac_sparse(cont_eval *E, const double *x, const double *p,
   return all_finite(J->colptr[J->n], J->val) ? CONT_SUCCESS : CONT_EFAILED;
 }
 
+/* df/dp_k at a parameter-domain edge (cont_problem.h p_lo / p_hi):
+ * s [-3 f(p) + 4 f(p + s h) - f(p + 2 s h)] / (2h), error O(h^2).  E->pt
+ * holds p on entry. */
+static int fp_one_sided(cont_eval *E, const double *x, int k, double h,
+                        int side, double *fp) {
+  int n = E->P.n, st;
+  double pk = E->pt[k], sh = side * h;
+  if ((st = cont_eval_f(E, x, E->pt, E->acc))) return st;
+  E->pt[k] = pk + sh;
+  if ((st = cont_eval_f(E, x, E->pt, E->f1))) return st;
+  E->pt[k] = pk + 2 * sh;
+  if ((st = cont_eval_f(E, x, E->pt, E->f2))) return st;
+  E->pt[k] = pk;
+  for (int i = 0; i < n; i++)
+    fp[i] = (-3 * E->acc[i] + 4 * E->f1[i] - E->f2[i]) / (2 * sh);
+  return CONT_SUCCESS;
+}
+
 int cont_eval_fp(cont_eval *E, const double *x, const double *p, int k,
                  double *fp) {
   int n = E->P.n, np = E->P.np, st;
@@ -199,7 +239,9 @@ int cont_eval_fp(cont_eval *E, const double *x, const double *p, int k,
     return all_finite(n, fp) ? CONT_SUCCESS : CONT_EFAILED;
   }
   double h = E->fd.fp_step * scale_of(p[k]);
+  int side = cont_problem_param_side(&E->P, k, p[k], h);
   memcpy(E->pt, p, sizeof(double) * np);
+  if (side) return fp_one_sided(E, x, k, h, side, fp);
   E->pt[k] = p[k] + h;
   if ((st = cont_eval_f(E, x, E->pt, E->f1))) return st;
   E->pt[k] = p[k] - h;

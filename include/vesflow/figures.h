@@ -215,8 +215,10 @@ int vf_pd_params_check(const vf_pd_params *p, char *msg, size_t len);
  * vf_bd_label; line 2: the swinging kind next to the line), flag (line 1:
  * the boundary.h curve index; line 2: 1 = bisection in shear by
  * vf_tsline, 2 = bisection in viscosity).  Rows of one series are in curve
- * order (line 1) or increasing viscosity (line 2).  *n_failed (may be NULL) counts viscosity samples
- * whose bisection failed (reported in msg, the first one; the others are
+ * order (line 1) or increasing viscosity (line 2).  *n_failed (may be
+ * NULL) counts samples (viscosity or shear) whose bisection failed, e.g.
+ * where a midpoint tank-treads because the line meets the boundary (the
+ * first reason goes to msg; such a sample has no point, the others are
  * still computed).  Returns VF_SUCCESS, VF_EINVAL, or the boundary
  * tracer's failure (rows of the tsline are then not computed). */
 int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
@@ -226,8 +228,8 @@ int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
 /* ------------------------------------- single points (README checks) */
 
 /* The attractors at given parameter points (e.g. the Kantsler-Steinberg
- * observations quoted by the paper): points[k] gives V*, eta_in*, eta_mb*
- * and shear (the other fields are ignored); each is classified from every
+ * observations quoted by the paper): points[k] gives V*, eta_in*, eta_mb*,
+ * shear and f3 (kT is ignored: noise-free); each is classified from every
  * initial condition of classify.h's coexistence set.  Columns: vstar,
  * eta_in, eta_mb, shear, state (of the primary initial condition),
  * n_distinct, alpha_min, alpha_max, theta_min, theta_max, frequency,

@@ -43,15 +43,21 @@ param() { awk -v k="$2" '$1 == "#" && $2 == k && $3 == "=" { print $4 }' "$1"; }
 rows() { grep -v '^#' "$1" | grep -c .; }
 # ncols <file>: number of names on the "# columns:" line
 ncols() { grep '^# columns:' "$1" | awk -F'\t' '{print NF - 1}'; }
+# The table checks below fail on a missing or empty file, so that a command
+# that wrote nothing cannot pass them vacuously.
 # no_nan <file>: no data field spells nan or inf
-no_nan() { ! grep -v '^#' "$1" | grep -qiE 'nan|inf'; }
+no_nan() { [ -s "$1" ] && ! grep -v '^#' "$1" | grep -qiE 'nan|inf'; }
 # fields_ok <file>: every data row has as many fields as there are columns
 fields_ok() {
   local n; n=$(ncols "$1")
+  [ -n "$n" ] || return 1
   grep -v '^#' "$1" | awk -F'\t' -v n="$n" 'NF != n {bad = 1} END {exit bad}'
 }
-# near <a> <b> <tol>: |a - b| <= tol
-near() { awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN {d = a - b; if (d < 0) d = -d; exit !(d <= t)}'; }
+# near <a> <b> <tol>: |a - b| <= tol (fails if a or b is empty)
+near() {
+  [ -n "$1" ] && [ -n "$2" ] &&
+    awk -v a="$1" -v b="$2" -v t="$3" 'BEGIN {d = a - b; if (d < 0) d = -d; exit !(d <= t)}'
+}
 
 # expect_usage <word> <command> <args...>: vesflow <command> -o FILE <args...>
 # into an empty directory must exit 2 with exactly one stderr line containing

@@ -20,6 +20,7 @@ check "fixed-points: 13 columns" test "$(ncols "$fp")" -eq 13
 check "fixed-points: every row has 13 fields" fields_ok "$fp"
 check "fixed-points: no nan/inf" no_nan "$fp"
 types_ok() { # column $1 of every data row is a fixed-point type word
+  [ "$(rows "$2")" -gt 0 ] || return 1
   grep -v '^#' "$2" | awk -F'\t' -v c="$1" '$c !~ /^(stable_node|unstable_node|stable_focus|unstable_focus|saddle|nonhyperbolic)$/ {bad = 1} END {exit bad}'
 }
 check "fixed-points: type column holds type words" types_ok 11 "$fp"

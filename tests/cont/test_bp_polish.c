@@ -71,7 +71,7 @@ static const char *kind_name(int kind) {
 
 static void polish_direct(check_tally *T, int kind) {
   nf_data d = {kind};
-  cont_problem P = {2, 1, nf_f, NULL, NULL, NULL, 0, NULL, NULL, &d};
+  cont_problem P = {2, 1, nf_f, NULL, NULL, NULL, 0, NULL, NULL, &d, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_codim1 *C = cont_codim1_alloc(E, NULL);
   const char *nm = kind_name(kind);
@@ -117,7 +117,7 @@ static int find_bp(const cont_eq *b, cont_eq_special *sp) {
 
 static void along_branch(check_tally *T, int kind, double dir) {
   nf_data d = {kind};
-  cont_problem P = {2, 1, nf_f, NULL, NULL, NULL, 0, NULL, NULL, &d};
+  cont_problem P = {2, 1, nf_f, NULL, NULL, NULL, 0, NULL, NULL, &d, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq *b = cont_eq_alloc(E, 0, NULL);
   cont_eq_set_pbox(b, M0 - 0.6, M0 + 0.6);
@@ -201,9 +201,9 @@ static int fold_jac_sparse(const double *x, const double *p, cont_csc *J,
 
 static void fold_coefficient_null(check_tally *T) {
   nf_data d = {2};
-  cont_problem P = {2, 1, nf_f, NULL, NULL, NULL, 0, NULL, NULL, &d};
+  cont_problem P = {2, 1, nf_f, NULL, NULL, NULL, 0, NULL, NULL, &d, NULL, NULL};
   cont_problem Ps = {2, 1, nf_f, NULL, NULL, fold_jac_sparse, 4, NULL, NULL,
-                     &d};
+                     &d, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL), *Es = cont_eval_alloc(&Ps, NULL);
   cont_codim1 *C = cont_codim1_alloc(E, NULL), *Cs = cont_codim1_alloc(Es, NULL);
   double w0[2] = {0.0, 0.0}, x[2], p[1] = {PF};

@@ -75,7 +75,7 @@ static int fold_of(check_tally *T, int N, int sparse, double *lam,
   bratu B = {N};
   cont_problem P = {N, 1, br_f, sparse != 1 ? br_jac_dense : NULL, br_fp,
                     sparse == 1 ? br_jac_sparse : NULL, sparse == 1 ? 3 * N - 2 : 0,
-                    sparse == 2 ? br_B : NULL, NULL, &B};
+                    sparse == 2 ? br_B : NULL, NULL, &B, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq_params par;
   cont_eq_params_default(&par);
@@ -176,8 +176,8 @@ static void dense_vs_sparse(check_tally *T) {
   /* eigenvalues nearest 0 at a point of the branch: ARPACK vs LAPACK */
   bratu B = {N};
   cont_problem Ps = {N, 1, br_f, NULL, br_fp, br_jac_sparse, 3 * N - 2, NULL,
-                     NULL, &B};
-  cont_problem Pd = {N, 1, br_f, br_jac_dense, br_fp, NULL, 0, NULL, NULL, &B};
+                     NULL, &B, NULL, NULL};
+  cont_problem Pd = {N, 1, br_f, br_jac_dense, br_fp, NULL, 0, NULL, NULL, &B, NULL, NULL};
   cont_eval *Es = cont_eval_alloc(&Ps, NULL), *Ed = cont_eval_alloc(&Pd, NULL);
   cont_eig_params ep;
   cont_eig_params_default(&ep);

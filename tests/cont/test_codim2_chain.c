@@ -62,7 +62,7 @@ static void boxes(cont_curve2_chain *C) {
 }
 
 static void from_hopf(check_tally *T) {
-  cont_problem P = {2, NP, ab_f, NULL, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem P = {2, NP, ab_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_curve2_chain *C = cont_curve2_chain_alloc(&P, P_DA, P_B, NULL, 8);
   check_true(T, C != NULL, "chain allocated");
   if (!C) return;
@@ -149,7 +149,7 @@ out:
 }
 
 static void from_fold_and_limits(check_tally *T) {
-  cont_problem P = {2, NP, ab_f, NULL, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem P = {2, NP, ab_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_curve2_chain *C = cont_curve2_chain_alloc(&P, P_DA, P_B, NULL, 8);
   boxes(C);
   /* fold at B = 17, u1 = 0.3787321875 */
@@ -203,7 +203,7 @@ static int two_bt_f(const double *u, const double *p, double *f, void *d) {
 }
 
 static void two_bt(check_tally *T) {
-  cont_problem P = {2, 2, two_bt_f, NULL, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem P = {2, 2, two_bt_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_curve2_chain *C = cont_curve2_chain_alloc(&P, 0, 1, NULL, 8);
   cont_curve2_chain_set_box(C, 2, -10.0, 10.0);
   cont_curve2_chain_set_box(C, 3, -5.0, 3.0);

@@ -66,8 +66,8 @@ static double maxdiff(int n, const double *a, const double *b) {
 }
 
 static void fd_fallbacks(check_tally *T) {
-  cont_problem Pe = {3, 2, cub_f, cub_jac, cub_fp, NULL, 0, cub_B, cub_C, NULL};
-  cont_problem Pf = {3, 2, cub_f, NULL, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem Pe = {3, 2, cub_f, cub_jac, cub_fp, NULL, 0, cub_B, cub_C, NULL, NULL, NULL};
+  cont_problem Pf = {3, 2, cub_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_eval *Ee = cont_eval_alloc(&Pe, NULL), *Ef = cont_eval_alloc(&Pf, NULL);
   double x[3] = {0.7312, -1.2391, 0.4417}, p[2] = {0.318, 1.4471};
   double Je[9], Jf[9], a[3], b[3];
@@ -104,7 +104,7 @@ static void fd_fallbacks(check_tally *T) {
   for (int i = 0; i < 3; i++) a[i] += b[i];
   check_le(T, maxdiff(3, a, br), 1e-14, "B(q, conj q) = B(qr,qr) + B(qi,qi)");
   /* B, C as differences of the exact Jacobian (BC_from_jac, default) */
-  cont_problem Pj = {3, 2, cub_f, cub_jac, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem Pj = {3, 2, cub_f, cub_jac, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_eval *Ej = cont_eval_alloc(&Pj, NULL);
   cont_eval_B(Ee, x, p, q1, q2, a);
   cont_eval_B(Ej, x, p, q1, q2, b);
@@ -134,7 +134,7 @@ static int sing_f(const double *x, const double *p, double *f, void *u) {
 }
 
 static void newton(check_tally *T) {
-  cont_problem P = {2, 1, atan_f, NULL, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem P = {2, 1, atan_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   double x[2] = {3.7, 0.2}, p[1] = {0.4113};
   int it = 0, st = cont_newton_solve(E, x, p, NULL, &it);
@@ -154,7 +154,7 @@ static void newton(check_tally *T) {
   cont_newton_free(s);
   cont_eval_free(E);
 
-  cont_problem Pn = {1, 1, noroot_f, NULL, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem Pn = {1, 1, noroot_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_eval *En = cont_eval_alloc(&Pn, NULL);
   double xn[1] = {0.9};
   st = cont_newton_solve(En, xn, p, NULL, NULL);
@@ -162,7 +162,7 @@ static void newton(check_tally *T) {
              "no real root: Newton reports no convergence (%s)", cont_strerror(st));
   cont_eval_free(En);
 
-  cont_problem Ps = {1, 1, sing_f, NULL, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem Ps = {1, 1, sing_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_eval *Es = cont_eval_alloc(&Ps, NULL);
   double xs[1] = {0.0};
   st = cont_newton_solve(Es, xs, p, NULL, NULL);
@@ -253,7 +253,7 @@ static void bialternate(check_tally *T) {
     double An[36];
     for (int j = 0; j < n; j++)
       for (int i = 0; i < n; i++) An[i + j * n] = A[i + j * 6];
-    cont_problem P = {n, 1, lin_f, NULL, NULL, NULL, 0, NULL, NULL, An};
+    cont_problem P = {n, 1, lin_f, NULL, NULL, NULL, 0, NULL, NULL, An, NULL, NULL};
     cont_eval *E = cont_eval_alloc(&P, NULL);
     cont_codim1 *w = cont_codim1_alloc(E, NULL);
     double s1, l1, s2, l2;

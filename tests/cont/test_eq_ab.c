@@ -188,7 +188,7 @@ static void tsv_roundtrip(check_tally *T, const cont_eq *b) {
 
 static void run_B(check_tally *T, double B, double dir, int analytic_jac) {
   cont_problem P = {2, 3, ab_f, analytic_jac ? ab_jac : NULL, NULL, NULL, 0,
-                    NULL, NULL, NULL};
+                    NULL, NULL, NULL, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq_params par;
   cont_eq_params_default(&par);
@@ -256,8 +256,8 @@ static void run_B(check_tally *T, double B, double dir, int analytic_jac) {
 
 /* l1 from exact B, C vs finite differences of f at every Hopf point. */
 static void l1_methods(check_tally *T) {
-  cont_problem Pe = {2, 3, ab_f, ab_jac, NULL, NULL, 0, ab_B, ab_C, NULL};
-  cont_problem Pf = {2, 3, ab_f, ab_jac, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem Pe = {2, 3, ab_f, ab_jac, NULL, NULL, 0, ab_B, ab_C, NULL, NULL, NULL};
+  cont_problem Pf = {2, 3, ab_f, ab_jac, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_eval *Ee = cont_eval_alloc(&Pe, NULL), *Ef = cont_eval_alloc(&Pf, NULL);
   cont_codim1 *we = cont_codim1_alloc(Ee, NULL), *wf = cont_codim1_alloc(Ef, NULL);
   const double Bs[3] = {14, 16, 17};

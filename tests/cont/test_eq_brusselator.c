@@ -58,7 +58,7 @@ static void equilibrium(int n, double A, double B, double *x) {
 }
 
 static void run(check_tally *T, int n, double A, double dir) {
-  cont_problem P = {n, 2, bru_f, NULL, NULL, NULL, 0, NULL, NULL, &n};
+  cont_problem P = {n, 2, bru_f, NULL, NULL, NULL, 0, NULL, NULL, &n, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq *b = cont_eq_alloc(E, 1, NULL);
   double Bh = 1 + A * A;

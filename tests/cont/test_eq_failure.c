@@ -26,7 +26,7 @@ static int f_fail(const double *x, const double *p, double *f, void *u) {
 
 static void run(check_tally *T, int fatal) {
   fail_user fu = {fatal};
-  cont_problem P = {2, 1, f_fail, NULL, NULL, NULL, 0, NULL, NULL, &fu};
+  cont_problem P = {2, 1, f_fail, NULL, NULL, NULL, 0, NULL, NULL, &fu, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq *b = cont_eq_alloc(E, 0, NULL);
   cont_eq_set_pbox(b, -2.0, 2.0);
@@ -87,7 +87,7 @@ static void run(check_tally *T, int fatal) {
 
 static void bad_input(check_tally *T) {
   fail_user fu = {0};
-  cont_problem P = {2, 1, f_fail, NULL, NULL, NULL, 0, NULL, NULL, &fu};
+  cont_problem P = {2, 1, f_fail, NULL, NULL, NULL, 0, NULL, NULL, &fu, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   check_true(T, cont_eq_alloc(E, 1, NULL) == NULL,
              "alloc refuses a parameter index >= np");

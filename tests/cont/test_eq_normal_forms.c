@@ -26,7 +26,7 @@ static int bt_f(const double *x, const double *p, double *f, void *u) {
 }
 
 static void bt(check_tally *T, double s, double dir) {
-  cont_problem P = {2, 3, bt_f, NULL, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem P = {2, 3, bt_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq *b = cont_eq_alloc(E, 0, NULL);
   cont_eq_set_pbox(b, -2.0, 1.0);
@@ -70,7 +70,7 @@ static int ns_f(const double *x, const double *p, double *f, void *u) {
 }
 
 static void neutral(check_tally *T, int n, double dir) {
-  cont_problem P = {n, 1, ns_f, NULL, NULL, NULL, 0, NULL, NULL, &n};
+  cont_problem P = {n, 1, ns_f, NULL, NULL, NULL, 0, NULL, NULL, &n, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq *b = cont_eq_alloc(E, 0, NULL);
   cont_eq_set_pbox(b, -1.3, 1.3);
@@ -102,7 +102,7 @@ static int circ_f(const double *x, const double *p, double *f, void *u) {
 }
 
 static void circle(check_tally *T, int upper) {
-  cont_problem P = {1, 1, circ_f, NULL, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem P = {1, 1, circ_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq *b = cont_eq_alloc(E, 0, NULL);
   cont_eq_set_pbox(b, -0.5, 1.5);
@@ -158,7 +158,7 @@ static double branch_err(const cont_eq *b, int cubic, double sgn) {
 }
 
 static void branching(check_tally *T, int cubic, double dir) {
-  cont_problem P = {2, 1, bp_f, NULL, NULL, NULL, 0, NULL, NULL, &cubic};
+  cont_problem P = {2, 1, bp_f, NULL, NULL, NULL, 0, NULL, NULL, &cubic, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq *b = cont_eq_alloc(E, 0, NULL), *b2 = cont_eq_alloc(E, 0, NULL);
   cont_eq_set_pbox(b, -1.0, 1.0);
@@ -226,7 +226,7 @@ static int tc4_jac(const double *x, const double *p, cont_csc *J, void *u) {
 }
 
 static void sparse_bp(check_tally *T, double dir) {
-  cont_problem P = {4, 1, tc4_f, NULL, NULL, tc4_jac, 4, NULL, NULL, NULL};
+  cont_problem P = {4, 1, tc4_f, NULL, NULL, tc4_jac, 4, NULL, NULL, NULL, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq *b = cont_eq_alloc(E, 0, NULL); /* default nev = 6 > n - 2: reduced */
   check_true(T, b != NULL, "sparse transcritical: branch allocated");

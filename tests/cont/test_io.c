@@ -116,7 +116,7 @@ static int fold1_f(const double *x, const double *p, double *f, void *u) {
 }
 
 static void fold_n1(check_tally *T, table *TB, table *TS) {
-  cont_problem P = {1, 1, fold1_f, NULL, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem P = {1, 1, fold1_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq *b = cont_eq_alloc(E, 0, NULL);
   cont_eq_set_pbox(b, 0.0, 1.3);
@@ -188,7 +188,7 @@ static int bru_C_nan(const double *x, const double *p, const double *q1,
 
 static void bru_failed_l1(check_tally *T, table *TB, table *TS) {
   const double A = 0.8731;
-  cont_problem P = {2, 2, bru_f, NULL, NULL, NULL, 0, NULL, bru_C_nan, NULL};
+  cont_problem P = {2, 2, bru_f, NULL, NULL, NULL, 0, NULL, bru_C_nan, NULL, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
   cont_eq *b = cont_eq_alloc(E, 1, NULL);
   cont_eq_set_pbox(b, 1.0, 2.6);
@@ -268,7 +268,7 @@ static int bt_f(const double *x, const double *p, double *f, void *u) {
 }
 
 static void bt_fold(check_tally *T, table *TB, table *TS) {
-  cont_problem P = {2, 2, bt_f, NULL, NULL, NULL, 0, NULL, NULL, NULL};
+  cont_problem P = {2, 2, bt_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL};
   cont_curve2 *F = cont_curve2_alloc(&P, CONT_CURVE2_FOLD, 0, 1, NULL);
   cont_curve2_set_box(F, 3, -1.5, 0.8);
   /* fold b1 = b2^2/4, x = -b2/2, from b2 = -0.9137 towards BT at b2 = 0 */

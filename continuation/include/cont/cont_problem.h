@@ -57,6 +57,17 @@ typedef struct {
   cont_B_fn B;            /* optional (NULL: finite differences) */
   cont_C_fn C;            /* optional (NULL: finite differences) */
   void *user;             /* passed to every callback */
+  /* Optional parameter domain (NULL: unbounded; zero-initialised problems
+   * keep central differences everywhere).  p_lo[k] <= p_k <= p_hi[k],
+   * k = 0..np-1, -INFINITY / +INFINITY = no bound on that side.  The arrays
+   * are not copied: they must outlive every workspace made from P.  Every
+   * finite difference in a parameter (f_p without an fp callback, J_p of
+   * cont_codim2) switches from the central stencil to the second-order
+   * one-sided stencil  F'(p) ~ s [-3 F(p) + 4 F(p + s h) - F(p + 2 s h)]
+   * / (2h), s = +1 / -1, when p - h or p + h would leave the domain, so f
+   * is never evaluated outside it (cont_problem_param_side). */
+  const double *p_lo;
+  const double *p_hi;
 } cont_problem;
 
 /* Finite-difference steps.  A step for direction/coordinate v at point z is
@@ -86,8 +97,17 @@ typedef struct {
 void cont_fd_params_default(cont_fd_params *fd);
 
 /* Returns CONT_SUCCESS if P is well formed (n, np >= 1, f set, nnz >= 1
- * when jac_sparse is set), else CONT_EINVAL. */
+ * when jac_sparse is set, no NaN bound and p_lo[k] < p_hi[k] where both are
+ * given), else CONT_EINVAL. */
 int cont_problem_check(const cont_problem *P);
+
+/* Which stencil a difference of step h > 0 in parameter k at value pk uses
+ * inside P's parameter domain: 0 = central (p +- h inside, or no bounds),
+ * +1 = forward one-sided (p, p+h, p+2h), -1 = backward (p, p-h, p-2h).
+ * When neither one-sided stencil fits (domain narrower than 2h) the side
+ * with more room is returned. */
+int cont_problem_param_side(const cont_problem *P, int k, double pk,
+                            double h);
 
 /* ---- evaluation workspace ------------------------------------------------ */
 typedef struct cont_eval cont_eval;
