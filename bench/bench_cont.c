@@ -14,6 +14,7 @@
  * Usage: bench_cont [min_seconds]   (default 1.0) */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 #include <stdlib.h>
 #include <time.h>
 
@@ -176,7 +177,9 @@ static void bench_bratu_pair(int N, int stability, double min_sec) {
 }
 
 int main(int argc, char **argv) {
-  double min_sec = argc > 1 ? atof(argv[1]) : 1.0;
+  /* argument: minimum seconds per measurement (default 1); --quick = 0.1 */
+  int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
+  double min_sec = quick ? 0.1 : argc > 1 ? atof(argv[1]) : 1.0;
   if (!(min_sec > 0) || min_sec > 600) {
     fprintf(stderr, "usage: bench_cont [min_seconds in (0, 600]]\n");
     return 2;

@@ -10,6 +10,7 @@
  * Usage: bench_cont2 [reps]   (default 20) */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 #include <stdlib.h>
 #include <time.h>
 
@@ -85,7 +86,9 @@ static int trace(cont_curve2 *W, const double *x, const double *p, int *nsp) {
 }
 
 int main(int argc, char **argv) {
-  int reps = argc > 1 ? atoi(argv[1]) : 20;
+  /* argument: repetitions (default 20); --quick = 3 */
+  int quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
+  int reps = quick ? 3 : argc > 1 ? atoi(argv[1]) : 20;
   if (reps < 1 || reps > 10000) {
     fprintf(stderr, "usage: bench_cont2 [reps 1..10000]\n");
     return 2;

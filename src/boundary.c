@@ -189,46 +189,52 @@ static cont_curve2 *engine_curve(vf_bd_workspace *w, vf_bd_kind kind) {
   return w->c2[kind == VF_BD_FOLD ? 0 : 1];
 }
 
-/* Newton-correct y onto the curve of `kind` (the engine's corrector, run by
- * cont_curve2_set: in the hyperplane through y normal to the tangent) and
- * return the engine's record of the corrected point in *r.  Clears the
- * engine workspace's stored points. */
-int vf_bdi_correct(vf_bd_workspace *w, vf_bd_kind kind, double *y,
-                   cont_curve2_record *r) {
+/* Engine index of the boundary coordinate k (engine y = (s, theta, ln shear,
+ * visc), ours (s, theta, visc, u)). */
+static int engine_index(int k) {
+  return k == Y_U ? 2 : k == Y_V ? 3 : k;
+}
+
+/* Newton-correct y onto the curve of `kind` with the engine's corrector
+ * (cont_curve2_correct): fix_k = -1 in the hyperplane through y normal to
+ * the tangent, else with y[fix_k] = target.  *r is the engine's record of
+ * the corrected point.  The engine's stored curve is left alone. */
+static int correct_point(vf_bd_workspace *w, vf_bd_kind kind, double *y,
+                         int fix_k, double target, cont_curve2_record *r) {
   cont_curve2 *W = engine_curve(w, kind);
-  double x[2], p[VF_PROBLEM_NP];
+  double x[2], p[VF_PROBLEM_NP], ye[BD_M];
   engine_start(w, y, x, p);
-  int st = cont_curve2_set(W, x, p, NULL, +1);
-  if (st || cont_curve2_point(W, 0, r)) return VF_EFAILED;
+  ye[0] = x[0];
+  ye[1] = x[1];
+  ye[2] = p[VF_PAR_SHEAR];
+  ye[3] = p[w->vid];
+  int ke = fix_k < 0 ? -1 : engine_index(fix_k);
+  if (cont_curve2_set_fixed(W, p) ||
+      cont_curve2_correct(W, ye, ke, target, r, NULL))
+    return VF_EFAILED;
   record_y(r, y);
   return VF_SUCCESS;
 }
 
+int vf_bdi_correct(vf_bd_workspace *w, vf_bd_kind kind, double *y,
+                   cont_curve2_record *r) {
+  return correct_point(w, kind, y, -1, 0.0, r);
+}
+
 /* The point of the curve through ya and yb (neighbours on the curve) with
- * y[k] = target: secant on the chord fraction, each iterate corrected onto
- * the curve by the engine.  ya[k] - target and yb[k] - target must differ
+ * y[k] = target: corrected by the engine with y[k] held at target, from the
+ * point of the chord there.  ya[k] - target and yb[k] - target must differ
  * in sign (or one be zero). */
 static int locate_on_curve(vf_bd_workspace *w, vf_bd_kind kind,
                            const double *ya, const double *yb, int k,
                            double target, double *y, cont_curve2_record *r) {
-  double f0 = 0.0, r0 = ya[k] - target, f1 = 1.0, r1 = yb[k] - target;
-  double tol = w->par.cross_tol * (1.0 + fabs(target));
-  for (int it = 0; it < w->par.cross_maxit; it++) {
-    if (!(fabs(r1 - r0) > 0)) return VF_EFAILED;
-    double f = f1 - r1 * (f1 - f0) / (r1 - r0);
-    for (int j = 0; j < BD_M; j++) y[j] = ya[j] + f * (yb[j] - ya[j]);
-    if (vf_bdi_correct(w, kind, y, r)) return VF_EFAILED;
-    double rf = y[k] - target;
-    if (fabs(rf) <= tol) {
-      y[k] = target; /* exactly on the line / edge (within tol) */
-      return VF_SUCCESS;
-    }
-    f0 = f1;
-    r0 = r1;
-    f1 = f;
-    r1 = rf;
-  }
-  return VF_EFAILED;
+  double ra = ya[k] - target, rb = yb[k] - target;
+  if (!(fabs(rb - ra) > 0)) return VF_EFAILED;
+  double f = ra / (ra - rb);
+  for (int j = 0; j < BD_M; j++) y[j] = ya[j] + f * (yb[j] - ya[j]);
+  if (correct_point(w, kind, y, k, target, r)) return VF_EFAILED;
+  y[k] = target;
+  return VF_SUCCESS;
 }
 
 /* ---- allocation -------------------------------------------------------- */

@@ -129,8 +129,9 @@ int vf_bdi_scan_finder(vf_bd_workspace *w, int line);
 /* The engine problem the curves are traced on (boundary_problem.c). */
 void vf_bdi_wrap_problem(vf_bd_workspace *w, cont_problem *P);
 /* Correct y = (s, theta, visc, u) onto the curve of `kind` by the engine's
- * corrector; *r is the engine's record there.  Clears that curve's stored
- * points.  VF_SUCCESS or VF_EFAILED. */
+ * corrector (cont_curve2_correct, in the hyperplane through y normal to the
+ * tangent); *r is the engine's record there.  The engine's stored curve is
+ * not touched.  VF_SUCCESS or VF_EFAILED. */
 int vf_bdi_correct(vf_bd_workspace *w, vf_bd_kind kind, double *y,
                    cont_curve2_record *r);
 

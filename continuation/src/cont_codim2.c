@@ -40,6 +40,8 @@ struct cont_curve2 {
   int stop_bt, full;
   double *ytmp, *dir, *DHtmp; /* M, M, (n+1) x M */
   double *xbuf, *pbuf;        /* n, np: hand-over start point */
+  double *bsave, *csave;      /* m, m: borders kept across a correction */
+  double *ycorr, *anchor;     /* M, M: corrected point, corrector anchor */
 };
 
 void cont_curve2_params_default(cont_curve2_params *par) {
@@ -65,6 +67,9 @@ const char *cont_curve2_label_name(int label) {
   default: return "?";
   }
 }
+
+static void fill_point(const cont_curve2 *W, const double *y, const double *val,
+                       int label, int status, cont_curve2_record *pt);
 
 /* ---- callbacks of the tracer -------------------------------------------- */
 
@@ -265,7 +270,12 @@ cont_curve2 *cont_curve2_alloc(const cont_problem *P, int kind, int ip1,
   W->DHtmp = calloc((M - 1) * M, sizeof(double));
   W->xbuf = calloc(W->n, sizeof(double));
   W->pbuf = calloc(P->np, sizeof(double));
-  if (!W->tr || !W->pt_y || !W->pt_val || !W->pt_label || !W->pt_status ||
+  W->bsave = calloc((size_t)W->S.m, sizeof(double));
+  W->csave = calloc((size_t)W->S.m, sizeof(double));
+  W->ycorr = calloc(M, sizeof(double));
+  W->anchor = calloc(M, sizeof(double));
+  if (!W->bsave || !W->csave || !W->ycorr || !W->anchor ||
+      !W->tr || !W->pt_y || !W->pt_val || !W->pt_label || !W->pt_status ||
       !W->sp_y || !W->sp_val || !W->sp_label || !W->sp_status || !W->sp_row || !W->ytmp ||
       !W->dir || !W->DHtmp || !W->xbuf || !W->pbuf) {
     cont_curve2_free(W);
@@ -282,6 +292,7 @@ void cont_curve2_free(cont_curve2 *W) {
   free(W->sp_y); free(W->sp_val); free(W->sp_label); free(W->sp_status);
   free(W->sp_row);
   free(W->ytmp); free(W->dir); free(W->DHtmp); free(W->xbuf); free(W->pbuf);
+  free(W->bsave); free(W->csave); free(W->ycorr); free(W->anchor);
   free(W);
 }
 
@@ -297,11 +308,24 @@ static void wedge(int n, const double *qr, const double *qi, double *c) {
       c[r * (r - 1) / 2 + s] = qr[r] * qi[s] - qr[s] * qi[r];
 }
 
+/* Unit kernel of DH(y) into dir, oriented so that the component of p[ip1]
+ * (or of p[ip2], where p[ip1] hardly moves) has the sign of direction. */
+static int tangent_estimate(cont_curve2 *W, const double *y, int direction,
+                            double *dir) {
+  int n = W->n, st;
+  if ((st = cont_cd2_DH(&W->S, y, W->DHtmp))) return st;
+  if ((st = cont_cd2_kernel(&W->S, n + 1, W->DHtmp, dir))) return st;
+  int ref = fabs(dir[n]) >= 1e-3 ? n : n + 1;
+  if (dir[ref] * direction < 0)
+    for (int j = 0; j < W->M; j++) dir[j] = -dir[j];
+  return CONT_SUCCESS;
+}
+
 int cont_curve2_set(cont_curve2 *W, const double *x, const double *p,
                     const double *vec, int direction) {
   if (!W || !x || !p || (direction != 1 && direction != -1))
     return CONT_EINVAL;
-  int n = W->n, M = W->M, st;
+  int n = W->n, st;
   cont_cd2_sys *S = &W->S;
   for (int i = 0; i < n; i++)
     if (!isfinite(x[i])) return CONT_EINVAL;
@@ -324,16 +348,65 @@ int cont_curve2_set(cont_curve2 *W, const double *x, const double *p,
     for (int i = 0; i < S->m; i++) S->c[i] = c[i] / nc;
   }
   /* tangent estimate at the (possibly approximate) start: kernel of DH */
-  if ((st = cont_cd2_DH(S, W->ytmp, W->DHtmp))) return st;
-  if ((st = cont_cd2_kernel(S, n + 1, W->DHtmp, W->dir))) return st;
-  int ref = fabs(W->dir[n]) >= 1e-3 ? n : n + 1;
-  if (W->dir[ref] * direction < 0)
-    for (int j = 0; j < M; j++) W->dir[j] = -W->dir[j];
+  if ((st = tangent_estimate(W, W->ytmp, direction, W->dir))) return st;
   /* Newton onto the curve in the hyperplane normal to dir, then tangent and
    * the monitor at the start (which refreshes the borders) */
   st = cont_curve_set(W->tr, W->ytmp, W->dir);
   if (st) return st;
   store_point(W, cont_curve_y(W->tr), W->cur_val, W->cur_label, CONT_SUCCESS);
+  return CONT_SUCCESS;
+}
+
+int cont_curve2_set_fixed(cont_curve2 *W, const double *p) {
+  if (!W || !p) return CONT_EINVAL;
+  for (int k = 0; k < W->S.np; k++)
+    if (!isfinite(p[k])) return CONT_EINVAL;
+  memcpy(W->S.p, p, sizeof(double) * W->S.np);
+  return CONT_SUCCESS;
+}
+
+/* The correction of cont_curve2_correct with the borders already set from
+ * y: constraint direction (e_k, or the unit tangent estimate normalised as
+ * cont_curve_set does), Newton, then the record's values. */
+static int correct_with_borders(cont_curve2 *W, double *y, int fix_k,
+                                double *val, int *label, int *iters) {
+  int M = W->M, st;
+  if (fix_k >= 0) {
+    memset(W->dir, 0, sizeof(double) * M);
+    W->dir[fix_k] = 1.0;
+  } else {
+    if ((st = tangent_estimate(W, y, +1, W->dir))) return st;
+    double nd = cont_norm2(M, W->dir);
+    for (int j = 0; j < M; j++) W->dir[j] /= nd;
+  }
+  memcpy(W->anchor, y, sizeof(double) * M);
+  st = cont_curve_correct(W->tr, y, W->anchor, W->dir, 0.0, iters);
+  if (st) return st;
+  double *t = W->ytmp; /* tangent at the corrected point, for tf[2], tf[3] */
+  if ((st = tangent_estimate(W, y, +1, t))) return st;
+  return point_values(W, y, t, val, label);
+}
+
+int cont_curve2_correct(cont_curve2 *W, double *y, int fix_k, double value,
+                        cont_curve2_record *rec, int *iters) {
+  if (!W || !y || fix_k < -1 || fix_k >= W->M) return CONT_EINVAL;
+  if (fix_k >= 0 && !isfinite(value)) return CONT_EINVAL;
+  int M = W->M, m = W->S.m, st, label = 0, it = 0;
+  if (fix_k >= 0) y[fix_k] = value;
+  for (int j = 0; j < M; j++)
+    if (!isfinite(y[j])) return CONT_EINVAL;
+  cont_cd2_sys *S = &W->S;
+  memcpy(W->bsave, S->b, sizeof(double) * m);
+  memcpy(W->csave, S->c, sizeof(double) * m);
+  double val[NVAL];
+  st = cont_cd2_borders_from_svd(S, y);
+  if (!st) st = correct_with_borders(W, y, fix_k, val, &label, &it);
+  memcpy(S->b, W->bsave, sizeof(double) * m);
+  memcpy(S->c, W->csave, sizeof(double) * m);
+  if (iters) *iters = it;
+  if (st) return st;
+  memcpy(W->ycorr, y, sizeof(double) * M);
+  if (rec) fill_point(W, W->ycorr, val, label, CONT_SUCCESS, rec);
   return CONT_SUCCESS;
 }
 

@@ -28,6 +28,7 @@ struct cont_curve {
   double *fdy, *fh1, *fh2;  /* FD scratch */
   int *want, *want_acc;      /* monitor flags; copy for the accepted point */
   double *lo, *hi;          /* box per component */
+  double *ek;               /* M: unit vector of an edge step */
   double *reshist;          /* newton_maxit + 1 residual norms */
   cont_curve_failure_info fail;
   /* sparse path */
@@ -40,6 +41,10 @@ struct cont_curve {
   /* state */
   double h, maxdist0;
   int npoints, stop_reason, is_set;
+  int on_edge;              /* box_on_edge: the accepted point is the edge
+                               point ending the run */
+  int clamp_k;              /* corrector: component held at clamp_v (-1) */
+  double clamp_v;
   /* events of the last step */
   int nev;
   int *ev_which, *ev_status;
@@ -64,6 +69,7 @@ void cont_curve_params_default(cont_curve_params *par) {
   par->loc_maxit = 60;
   par->closed_frac = 0.5;
   par->sparse_band_max = 32;
+  par->box_on_edge = 0;
 }
 
 static int params_ok(const cont_curve_params *p) {
@@ -72,7 +78,8 @@ static int params_ok(const cont_curve_params *p) {
          p->nit_slow > p->nit_fast && p->newton_maxit >= 1 &&
          p->tol_res > 0 && p->tol_step > 0 && p->max_angle > 0 &&
          p->max_points >= 1 && p->fd_step > 0 && p->loc_tol > 0 &&
-         p->loc_maxit >= 1 && p->closed_frac > 0 && p->sparse_band_max >= 0;
+         p->loc_maxit >= 1 && p->closed_frac > 0 && p->sparse_band_max >= 0 &&
+         (p->box_on_edge == 0 || p->box_on_edge == 1);
 }
 
 void cont_curve_free(cont_curve *c) {
@@ -104,7 +111,7 @@ cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
   size_t N = (size_t)fns->N, M = N + 1, T = (size_t)fns->ntf;
   c->N = (int)N;
   c->M = (int)M;
-  size_t nd = 12 * M + 3 * T + 3 * N + N * M + M * M +
+  size_t nd = 13 * M + 3 * T + 3 * N + N * M + M * M +
               (size_t)c->par.newton_maxit + 1 + T * (2 * M + T + 1) + N;
   double *b = calloc(nd, sizeof(double));
   c->y = c->block = b;
@@ -128,6 +135,7 @@ cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
   c->fdy = b += M;
   c->lo = b += M;
   c->hi = b += M;
+  c->ek = b += M;
   c->tf = b += M;
   c->tfp = b += T;
   c->tfw = b += T;
@@ -159,6 +167,7 @@ cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
   }
   c->fail.res = c->reshist;
   c->fail.what = "";
+  c->clamp_k = -1;
   return c;
 }
 
@@ -280,6 +289,9 @@ static int corrector(cont_curve *c, double *y, const double *anchor,
       return st;
     }
     for (int j = 0; j < M; j++) y[j] += c->sol[j];
+    /* an edge step: the constraint row fixes y[k]; keep it exactly on the
+     * edge, where rounding of the solve could push it past */
+    if (c->clamp_k >= 0) y[c->clamp_k] = c->clamp_v;
     dn = cont_norm_inf(M, c->sol);
     if (!isfinite(dn)) return CONT_EFAILED;
   }
@@ -362,6 +374,7 @@ int cont_curve_set(cont_curve *c, const double *y0, const double *dir) {
     return st;
   }
   c->npoints = 1;
+  c->on_edge = 0;
   c->maxdist0 = 0.0;
   c->stop_reason = CONT_CURVE_RUNNING;
   c->is_set = 1;
@@ -376,6 +389,50 @@ static int try_step(cont_curve *c, double h) {
   if ((st = tangent(c, c->yw, c->t, c->tw))) return st;
   if (cont_dot(M, c->tw, c->t) < cos(c->par.max_angle)) return CURVE_EANGLE;
   return call_monitor(c, c->yw, c->tw, c->npoints, h, c->tfw);
+}
+
+/* box_on_edge: the component the predictor y + h t leaves first (from
+ * inside the box) and the arclength s_edge (< h) to that edge along t;
+ * -1 if the predictor stays inside. */
+static int box_exit_step(const cont_curve *c, double h, double *s_edge,
+                         double *edge) {
+  int kbest = -1;
+  double sbest = h;
+  for (int k = 0; k < c->M; k++) {
+    double yk = c->y[k], tk = c->t[k], e;
+    if (yk < c->lo[k] || yk > c->hi[k]) return -1; /* not inside: no edge */
+    if (tk > 0 && yk + h * tk > c->hi[k]) e = c->hi[k];
+    else if (tk < 0 && yk + h * tk < c->lo[k]) e = c->lo[k];
+    else continue;
+    double s = (e - yk) / tk;
+    if (s < sbest) {
+      sbest = s;
+      kbest = k;
+      *edge = e;
+    }
+  }
+  *s_edge = sbest;
+  return kbest;
+}
+
+/* Trial step onto the box edge y[k] = edge (predictor y + s t): Newton with
+ * e_k . (y - y_k) = edge - y_k, y[k] held at the edge. */
+static int try_edge_step(cont_curve *c, int k, double s, double edge) {
+  int M = c->M, st;
+  for (int j = 0; j < M; j++) c->yw[j] = c->y[j] + s * c->t[j];
+  c->yw[k] = edge;
+  double *ek = c->ek;
+  memset(ek, 0, sizeof(double) * M);
+  ek[k] = 1.0;
+  c->clamp_k = k;
+  c->clamp_v = edge;
+  st = corrector(c, c->yw, c->y, ek, edge - c->y[k], &c->nit);
+  c->clamp_k = -1;
+  if (st) return st;
+  if ((st = tangent(c, c->yw, c->t, c->tw))) return st;
+  if (cont_dot(M, c->tw, c->t) < cos(c->par.max_angle)) return CURVE_EANGLE;
+  double arc = cont_dot(M, c->t, c->yw) - cont_dot(M, c->t, c->y);
+  return call_monitor(c, c->yw, c->tw, c->npoints, arc, c->tfw);
 }
 
 static int is_fatal(int st) {
@@ -534,8 +591,24 @@ int cont_curve_iterate(cont_curve *c) {
   int st;
   c->nev = 0;
   for (;;) {
-    st = try_step(c, c->h);
-    if (st == CONT_SUCCESS) break;
+    double s_edge = 0.0, edge = 0.0;
+    int k = c->par.box_on_edge ? box_exit_step(c, c->h, &s_edge, &edge) : -1;
+    if (k >= 0 && s_edge > 0) {
+      st = try_edge_step(c, k, s_edge, edge);
+      if (st == CONT_SUCCESS) {
+        c->on_edge = 1;
+        break;
+      }
+      if (is_fatal(st)) {
+        set_failure(c, st, "fatal error in the edge step");
+        return st;
+      }
+      /* retry with a step short of the edge */
+      if (c->h > s_edge) c->h = s_edge;
+    } else {
+      st = try_step(c, c->h);
+      if (st == CONT_SUCCESS) break;
+    }
     if (is_fatal(st)) {
       set_failure(c, st, st == CONT_ECALLBACK ? "callback reported a fatal "
                   "failure" : "fatal error in the corrector");
@@ -596,7 +669,9 @@ int cont_curve_test(cont_curve *c) {
     return CONT_EDONE;
   }
   for (int j = 0; j < c->M; j++)
-    if (c->y[j] < c->lo[j] || c->y[j] > c->hi[j]) {
+    if (c->y[j] < c->lo[j] || c->y[j] > c->hi[j] || c->on_edge ||
+        (c->par.box_on_edge && ((c->y[j] == c->lo[j] && c->t[j] < 0) ||
+                                (c->y[j] == c->hi[j] && c->t[j] > 0)))) {
       c->stop_reason = CONT_CURVE_BOX;
       return CONT_EDONE;
     }

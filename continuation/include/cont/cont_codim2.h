@@ -167,6 +167,34 @@ int cont_curve2_test(cont_curve2 *W);
 int cont_curve2_run(cont_curve2 *W, const double *x, const double *p,
                     const double *vec, int direction);
 
+/* ---- single points: the curve's corrector, outside a run ---------------
+ * The parameters that are not free (all np of them; entries ip1, ip2 are
+ * ignored) used by cont_curve2_correct.  cont_curve2_set also sets them. */
+int cont_curve2_set_fixed(cont_curve2 *W, const double *p);
+
+/* Newton-correct y = (x, p[ip1], p[ip2]) (n+2 entries, overwritten) onto
+ * the curve with the tracer's corrector and tolerances
+ * (cont_curve_params tol_res / tol_step / newton_maxit):
+ *   fix_k in 0..n+1: with component k held at `value` (y[fix_k] is set to
+ *                    value first): e.g. the point of the curve on a box
+ *                    edge or on a line p[ip1] = const;
+ *   fix_k = -1:      in the hyperplane through y normal to the estimated
+ *                    tangent at y (value ignored) -- exactly the
+ *                    correction cont_curve2_set applies to a start point.
+ * The borders are taken from the singular vectors of L at y for the solve
+ * and restored afterwards, and no stored point, special point or run state
+ * is touched, so this may be called between iterates or after a run.
+ * rec (may be NULL) receives the record of the corrected point, as the
+ * stored points have it (label, test functions, kappa/omega/l1 or a;
+ * tf[2], tf[3] = tangent components, oriented like cont_curve2_set with
+ * direction +1); rec->x points into the workspace, valid until the next
+ * cont_curve2_correct.  iters (may be NULL): Newton iterations used.
+ * Returns CONT_SUCCESS, CONT_EINVAL (bad argument, non-finite y or value),
+ * or the corrector's error (CONT_EMAXITER, CONT_ESING, CONT_ERECOVER, ...;
+ * residual history in cont_curve2_failure). */
+int cont_curve2_correct(cont_curve2 *W, double *y, int fix_k, double value,
+                        cont_curve2_record *rec, int *iters);
+
 /* CONT_CURVE_* or CONT_CURVE2_STOP_*; and the tracer's failure record. */
 int cont_curve2_stop_reason(const cont_curve2 *W);
 const cont_curve_failure_info *cont_curve2_failure(const cont_curve2 *W);

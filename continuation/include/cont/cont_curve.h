@@ -119,6 +119,15 @@ typedef struct {
                          DH whose N x N block has bandwidth <= this
                          (cont_splu_params.band_max, cont_sparse.h) [32];
                          0 = always UMFPACK */
+  int box_on_edge;    /* 1: a step whose predictor would leave the box
+                         (cont_curve_set_box) is replaced by a step onto the
+                         edge: the point is corrected with the leaving
+                         component held at the edge value (no evaluation
+                         beyond the edge in that component), accepted as the
+                         last point, and the run stops (CONT_CURVE_BOX); a
+                         run starting on an edge and heading out stops at
+                         once.  0: stop at the first accepted point outside
+                         [0] */
 } cont_curve_params;
 
 void cont_curve_params_default(cont_curve_params *par);
@@ -150,7 +159,8 @@ cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
 void cont_curve_free(cont_curve *c);
 
 /* Restrict component k of y to [lo, hi]; the run stops (CONT_CURVE_BOX) at
- * the first accepted point outside.  Default: no box. */
+ * the first accepted point outside, or, with par.box_on_edge, at a last
+ * point exactly on the edge.  Default: no box. */
 int cont_curve_set_box(cont_curve *c, int k, double lo, double hi);
 
 /* Start at y0 (N+1), travelling along dir (N+1, need not be unit or exact).
