@@ -1,6 +1,6 @@
 /* boundary.c -- fold and Hopf curves bounding the tank-treading region (see
  * vesflow/boundary.h): parameters, tracing on the engine's two-parameter
- * curves (cont/cont_codim2.h) with the box-edge and seed-line location on
+ * curves (cont/cont_codim2.h) with the seed-line location on
  * top, the driver.  The engine problem is in boundary_problem.c, seeds in
  * boundary_seed.c, crossings and classification in boundary_classify.c. */
 #include "vesflow/boundary.h"
@@ -245,6 +245,7 @@ static cont_curve2 *make_curve(vf_bd_workspace *w, int kind) {
   cp.jp_step = w->par.jac_step;
   cp.stop_at_bt = 0; /* Hopf curves go on into the neutral saddles */
   cp.max_special = (int)w->par.max_special;
+  cp.curve.box_on_edge = 1; /* a run ends ON the box edge (visc >= 0 there) */
   cont_curve2 *W =
       cont_curve2_alloc(&w->wrapped, kind, VF_PAR_SHEAR, (int)w->vid, &cp);
   if (!W) return NULL;
@@ -524,23 +525,6 @@ static int box_exit(const vf_bd_workspace *w, const double *yin,
   return kbest;
 }
 
-/* The run left the box between yin (inside) and yout: locate the point on
- * the box edge and store it.  0 if that fails. */
-static int store_edge(vf_bd_workspace *w, int d, vf_bd_kind kind,
-                      const double *yin, const double *yout) {
-  double y[BD_M], edge = 0;
-  int k = box_exit(w, yin, yout, &edge);
-  if (k < 0) return 0;
-  cont_curve2_record r;
-  if (fabs(yin[k] - edge) <= BD_EDGE_SNAP * (1.0 + fabs(edge)))
-    return 1; /* already on the edge (a seed on the box edge) */
-  if (locate_on_curve(w, kind, yin, yout, k, edge, y, &r)) return 0;
-  if (k == Y_U) r.p1 = edge; /* exactly the requested end */
-  if (k == Y_V) r.p2 = edge;
-  if (store_dir(w, d, kind, &r, TAG_REGULAR)) return 0;
-  return 1;
-}
-
 /* Copy the engine's run into dirbuf[d] (without its first point for the
  * backward run: that is the seed, stored by the forward run), up to the
  * first point outside the box.  Returns 1 if the run left the box (yin,
@@ -623,18 +607,15 @@ static void trace_dir(vf_bd_workspace *w, const bd_seed *sd, int d, int sgn,
   if (run)
     snprintf(fail, sizeof fail, "%s: %s", cont_strerror(run),
              cont_curve2_failure(W)->what);
-  double yin[BD_M];
+  double yin[BD_M] = {0};
   int left = copy_run(w, d, sd->kind, yin, yout); /* W is reused below */
   if (left < 0) {
     set_failure(cv, d, VF_ENOMEM, "point store full");
     cv->stop[d] = VF_BD_STOP_MAXPTS;
     return;
   }
-  if (left) {
-    if (store_edge(w, d, sd->kind, yin, yout))
-      cv->stop[d] = VF_BD_STOP_BOX;
-    else
-      set_failure(cv, d, VF_EFAILED, "edge point not located");
+  if (left) { /* cannot happen with box_on_edge: the run ends on the edge */
+    set_failure(cv, d, VF_EFAILED, "curve left the box without an edge point");
   } else if (run) {
     set_failure(cv, d, VF_EFAILED, fail);
   } else {

@@ -73,8 +73,9 @@ struct vf_bd_workspace {
   vf_classify_workspace *cw; /* classify_outside only */
   vf_fixed_point fp[VF_FP_MAX_POINTS], fp2[VF_FP_MAX_POINTS];
   vf_problem *prob;      /* the model as an engine problem, ln shear */
-  cont_problem wrapped;  /* prob scaled by 1/shear, extended through
-                            visc = 0 (boundary_problem.c) */
+  cont_problem wrapped;  /* prob scaled by 1/shear, with the parameter
+                            domain visc >= 0 (boundary_problem.c) */
+  double p_lo[VF_PROBLEM_NP]; /* wrapped.p_lo: lower parameter bounds */
   cont_curve2 *c2[2];    /* the engine's fold and Hopf curves */
   double *lines; /* u of the seed lines */
   bd_seed *seeds;

@@ -32,14 +32,17 @@
  * coefficient, invariant under the division by the shear).  The engine's
  * TURN points are not stored.
  *
- * Box edges and seed lines.  The engine stops a curve at its first point
- * outside the box; the point ON the edge (and, for the dedup of seeds, the
- * point on each seed line the curve crosses) is then located by a secant
- * iteration on the chord between the neighbouring points, every iterate
- * corrected onto the curve by the engine's own corrector (cont_curve2_set
- * from that point), to cross_tol relative in the edge coordinate, at most
- * cross_maxit iterates.  The same corrector polishes seeds (onto their seed
- * line) and the TS bisection points.
+ * Box edges and seed lines.  The engine ends a curve ON the box edge (its
+ * tracer's box_on_edge: the last step is corrected with the leaving
+ * coordinate held at the edge value), and the model is never evaluated at
+ * a negative viscosity (the engine's parameter domain visc >= 0 makes its
+ * parameter derivatives one-sided there).  The point on each seed line a
+ * curve crosses (for the dedup of seeds) is corrected onto the curve by the
+ * engine's corrector (cont_curve2_correct) with ln shear held at the line,
+ * from the chord between the neighbouring points; the same corrector
+ * polishes seeds onto their seed line and, in the hyperplane normal to the
+ * tangent, the TS bisection points.  cross_tol and cross_maxit apply to the
+ * crossing system below only.
  *
  * Crossings: two curves (or two branches of one curve) that cross in the
  * parameter plane at two DIFFERENT fixed points are located as a polyline
@@ -192,12 +195,14 @@ typedef struct {
   double s_edge_frac;          /* curves stop at s = s_edge_frac s_max (the
                                   oblate end alpha_D -> 0, where B diverges)
                                   [0.98] */
-  double jac_step;             /* relative central-difference step of the
+  double jac_step;             /* relative difference step of the
                                   engine's parameter derivatives of J
-                                  (cont_curve2_params.jp_step) [1e-6] */
-  double cross_tol;            /* Newton tolerance of crossings; also of
-                                  the edge / seed-line location ("Box
-                                  edges") [1e-12] */
+                                  (cont_curve2_params.jp_step; central, or
+                                  one-sided near visc = 0) [1e-6] */
+  double cross_tol;            /* Newton tolerance of crossings ("Box
+                                  edges": not of the edge / seed-line
+                                  points, which use the engine's
+                                  corrector tolerances) [1e-12] */
   int cross_maxit;             /* [30] */
   double cross_fd_step;        /* relative central-difference step of the
                                   crossing Jacobian [1e-7] */

@@ -19,7 +19,10 @@
  * Derivatives of g by the adjoint formula g_z = -w^T L_z v, where
  * [L^T c; b^T 0][w; g] = [0; 1]; the x-derivatives use the problem's second
  * derivative B (finite differences of f if not given), the parameter
- * derivatives central differences of J (or of f, if J is not given).
+ * derivatives central differences of J (or of f, if J is not given), made
+ * one-sided within one step of an edge of the problem's parameter domain
+ * (cont_problem p_lo / p_hi).  With par.curve.box_on_edge a run that
+ * reaches the box ends with a point exactly on its edge.
  *
  * Along a Hopf curve kappa = det(Q^T J Q), Q an orthonormal basis of the
  * invariant plane of the pair lambda_i + lambda_j = 0 (read off the null
@@ -88,9 +91,11 @@ typedef struct {
                               h0 1e-2, hmax 0.1, max_points 2000] */
   cont_fd_params fd;       /* finite-difference steps for J, f_p, B, C
                               [cont_fd_params_default] */
-  double jp_step;          /* relative central-difference step for the
-                              parameter derivatives of J:
-                              h = jp_step * max(1, |p_k|) [1e-4] */
+  double jp_step;          /* relative difference step for the parameter
+                              derivatives of J: h = jp_step * max(1,
+                              |p_k|), central, or one-sided O(h^2) where
+                              p_k -+ h leaves the problem's parameter
+                              domain [1e-4] */
   int stop_at_bt;          /* Hopf curve: 1 = stop at a BT point (hand over
                               to the fold curve) [1]; 0 = continue into
                               the neutral saddles */
