@@ -34,8 +34,7 @@ static int shell_quote(char *out, size_t len, const char *s) {
   return 0;
 }
 
-/* Write s as a gnuplot single-quoted string ('' stands for '). */
-static void gp_string(FILE *fp, const char *s) {
+void cli_plot_gp_string(FILE *fp, const char *s) {
   fputc('\'', fp);
   for (; *s; s++) {
     if (*s == '\'') fputc('\'', fp);
@@ -52,59 +51,33 @@ static int has_pngcairo(void) {
   return system("gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1") == 0;
 }
 
-/* Length of the directory part of path, including the trailing '/'. */
-static size_t dir_len(const char *path) {
+size_t cli_plot_dir_len(const char *path) {
   const char *slash = strrchr(path, '/');
   return slash ? (size_t)(slash - path + 1) : 0;
 }
 
-/* path as seen from the directory dir (dlen characters): the base name if
- * it lives there, else the path itself if absolute; NULL if it is a
- * relative path elsewhere (the caller then refuses the plot). */
-static const char *seen_from(const char *path, const char *dir, size_t dlen) {
-  if (dir_len(path) == dlen && strncmp(path, dir, dlen) == 0)
+const char *cli_plot_seen_from(const char *path, const char *png, size_t dlen) {
+  if (cli_plot_dir_len(path) == dlen && strncmp(path, png, dlen) == 0)
     return path + dlen;
   if (path[0] == '/') return path;
   return NULL;
 }
 
-static void write_script(FILE *fp, const cli_plot_spec *spec,
-                         const cli_plot_series *series, size_t nseries,
-                         size_t dlen, int cairo) {
-  int width = spec->width > 0 ? spec->width : 900;
-  int height = spec->height > 0 ? spec->height : 600;
+void cli_plot_preamble(FILE *fp, const char *png_path, size_t dlen,
+                       int cairo, int width, int height) {
   fprintf(fp, "# written by vesflow; `cd` here and run `gnuplot <this file>`"
               " to redraw\n");
   fprintf(fp, "set encoding utf8\n");
   /* enhanced text: labels may use _{sub} and ^{sup} (cli_plot.h) */
   fprintf(fp, "set terminal %s enhanced size %d,%d%s\n",
-          cairo ? "pngcairo" : "png", width, height,
-          cairo ? " font 'Sans,13'" : "");
+          cairo ? "pngcairo" : "png", width > 0 ? width : 900,
+          height > 0 ? height : 600, cairo ? " font 'Sans,13'" : "");
   /* vesflow passes -e "outfile='<temporary>'" and renames the image on
    * success; run by hand the script writes the final name. */
   fprintf(fp, "if (!exists('outfile')) outfile = ");
-  gp_string(fp, spec->png_path + dlen);
+  cli_plot_gp_string(fp, png_path + dlen);
   fprintf(fp, "\nset output outfile\n");
   fprintf(fp, "set datafile commentschars '#'\nset datafile separator '\\t'\n");
-  if (spec->title) {
-    fprintf(fp, "set title ");
-    gp_string(fp, spec->title);
-    fputc('\n', fp);
-  }
-  fprintf(fp, "set xlabel ");
-  gp_string(fp, spec->xlabel ? spec->xlabel : "");
-  fprintf(fp, "\nset ylabel ");
-  gp_string(fp, spec->ylabel ? spec->ylabel : "");
-  fprintf(fp, "\nset key top right box opaque\nset grid\n");
-  fprintf(fp, "plot ");
-  for (size_t i = 0; i < nseries; i++) {
-    gp_string(fp, seen_from(series[i].data_path, spec->png_path, dlen));
-    fprintf(fp, " using %s:%s with lines lw 2 title ", series[i].x_expr,
-            series[i].y_expr);
-    gp_string(fp, series[i].title ? series[i].title : "");
-    fprintf(fp, "%s", i + 1 < nseries ? ", \\\n     " : "\n");
-  }
-  fprintf(fp, "set output\n");
 }
 
 /* cd <dir> && gnuplot -e "outfile='<tmp>'" <script>, all names relative. */
@@ -132,62 +105,103 @@ static int run_gnuplot(const char *png_path, size_t dlen, const char *script,
   return 0;
 }
 
-/* Every name that goes into the script must be expressible there. */
-static int check_request(const cli_plot_spec *spec,
-                         const cli_plot_series *series, size_t nseries,
-                         size_t dlen, char *err, size_t errlen) {
-  if (nseries == 0 || strchr(spec->png_path, '\'') ||
-      strlen(spec->png_path) + 32 > CLI_PLOT_PATH_MAX) {
-    snprintf(err, errlen, "bad plot request for '%s'", spec->png_path);
-    return -1;
-  }
-  for (size_t i = 0; i < nseries; i++) {
-    if (!seen_from(series[i].data_path, spec->png_path, dlen)) {
-      snprintf(err, errlen, "plot data '%s' must be in the PNG's directory "
-                            "or absolute", series[i].data_path);
-      return -1;
-    }
-  }
-  return 0;
-}
-
-int cli_plot_png(const cli_plot_spec *spec, const cli_plot_series *series,
-                 size_t nseries, char *err, size_t errlen) {
+int cli_plot_render(const char *png_path, cli_plot_script_fn write,
+                    const void *ctx, char *err, size_t errlen) {
   char script[CLI_PLOT_PATH_MAX], png_tmp[CLI_PLOT_PATH_MAX];
   struct stat st;
-  size_t dlen = dir_len(spec->png_path);
-  size_t stem = strlen(spec->png_path);
+  size_t dlen = cli_plot_dir_len(png_path);
+  size_t stem = strlen(png_path);
+  if (strchr(png_path, '\'') || stem + 32 > CLI_PLOT_PATH_MAX) {
+    snprintf(err, errlen, "bad plot request for '%s'", png_path);
+    return -1;
+  }
   if (!gnuplot_available()) {
     snprintf(err, errlen, "gnuplot not found in PATH (install gnuplot-nox, "
                           "e.g. bash scripts/install-deps.sh)");
     return -1;
   }
-  if (check_request(spec, series, nseries, dlen, err, errlen) != 0) return -1;
-  if (stem > 4 && strcmp(spec->png_path + stem - 4, ".png") == 0) stem -= 4;
-  snprintf(script, sizeof script, "%.*s.gp", (int)stem, spec->png_path);
-  snprintf(png_tmp, sizeof png_tmp, "%s.tmp.%ld", spec->png_path,
-           (long)getpid());
+  if (stem > 4 && strcmp(png_path + stem - 4, ".png") == 0) stem -= 4;
+  snprintf(script, sizeof script, "%.*s.gp", (int)stem, png_path);
+  snprintf(png_tmp, sizeof png_tmp, "%s.tmp.%ld", png_path, (long)getpid());
   FILE *fp = fopen(script, "w");
   if (!fp) {
     snprintf(err, errlen, "cannot write '%s': %s", script, strerror(errno));
     return -1;
   }
-  write_script(fp, spec, series, nseries, dlen, has_pngcairo());
+  write(fp, dlen, has_pngcairo(), ctx);
   int failed = ferror(fp) != 0;
   failed |= fclose(fp) != 0;
   if (failed) {
     snprintf(err, errlen, "write error on '%s'", script);
     return -1;
   }
-  if (run_gnuplot(spec->png_path, dlen, script, png_tmp, err, errlen) != 0) {
+  if (run_gnuplot(png_path, dlen, script, png_tmp, err, errlen) != 0) {
     unlink(png_tmp);
     return -1;
   }
   if (stat(png_tmp, &st) != 0 || st.st_size == 0 ||
-      rename(png_tmp, spec->png_path) != 0) {
-    snprintf(err, errlen, "gnuplot did not produce '%s'", spec->png_path);
+      rename(png_tmp, png_path) != 0) {
+    snprintf(err, errlen, "gnuplot did not produce '%s'", png_path);
     unlink(png_tmp);
     return -1;
   }
   return 0;
+}
+
+void cli_plot_labels(FILE *fp, const char *title, const char *xlabel,
+                     const char *ylabel) {
+  if (title) {
+    fprintf(fp, "set title ");
+    cli_plot_gp_string(fp, title);
+    fputc('\n', fp);
+  }
+  fprintf(fp, "set xlabel ");
+  cli_plot_gp_string(fp, xlabel ? xlabel : "");
+  fprintf(fp, "\nset ylabel ");
+  cli_plot_gp_string(fp, ylabel ? ylabel : "");
+  fputc('\n', fp);
+}
+
+/* ---- cli_plot_png: plain line plots ------------------------------------- */
+
+typedef struct {
+  const cli_plot_spec *spec;
+  const cli_plot_series *series;
+  size_t nseries;
+} line_plot;
+
+static void write_line_plot(FILE *fp, size_t dlen, int cairo, const void *ctx) {
+  const line_plot *lp = ctx;
+  const cli_plot_spec *spec = lp->spec;
+  cli_plot_preamble(fp, spec->png_path, dlen, cairo, spec->width, spec->height);
+  cli_plot_labels(fp, spec->title, spec->xlabel, spec->ylabel);
+  fprintf(fp, "set key top right box opaque\nset grid\n");
+  fprintf(fp, "plot ");
+  for (size_t i = 0; i < lp->nseries; i++) {
+    const cli_plot_series *sr = &lp->series[i];
+    cli_plot_gp_string(fp, cli_plot_seen_from(sr->data_path, spec->png_path, dlen));
+    fprintf(fp, " using %s:%s with lines lw 2 title ", sr->x_expr, sr->y_expr);
+    cli_plot_gp_string(fp, sr->title ? sr->title : "");
+    fprintf(fp, "%s", i + 1 < lp->nseries ? ", \\\n     " : "\n");
+  }
+  fprintf(fp, "set output\n");
+}
+
+int cli_plot_png(const cli_plot_spec *spec, const cli_plot_series *series,
+                 size_t nseries, char *err, size_t errlen) {
+  size_t dlen = cli_plot_dir_len(spec->png_path);
+  if (nseries == 0) {
+    snprintf(err, errlen, "bad plot request for '%s'", spec->png_path);
+    return -1;
+  }
+  /* every name that goes into the script must be expressible there */
+  for (size_t i = 0; i < nseries; i++) {
+    if (!cli_plot_seen_from(series[i].data_path, spec->png_path, dlen)) {
+      snprintf(err, errlen, "plot data '%s' must be in the PNG's directory "
+                            "or absolute", series[i].data_path);
+      return -1;
+    }
+  }
+  line_plot lp = {spec, series, nseries};
+  return cli_plot_render(spec->png_path, write_line_plot, &lp, err, errlen);
 }

@@ -37,4 +37,38 @@ typedef struct {
 int cli_plot_png(const cli_plot_spec *spec, const cli_plot_series *series,
                  size_t nseries, char *err, size_t errlen);
 
+/* ---- the machinery shared with cli_figplot.c ----------------------------- */
+#include <stdio.h>
+
+/* Writes the body of a gnuplot script for png_path: fp is the open script,
+ * dlen the length of the PNG's directory part, cairo 1 if pngcairo exists. */
+typedef void (*cli_plot_script_fn)(FILE *fp, size_t dlen, int cairo,
+                                   const void *ctx);
+
+/* The whole round trip: checks gnuplot is installed, writes <stem>.gp via
+ * write (the script must `set output outfile`, see cli_plot_preamble), runs
+ * gnuplot in the PNG's directory with outfile set to a temporary name,
+ * renames the image on success.  0, or -1 with a reason in err. */
+int cli_plot_render(const char *png_path, cli_plot_script_fn write,
+                    const void *ctx, char *err, size_t errlen);
+
+/* The common script head: terminal (pngcairo or png, width x height),
+ * outfile defaulting to the PNG's name, TSV data conventions. */
+void cli_plot_preamble(FILE *fp, const char *png_path, size_t dlen,
+                       int cairo, int width, int height);
+
+/* set title (if non-NULL), xlabel and ylabel (NULL = empty). */
+void cli_plot_labels(FILE *fp, const char *title, const char *xlabel,
+                     const char *ylabel);
+
+/* s as a gnuplot single-quoted string ('' stands for '). */
+void cli_plot_gp_string(FILE *fp, const char *s);
+
+/* Length of the directory part of path, including the trailing '/'. */
+size_t cli_plot_dir_len(const char *path);
+
+/* path as seen from the PNG's directory (dlen characters of png): the base
+ * name if it lives there, the path itself if absolute, else NULL. */
+const char *cli_plot_seen_from(const char *path, const char *png, size_t dlen);
+
 #endif
