@@ -336,55 +336,10 @@ static int fig2_point_det(const vf_shape_table *table,
   return st;
 }
 
-/* One ensemble member: stochastic Heun (dynamics.h, the paper's noisy
- * RK2) from the rest shape at pi/4 with its own seed; its frequency is the
- * net count N of first passages below the levels pi/2 + L pi in the window
- * divided by the window, N / t_measure ((N - 1)/(t_N - t_1) would diverge
- * when two passages fall close together, as in the swinging regime).  The
- * window starts t_shift later than the transient: see fig2_point_noise. */
-static int noise_member(const vf_model *m, const vf_fig2_params *p,
-                        double shear, double t_shift, unsigned long seed,
-                        double *f, double *resets) {
-  vf_dyn_params dp;
-  vf_dyn_params_default(&dp);
-  dp.method = VF_ODE_HEUN;
-  dp.ode.h = p->noise_dt;
-  dp.reset_rule = p->reset_rule;
-  dp.seed = seed;
-  double t_tr = p->noise_strain_transient / shear + t_shift;
-  double t_meas = p->noise_strain_measure / shear;
-  dp.t_end = t_tr + t_meas;
-  int st;
-  vf_dyn *d = vf_dyn_alloc(m, &dp, &st);
-  if (!d) return st;
-  st = vf_dyn_set(d, vf_shape_table_alpha_prolate(vf_model_table(m)),
-                  M_PI / 4);
-  if (st == VF_SUCCESS) st = dyn_advance(d, t_tr, NULL);
-  vf_dyn_sample smp;
-  vf_dyn_get(d, &smp);
-  rotation_count rc = {level_index(smp.theta), 0, 0, 0, smp.t, smp.theta};
-  unsigned long resets0 = smp.resets;
-  if (st == VF_SUCCESS) st = dyn_advance(d, t_tr + t_meas, &rc);
-  vf_dyn_get(d, &smp);
-  vf_dyn_free(d);
-  *f = (double)rc.n_pass / t_meas;
-  *resets = (double)(smp.resets - resets0);
-  return st;
-}
-
-/* Mean and standard error in member order (deterministic for any thread
- * count). */
-static void ensemble_stats(const double *f, const double *r, size_t n,
-                           fig2_point *pt) {
-  double sum = 0, ss = 0, sr = 0;
-  for (size_t i = 0; i < n; i++) { sum += f[i]; sr += r[i]; }
-  double mean = sum / (double)n;
-  for (size_t i = 0; i < n; i++) ss += (f[i] - mean) * (f[i] - mean);
-  pt->f_noise = mean;
-  pt->f_noise_se = sqrt(ss / (double)(n - 1)) / sqrt((double)n);
-  pt->resets_noise = sr / (double)n;
-}
-
+/* The ensemble of one shear point: noise.h's vf_noise_ensemble (member
+ * frequency N / window, windows staggered over one half-turn period), with
+ * the windows converted from strain to time and the period of the exact
+ * flow if it tumbles, else Keller-Skalak's (figures.h). */
 static int fig2_point_noise(const vf_shape_table *table,
                             const vf_fig2_params *p, size_t j,
                             fig2_point *pt) {
@@ -397,40 +352,28 @@ static int fig2_point_noise(const vf_shape_table *table,
   mp.kT = pt->shear / p->kT_ratio; /* model.md section 5: shear/36.8 */
   pt->kT = mp.kT;
   pt->seed_first = p->base_seed + (unsigned long)(j * p->noise_runs);
-  size_t n = p->noise_runs;
-  /* Stratified window phases: member i starts counting (i/n) of a half-turn
-   * period later (the exact flow's if it tumbles, else Keller-Skalak's).
-   * Weak noise does not decorrelate members that start alike, and N / T
-   * of one phase is biased by up to 1/T; averaged over phases spread
-   * evenly over one period it is exact for a periodic orbit up to
-   * 1/(n T). */
-  double period = 1.0 / (pt->f_exact > 0 ? pt->f_exact : pt->f_ks);
-  double *f = malloc(2 * n * sizeof *f);
-  int *status = malloc(n * sizeof *status);
-  if (!f || !status) { free(f); free(status); return VF_ENOMEM; }
-  double *resets = f + n;
-#pragma omp parallel num_threads(threads_of(p->n_threads))
-  {
-    int st;
-    vf_model *m = vf_model_alloc(table, &mp, &st);
-    long i;
-#pragma omp for schedule(dynamic, 1)
-    for (i = 0; i < (long)n; i++)
-      status[i] = m ? noise_member(m, p, pt->shear,
-                                   period * (double)i / (double)n,
-                                   pt->seed_first + (unsigned long)i, &f[i],
-                                   &resets[i])
-                    : st;
-    vf_model_free(m);
-  }
-  int st = VF_SUCCESS;
-  for (size_t i = 0; i < n && st == VF_SUCCESS; i++) st = status[i];
-  if (st == VF_SUCCESS) ensemble_stats(f, resets, n, pt);
-  else
+  vf_noise_params np;
+  vf_noise_params_default(&np);
+  np.n_runs = p->noise_runs;
+  np.base_seed = pt->seed_first;
+  np.dt = p->noise_dt;
+  np.t_transient = p->noise_strain_transient / pt->shear;
+  np.t_measure = p->noise_strain_measure / pt->shear;
+  np.stagger_period = 1.0 / (pt->f_exact > 0 ? pt->f_exact : pt->f_ks);
+  np.alpha0 = 0.0; /* the prolate rest shape */
+  np.theta0 = M_PI / 4;
+  np.reset_rule = p->reset_rule;
+  np.n_threads = p->n_threads;
+  vf_noise_result r;
+  int st = vf_noise_ensemble(table, &mp, &np, NULL, &r);
+  if (st == VF_SUCCESS) {
+    pt->f_noise = r.mean;
+    pt->f_noise_se = r.stderr_mean;
+    pt->resets_noise = r.mean_resets;
+  } else {
     snprintf(pt->msg, sizeof pt->msg, "noise ensemble at shear %g: %s",
              pt->shear, vf_strerror(st));
-  free(f);
-  free(status);
+  }
   return st;
 }
 

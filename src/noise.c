@@ -23,8 +23,10 @@ void vf_noise_params_default(vf_noise_params *p) {
   p->dt = 1e-3;
   p->t_transient = 20.0;
   p->t_measure = 200.0;
+  p->stagger_period = 0.0;
   p->alpha0 = 0.0;
   p->theta0 = M_PI / 4;
+  p->reset_rule = VF_RESET_NEAREST;
   p->n_threads = 0;
 }
 
@@ -42,7 +44,11 @@ int vf_noise_params_check(const vf_noise_params *p, char *msg, size_t len) {
     return bad(msg, len, "t_transient must be finite and >= 0");
   if (!(p->t_measure > 0 && isfinite(p->t_measure)))
     return bad(msg, len, "t_measure must be finite and > 0");
-  if ((p->t_transient + p->t_measure) / p->dt > 1e10)
+  if (!(p->stagger_period >= 0 && isfinite(p->stagger_period)))
+    return bad(msg, len, "stagger_period must be finite and >= 0");
+  if (p->reset_rule != VF_RESET_NEAREST && p->reset_rule != VF_RESET_PAPER)
+    return bad(msg, len, "unknown reset_rule");
+  if ((p->t_transient + p->stagger_period + p->t_measure) / p->dt > 1e10)
     return bad(msg, len, "more than 1e10 steps per member");
   if (!isfinite(p->alpha0) || !isfinite(p->theta0))
     return bad(msg, len, "alpha0 and theta0 must be finite");
@@ -63,8 +69,7 @@ typedef struct {
   int counting;          /* inside the measuring window */
   double record;         /* lowest level index reached in the window */
   long n_pass;           /* first passages counted */
-  double t_first, t_last;/* times of the first and the last of them */
-  double t_prev, theta_prev; /* previous step end */
+  double theta_prev;     /* theta at the previous step end */
   unsigned long resets;  /* resets in the window */
 } member;
 
@@ -74,18 +79,10 @@ static void on_reset(const vf_dyn_reset_info *info, void *params) {
 }
 
 /* New records of the level index between the previous step end and the
- * current one; each passage time by linear interpolation in the step. */
-static void count_passages(member *mb, double t, double theta) {
+ * current one: each is one net downward passage (noise.h). */
+static void count_passages(member *mb, double theta) {
   double L = level(theta);
   while (L < mb->record) {
-    double c = M_PI / 2 + mb->record * M_PI; /* the level just crossed */
-    double dth = mb->theta_prev - theta;
-    double frac = dth > 0 ? (mb->theta_prev - c) / dth : 1.0;
-    if (frac < 0) frac = 0;
-    if (frac > 1) frac = 1;
-    double tc = mb->t_prev + frac * (t - mb->t_prev);
-    if (mb->n_pass == 0) mb->t_first = tc;
-    mb->t_last = tc;
     mb->n_pass++;
     mb->record -= 1.0;
   }
@@ -99,31 +96,27 @@ static int member_advance(vf_dyn *d, member *mb, double t_stop) {
     int st = vf_dyn_step(d, t_stop);
     if (st != VF_SUCCESS) return st;
     vf_dyn_get(d, &smp);
-    if (mb->counting) count_passages(mb, smp.t, smp.theta);
-    mb->t_prev = smp.t;
+    if (mb->counting) count_passages(mb, smp.theta);
     mb->theta_prev = smp.theta;
   }
   return VF_SUCCESS;
 }
 
-/* Frequency of one member: (N - 1) / (t_last - t_first) from N >= 2 first
- * passages (exact for a periodic orbit, whatever the window phase), else
- * N / t_measure. */
+/* Frequency of one member, N / t_measure (noise.h: bounded when passages
+ * fall close together, unlike (N - 1)/(t_N - t_1)), over the window that
+ * starts t_start after t = 0. */
 static int run_member(vf_dyn *d, const vf_noise_params *np, double alpha0,
-                      double *f, double *resets) {
+                      double t_start, double *f, double *resets) {
   member mb = {0};
   vf_dyn_set_reset_hook(d, on_reset, &mb);
   int st = vf_dyn_set(d, alpha0, np->theta0);
-  mb.t_prev = 0.0;
   mb.theta_prev = np->theta0;
-  if (st == VF_SUCCESS) st = member_advance(d, &mb, np->t_transient);
+  if (st == VF_SUCCESS) st = member_advance(d, &mb, t_start);
   mb.counting = 1;
   mb.record = level(mb.theta_prev);
-  if (st == VF_SUCCESS)
-    st = member_advance(d, &mb, np->t_transient + np->t_measure);
+  if (st == VF_SUCCESS) st = member_advance(d, &mb, t_start + np->t_measure);
   vf_dyn_set_reset_hook(d, NULL, NULL);
-  *f = mb.n_pass >= 2 ? (double)(mb.n_pass - 1) / (mb.t_last - mb.t_first)
-                      : (double)mb.n_pass / np->t_measure;
+  *f = (double)mb.n_pass / np->t_measure;
   *resets = (double)mb.resets;
   return st;
 }
@@ -151,6 +144,23 @@ static void reduce(const double *freq, const double *resets, size_t n,
   out->mean_resets = sr / (double)n;
 }
 
+/* The period over which the window phases are spread (noise.h):
+ * np->stagger_period, or for 0 the Keller-Skalak half-turn period 1/f_KS
+ * (model.md section 5), or 0 (no staggering) where f_KS is undefined. */
+static int stagger_period(const vf_shape_table *table, const vf_params *p,
+                          const vf_noise_params *np, double *period) {
+  *period = np->stagger_period;
+  if (*period > 0) return VF_SUCCESS;
+  int st;
+  vf_model *m = vf_model_alloc(table, p, &st);
+  if (!m) return st;
+  double f_ks;
+  if (vf_ks_frequency(m, &f_ks) == VF_SUCCESS && f_ks > 0)
+    *period = 1.0 / f_ks;
+  vf_model_free(m);
+  return VF_SUCCESS;
+}
+
 int vf_noise_ensemble(const vf_shape_table *table, const vf_params *p,
                       const vf_noise_params *np, double *freq,
                       vf_noise_result *out) {
@@ -160,6 +170,9 @@ int vf_noise_ensemble(const vf_shape_table *table, const vf_params *p,
   double alpha0 = np->alpha0 > 0 ? np->alpha0
                                  : vf_shape_table_alpha_prolate(table);
   if (!(alpha0 <= vf_shape_table_alpha_max(table))) return VF_EINVAL;
+  double period;
+  int pst = stagger_period(table, p, np, &period);
+  if (pst != VF_SUCCESS) return pst;
   const size_t n = np->n_runs;
   double *f = malloc(2 * n * sizeof *f);
   int *status = malloc(n * sizeof *status);
@@ -179,7 +192,7 @@ int vf_noise_ensemble(const vf_shape_table *table, const vf_params *p,
     vf_dyn_params_default(&dp);
     dp.method = VF_ODE_HEUN;
     dp.ode.h = np->dt;
-    dp.t_end = np->t_transient + np->t_measure;
+    dp.reset_rule = np->reset_rule;
     vf_model *m = vf_model_alloc(table, p, &st);
     long i;
 #pragma omp for schedule(dynamic, 1)
@@ -187,8 +200,11 @@ int vf_noise_ensemble(const vf_shape_table *table, const vf_params *p,
       /* member i has seed base_seed + i (noise.h); the seed is fixed when
        * the trajectory workspace is made, one per member (not per step) */
       dp.seed = np->base_seed + (unsigned long)i;
+      /* stratified window phase i/n of one period (noise.h) */
+      double t_start = np->t_transient + period * (double)i / (double)n;
+      dp.t_end = t_start + np->t_measure;
       vf_dyn *d = m ? vf_dyn_alloc(m, &dp, &st) : NULL;
-      status[i] = d ? run_member(d, np, alpha0, &f[i], &resets[i])
+      status[i] = d ? run_member(d, np, alpha0, t_start, &f[i], &resets[i])
                     : (st != VF_SUCCESS ? st : VF_ENOMEM);
       vf_dyn_free(d);
     }

@@ -3,20 +3,42 @@
  * model.md section 5, "Thermal noise").
  *
  * Each member is a dynamics.h trajectory with method VF_ODE_HEUN (the
- * paper's stochastic RK2, Stratonovich), the model's kT (k_B T / kappa;
- * the paper's Figs 1-2 use kT = shear / 36.8, see vf_noise_kT_paper), the
- * alpha_D = 0 reset rule and the reflecting boundary at alpha_max of
- * dynamics.h.  Seeds: member i (0-based) uses seed base_seed + i, so every
- * member, and therefore every ensemble number, can be reproduced alone.
+ * paper's stochastic RK2, Stratonovich) from (alpha0, theta0), the model's
+ * kT (k_B T / kappa; the paper's Figs 1-2 use kT = shear / 36.8, see
+ * vf_noise_kT_paper), the alpha_D = 0 reset rule (params reset_rule) and
+ * the reflecting boundary at alpha_max of dynamics.h.  This is the one
+ * ensemble implementation; figures.h's Fig. 2 calls it.  Seeds: member i
+ * (0-based) uses seed base_seed + i, so every member, and therefore every
+ * ensemble number, can be reproduced alone.
  *
- * Frequency of one member.  After a transient t_transient, over t_measure
- * the net number N of downward passages of the continuous flow through
- * theta = pi/2 (mod pi) is counted (passages up count -1; the reset jump
- * itself is not a passage: for a step containing a reset the count uses
- * theta just before and just after the jump).  f_i = N / t_measure, in
- * units of 1/tau: the rotation rate in half-turns, equal to the
- * deterministic tumbling frequency (classify.h tumble_frequency) at kT = 0
- * up to the Heun step error and the finite window (|error| <= 1/t_measure).
+ * Frequency of one member.  After a transient, over a window of length
+ * t_measure the net number N of downward passages of theta through
+ * pi/2 (mod pi) is counted: first passages below the successive levels
+ * pi/2 + L pi of the unwrapped theta, so an upward reset jump (or an
+ * upward swing) must be made up before the next level counts; the reset
+ * jump itself is not a passage.  f_i = N / t_measure, in units of 1/tau:
+ * the rotation rate in half-turns, equal to the deterministic tumbling
+ * frequency (classify.h tumble_frequency) at kT = 0 up to the Heun step
+ * error and the finite window (|f_i - f| <= 1/t_measure).  Why N / window
+ * and not (N - 1)/(t_N - t_1): the latter is exact for a strictly periodic
+ * orbit, but with noise two passages can fall arbitrarily close together
+ * (a near-passage that swings back and forth in the swinging regime, or a
+ * member with only two passages), and then it diverges (352 +- 352 was
+ * seen); with N / window a close pair adds one count, 1/t_measure, and the
+ * estimate is unbiased for a stationary rotation.
+ *
+ * Staggered windows.  N / window of one window phase is biased by up to
+ * 1/t_measure, and weak noise does not decorrelate members that start
+ * alike, so an ensemble of identical phases keeps that bias.
+ * Member i (0-based) therefore starts counting at
+ *   t_transient + stagger_period * i / n_runs
+ * (window length t_measure as for every member): the phases are spread
+ * evenly over one period, and for a periodic orbit of that period the
+ * ensemble mean is exact up to 1/(n_runs t_measure).  stagger_period is
+ * the half-turn period 1/f of the rotation when known (e.g. 1/f from
+ * classify.h); 0 selects 1/f_KS (vf_ks_frequency) of the model, or no
+ * staggering when f_KS is undefined (B >= 1).
+ *
  * Ensemble: mean, sample standard deviation (n - 1) and standard error
  * std / sqrt(n).
  *
@@ -40,9 +62,15 @@ typedef struct {
   unsigned long base_seed; /* member i uses base_seed + i; default 1 */
   double dt;               /* Heun step (reduced time), > 0; default 1e-3 */
   double t_transient;      /* discarded start, >= 0; default 20 */
-  double t_measure;        /* counting window, > 0; default 200 */
+  double t_measure;        /* counting window length, > 0; default 200 */
+  double stagger_period;   /* >= 0: member i's window starts
+                              stagger_period * i / n_runs after t_transient
+                              (see above); 0 = 1/f_KS (none if B >= 1);
+                              default 0 */
   double alpha0, theta0;   /* initial state; alpha0 <= 0 selects the
                               prolate rest shape; default (0, pi/4) */
+  int reset_rule;          /* dynamics.h vf_reset_rule of the runs;
+                              default VF_RESET_NEAREST */
   int n_threads;           /* >= 0; 0 = the OpenMP default; default 0 */
 } vf_noise_params;
 
@@ -59,7 +87,7 @@ typedef struct {
   double mean;         /* mean tumbling frequency (1/tau) */
   double std;          /* sample standard deviation of the members */
   double stderr_mean;  /* std / sqrt(n) */
-  double mean_resets;  /* mean number of resets per member in the window */
+  double mean_resets;  /* mean number of resets per member in its window */
   unsigned long base_seed; /* as used: member i had seed base_seed + i */
 } vf_noise_result;
 
