@@ -92,6 +92,14 @@ typedef struct {
   {"f3", 0, CLI_OPT_CHOICE, "R", "membrane-dissipation reading of f3: deviatoric or full", \
    0, 0, 0, cli_f3_names, (target), 0, 0, NULL}
 
+/* The --reset-rule entry (target an int*, index into cli_reset_rule_names
+ * of cli_model.h: 0 nearest, 1 paper; cli_reset_rule_value maps it to
+ * dynamics.h's vf_reset_rule). */
+#define CLI_OPTION_RESET_RULE(target, what)                                              \
+  {"reset-rule", 0, CLI_OPT_CHOICE, "R", what " (dynamics.h): nearest pi/4 + k pi "      \
+   "(the exact flow's limit) or paper (the paper's upward jump)",                        \
+   0, 0, 0, cli_reset_rule_names, (target), 0, 0, NULL}
+
 /* Result of cli_parse. */
 enum {
   CLI_PARSE_OK = 0,   /* run the command */

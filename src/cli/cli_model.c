@@ -1,11 +1,16 @@
 /* src/cli/cli_model.c -- shared model set-up of the commands (cli_model.h). */
 #include "cli_model.h"
 
+#include "vesflow/dynamics.h"
+
 #include <string.h>
 
 #include "vesflow/status.h"
 
 const char *const cli_f3_names[] = {"deviatoric", "full", NULL};
+const char *const cli_reset_rule_names[] = {"nearest", "paper", NULL};
+
+int cli_reset_rule_value(int i) { return i == 1 ? VF_RESET_PAPER : VF_RESET_NEAREST; }
 
 /* The option behind each vf_params field, so that a message of
  * vf_params_check ("vstar must lie in ...") can name what the user typed. */

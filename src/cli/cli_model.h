@@ -10,6 +10,10 @@
 
 /* Names of the f3 readings, indexed by vf_f3_reading (for --f3). */
 extern const char *const cli_f3_names[];
+/* --reset-rule choices: "nearest", "paper" (NULL-terminated). */
+extern const char *const cli_reset_rule_names[];
+/* vf_reset_rule value of choice index i. */
+int cli_reset_rule_value(int i);
 
 /* Validate p with vf_params_check, then allocate the table for p->vstar
  * and a model on it.  Returns CLI_EXIT_OK, CLI_EXIT_USAGE (parameters

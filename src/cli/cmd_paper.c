@@ -15,6 +15,7 @@
 #include <time.h>
 
 #include "cli.h"
+#include "cli_model.h"
 #include "cli_figplot.h"
 #include "cli_figtable.h"
 #include "vesflow/dynamics.h"
@@ -27,13 +28,10 @@ typedef struct {
   const char *dir;
   long threads;
   int quick;         /* low resolution (tests, smoke runs) */
-  int reset_rule;    /* index into paper_reset_rules (Fig. 2 runs) */
+  int reset_rule;    /* index into cli_reset_rule_names (Fig. 2 runs) */
   const char *only;  /* comma-separated step names, or NULL for all */
 } paper_options;
 
-/* --reset-rule choices, indexed like vf_reset_rule values below */
-static const char *const paper_reset_rules[] = {"nearest", "paper", NULL};
-static const int paper_reset_values[] = {VF_RESET_NEAREST, VF_RESET_PAPER};
 
 /* Is step `name` selected by --only (a comma-separated list)? */
 static int selected(const paper_options *o, const char *name) {
@@ -77,7 +75,7 @@ static void fig2_params(const paper_options *o, double eta_mb,
   vf_fig2_params_default(p);
   p->eta_mb = eta_mb;
   p->n_threads = (int)o->threads;
-  p->reset_rule = paper_reset_values[o->reset_rule];
+  p->reset_rule = cli_reset_rule_value(o->reset_rule);
   if (o->quick) {
     p->shear_lo = 0.5;
     p->shear_hi = 5;
@@ -351,9 +349,7 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
        NULL, &o.threads, 0, 0, NULL},
       {"quick", 0, CLI_OPT_FLAG, "", "low resolution (seconds; for tests), "
        "NOT the published tables", 0, 0, 0, NULL, &o.quick, 0, 0, ""},
-      {"reset-rule", 0, CLI_OPT_CHOICE, "R", "reset rule of the Fig. 2 RK4 "
-       "and noise runs (dynamics.h): nearest pi/4 + k pi, or the paper's "
-       "upward jump", 0, 0, 0, paper_reset_rules, &o.reset_rule, 0, 0, NULL},
+      CLI_OPTION_RESET_RULE(&o.reset_rule, "reset rule of the Fig. 2 RK4 and noise runs"),
       {"only", 0, CLI_OPT_STRING, "LIST", "only these steps (comma-separated: "
        "fig1b,fig2,fig3,fig3-inset,fig4a,fig4b,ks-points)", 0, 0, 0, NULL,
        &o.only, 0, 0, "all"},

@@ -48,6 +48,8 @@ static int write_header(cli_tsv *w, const cli_run_config *c, double alpha0) {
   bad |= cli_tsv_param(w, "alpha0", alpha0);
   bad |= cli_tsv_param(w, "theta0", c->theta0);
   bad |= cli_tsv_param(w, "reset_alpha", d->reset_alpha);
+  bad |= cli_tsv_param_text(w, "reset_rule",
+                            cli_reset_rule_names[d->reset_rule == VF_RESET_PAPER]);
   bad |= cli_tsv_comment(w, "t in units of tau = eta0 R_S^3/kappa; theta in "
                             "radians, unwrapped; resets = number of "
                             "alpha_D = 0 resets so far");
@@ -181,7 +183,7 @@ int cli_run_write(const cli_command *cmd, const cli_run_config *c,
 int cli_cmd_run(const cli_command *self, int argc, char **argv) {
   cli_run_config c;
   const char *output = NULL;
-  int method, f3 = VF_F3_DEVIATORIC;
+  int method, f3 = VF_F3_DEVIATORIC, reset_rule = 0;
   long seed;
   cli_run_config_default(&c);
   method = (int)c.dyn.method;
@@ -220,6 +222,7 @@ int cli_cmd_run(const cli_command *self, int argc, char **argv) {
        0, NULL, &c.theta0, 0, 0, "pi/4 (the spherical-limit angle)"},
       {"output-every", 0, CLI_OPT_DOUBLE, "DT", "output interval in tau", 0, 0, CLI_LO_OPEN, NULL, &c.dyn.dt_out, 0, 0, NULL},
       CLI_OPTION_F3(&f3),
+      CLI_OPTION_RESET_RULE(&reset_rule, "reset rule at alpha_D = 0"),
       {"output", 'o', CLI_OPT_STRING, "FILE",
        "write the table to FILE (atomically)", 0, 0, 0, NULL,
        &output, 0, 0, "stdout"},
@@ -230,6 +233,7 @@ int cli_cmd_run(const cli_command *self, int argc, char **argv) {
   c.dyn.method = (vf_ode_method)method;
   c.dyn.seed = (unsigned long)seed;
   c.model.f3 = (vf_f3_reading)f3;
+  c.dyn.reset_rule = cli_reset_rule_value(reset_rule);
   c.alpha0_given = cli_find_option(opts, n, "alpha0")->given;
   return cli_run_write(self, &c, output);
 }
