@@ -74,8 +74,8 @@ double vf_fig_log_grid(double lo, double hi, size_t j, size_t n);
  *          the successive levels pi/2 + L pi in the window (net rotation:
  *          an upward reset jump must be made up before the next level
  *          counts; exact for a periodic orbit), N / window if N < 2;
- *   noise  an ensemble of stochastic Heun runs (dynamics.h, the paper's
- *          noisy RK2) with kT = shear / kT_ratio (the paper: gamma_dot eta0
+ *   noise  an ensemble of stochastic Heun runs (noise.h vf_noise_ensemble;
+ *          dynamics.h, the paper's noisy RK2) with kT = shear / kT_ratio (the paper: gamma_dot eta0
  *          R_S^3 / k_B T = 36.8), from the rest shape at pi/4; member
  *          frequency N / window with N the net first passages as for rk4
  *          (unbiased for a stationary rotation, unlike (N-1)/(t_N - t_1),

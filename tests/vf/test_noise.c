@@ -1,13 +1,17 @@
 /* test_noise.c -- thermal-noise ensembles (noise.h) at a tumbling point of
  * Fig. 2 (V* 0.78, eta_in 1, eta_mb 2.9, shear 1.8):
- *  - kT = 0: the Heun frequency equals the classification's (adaptive
- *    rk8pd) tumbling frequency to the Heun step error;
- *  - kT -> 0: the noisy mean tends to the deterministic frequency, and the
- *    spread scales like sqrt(kT) (same seeds: same Brownian paths, scaled);
+ *  - kT = 0: each member (N / t_measure) within 1/t_measure of the
+ *    classification's (adaptive rk8pd) tumbling frequency, and with the
+ *    windows staggered over the exact period the mean within 1/(n T);
+ *  - kT -> 0: the noisy mean tends to the deterministic frequency, and at
+ *    kT 1e-8 every member counts as at kT = 0;
+ *  - two passages close together (short windows, strong noise): every
+ *    member is N / t_measure with N integer (the old (N - 1)/(t_N - t_1)
+ *    is not, and diverged when t_N - t_1 -> 0);
  *  - standard error ~ 1/sqrt(N): SE(N) / SE(4N) = 2 within a statistical
  *    tolerance derived from the sampled kurtosis (see below);
- *  - seeds: member i uses base_seed + i; the output does not depend on the
- *    thread count;
+ *  - seeds: member i uses base_seed + i (and window start t_transient +
+ *    P i / n); the output does not depend on the thread count;
  *  - bad input. */
 #include <math.h>
 #include <stdlib.h>
@@ -15,6 +19,7 @@
 
 #include "check.h"
 #include "vesflow/classify.h"
+#include "vesflow/dynamics.h" /* vf_reset_rule */
 #include "vesflow/noise.h"
 #include "vesflow/status.h"
 
@@ -47,42 +52,85 @@ int main(void) {
   vf_classify(w, a0, th0, &det);
   check_true(&T, det.kind == VF_ATTR_TUMBLING, "deterministic: tumbling");
 
+  /* kT = 0: member frequencies are N / t_measure, each within 1/t_measure
+   * of the exact frequency f, and with the windows staggered over the
+   * exact period 1/f the mean is exact up to 1/(n t_measure) (noise.h);
+   * plus the Heun step error (2e-5 relative bounds it at dt 2e-3) */
   vf_noise_params np;
   vf_noise_params_default(&np);
   np.dt = 2e-3;
   np.t_transient = 10.0;
   np.t_measure = 50.0;
   np.base_seed = 2385;
-  np.n_runs = 2;
+  np.n_runs = 24;
+  np.stagger_period = 1.0 / det.tumble_frequency;
+  const double fdet = det.tumble_frequency;
+  const double heun_tol = 2e-5 * fdet;
+  double f0[24];
   vf_noise_result r0;
   p.kT = 0.0;
-  st = vf_noise_ensemble(t, &p, &np, NULL, &r0);
-  check_true(&T, st == VF_SUCCESS && r0.std == 0,
-             "kT = 0: members identical (std %g)", r0.std);
-  check_close(&T, r0.mean, det.tumble_frequency, 2e-5, 0,
-              "kT = 0: Heun (dt 2e-3) frequency = classification's");
+  st = vf_noise_ensemble(t, &p, &np, f0, &r0);
+  double worst = 0.0;
+  for (int i = 0; i < 24; i++)
+    worst = fmax(worst, fabs(f0[i] - fdet));
+  check_true(&T, st == VF_SUCCESS && r0.n == 24, "kT = 0: ensemble ran");
+  check_le(&T, worst, 1.0 / np.t_measure + heun_tol,
+           "kT = 0: every member within 1/t_measure of f");
+  check_le(&T, fabs(r0.mean - fdet), 1.0 / (24 * np.t_measure) + heun_tol,
+           "kT = 0, staggered windows: mean within 1/(n T) of f (%.6g)",
+           fdet);
 
-  /* kT -> 0 with the same seeds: at every level the mean lies within 4 SE
-   * (plus the Heun step bias measured at kT = 0) of the deterministic
-   * frequency, and the SE shrinks like sqrt(kT) -- together: convergence */
+  /* kT -> 0 with the same seeds and windows: the mean lies within 4 SE
+   * plus the kT = 0 bound of f, and at kT 1e-8 every member counts as at
+   * kT = 0 (the count is continuous in the noise amplitude) */
   const double kTs[3] = {1e-4, 1e-6, 1e-8};
   vf_noise_result rk[3];
-  double heun_bias = fabs(r0.mean - det.tumble_frequency);
-  np.n_runs = 16;
+  double fk[24];
   for (int k = 0; k < 3; k++) {
     p.kT = kTs[k];
-    st = vf_noise_ensemble(t, &p, &np, NULL, &rk[k]);
-    check_le(&T, fabs(rk[k].mean - det.tumble_frequency),
-             4 * rk[k].stderr_mean + heun_bias,
-             "kT %g: mean within 4 SE (%.3g) of the deterministic f", kTs[k],
+    st = vf_noise_ensemble(t, &p, &np, fk, &rk[k]);
+    check_le(&T, fabs(rk[k].mean - fdet),
+             4 * rk[k].stderr_mean + 1.0 / (24 * np.t_measure) + heun_tol,
+             "kT %g: mean within 4 SE (%.3g) + 1/(n T) of f", kTs[k],
              rk[k].stderr_mean);
-    if (k > 0)
-      check_close(&T, rk[k - 1].std / rk[k].std, 10.0, 0.05, 0,
-                  "spread ~ sqrt(kT): std(%g) / std(%g) = sqrt(100)",
-                  kTs[k - 1], kTs[k]);
   }
-  check_le(&T, rk[2].stderr_mean, 2e-5 * det.tumble_frequency,
-           "kT 1e-8: SE below 2e-5 relative (the limit is reached)");
+  check_true(&T, memcmp(f0, fk, sizeof f0) == 0,
+             "kT 1e-8: every member's frequency equals kT = 0's");
+
+  /* Two passages close together.  In a net passage count two passages
+   * are a drop of pi apart, which the noise (and the alpha_D = 0 reset
+   * jumps) can make arbitrarily fast; the old member estimator
+   * (N - 1)/(t_N - t_1) then diverged (352 +- 352 in the swinging regime).
+   * Here: short windows (2-3 passages each) at 8x the paper's noise
+   * level.  N / t_measure makes
+   * every member an integer over t_measure, bounded by the members'
+   * passages; (N - 1)/(t_N - t_1) is not a multiple of 1/t_measure. */
+  {
+    vf_params ps = p;
+    ps.kT = 8 * vf_noise_kT_paper(ps.shear);
+    vf_noise_params nq = np;
+    nq.n_runs = 48;
+    nq.base_seed = 7;
+    nq.t_transient = 3.0;
+    nq.t_measure = 23.85; /* 2-3 half-turns */
+    nq.stagger_period = 0; /* 1/f_KS */
+    double fq[48];
+    vf_noise_result rq;
+    st = vf_noise_ensemble(t, &ps, &nq, fq, &rq);
+    double off_grid = 0;
+    int n_multi = 0; /* members with >= 2 passages: where the estimators
+                        differ */
+    for (int i = 0; i < 48; i++) {
+      double n_pass = fq[i] * nq.t_measure;
+      off_grid = fmax(off_grid, fabs(n_pass - nearbyint(n_pass)));
+      if (nearbyint(n_pass) >= 2) n_multi++;
+    }
+    check_true(&T, st == VF_SUCCESS && n_multi >= 4,
+               "short windows at strong noise: ran, %d members with >= 2 "
+               "passages", n_multi);
+    check_le(&T, off_grid, 1e-9,
+             "short windows: every member is N / t_measure, N integer");
+  }
 
   /* 1/sqrt(N): two independent ensembles (disjoint seeds) of N and 4N at
    * the paper's noise level kT = shear / 36.8 */
@@ -125,11 +173,18 @@ int main(void) {
   check_true(&T, memcmp(fa, fc, N * sizeof *fa) == 0 && ra.mean == rc.mean &&
                      ra.stderr_mean == rc.stderr_mean,
              "1 and 2 threads: bit-identical members and statistics");
+  /* member 5 of the N alone: seed base + 5 and its window start
+   * t_transient + 5 P / N (noise.h) */
+  double P = np.stagger_period;
   np.n_runs = 2;
   np.base_seed = 1000 + 5;
+  np.t_transient = 10.0 + P * 5.0 / (double)N;
+  np.stagger_period = 2.0 * P / (double)N;
   vf_noise_ensemble(t, &p, &np, fd, &rd);
   check_true(&T, fd[0] == fa[5] && fd[1] == fa[6],
              "member i has seed base + i (reproduced alone)");
+  np.t_transient = 10.0;
+  np.stagger_period = P;
   check_true(&T, fa[0] != fa[1], "different seeds give different members");
 
   /* bad input */
@@ -145,6 +200,14 @@ int main(void) {
   check_true(&T, vf_noise_params_check(&np, NULL, 0) == VF_EINVAL,
              "t_measure = inf: EINVAL");
   np.t_measure = 10;
+  np.stagger_period = -1;
+  check_true(&T, vf_noise_params_check(&np, NULL, 0) == VF_EINVAL,
+             "stagger_period < 0: EINVAL");
+  np.stagger_period = 0;
+  np.reset_rule = 7;
+  check_true(&T, vf_noise_params_check(&np, NULL, 0) == VF_EINVAL,
+             "unknown reset_rule: EINVAL");
+  np.reset_rule = VF_RESET_NEAREST;
   p.shear = 0;
   check_true(&T, vf_noise_ensemble(t, &p, &np, NULL, &rd) == VF_EINVAL,
              "shear = 0: EINVAL");
