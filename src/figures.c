@@ -13,7 +13,7 @@
 #endif
 
 #include "vesflow/dynamics.h"
-#include "vesflow/noise.h" /* vf_ks_frequency */
+#include "vesflow/noise.h" /* vf_noise_ensemble, vf_ks_frequency */
 #include "vesflow/status.h"
 
 #ifndef M_PI
