@@ -20,21 +20,8 @@
 
 #include "cont/cont_equilibrium.h"
 #include "cont/cont_status.h"
+#include "../tests/cont/ab_problem.h"
 
-static int ab_f(const double *x, const double *p, double *f, void *u) {
-  double E = exp(x[1]), g = p[0] * (1 - x[0]) * E;
-  f[0] = -x[0] + g;
-  f[1] = -x[1] + p[1] * g - p[2] * x[1];
-  return 0;
-}
-static int ab_jac(const double *x, const double *p, double *J, void *u) {
-  double E = exp(x[1]), Da = p[0], B = p[1];
-  J[0] = -1 - Da * E;
-  J[1] = -Da * B * E;
-  J[2] = Da * (1 - x[0]) * E;
-  J[3] = -1 + Da * B * (1 - x[0]) * E - p[2];
-  return 0;
-}
 
 typedef struct {
   int N;

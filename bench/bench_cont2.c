@@ -16,47 +16,10 @@
 
 #include "cont/cont_codim2.h"
 #include "cont/cont_status.h"
+#include "../tests/cont/ab_problem.h"
 
 enum { P_DA, P_B, P_BETA, NP };
 
-static int ab_f(const double *u, const double *p, double *f, void *user) {
-  (void)user;
-  double g = p[P_DA] * (1 - u[0]) * exp(u[1]);
-  f[0] = -u[0] + g;
-  f[1] = -u[1] + p[P_B] * g - p[P_BETA] * u[1];
-  return 0;
-}
-
-static int ab_jac(const double *u, const double *p, double *J, void *user) {
-  (void)user;
-  double e = p[P_DA] * exp(u[1]), g = e * (1 - u[0]);
-  J[0] = -1 - e;
-  J[1] = -p[P_B] * e;
-  J[2] = g;
-  J[3] = -1 + p[P_B] * g - p[P_BETA];
-  return 0;
-}
-
-static int ab_B(const double *u, const double *p, const double *q,
-                const double *r, double *out, void *user) {
-  (void)user;
-  double e = p[P_DA] * exp(u[1]);
-  double s = e * (-(q[0] * r[1] + q[1] * r[0]) + (1 - u[0]) * q[1] * r[1]);
-  out[0] = s;
-  out[1] = p[P_B] * s;
-  return 0;
-}
-
-static int ab_C(const double *u, const double *p, const double *q,
-                const double *r, const double *t, double *out, void *user) {
-  (void)user;
-  double e = p[P_DA] * exp(u[1]);
-  double s = e * (-(q[0] * r[1] * t[1] + q[1] * r[0] * t[1] +
-                    q[1] * r[1] * t[0]) + (1 - u[0]) * q[1] * r[1] * t[1]);
-  out[0] = s;
-  out[1] = p[P_B] * s;
-  return 0;
-}
 
 static double now(void) {
   struct timespec ts;

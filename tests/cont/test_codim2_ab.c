@@ -14,51 +14,11 @@
 #include "cont/cont_equilibrium.h"
 #include <string.h>
 #include "cont/cont_status.h"
+#include "ab_problem.h"
 
 enum { P_DA, P_B, P_BETA, NP };
 
 /* u1' = -u1 + Da (1-u1) e^{u2},  u2' = -u2 + Da B (1-u1) e^{u2} - beta u2 */
-static int ab_f(const double *u, const double *p, double *f, void *user) {
-  (void)user;
-  double g = p[P_DA] * (1 - u[0]) * exp(u[1]);
-  f[0] = -u[0] + g;
-  f[1] = -u[1] + p[P_B] * g - p[P_BETA] * u[1];
-  return 0;
-}
-
-static int ab_jac(const double *u, const double *p, double *J, void *user) {
-  (void)user;
-  double e = p[P_DA] * exp(u[1]), g = e * (1 - u[0]);
-  J[0] = -1 - e;                    /* d f0 / d u0 */
-  J[1] = -p[P_B] * e;               /* d f1 / d u0 */
-  J[2] = g;                         /* d f0 / d u1 */
-  J[3] = -1 + p[P_B] * g - p[P_BETA]; /* d f1 / d u1 */
-  return 0;
-}
-
-/* g = Da (1-u1) e^{u2}: g_12 = -Da e^{u2}, g_22 = Da (1-u1) e^{u2},
- * g_11 = 0; f0 = ... + g, f1 = ... + B g. */
-static int ab_B(const double *u, const double *p, const double *q,
-                const double *r, double *out, void *user) {
-  (void)user;
-  double e = p[P_DA] * exp(u[1]);
-  double s = e * (-(q[0] * r[1] + q[1] * r[0]) + (1 - u[0]) * q[1] * r[1]);
-  out[0] = s;
-  out[1] = p[P_B] * s;
-  return 0;
-}
-
-/* g_122 = -Da e^{u2}, g_222 = Da (1-u1) e^{u2}, others 0. */
-static int ab_C(const double *u, const double *p, const double *q,
-                const double *r, const double *t, double *out, void *user) {
-  (void)user;
-  double e = p[P_DA] * exp(u[1]);
-  double s = e * (-(q[0] * r[1] * t[1] + q[1] * r[0] * t[1] +
-                    q[1] * r[1] * t[0]) + (1 - u[0]) * q[1] * r[1] * t[1]);
-  out[0] = s;
-  out[1] = p[P_B] * s;
-  return 0;
-}
 
 static cont_problem ab_problem(int exact) {
   cont_problem P = {0};

@@ -17,19 +17,13 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "ab_problem.h"
 #include "check.h"
 #include "cont/cont_codim2.h"
 #include "cont/cont_status.h"
 
 enum { P_DA, P_B, P_BETA, NP };
 
-static int ab_f(const double *u, const double *p, double *f, void *user) {
-  (void)user;
-  double g = p[P_DA] * (1 - u[0]) * exp(u[1]);
-  f[0] = -u[0] + g;
-  f[1] = -u[1] + p[P_B] * g - p[P_BETA] * u[1];
-  return 0;
-}
 
 /* max over the curve's points of the closed-form errors */
 static double curve_error(const cont_curve2 *W, int kind) {

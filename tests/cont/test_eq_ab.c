@@ -11,43 +11,11 @@
 #include <string.h>
 
 #include "eq_helpers.h"
+#include "ab_problem.h"
 
 #define BETA 3.0
 
 /* p = (Da, B, beta) */
-static int ab_f(const double *x, const double *p, double *f, void *u) {
-  double E = exp(x[1]), g = p[0] * (1 - x[0]) * E;
-  f[0] = -x[0] + g;
-  f[1] = -x[1] + p[1] * g - p[2] * x[1];
-  return 0;
-}
-static int ab_jac(const double *x, const double *p, double *J, void *u) {
-  double E = exp(x[1]), Da = p[0], B = p[1];
-  J[0] = -1 - Da * E;                       /* d f0/d u1 */
-  J[1] = -Da * B * E;                       /* d f1/d u1 */
-  J[2] = Da * (1 - x[0]) * E;               /* d f0/d u2 */
-  J[3] = -1 + Da * B * (1 - x[0]) * E - p[2]; /* d f1/d u2 */
-  return 0;
-}
-/* g = Da (1-u1) e^{u2}: g_11 = 0, g_12 = -Da E, g_22 = Da (1-u1) E,
- * g_112 = 0, g_122 = -Da E, g_222 = Da (1-u1) E. */
-static int ab_B(const double *x, const double *p, const double *q,
-                const double *r, double *out, void *u) {
-  double E = exp(x[1]), g12 = -p[0] * E, g22 = p[0] * (1 - x[0]) * E;
-  double s = g12 * (q[0] * r[1] + q[1] * r[0]) + g22 * q[1] * r[1];
-  out[0] = s;
-  out[1] = p[1] * s;
-  return 0;
-}
-static int ab_C(const double *x, const double *p, const double *q,
-                const double *r, const double *t, double *out, void *u) {
-  double E = exp(x[1]), g122 = -p[0] * E, g222 = p[0] * (1 - x[0]) * E;
-  double s = g122 * (q[0] * r[1] * t[1] + q[1] * r[0] * t[1] +
-                     q[1] * r[1] * t[0]) + g222 * q[1] * r[1] * t[1];
-  out[0] = s;
-  out[1] = p[1] * s;
-  return 0;
-}
 
 typedef struct {
   double Da, u1, u2;
