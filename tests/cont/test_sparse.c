@@ -8,21 +8,11 @@
 
 #include "check.h"
 #include "cont/cont_sparse.h"
+#include "vec_helpers.h"
 #include "cont/cont_status.h"
 
 /* ---- helpers ------------------------------------------------------------ */
 
-static double max_abs_diff(int n, const double *a, const double *b) {
-  double m = 0.0;
-  for (int i = 0; i < n; i++) m = fmax(m, fabs(a[i] - b[i]));
-  return m;
-}
-
-static double max_abs(int n, const double *a) {
-  double m = 0.0;
-  for (int i = 0; i < n; i++) m = fmax(m, fabs(a[i]));
-  return m;
-}
 
 /* A nonsymmetric sparse test matrix of order n with high-entropy entries:
  * an unsymmetric tridiagonal band plus one far entry per column, not

@@ -12,19 +12,9 @@
 
 #include "check.h"
 #include "cont/cont_sparse.h"
+#include "vec_helpers.h"
 #include "cont/cont_status.h"
 
-static double max_abs_diff(int n, const double *a, const double *b) {
-  double m = 0.0;
-  for (int i = 0; i < n; i++) m = fmax(m, fabs(a[i] - b[i]));
-  return m;
-}
-
-static double max_abs(int n, const double *a) {
-  double m = 0.0;
-  for (int i = 0; i < n; i++) m = fmax(m, fabs(a[i]));
-  return m;
-}
 
 /* Banded n x n (kl = 2, ku = 1), nonsymmetric, not diagonally dominant
  * (so dgbtrf pivots), high-entropy entries; shift added to the diagonal. */
