@@ -1,6 +1,5 @@
-/* bench/bench_boundary.c -- speed of the tank-treading boundary (issue 4,
- * "Must show": the full boundary of one V* in one plane in < 0.1 s on one
- * core).
+/* bench/bench_boundary.c -- speed of the tank-treading boundary (target:
+ * the full boundary of one V* in one plane in < 0.1 s on one core).
  *
  * For each V* (0.78, 0.85, 0.9, 0.95) and plane (eta-in:shear at eta_mb* =
  * 0, eta-mb:shear at eta_in* = 1) with the default parameters of

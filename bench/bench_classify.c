@@ -1,5 +1,5 @@
 /* bench/bench_classify.c -- speed of the attractor classification and of
- * sweeps (issue 5, "Benchmarks: classifications per second").
+ * sweeps (classifications per second).
  *
  * Prints:
  *   - classifications per second (one initial condition, the prolate rest

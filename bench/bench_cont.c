@@ -1,6 +1,6 @@
 /* bench_cont.c -- speed of the cont_ engine (engine API only).
  *
- * Prints continuation points per second on the ab problem (benchmarks.md),
+ * Prints continuation points per second on the ab problem (docs/benchmarks.md),
  * B = 17, Da in [0.01, 0.6]: the full branch (two folds, two Hopf points,
  * located and polished, eigenvalues at every point), repeated for at least
  * one second; with analytic and with finite-difference Jacobian, and with

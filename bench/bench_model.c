@@ -1,4 +1,4 @@
-/* bench/bench_model.c -- speed of the model core (issue 2, "Must show").
+/* bench/bench_model.c -- speed of the model core.
  *
  * Prints, on one core:
  *   - shape-table build time per V* (0.78, 0.85, 0.9, 0.95), median of

@@ -1,6 +1,6 @@
 /* bench_sparse.c -- timings of the sparse path of the cont_ engine on the
  * finite-difference Bratu Jacobian J = D2/h^2 + lambda diag(e^u),
- * u = 1.37 x (1 - x), lambda = 2.385 (benchmarks.md, Bratu):
+ * u = 1.37 x (1 - x), lambda = 2.385 (docs/benchmarks.md, Bratu):
  *   - UMFPACK factor + one solve (pattern analysed once, then refactored),
  *   - factor + solve of the bordered matrix [J b; c^T d] (k = 1),
  *     both with the default LU (band path for these patterns) and with

@@ -1,8 +1,27 @@
 # The generic continuation engine (prefix cont_). Knows nothing about vesicles:
-# it must never include a vesflow header.
+# it must never include a vesflow header.  Compiled once (position-independent)
+# into an object library; libcont.a (target cont, what the tests link) and
+# libcont.so (target cont_shared) are made from the same objects.
 file(GLOB CONT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c)
-add_library(cont STATIC ${CONT_SOURCES})
-target_include_directories(cont PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                PRIVATE ${UMFPACK_INCLUDE_DIR})
-target_link_libraries(cont PUBLIC PkgConfig::LAPACKE PkgConfig::ARPACK ${UMFPACK_LIB}
-                      ${LAPACK_LIB} ${BLAS_LIB} ${MATH_LIB})
+add_library(cont_obj OBJECT ${CONT_SOURCES})
+set_target_properties(cont_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(cont_obj PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                    PRIVATE ${VESFLOW_UMFPACK_INCLUDE_DIR})
+target_link_libraries(cont_obj PRIVATE vesflow_dep::cont)
+
+set(cont_iface $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+               $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_library(cont STATIC $<TARGET_OBJECTS:cont_obj>)
+target_include_directories(cont PUBLIC ${cont_iface})
+target_link_libraries(cont PUBLIC vesflow_dep::cont)
+set_target_properties(cont PROPERTIES EXPORT_NAME cont_static)
+
+add_library(cont_shared SHARED $<TARGET_OBJECTS:cont_obj>)
+target_include_directories(cont_shared PUBLIC ${cont_iface})
+target_link_libraries(cont_shared PRIVATE vesflow_dep::cont)
+set_target_properties(cont_shared PROPERTIES OUTPUT_NAME cont EXPORT_NAME cont
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+
+# The names an installed package gives (find_package(vesflow)), here too.
+add_library(vesflow::cont ALIAS cont_shared)
+add_library(vesflow::cont_static ALIAS cont)

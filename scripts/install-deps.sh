@@ -4,7 +4,8 @@
 # is actually missing.
 set -euo pipefail
 pkgs=(build-essential cmake pkg-config libgsl-dev liblapacke-dev liblapack-dev
-      libblas-dev libarpack2-dev libsuitesparse-dev gnuplot-nox)
+      libblas-dev libarpack2-dev libsuitesparse-dev gnuplot-nox help2man
+      libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \

@@ -104,7 +104,7 @@ void vf_bdi_wrap_problem(vf_bd_workspace *w, cont_problem *P) {
   P->B = w_B;
   P->C = w_C;
   P->user = w;
-  /* (b): the viscosity is >= 0 (model.md), the other parameters unbounded */
+  /* (b): the viscosity is >= 0 (docs/model.md), the other parameters unbounded */
   for (int k = 0; k < VF_PROBLEM_NP; k++) w->p_lo[k] = -INFINITY;
   w->p_lo[w->vid] = 0.0;
   P->p_lo = w->p_lo;

@@ -121,10 +121,10 @@ int vf_bdi_scan_finder(vf_bd_workspace *w, int line) {
   return VF_SUCCESS;
 }
 
-/* The fixed point at shape s on the shear line u, if any (model.md section
+/* The fixed point at shape s on the shear line u, if any (docs/model.md section
  * 5): sin 2theta = c F'(alpha) / shear with c = 3 / (16 pi V*) does not
  * involve the viscosities, and cos 2theta = 1/B with B = b1 + b2 / D
- * (model.md section 4, b1 = f0 f1, b2 = f0 / f1) fixes
+ * (docs/model.md section 4, b1 = f0 f1, b2 = f0 / f1) fixes
  * D = 1 + f2 (eta_in - 1) + f2 f3 eta_mb, hence the plane's viscosity. */
 static void manifold_sample(vf_bd_workspace *w, double s, double u,
                             bd_msample *m) {

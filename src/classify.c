@@ -1,5 +1,5 @@
 /* classify.c -- attractor classification by convergence of Poincare returns
- * (classify.h; issue 5 items 1, 2, 4; model.md sections 5-6). */
+ * (classify.h; docs/model.md sections 5-6). */
 #include "vesflow/classify.h"
 
 #include <math.h>
@@ -44,6 +44,7 @@ struct vf_classify_workspace {
   vf_model *model;
   vf_classify_params p;
   vf_ode_solver *main;   /* the trajectory, with the reset event */
+  unsigned long fine_steps; /* steps of `fine` since vf_classify_set (work) */
   vf_ode_solver *fine;   /* re-integrates one sample interval to locate a
                             section event */
   vf_ode_system sys;
@@ -96,6 +97,7 @@ void vf_classify_params_default(vf_classify_params *p) {
   p->fixed_shape = 0;
   p->alpha_reset = 1e-9;
   p->reset_rule = VF_RESET_NEAREST;
+  p->max_steps = VF_CLASSIFY_MAX_STEPS_DEFAULT;
 }
 
 static int bad(char *msg, size_t len, const char *what) {
@@ -126,6 +128,7 @@ int vf_classify_params_check(const vf_classify_params *p, char *msg,
   if (p->fixed_shape != 0 && p->fixed_shape != 1) return bad(msg, len, "fixed_shape must be 0 or 1");
   if (!(p->alpha_reset >= 1e-10 && p->alpha_reset <= 1e-6)) return bad(msg, len, "alpha_reset must be in [1e-10, 1e-6]");
   if (p->reset_rule != VF_RESET_PAPER && p->reset_rule != VF_RESET_NEAREST) return bad(msg, len, "reset_rule must be VF_RESET_PAPER or VF_RESET_NEAREST");
+  if (p->max_steps < 1000) return bad(msg, len, "max_steps must be >= 1000");
   return VF_SUCCESS;
 }
 
@@ -169,12 +172,35 @@ static void section_push(section *sec, double t, double alpha, double theta,
   sec->thmin = sec->thmax = theta;
 }
 
+/* Is the drift of the section values resolved?  Below section_atol per
+ * period is not enough: where the shape relaxes over many periods (large
+ * shear: tau_b / period ~ shear) a transient drifts by less than that per
+ * period for many more periods, and different starts would be taken as
+ * different orbits (V* 0.78, eta_in* 20: alpha_D 5e-6 apart at shear 1e3,
+ * four "attractors" at 1e8).  The net drift rate over the last n_confirm
+ * periods (as many returns as the history holds), times the bending time
+ * tau_b on which the shape relaxes, must be below section_atol: the drift
+ * left over one relaxation time is then below the tolerance.  A rate of
+ * rounding noise makes no difference where tau_b <= period (low shear). */
+static int section_drift_resolved(const section *sec, int p,
+                                  const vf_classify_params *cp, double tau_b) {
+  long span = (long)p * cp->n_confirm;
+  long avail = sec->count - 1 < HIST - 1 ? sec->count - 1 : HIST - 1;
+  if (span > avail) span = avail - avail % p;
+  if (span < p) return 1;
+  const ret_rec *r0 = section_back(sec, 0), *rs = section_back(sec, span);
+  double dt = r0->t - rs->t;
+  if (!(dt > 0)) return 0;
+  return fabs(r0->value - rs->value) / dt * tau_b <= cp->section_atol;
+}
+
 /* Has the return sequence converged with period p (p returns per period)?
  * Intervals t_k - t_{k-p} agree with the previous ones to period_rtol and
  * the section values v_k with v_{k-p} to section_atol, for n_confirm
- * successive k. */
+ * successive k, and the drift of the section values is resolved
+ * (section_drift_resolved). */
 static int section_converged(const section *sec, int p,
-                             const vf_classify_params *cp) {
+                             const vf_classify_params *cp, double tau_b) {
   long need = cp->n_confirm + 2 * p;
   if (need < 3 * p) need = 3 * p; /* three periods for the amplitude test */
   if (sec->count < need) return 0;
@@ -188,11 +214,11 @@ static int section_converged(const section *sec, int p,
     if (fabs(r0->value - r1->value) > cp->section_atol) return 0;
     if (r0->resets - r1->resets != r1->resets - r2->resets) return 0;
   }
-  return 1;
+  return section_drift_resolved(sec, p, cp, tau_b);
 }
 
 /* Shift a libration's theta range by a multiple of pi so that its midpoint
- * lies in (-pi/2, pi/2] (theta is an angle mod pi, model.md section 5). */
+ * lies in (-pi/2, pi/2] (theta is an angle mod pi, docs/model.md section 5). */
 static void theta_range_reduce(double *lo, double *hi) {
   double mid = 0.5 * (*lo + *hi);
   double n = ceil((mid - M_PI / 2) / M_PI);
@@ -244,7 +270,7 @@ static void result_from_section(vf_classify_workspace *w, const section *sec,
 
 /* ------------------------------------------------- samples and events */
 
-/* The vector field the refinement integrates: the model's (model.md
+/* The vector field the refinement integrates: the model's (docs/model.md
  * section 5, in y = (s, theta)), or in the fixed-shape mode only the theta
  * equation with B frozen at B(alpha0) (as dynamics.h does). */
 static int refine_rhs(double t, const double y[], double f[], void *params) {
@@ -299,6 +325,7 @@ static int refine(vf_classify_workspace *w, const sample *from, double t_b,
   for (;;) {
     int st = vf_ode_solver_step(w->fine, t_b);
     double t = vf_ode_solver_t(w->fine);
+    w->fine_steps++; /* counted against the work limit */
     if (st == VF_ODE_STOPPED) {
       sample_fill(w, t, vf_ode_solver_y(w->fine), from->resets, ev);
       return 1;
@@ -445,7 +472,7 @@ static int fixed_point_test(vf_classify_workspace *w, const double y[2]) {
 
 /* --------------------------------------------------- the trajectory */
 
-/* The reset event of model.md section 5, at the resolution alpha_reset:
+/* The reset event of docs/model.md section 5, at the resolution alpha_reset:
  * g = s_reset - s > 0 while alpha_D > alpha_reset (s grows toward s_max as
  * alpha_D falls to 0). */
 static double reset_event(double t, const double y[], void *params) {
@@ -453,7 +480,7 @@ static double reset_event(double t, const double y[], void *params) {
   return w->s_reset - y[0];
 }
 
-/* The reset rule of model.md section 5, theta <- pi/4 + k pi:
+/* The reset rule of docs/model.md section 5, theta <- pi/4 + k pi:
  * VF_RESET_PAPER: k = floor((theta + pi/2) / pi), pi/4 in the paper's
  *   branch [-pi/2, pi/2) shifted by the turns made (as dynamics.h): the
  *   event is met with theta in (-pi/2, 0) + k pi, so the jump is upward;
@@ -550,7 +577,7 @@ const vf_classify_params *vf_classify_get_params(
 }
 
 /* The bending (shape relaxation) time tau_b = V* / (8 pi A0) =
- * V* (32 + 23 eta_in*) / 45 with A0 of model.md section 5. */
+ * V* (32 + 23 eta_in*) / 45 with A0 of docs/model.md section 5. */
 double vf_bending_time(const vf_params *p) {
   return p->vstar * (32.0 + 23.0 * p->eta_in) / 45.0;
 }
@@ -568,6 +595,7 @@ int vf_classify_set(vf_classify_workspace *w, double alpha0, double theta0) {
   if (w->p.fixed_shape && !isfinite(w->B_fixed)) return VF_EDOM;
   w->s_reset = vf_model_s_of_alpha(w->model, w->p.alpha_reset);
   w->resets = 0;
+  w->fine_steps = 0;
   double y0[2] = {vf_model_s_of_alpha(w->model, alpha0), theta0};
   vf_ode_event ev = {reset_event, reset_apply, -1, w};
   int st = vf_ode_solver_set(w->main, &w->sys, w->p.fixed_shape ? NULL : &ev,
@@ -591,6 +619,11 @@ int vf_classify_set(vf_classify_workspace *w, double alpha0, double theta0) {
   return VF_SUCCESS;
 }
 
+/* Steps of both solvers since vf_classify_set: the work of the run. */
+static unsigned long work_done(const vf_classify_workspace *w) {
+  return vf_ode_solver_nsteps(w->main) + w->fine_steps;
+}
+
 /* Advance to t_target, sampling at every accepted step and on the grid
  * k * dt_sample (the grid keeps every sample interval short, so that a
  * sign change at the samples brackets one event). */
@@ -600,6 +633,8 @@ static int advance(vf_classify_workspace *w, double t_target) {
     double t_next = w->dt_sample * (floor(t / w->dt_sample + 1e-9) + 1.0);
     if (t_next > t_target) t_next = t_target;
     while (t < t_next) {
+      /* the work limit: a run must not go on for hours (classify.h) */
+      if (work_done(w) >= w->p.max_steps) return VF_EWORK;
       int st = vf_ode_solver_step(w->main, t_next);
       if (st != VF_SUCCESS) return st;
       consume_current(w);
@@ -642,11 +677,11 @@ static int shape_cycle_genuine(const section *sec, int p, double amp_min) {
 
 static int try_sections(vf_classify_workspace *w) {
   for (int p = 1; p <= w->p.max_period_returns; p++) {
-    if (section_converged(&w->rot, p, &w->p)) {
+    if (section_converged(&w->rot, p, &w->p, w->tau_b)) {
       result_from_section(w, &w->rot, p);
       return 1;
     }
-    if (section_converged(&w->shp, p, &w->p) &&
+    if (section_converged(&w->shp, p, &w->p, w->tau_b) &&
         shape_cycle_genuine(&w->shp, p, w->p.amp_min)) {
       result_from_section(w, &w->shp, p);
       return 1;
@@ -660,6 +695,7 @@ int vf_classify_iterate(vf_classify_workspace *w) {
   if (w->decided || w->capped) return VF_SUCCESS;
   double t_target = fmin(now_t(w) + w->dt_check, w->t_cap);
   int st = advance(w, t_target);
+  w->res.steps = work_done(w);
   if (st != VF_SUCCESS) return st;
   const double *y = vf_ode_solver_y(w->main);
   w->res.t_used = t_target;
@@ -900,48 +936,67 @@ int vf_tsline(vf_classify_workspace *w, double shear_lo, double shear_hi,
   return st;
 }
 
+int vf_tsline_bracket(vf_classify_workspace *w, double shear_min,
+                      double shear_max, int n_scan, int ic, double *lo,
+                      double *hi, int *found, int *n_classify) {
+  if (!w || !lo || !hi || !found || n_scan < 2 || n_scan > 100000 ||
+      !(shear_min > 0) || !(shear_max > shear_min) || !isfinite(shear_max) ||
+      ic < 0 || ic >= VF_COEXIST_NIC)
+    return VF_EINVAL;
+  double shear0 = vf_model_params(w->model)->shear;
+  int prev_kind = VF_ATTR_UNDECIDED, st = VF_SUCCESS, scans = 0;
+  *found = 0;
+  *lo = *hi = 0.0;
+  for (int i = 0; i < n_scan && !*found; i++) {
+    /* point i of n_scan log-spaced shears; the end point exact */
+    double g = i == n_scan - 1
+                   ? shear_max
+                   : shear_min * pow(shear_max / shear_min,
+                                     (double)i / (double)(n_scan - 1));
+    vf_attractor a;
+    st = classify_at(w, ic, g, &a);
+    scans++;
+    if (st != VF_SUCCESS && st != VF_EUNDECIDED) break;
+    st = VF_SUCCESS;
+    if (prev_kind == VF_ATTR_TUMBLING && is_swinging(a.kind)) {
+      *hi = g;
+      *found = 1;
+    } else {
+      prev_kind = a.kind;
+      *lo = g;
+    }
+  }
+  vf_model_set_param(w->model, VF_PAR_SHEAR, shear0);
+  if (n_classify) *n_classify = scans;
+  return st;
+}
+
 int vf_tsline_find(vf_classify_workspace *w, double shear_min,
                    double shear_max, int n_scan, const vf_tsline_params *tp,
                    vf_tsline_result *out, char *msg, size_t len) {
   vf_tsline_params def;
   if (!tp) { vf_tsline_params_default(&def); tp = &def; }
   if (msg && len) msg[0] = '\0';
-  if (!w || !out || n_scan < 2 || n_scan > 100000 || !(shear_min > 0) ||
-      !(shear_max > shear_min) || !isfinite(shear_max) || tp->ic < 0 ||
-      tp->ic >= VF_COEXIST_NIC)
+  double lo, hi;
+  int found = 0, scans = 0;
+  int st = out ? vf_tsline_bracket(w, shear_min, shear_max, n_scan, tp->ic,
+                                   &lo, &hi, &found, &scans)
+               : VF_EINVAL;
+  if (st == VF_EINVAL)
     return tsline_fail(msg, len, VF_EINVAL,
                        "tsline: need 0 < shear_min < shear_max, n_scan >= 2 "
                        "(shear_max %.10g)%s", shear_max, "");
-  double shear0 = vf_model_params(w->model)->shear, prev_shear = 0.0;
-  int prev_kind = VF_ATTR_UNDECIDED, st = VF_SUCCESS, scans = 0;
-  double found_lo = 0.0, found_hi = 0.0;
-  for (int i = 0; i < n_scan && found_hi == 0.0; i++) {
-    double g = i == n_scan - 1 ? shear_max
-               : shear_min * exp(log(shear_max / shear_min) * i / (n_scan - 1));
-    vf_attractor a;
-    st = classify_at(w, tp->ic, g, &a);
-    scans++;
-    if (st != VF_SUCCESS && st != VF_EUNDECIDED) break;
-    st = VF_SUCCESS;
-    if (prev_kind == VF_ATTR_TUMBLING && is_swinging(a.kind)) {
-      found_lo = prev_shear;
-      found_hi = g;
-    }
-    prev_kind = a.kind;
-    prev_shear = g;
-  }
-  vf_model_set_param(w->model, VF_PAR_SHEAR, shear0);
   if (st != VF_SUCCESS)
-    return tsline_fail(msg, len, st, "tsline: scan at shear %.10g: %s",
-                       prev_shear, vf_strerror(st));
-  if (found_hi == 0.0) {
+    return tsline_fail(msg, len, st, "tsline: scan at shear %.10g: %s", lo,
+                       vf_strerror(st));
+  if (!found) {
     memset(out, 0, sizeof *out);
     out->n_classify = scans;
     return tsline_fail(msg, len, VF_EFAILED,
                        "tsline: no tumbling-to-swinging step below shear "
                        "%.10g%s", shear_max, "");
   }
-  st = vf_tsline(w, found_lo, found_hi, tp, out, msg, len);
+  st = vf_tsline(w, lo, hi, tp, out, msg, len);
   out->n_classify += scans;
   return st;
 }

@@ -1,5 +1,5 @@
 /* energy.c -- bending energy and membrane integrals on an ellipsoid
- * (model.md sections 3 and 4). */
+ * (docs/model.md sections 3 and 4). */
 #include "vesflow/energy.h"
 
 #include <math.h>
@@ -100,7 +100,7 @@ int vf_surface_quad_eval(const vf_surface_quad *w, double a1, double a2,
     double t = w->t[i], t2 = t * t, s2u = 1.0 - t2;
     double fi = 0, ai = 0, di = 0, gi = 0;
     for (size_t j = 0; j < w->nv; j++) {
-      /* x = a1 sin u cos v, y = a2 sin u sin v, z = a3 cos u (model.md 3) */
+      /* x = a1 sin u cos v, y = a2 sin u sin v, z = a3 cos u (docs/model.md 3) */
       double x2 = q1 * s2u * w->c2v[j], y2 = q2 * s2u * w->s2v[j], z2 = q3 * t2;
       double ex = x2 / (q1 * q1), ey = y2 / (q2 * q2), ez = z2 / (q3 * q3);
       double h2 = ex + ey + ez, h = sqrt(h2);

@@ -1,5 +1,5 @@
 /* fixed_points.c -- every tank-treading fixed point of the model
- * (model.md section 5); see include/vesflow/fixed_points.h for the method. */
+ * (docs/model.md section 5); see include/vesflow/fixed_points.h for the method. */
 #include "vesflow/fixed_points.h"
 
 #include <float.h>
@@ -28,6 +28,8 @@ struct vf_fp_workspace {
   double *split;   /* split points in s, sorted (nsplit_max) */
   double *hsplit;  /* h at the split points */
   double *cand;    /* candidate roots in s (2 nsplit_max) */
+  int *cand_bracketed; /* 1: a sign change of h (must polish), 0: a critical
+                        * point with |h| small (a possible double root) */
   vf_fixed_point *pts; /* polished, deduplicated points (2 nsplit_max) */
   size_t nsplit_max;
   size_t degree;   /* largest degree of the series of the last call */
@@ -36,6 +38,7 @@ struct vf_fp_workspace {
   const vf_model *nm;
   double y[2], f[2];
   double resid;
+  double step;     /* size of the last Newton step taken (step_size) */
 };
 
 void vf_fp_params_default(vf_fp_params *p) {
@@ -47,9 +50,9 @@ void vf_fp_params_default(vf_fp_params *p) {
   p->root_xtol = 1e-15;
   p->root_maxiter = 200;
   p->double_root_tol = 1e-13;
-  p->newton_tol = 1e-13;
+  p->newton_tol = 1e-12;
   p->newton_maxiter = 50;
-  p->roundoff_rel = 1e-13;
+  p->scaled_tol = 1e-13;
   p->polish_jump_tol = 1e-6;
   p->dedup_tol = 1e-9;
   p->hyperbolic_tol = 1e-12;
@@ -61,7 +64,7 @@ static int params_valid(const vf_fp_params *p) {
          p->cheb_max_points <= 4096 && p->cheb_tail_tol > 0 &&
          p->cheb_tail_tol < 1 && p->crit_imag_tol >= 0 && p->root_xtol > 0 &&
          p->root_maxiter >= 1 && p->double_root_tol >= 0 &&
-         p->newton_tol > 0 && p->newton_maxiter >= 1 && p->roundoff_rel >= 0 &&
+         p->newton_tol > 0 && p->newton_maxiter >= 1 && p->scaled_tol > 0 &&
          p->polish_jump_tol > 0 && p->dedup_tol > 0 &&
          p->hyperbolic_tol >= 0 && p->b_tol >= 0;
 }
@@ -92,10 +95,11 @@ vf_fp_workspace *vf_fp_alloc(const vf_fp_params *params) {
   w->split = malloc(nsplit * sizeof(double));
   w->hsplit = malloc(nsplit * sizeof(double));
   w->cand = malloc(2 * nsplit * sizeof(double));
+  w->cand_bracketed = malloc(2 * nsplit * sizeof(int));
   w->pts = malloc(2 * nsplit * sizeof(vf_fixed_point));
   if (!w->fval || !w->coef || !w->dcoef || !w->costab || !w->H || !w->wr ||
       !w->wi || !w->scale || !w->work || !w->split || !w->hsplit ||
-      !w->cand || !w->pts) {
+      !w->cand || !w->cand_bracketed || !w->pts) {
     vf_fp_free(w);
     return NULL;
   }
@@ -116,6 +120,7 @@ void vf_fp_free(vf_fp_workspace *w) {
   free(w->split);
   free(w->hsplit);
   free(w->cand);
+  free(w->cand_bracketed);
   free(w->pts);
   free(w);
 }
@@ -136,21 +141,21 @@ const char *vf_fp_type_name(vf_fp_type type) {
 
 /* ---- the scalar equation ----------------------------------------------- */
 
-/* c = A0 / (A1 V* gamma_dot) = 3 / (16 pi V* gamma_dot)  (model.md section 5) */
+/* c = A0 / (A1 V* gamma_dot) = 3 / (16 pi V* gamma_dot)  (docs/model.md section 5) */
 static double sin_coefficient(const vf_model *m) {
   const vf_params *p = vf_model_params(m);
   return 3.0 / (16.0 * FP_PI * p->vstar * p->shear);
 }
 
 /* 1/B at alpha_D, with the limit 1/B -> 0 at the oblate end alpha_D = 0
- * (B ~ 1/alpha_D there, model.md section 4). */
+ * (B ~ 1/alpha_D there, docs/model.md section 4). */
 static double inverse_B(const vf_model *m, double alpha) {
   if (alpha <= 0.0) return 0.0;
   double B = vf_model_B(m, alpha);
   return isinf(B) ? 0.0 : 1.0 / B;
 }
 
-/* The two fixed-point conditions multiplied by s (model.md section 5):
+/* The two fixed-point conditions multiplied by s (docs/model.md section 5):
  *   s sin 2theta = c s F' = -c (dF/ds) / 2 =: u,   s cos 2theta = s / B =: v.
  * Both are smooth on [0, s_max]; h = u^2 + v^2 - s^2. */
 static void scaled_conditions(const vf_model *m, double s, double *u,
@@ -345,11 +350,15 @@ static int scalar_roots(vf_fp_workspace *w, const vf_model *m, size_t *ncand) {
   size_t n = 0;
   for (size_t i = 0; i + 1 < ns; i++) {
     double a = w->split[i], b = w->split[i + 1], ha = w->hsplit[i], hb = w->hsplit[i + 1];
-    if (i > 0 && fabs(ha) <= w->par.double_root_tol * hscale) w->cand[n++] = a;
+    if (i > 0 && fabs(ha) <= w->par.double_root_tol * hscale) {
+      w->cand_bracketed[n] = 0;
+      w->cand[n++] = a;
+    }
     if (ha != 0.0 && hb != 0.0 && (ha < 0.0) != (hb < 0.0)) {
       double r;
       st = bracket_root(w, m, a, b, ha, hb, &r);
       if (st != VF_SUCCESS) return st;
+      w->cand_bracketed[n] = 1;
       w->cand[n++] = r;
     }
   }
@@ -362,7 +371,6 @@ static int scalar_roots(vf_fp_workspace *w, const vf_model *m, size_t *ncand) {
 void vf_fp_classify(const double J[4], double tol_rel, vf_fixed_point *fp) {
   double tr = J[0] + J[3];
   double det = J[0] * J[3] - J[1] * J[2];
-  double jmax = fmax(fmax(fabs(J[0]), fabs(J[1])), fmax(fabs(J[2]), fabs(J[3])));
   double disc = tr * tr - 4.0 * det;
   fp->trace = tr;
   fp->det = det;
@@ -380,11 +388,16 @@ void vf_fp_classify(const double J[4], double tol_rel, vf_fixed_point *fp) {
     fp->eig_im[1] = -fp->eig_im[0];
   }
   fp->stable = fp->eig_re[0] < 0.0;
-  if (fabs(det) <= tol_rel * jmax * jmax)
+  /* det against the product of the row sizes and tr against the size of its
+   * two terms: both invariant to scaling one equation (the theta row is
+   * ~shear times the s row), where |J|^2 would call every point
+   * nonhyperbolic at shear 1e-12 */
+  double row0 = fmax(fabs(J[0]), fabs(J[1])), row1 = fmax(fabs(J[2]), fabs(J[3]));
+  if (fabs(det) <= tol_rel * row0 * row1)
     fp->type = VF_FP_NONHYPERBOLIC;
   else if (det < 0.0)
     fp->type = VF_FP_SADDLE;
-  else if (fabs(tr) <= tol_rel * jmax)
+  else if (fabs(tr) <= tol_rel * (fabs(J[0]) + fabs(J[3])))
     fp->type = VF_FP_NONHYPERBOLIC;
   else if (disc < 0.0)
     fp->type = tr < 0.0 ? VF_FP_STABLE_FOCUS : VF_FP_UNSTABLE_FOCUS;
@@ -396,6 +409,49 @@ void vf_fp_classify(const double J[4], double tol_rel, vf_fixed_point *fp) {
 
 static double max_abs2(const double v[2]) { return fmax(fabs(v[0]), fabs(v[1])); }
 
+/* Scale of each component of the field at y, against which its rounding
+ * and its residual are measured (docs/model.md section 5 in y = (s, theta)):
+ * the size of its terms plus what a relative change of the state moves it
+ * by, sum_j |J_ij| yref_j with yref = (|s|, max(1, |theta|)):
+ *   d theta/dt = (shear/2)(-1 + B cos 2theta):  terms (shear/2)(1 + B);
+ *   ds/dt = bend + shr,  shr = -shear A1 P sin 2theta / (2 s):
+ *     terms |bend| + shear A1 P / (2 s),  P / (2 s) = s (a_max + a) / (2 a_max^2)
+ *     (no cancellation at s -> 0).
+ * The residual scaled so is ~ the relative distance to the root in the
+ * regular coordinate and does not depend on the scale of the field (the
+ * rows differ by the factor shear, 1e-12 .. 1e8). */
+static int row_scales(const vf_model *m, const double y[2], const double f[2],
+                      const double J[4], double sigma[2]) {
+  double alpha = vf_model_alpha_of_s(m, y[0]), amax = vf_model_alpha_max(m);
+  double B = vf_model_B(m, alpha), A0, A1;
+  if (!isfinite(B)) return VF_EDOM;
+  vf_model_coefficients(m, &A0, &A1);
+  double g = vf_model_params(m)->shear;
+  double p_over_2s = fabs(y[0]) * (amax + alpha) / (2.0 * amax * amax);
+  double shr_size = g * A1 * p_over_2s;
+  double shr = -shr_size * sin(2.0 * y[1]);
+  double yref[2] = {fabs(y[0]), fmax(1.0, fabs(y[1]))};
+  sigma[0] = fabs(f[0] - shr) + shr_size + fabs(J[0]) * yref[0] + fabs(J[1]) * yref[1];
+  sigma[1] = 0.5 * g * (1.0 + fabs(B)) + fabs(J[2]) * yref[0] + fabs(J[3]) * yref[1];
+  return sigma[0] > 0.0 && sigma[1] > 0.0 ? VF_SUCCESS : VF_EDOM;
+}
+
+static double scaled_max(const double f[2], const double sigma[2]) {
+  return fmax(fabs(f[0]) / sigma[0], fabs(f[1]) / sigma[1]);
+}
+
+int vf_fp_scaled_residual(const vf_model *m, const double y[2], double *r) {
+  if (!m || !y || !r) return VF_EINVAL;
+  if (!(vf_model_params(m)->shear > 0.0)) return VF_EINVAL;
+  double f[2], J[4], sigma[2];
+  int st = vf_model_rhs(m, y, f);
+  if (st == VF_SUCCESS) st = vf_model_jac(m, y, J);
+  if (st != VF_SUCCESS) return st;
+  if ((st = row_scales(m, y, f, J, sigma)) != VF_SUCCESS) return st;
+  *r = scaled_max(f, sigma);
+  return VF_SUCCESS;
+}
+
 int vf_fp_newton_set(vf_fp_workspace *w, const vf_model *m, const double y0[2]) {
   if (!w || !m || !y0) return VF_EINVAL;
   w->nm = m;
@@ -404,30 +460,46 @@ int vf_fp_newton_set(vf_fp_workspace *w, const vf_model *m, const double y0[2]) 
   int st = vf_model_rhs(m, w->y, w->f);
   if (st != VF_SUCCESS) return st;
   w->resid = max_abs2(w->f);
+  w->step = INFINITY;
   return VF_SUCCESS;
 }
 
+/* Size of a Newton step dy at y in the regular coordinate: s relative to
+ * |s| (at large shear the fixed point sits at s ~ 1e-8), theta absolute
+ * relative to max(1, |theta|).  Invariant to any scaling of the equations. */
+static double step_size(const double y[2], const double dy[2]) {
+  double s_ref = fabs(y[0]) > 0.0 ? fabs(y[0]) : 1.0;
+  return fmax(fabs(dy[0]) / s_ref, fabs(dy[1]) / fmax(1.0, fabs(y[1])));
+}
+
 /* Newton step dy = -J^{-1} f, halved while it leaves the domain or does not
- * decrease max|f| (backtracking keeps far-away starts from diverging). */
+ * decrease the residual scaled by the row sizes at the current iterate (a
+ * weighted norm: the rows differ by the factor shear, so max|f| would let
+ * the theta row, of size ~shear, go unresolved).  A full step already at
+ * rounding size (newton_tol) is taken as it is. */
 int vf_fp_newton_iterate(vf_fp_workspace *w) {
-  double J[4];
+  double J[4], sigma[2];
   int st = vf_model_jac(w->nm, w->y, J);
   if (st != VF_SUCCESS) return st;
+  if ((st = row_scales(w->nm, w->y, w->f, J, sigma)) != VF_SUCCESS) return st;
   double det = J[0] * J[3] - J[1] * J[2];
   if (det == 0.0 || !isfinite(det)) return VF_ESING;
-  double dy0 = -(J[3] * w->f[0] - J[1] * w->f[1]) / det;
-  double dy1 = -(-J[2] * w->f[0] + J[0] * w->f[1]) / det;
+  double dy[2] = {-(J[3] * w->f[0] - J[1] * w->f[1]) / det,
+                  -(-J[2] * w->f[0] + J[0] * w->f[1]) / det};
+  double merit = scaled_max(w->f, sigma);
   double lambda = 1.0;
   for (int k = 0; k < 60; k++, lambda *= 0.5) {
-    double yt[2] = {w->y[0] + lambda * dy0, w->y[1] + lambda * dy1}, ft[2];
+    double yt[2] = {w->y[0] + lambda * dy[0], w->y[1] + lambda * dy[1]}, ft[2];
     if (vf_model_rhs(w->nm, yt, ft) != VF_SUCCESS) continue;
-    double rt = max_abs2(ft);
-    if (rt < w->resid || (k == 0 && rt == 0.0)) {
+    double mt = scaled_max(ft, sigma);
+    if (mt < merit || (k == 0 && mt == 0.0)) {
+      double taken[2] = {yt[0] - w->y[0], yt[1] - w->y[1]};
+      w->step = step_size(w->y, taken);
       w->y[0] = yt[0];
       w->y[1] = yt[1];
       w->f[0] = ft[0];
       w->f[1] = ft[1];
-      w->resid = rt;
+      w->resid = max_abs2(ft);
       return VF_SUCCESS;
     }
   }
@@ -435,7 +507,7 @@ int vf_fp_newton_iterate(vf_fp_workspace *w) {
 }
 
 int vf_fp_newton_test(const vf_fp_workspace *w, double tol) {
-  return w->resid <= tol ? VF_SUCCESS : VF_EMAXITER;
+  return w->step <= tol ? VF_SUCCESS : VF_EMAXITER;
 }
 
 void vf_fp_newton_state(const vf_fp_workspace *w, double y[2], double *residual) {
@@ -467,45 +539,40 @@ static int fill_point(vf_fp_workspace *w, const vf_model *m, const double y[2],
   return VF_SUCCESS;
 }
 
-/* Size of the terms of the vector field at y, for its roundoff floor:
- * d theta/dt is a difference of terms of size shear * max(1, B) (model.md
- * section 5; B ~ 1/alpha_D grows near the oblate end), and both components
- * vary on the scale of the Jacobian: max(1, shear max(1, B), max|J|). */
-static double field_scale(const vf_model *m, const double y[2]) {
-  double alpha = vf_model_alpha_of_s(m, y[0]), J[4];
-  double B = alpha > 0.0 ? vf_model_B(m, alpha) : INFINITY;
-  double g = vf_model_params(m)->shear;
-  double scale = fmax(1.0, g * fmax(1.0, isfinite(B) ? B : 1.0));
-  if (vf_model_jac(m, y, J) == VF_SUCCESS)
-    for (int i = 0; i < 4; i++) scale = fmax(scale, fabs(J[i]));
-  return scale;
-}
-
-/* Newton until max|f| <= newton_tol; a point where no step decreases the
- * residual any more is also accepted if the residual is at the roundoff
- * floor, max|f| <= roundoff_rel * field_scale (extreme viscosities or
- * shear, where newton_tol is below what double precision can resolve; the
- * residual is reported either way). */
+/* Newton until a step is below newton_tol in the regular coordinate (the
+ * iterate is then at rounding distance from the root, whatever the scale of
+ * the field: d theta/dt ~ shear spans 1e-12 .. 1e8).  A point where no step
+ * decreases the scaled residual any more is accepted if that residual is at
+ * rounding level (scaled_tol).  Either way the scaled residual must end
+ * below scaled_tol, else VF_EMAXITER. */
 int vf_fp_polish(vf_fp_workspace *w, const vf_model *m, const double y0[2],
                  vf_fixed_point *fp) {
   int st = vf_fp_newton_set(w, m, y0);
   if (st != VF_SUCCESS) return st;
-  for (size_t it = 0; vf_fp_newton_test(w, w->par.newton_tol) != VF_SUCCESS; it++) {
-    if (it >= w->par.newton_maxiter) return VF_EMAXITER;
+  /* after the first step below newton_tol, up to 3 more while they still
+   * decrease the scaled residual (the last bits of rounding) */
+  size_t extra = 0;
+  for (size_t it = 0; extra < 3; it++) {
+    if (vf_fp_newton_test(w, w->par.newton_tol) == VF_SUCCESS) extra++;
+    else if (it >= w->par.newton_maxiter) return VF_EMAXITER;
     st = vf_fp_newton_iterate(w);
-    if (st == VF_ESTEP && w->resid <= w->par.roundoff_rel * field_scale(m, w->y)) break;
+    if (st == VF_ESTEP) break;
     if (st != VF_SUCCESS) return st;
   }
+  double scaled;
+  if ((st = vf_fp_scaled_residual(m, w->y, &scaled)) != VF_SUCCESS) return st;
+  if (!(scaled <= w->par.scaled_tol)) return VF_EMAXITER;
   return fp ? fill_point(w, m, w->y, w->resid, fp) : VF_SUCCESS;
 }
 
 /* ---- the driver ---------------------------------------------------------- */
 
+/* Same point: within tol in s (relative to s_max) and in theta (mod pi). */
 static int is_duplicate(const vf_fixed_point *pts, size_t n, const vf_fixed_point *q,
-                        double tol) {
+                        double tol, double smax) {
   for (size_t i = 0; i < n; i++) {
     double dth = fabs(wrap_theta(pts[i].theta - q->theta));
-    if (fabs(pts[i].s - q->s) <= tol && dth <= tol) return 1;
+    if (fabs(pts[i].s - q->s) <= tol * smax && dth <= tol) return 1;
   }
   return 0;
 }
@@ -515,13 +582,35 @@ static int cmp_alpha(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
-/* Initial theta from the two conditions: theta = atan2(u, v) / 2. */
-static double theta_of_root(const vf_model *m, double s) {
+/* Initial theta from the two conditions: theta = atan2(u, v) / 2, and its
+ * mirror atan2(-u, v) / 2 (the other root of cos 2theta = 1/B). */
+static void thetas_of_root(const vf_model *m, double s, double theta[2]) {
   double u, v;
   scaled_conditions(m, s, &u, &v);
-  return 0.5 * atan2(u, v);
+  theta[0] = 0.5 * atan2(u, v);
+  theta[1] = 0.5 * atan2(-u, v);
 }
 
+/* Keep a polished point unless it is outside (0, s_max), has B < 1, or is
+ * within dedup_tol of a kept one in (s, theta). */
+static void keep_point(vf_fp_workspace *w, const vf_model *m, const vf_fixed_point *fp,
+                       size_t *npts) {
+  double smax = vf_model_s_max(m);
+  if (!(fp->s > 0.0 && fp->s < smax) || fp->B < 1.0 - w->par.b_tol) return;
+  if (is_duplicate(w->pts, *npts, fp, w->par.dedup_tol, smax)) return;
+  w->pts[(*npts)++] = *fp;
+}
+
+/* Each candidate s is polished from theta = atan2(u, v)/2, which must
+ * succeed near s if the candidate is a sign change of h (a critical point
+ * with small |h| is only a possible double root: where the 2-D polish finds
+ * no root there, there is none, e.g. at the rest shape with B < 1 and small
+ * shear, where |h| is small against the global scale of h ~ c^2); then from
+ * the mirrored theta, which may converge anywhere
+ * or fail (it is kept only if it is a root).  Why the mirror: where the two
+ * fixed points near the rest shape are closer in s than h resolves (shear
+ * below ~1e-8) the sign of u = c s F' at the candidate is rounding, while
+ * the two points sit at theta = +-(1/2) acos(1/B), far apart. */
 int vf_fp_find(vf_fp_workspace *w, const vf_model *m, vf_fixed_point *out,
                size_t max_out, size_t *n_found) {
   if (!w || !m || !n_found || (max_out > 0 && !out)) return VF_EINVAL;
@@ -534,16 +623,18 @@ int vf_fp_find(vf_fp_workspace *w, const vf_model *m, vf_fixed_point *out,
   double smax = vf_model_s_max(m);
   size_t npts = 0;
   for (size_t i = 0; i < ncand; i++) {
-    double s = w->cand[i];
+    double s = w->cand[i], th[2];
     if (!(s > 0.0 && s < smax)) continue;
-    double y0[2] = {s, theta_of_root(m, s)};
+    thetas_of_root(m, s, th);
     vf_fixed_point fp;
-    st = vf_fp_polish(w, m, y0, &fp);
-    if (st != VF_SUCCESS) return st;
-    if (fabs(fp.s - s) > w->par.polish_jump_tol * smax) return VF_EFAILED;
-    if (!(fp.s > 0.0 && fp.s < smax) || fp.B < 1.0 - w->par.b_tol) continue;
-    if (is_duplicate(w->pts, npts, &fp, w->par.dedup_tol)) continue;
-    w->pts[npts++] = fp;
+    st = vf_fp_polish(w, m, (double[2]){s, th[0]}, &fp);
+    if (st == VF_SUCCESS && fabs(fp.s - s) > w->par.polish_jump_tol * smax) st = VF_EFAILED;
+    if (st == VF_SUCCESS)
+      keep_point(w, m, &fp, &npts);
+    else if (w->cand_bracketed[i])
+      return st;
+    if (vf_fp_polish(w, m, (double[2]){s, th[1]}, &fp) == VF_SUCCESS)
+      keep_point(w, m, &fp, &npts);
   }
   if (npts > 1) qsort(w->pts, npts, sizeof *w->pts, cmp_alpha);
   for (size_t i = 0; i < npts && i < max_out; i++) out[i] = w->pts[i];

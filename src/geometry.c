@@ -1,4 +1,4 @@
-/* geometry.c -- ellipsoid geometry and the fixed-V* family (model.md 1-2). */
+/* geometry.c -- ellipsoid geometry and the fixed-V* family (docs/model.md 1-2). */
 #include "vesflow/geometry.h"
 
 #include <float.h>
@@ -12,7 +12,7 @@
 
 static int finite_positive(double x) { return isfinite(x) && x > 0.0; }
 
-/* Sort three values so that z receives the median (model.md section 1: with
+/* Sort three values so that z receives the median (docs/model.md section 1: with
  * z between x and y, -(x-z)(y-z) >= 0 and no term of 2 R_G cancels). */
 static void median_last(double *x, double *y, double *z) {
   double t;
@@ -28,7 +28,7 @@ int vf_carlson_rg(double x, double y, double z, double *rg) {
   double big = fmax(x, fmax(y, z));
   if (big > 1e150 || big < 1e-150) return VF_EINVAL;
   median_last(&x, &y, &z); /* z > 0 now (at most one zero, and it is minimal) */
-  /* 2 R_G = z R_F - (x-z)(y-z) R_D / 3 + sqrt(xy/z)   (model.md section 1) */
+  /* 2 R_G = z R_F - (x-z)(y-z) R_D / 3 + sqrt(xy/z)   (docs/model.md section 1) */
   double rf = gsl_sf_ellint_RF(x, y, z, GSL_PREC_DOUBLE);
   double rd = gsl_sf_ellint_RD(x, y, z, GSL_PREC_DOUBLE);
   *rg = 0.5 * (z * rf - (x - z) * (y - z) * rd / 3.0 + sqrt(x * y / z));
@@ -49,7 +49,7 @@ int vf_ellipsoid_eval(double a1, double a2, double a3, vf_ellipsoid *g) {
   double b1 = a1 / L, b2 = a2 / L, b3 = a3 / L, rg;
   int st = vf_carlson_rg(1.0 / (b1 * b1), 1.0 / (b2 * b2), 1.0 / (b3 * b3), &rg);
   if (st) return st;
-  double area_unit = 4.0 * VF_PI * b1 * b2 * b3 * rg; /* model.md section 1 */
+  double area_unit = 4.0 * VF_PI * b1 * b2 * b3 * rg; /* docs/model.md section 1 */
   g->volume = 4.0 * VF_PI * a1 * a2 * a3 / 3.0;
   g->area = area_unit * L * L;
   g->r_v = cbrt(a1 * a2 * a3);
@@ -196,7 +196,7 @@ int vf_family_init(vf_family *fam, double vstar, double tol, int maxiter) {
   fam->vstar = vstar;
   fam->tol = tol;
   fam->maxiter = maxiter;
-  /* p_min: the p at which max_q V*(1,p,q) drops to V* (model.md section 2). */
+  /* p_min: the p at which max_q V*(1,p,q) drops to V* (docs/model.md section 2). */
   int st = vf__root_brent(pmin_fn, fam, 1e-3, 1.0 - 1e-12, tol, maxiter, &fam->p_min);
   if (st) return st == VF_EINVAL ? VF_EFAILED : st;
   if ((st = q_of_max(fam->p_min, fam, &fam->q_fold))) return st;

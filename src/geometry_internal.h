@@ -15,7 +15,7 @@ typedef int (*vf__scalar_fn)(double x, void *data, double *fx);
 int vf__root_brent(vf__scalar_fn f, void *data, double lo, double hi,
                    double tol, int maxiter, double *root);
 
-/* ln V*(1, p, q) (model.md section 1). */
+/* ln V*(1, p, q) (docs/model.md section 1). */
 int vf__log_vstar(double p, double q, double *lnv);
 
 /* vf_family_axes continued past the oblate end: |s| <= sqrt(2 alpha_max),

@@ -1,4 +1,4 @@
-/* keller_skalak.c -- Keller-Skalak coefficients (model.md section 4). */
+/* keller_skalak.c -- Keller-Skalak coefficients (docs/model.md section 4). */
 #include "vesflow/keller_skalak.h"
 
 #include <math.h>
@@ -83,7 +83,7 @@ int vf_ks_f2(double a1, double a2, double a3, double *f2) {
   double g;
   int st = vf_ks_g3prime(a1, a2, a3, &g);
   if (st) return st;
-  *f2 = 0.5 * a1 * a2 * a3 * (a1 * a1 + a2 * a2) * g; /* model.md section 4 */
+  *f2 = 0.5 * a1 * a2 * a3 * (a1 * a1 + a2 * a2) * g; /* docs/model.md section 4 */
   return VF_SUCCESS;
 }
 
@@ -99,7 +99,7 @@ int vf_ks_coeffs_from_integrals(double a1, double a2, double a3,
   c->f0 = vf_ks_f0(alpha);
   c->f1 = vf_ks_f1(alpha);
   c->f2 = f2;
-  /* f3 = (R_S / 4V) oint phi dS (model.md section 4) */
+  /* f3 = (R_S / 4V) oint phi dS (docs/model.md section 4) */
   c->f3dev = geo.r_s / (4.0 * geo.volume) * si->phi_dev;
   c->f3full = geo.r_s / (4.0 * geo.volume) * si->phi_full;
   return VF_SUCCESS;

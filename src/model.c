@@ -1,4 +1,4 @@
-/* model.c -- the two-variable vesicle model in (s, theta) (model.md
+/* model.c -- the two-variable vesicle model in (s, theta) (docs/model.md
  * section 5; contract in include/vesflow/model.h).
  *
  * With alpha = alpha_max - s^2 and P = s^2 (am + alpha)/am^2, the equations
@@ -26,7 +26,7 @@ struct vf_model {
   const vf_shape_table *table;
   vf_params par;
   double am, smax; /* alpha_max, s_max */
-  double A0, A1;   /* model.md section 5, depend on eta_in only */
+  double A0, A1;   /* docs/model.md section 5, depend on eta_in only */
 };
 
 void vf_params_default(vf_params *p) {
@@ -52,21 +52,21 @@ int vf_params_check(const vf_params *p, char *msg, size_t msglen) {
   if (!p) return bad(msg, msglen, "parameters: NULL pointer");
   if (!isfinite(p->vstar) || p->vstar < VF_VSTAR_MIN || p->vstar > VF_VSTAR_MAX)
     return bad(msg, msglen, "vstar must lie in [%g, %g]", VF_VSTAR_MIN, VF_VSTAR_MAX);
-  if (!isfinite(p->eta_in) || p->eta_in < 0 || p->eta_in > 1e6)
-    return bad(msg, msglen, "eta_in must lie in [0, 1e6]");
-  if (!isfinite(p->eta_mb) || p->eta_mb < 0 || p->eta_mb > 1e6)
-    return bad(msg, msglen, "eta_mb must lie in [0, 1e6]");
-  if (!isfinite(p->shear) || p->shear < 0 || p->shear > 1e8)
-    return bad(msg, msglen, "shear must lie in [0, 1e8]");
-  if (!isfinite(p->kT) || p->kT < 0 || p->kT > 1e8)
-    return bad(msg, msglen, "kT must lie in [0, 1e8]");
+  if (!isfinite(p->eta_in) || p->eta_in < 0 || p->eta_in > VF_ETA_MAX)
+    return bad(msg, msglen, "eta_in must lie in [0, %g]", VF_ETA_MAX);
+  if (!isfinite(p->eta_mb) || p->eta_mb < 0 || p->eta_mb > VF_ETA_MAX)
+    return bad(msg, msglen, "eta_mb must lie in [0, %g]", VF_ETA_MAX);
+  if (!isfinite(p->shear) || p->shear < 0 || p->shear > VF_SHEAR_MAX)
+    return bad(msg, msglen, "shear must lie in [0, %g]", VF_SHEAR_MAX);
+  if (!isfinite(p->kT) || p->kT < 0 || p->kT > VF_KT_MAX)
+    return bad(msg, msglen, "kT must lie in [0, %g]", VF_KT_MAX);
   if (p->f3 != VF_F3_DEVIATORIC && p->f3 != VF_F3_FULL)
     return bad(msg, msglen, "f3 must be deviatoric or full");
   return VF_SUCCESS;
 }
 
 static void update_coefficients(vf_model *m) {
-  /* A0 = 45/[8 pi (32 + 23 eta_in)], A1 = 30/(32 + 23 eta_in) (model.md 5) */
+  /* A0 = 45/[8 pi (32 + 23 eta_in)], A1 = 30/(32 + 23 eta_in) (docs/model.md 5) */
   double den = 32.0 + 23.0 * m->par.eta_in;
   m->A0 = 45.0 / (8.0 * VF_PI_M * den);
   m->A1 = 30.0 / den;
@@ -132,7 +132,7 @@ double vf_model_s_of_alpha(const vf_model *m, double alpha) {
   return d > 0 ? sqrt(d) : 0.0; /* alpha >= alpha_max (rounding) maps to the fold */
 }
 
-/* B and its pieces at alpha (model.md section 4):
+/* B and its pieces at alpha (docs/model.md section 4):
  * B = b1 + b2 / D, b1 = 2a/(1+a^2), b2 = (1-a^2)^2/(2a(1+a^2)),
  * D = 1 + f2 (eta_in - 1) + f2 f3 eta_mb. */
 typedef struct { double b1, b2, D, B; } b_parts;
@@ -151,16 +151,39 @@ static int in_domain(const vf_model *m, const double y[2]) {
   return y && isfinite(y[0]) && isfinite(y[1]) && fabs(y[0]) < m->smax;
 }
 
+/* The terms of docs/model.md section 5 at y = (s, theta) that the vector
+ * field and its derivatives share: shape-table values v (and their
+ * s-derivatives d when asked), alpha = alpha_max - s^2, the factor
+ * c = (am + alpha)/(2 am^2) of d alpha/dt, sin/cos 2theta, B and
+ * E = (A0/V*) F'/2 + shear A1 s sin 2theta.  VF_EDOM outside the domain. */
+typedef struct {
+  double v[3], d[3], s, alpha, c, s2t, c2t, E;
+  b_parts b;
+} point_terms;
+
+static int point_eval(const vf_model *m, const double y[2], int with_d,
+                      point_terms *t) {
+  if (!in_domain(m, y)) return VF_EDOM;
+  double am = m->am;
+  t->s = y[0];
+  vf_shape_table_eval_fast(m->table, t->s, m->par.f3 == VF_F3_FULL, t->v,
+                           with_d ? t->d : NULL);
+  t->alpha = am - t->s * t->s;
+  t->c = (am + t->alpha) / (2.0 * am * am);
+  t->s2t = sin(2.0 * y[1]);
+  t->c2t = cos(2.0 * y[1]);
+  t->b = b_of(m, t->alpha, t->v[1], t->v[2]);
+  if (!(t->b.D > 0) || !(t->alpha > 0)) return VF_EDOM;
+  t->E = m->A0 / m->par.vstar * 0.5 * t->v[0] +
+         m->par.shear * m->A1 * t->s * t->s2t;
+  return VF_SUCCESS;
+}
+
 int vf_model_rhs(const vf_model *m, const double y[2], double dydt[2]) {
-  if (!m || !dydt || !in_domain(m, y)) return VF_EDOM;
-  double v[3], s = y[0], g = m->par.shear;
-  vf_shape_table_eval_fast(m->table, s, m->par.f3 == VF_F3_FULL, v, NULL);
-  double alpha = m->am - s * s, c = (m->am + alpha) / (2.0 * m->am * m->am);
-  double s2t = sin(2.0 * y[1]), c2t = cos(2.0 * y[1]);
-  b_parts b = b_of(m, alpha, v[1], v[2]);
-  if (!(b.D > 0) || !(alpha > 0)) return VF_EDOM;
-  dydt[0] = -c * (m->A0 / m->par.vstar * 0.5 * v[0] + g * m->A1 * s * s2t);
-  dydt[1] = 0.5 * g * (-1.0 + b.B * c2t);
+  point_terms t;
+  if (!m || !dydt || point_eval(m, y, 0, &t) != VF_SUCCESS) return VF_EDOM;
+  dydt[0] = -t.c * t.E;
+  dydt[1] = 0.5 * m->par.shear * (-1.0 + t.b.B * t.c2t);
   return VF_SUCCESS;
 }
 
@@ -175,49 +198,39 @@ static double dB_ds(const vf_model *m, double s, double alpha, const b_parts *b,
 }
 
 int vf_model_jac(const vf_model *m, const double y[2], double J[4]) {
-  if (!m || !J || !in_domain(m, y)) return VF_EDOM;
-  double v[3], d[3], s = y[0], g = m->par.shear;
-  vf_shape_table_eval_fast(m->table, s, m->par.f3 == VF_F3_FULL, v, d);
-  double am = m->am, alpha = am - s * s;
-  double c = (am + alpha) / (2.0 * am * am), dc = -s / (am * am);
-  double s2t = sin(2.0 * y[1]), c2t = cos(2.0 * y[1]);
-  b_parts b = b_of(m, alpha, v[1], v[2]);
-  if (!(b.D > 0) || !(alpha > 0)) return VF_EDOM;
-  double k0 = m->A0 / m->par.vstar;
-  double E = k0 * 0.5 * v[0] + g * m->A1 * s * s2t;
-  J[0] = -dc * E - c * (k0 * 0.5 * d[0] + g * m->A1 * s2t);
-  J[1] = -c * g * m->A1 * s * 2.0 * c2t;
-  J[2] = 0.5 * g * dB_ds(m, s, alpha, &b, v[1], v[2], d[1], d[2]) * c2t;
-  J[3] = -g * b.B * s2t;
+  point_terms t;
+  if (!m || !J || point_eval(m, y, 1, &t) != VF_SUCCESS) return VF_EDOM;
+  double s = t.s, g = m->par.shear, am = m->am, dc = -s / (am * am);
+  J[0] = -dc * t.E -
+         t.c * (m->A0 / m->par.vstar * 0.5 * t.d[0] + g * m->A1 * t.s2t);
+  J[1] = -t.c * g * m->A1 * s * 2.0 * t.c2t;
+  J[2] = 0.5 * g *
+         dB_ds(m, s, t.alpha, &t.b, t.v[1], t.v[2], t.d[1], t.d[2]) * t.c2t;
+  J[3] = -g * t.b.B * t.s2t;
   return VF_SUCCESS;
 }
 
 int vf_model_dparam(const vf_model *m, const double y[2], vf_param_id which,
                     double dfdp[2]) {
+  point_terms t;
   if (!m || !dfdp || !in_domain(m, y)) return VF_EDOM;
   if (which != VF_PAR_SHEAR && which != VF_PAR_ETA_IN && which != VF_PAR_ETA_MB)
     return VF_EINVAL;
-  double v[3], s = y[0], g = m->par.shear;
-  vf_shape_table_eval_fast(m->table, s, m->par.f3 == VF_F3_FULL, v, NULL);
-  double alpha = m->am - s * s, c = (m->am + alpha) / (2.0 * m->am * m->am);
-  double s2t = sin(2.0 * y[1]), c2t = cos(2.0 * y[1]);
-  b_parts b = b_of(m, alpha, v[1], v[2]);
-  if (!(b.D > 0) || !(alpha > 0)) return VF_EDOM;
-  double E = m->A0 / m->par.vstar * 0.5 * v[0] + g * m->A1 * s * s2t;
-  double dB_dD = -b.b2 / (b.D * b.D);
+  if (point_eval(m, y, 0, &t) != VF_SUCCESS) return VF_EDOM;
+  double g = m->par.shear, dB_dD = -t.b.b2 / (t.b.D * t.b.D);
   switch (which) {
   case VF_PAR_SHEAR:
-    dfdp[0] = -c * m->A1 * s * s2t;
-    dfdp[1] = 0.5 * (-1.0 + b.B * c2t);
+    dfdp[0] = -t.c * m->A1 * t.s * t.s2t;
+    dfdp[1] = 0.5 * (-1.0 + t.b.B * t.c2t);
     break;
   case VF_PAR_ETA_IN:
     /* A0, A1 ~ 1/(32 + 23 eta_in): d/d eta_in of both is -23/(32+23 eta_in) x itself */
-    dfdp[0] = 23.0 / (32.0 + 23.0 * m->par.eta_in) * c * E;
-    dfdp[1] = 0.5 * g * dB_dD * v[1] * c2t;
+    dfdp[0] = 23.0 / (32.0 + 23.0 * m->par.eta_in) * t.c * t.E;
+    dfdp[1] = 0.5 * g * dB_dD * t.v[1] * t.c2t;
     break;
   default: /* VF_PAR_ETA_MB */
     dfdp[0] = 0.0;
-    dfdp[1] = 0.5 * g * dB_dD * v[1] * v[2] * c2t;
+    dfdp[1] = 0.5 * g * dB_dD * t.v[1] * t.v[2] * t.c2t;
     break;
   }
   return VF_SUCCESS;
@@ -241,7 +254,7 @@ int vf_model_rhs_alpha(const vf_model *m, double alpha, double theta,
 
 double vf_model_B(const vf_model *m, double alpha) {
   if (!m || !isfinite(alpha) || alpha < 0 || alpha > m->am) return NAN;
-  if (alpha == 0) return INFINITY; /* B ~ 1/alpha (model.md section 4) */
+  if (alpha == 0) return INFINITY; /* B ~ 1/alpha (docs/model.md section 4) */
   double v[3];
   vf_shape_table_eval_fast(m->table, sqrt(m->am - alpha), m->par.f3 == VF_F3_FULL, v, NULL);
   return b_of(m, alpha, v[1], v[2]).B;
@@ -254,7 +267,7 @@ int vf_model_noise(const vf_model *m, const double y[2], double g[2]) {
    * ds = -d alpha/(2s) this is sqrt(2 kT A0/V*) sqrt(am + alpha)/(2 am) in
    * magnitude (the sign is immaterial for symmetric dW). */
   g[0] = sqrt(2.0 * m->par.kT * m->A0 / m->par.vstar) * sqrt(am + alpha) / (2.0 * am);
-  g[1] = sqrt(m->par.kT / (4.0 * VF_PI_M)); /* model.md section 5 */
+  g[1] = sqrt(m->par.kT / (4.0 * VF_PI_M)); /* docs/model.md section 5 */
   return VF_SUCCESS;
 }
 

@@ -1,5 +1,5 @@
 /* noise.c -- thermal-noise ensembles of the tumbling frequency (noise.h;
- * issue 5 item 5; model.md section 5). */
+ * docs/model.md section 5). */
 #include "vesflow/noise.h"
 
 #include <math.h>
@@ -12,6 +12,8 @@
 
 #include "vesflow/dynamics.h"
 #include "vesflow/status.h"
+
+#include "parallel_internal.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -126,7 +128,7 @@ int vf_ks_frequency(const vf_model *m, double *f) {
   double shear = vf_model_params(m)->shear;
   *f = 0.0;
   if (!(B < 1) || !isfinite(B)) return VF_EDOM;
-  *f = shear * sqrt(1.0 - B * B) / (2.0 * M_PI); /* model.md section 5 */
+  *f = shear * sqrt(1.0 - B * B) / (2.0 * M_PI); /* docs/model.md section 5 */
   return VF_SUCCESS;
 }
 
@@ -146,7 +148,7 @@ static void reduce(const double *freq, const double *resets, size_t n,
 
 /* The period over which the window phases are spread (noise.h):
  * np->stagger_period, or for 0 the Keller-Skalak half-turn period 1/f_KS
- * (model.md section 5), or 0 (no staggering) where f_KS is undefined. */
+ * (docs/model.md section 5), or 0 (no staggering) where f_KS is undefined. */
 static int stagger_period(const vf_shape_table *table, const vf_params *p,
                           const vf_noise_params *np, double *period) {
   *period = np->stagger_period;
@@ -178,12 +180,7 @@ int vf_noise_ensemble(const vf_shape_table *table, const vf_params *p,
   int *status = malloc(n * sizeof *status);
   if (!f || !status) { free(f); free(status); return VF_ENOMEM; }
   double *resets = f + n;
-  int nthreads = np->n_threads;
-#ifdef _OPENMP
-  if (nthreads <= 0) nthreads = omp_get_max_threads();
-#else
-  nthreads = 1;
-#endif
+  int nthreads = vf__thread_count(np->n_threads);
   (void)nthreads;
 #pragma omp parallel num_threads(nthreads)
   {

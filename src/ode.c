@@ -576,7 +576,7 @@ int vf_ode_solver_evolve(vf_ode_solver *s, double t_end, double dt_out,
     double t_out = t_start + (double)k * dt_out;
     if (t_out > t_end - slack) t_out = t_end;
     while (s->t < t_out - slack) {
-      if (++steps > s->par.max_steps) return VF_EMAXITER;
+      if (++steps > s->par.max_steps) return VF_EWORK; /* work limit */
       if ((st = vf_ode_solver_step(s, t_out)) != VF_SUCCESS) return st;
     }
     if (sample && (st = sample(s->t, s->y, sample_params)) != 0)

@@ -1,4 +1,4 @@
-/* problem.c -- the model of model.md section 5 as a cont_problem
+/* problem.c -- the model of docs/model.md section 5 as a cont_problem
  * (see include/vesflow/problem.h). */
 #include "vesflow/problem.h"
 
@@ -20,6 +20,8 @@ void vf_problem_params_default(vf_problem_params *pp) {
   pp->B_step = 6.0e-6;
   pp->C_step = 1.0e-4;
   pp->classify_tol = 1.0e-12;
+  pp->physical_only = 0;
+  pp->per_shear = 0;
 }
 
 /* Map a vf_ status to the SUNDIALS callback convention. */
@@ -31,6 +33,20 @@ static int callback_status(int vf_status) {
 
 static double physical_value(const vf_problem *pr, const double *p, int k) {
   return pr->is_log[k] ? exp(p[k]) : p[k];
+}
+
+/* The time unit of the callbacks (header, per_shear): 1 / shear or 1. */
+static double time_factor(const vf_problem *pr) {
+  return pr->pp.per_shear ? 1.0 / physical_value(pr, pr->pcur, VF_PAR_SHEAR) : 1.0;
+}
+
+static void scale_by(double *v, int m, double c) {
+  for (int i = 0; i < m; i++) v[i] *= c;
+}
+
+/* physical_only: the analytic continuation s < 0 is outside the domain. */
+static int outside_family(const vf_problem *pr, const double *x) {
+  return pr->pp.physical_only && x[0] < 0.0;
 }
 
 /* Bring the private model to the engine vector p (only what changed). */
@@ -45,10 +61,17 @@ static int set_params(vf_problem *pr, const double *p) {
   return VF_SUCCESS;
 }
 
+/* Parameters set and x on the family: the common entry of every callback. */
+static int enter(vf_problem *pr, const double *x, const double *p) {
+  if (outside_family(pr, x)) return VF_EDOM;
+  return set_params(pr, p);
+}
+
 static int cb_f(const double *x, const double *p, double *f, void *user) {
   vf_problem *pr = user;
-  int st = set_params(pr, p);
+  int st = enter(pr, x, p);
   if (st == VF_SUCCESS) st = vf_model_rhs(pr->model, x, f);
+  if (st == VF_SUCCESS) scale_by(f, 2, time_factor(pr));
   return callback_status(st);
 }
 
@@ -66,8 +89,9 @@ static int jac_colmajor(vf_problem *pr, const double *x, double *J) {
 
 static int cb_jac(const double *x, const double *p, double *J, void *user) {
   vf_problem *pr = user;
-  int st = set_params(pr, p);
+  int st = enter(pr, x, p);
   if (st == VF_SUCCESS) st = jac_colmajor(pr, x, J);
+  if (st == VF_SUCCESS) scale_by(J, 4, time_factor(pr));
   return callback_status(st);
 }
 
@@ -75,13 +99,21 @@ static int cb_fp(const double *x, const double *p, int k, double *fp,
                  void *user) {
   vf_problem *pr = user;
   if (k < 0 || k >= VF_PROBLEM_NP) return -1;
-  int st = set_params(pr, p);
+  int st = enter(pr, x, p);
   if (st == VF_SUCCESS) st = vf_model_dparam(pr->model, x, (vf_param_id)k, fp);
   if (st == VF_SUCCESS && pr->is_log[k]) { /* d/d ln v = v d/dv */
     double v = exp(p[k]);
     fp[0] *= v;
     fp[1] *= v;
   }
+  if (st == VF_SUCCESS && pr->pp.per_shear && k == VF_PAR_SHEAR) {
+    /* d(f/g)/dp = (df/dp)/g - (f/g) (dg/dp)/g, dg/dp / g = 1 (log) or 1/g */
+    double f[2], g = physical_value(pr, pr->pcur, VF_PAR_SHEAR);
+    st = vf_model_rhs(pr->model, x, f);
+    double dlng = pr->is_log[k] ? 1.0 : 1.0 / g;
+    for (int i = 0; i < 2 && st == VF_SUCCESS; i++) fp[i] -= f[i] * dlng;
+  }
+  if (st == VF_SUCCESS) scale_by(fp, 2, time_factor(pr));
   return callback_status(st);
 }
 
@@ -109,14 +141,14 @@ static int cb_B(const double *x, const double *p, const double *q1,
                 const double *q2, double *out, void *user) {
   vf_problem *pr = user;
   out[0] = out[1] = 0.0;
-  int st = set_params(pr, p);
+  int st = enter(pr, x, p);
   if (st != VF_SUCCESS) return callback_status(st);
   double n2 = norm2(q2);
   if (n2 == 0.0) return 0;
   double h = pr->pp.B_step * scale_of(x);
   double d[2] = {h * q2[0] / n2, h * q2[1] / n2};
   double md[2] = {-d[0], -d[1]};
-  double c = n2 / (2.0 * h);
+  double c = n2 / (2.0 * h) * time_factor(pr);
   if ((st = add_jac_times(pr, x, d, q1, c, out)) != VF_SUCCESS ||
       (st = add_jac_times(pr, x, md, q1, -c, out)) != VF_SUCCESS)
     return callback_status(st);
@@ -130,13 +162,13 @@ static int cb_C(const double *x, const double *p, const double *q1,
                 const double *q2, const double *q3, double *out, void *user) {
   vf_problem *pr = user;
   out[0] = out[1] = 0.0;
-  int st = set_params(pr, p);
+  int st = enter(pr, x, p);
   if (st != VF_SUCCESS) return callback_status(st);
   double n2 = norm2(q2), n3 = norm2(q3);
   if (n2 == 0.0 || n3 == 0.0) return 0;
   double h = pr->pp.C_step * scale_of(x);
   double u[2] = {q2[0] / n2, q2[1] / n2}, v[2] = {q3[0] / n3, q3[1] / n3};
-  double c = n2 * n3 / (4.0 * h * h);
+  double c = n2 * n3 / (4.0 * h * h) * time_factor(pr);
   const double sgn[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
   /* rows: (sign of u, sign of v, weight) */
   for (int k = 0; k < 4; k++) {
@@ -159,7 +191,9 @@ vf_problem *vf_problem_alloc(const vf_shape_table *table, const vf_params *p,
   vf_problem_params par;
   if (pp) par = *pp; else vf_problem_params_default(&par);
   if (!(par.B_step > 0.0 && par.B_step < 1.0 && par.C_step > 0.0 &&
-        par.C_step < 1.0 && par.classify_tol >= 0.0)) {
+        par.C_step < 1.0 && par.classify_tol >= 0.0 &&
+        (par.physical_only == 0 || par.physical_only == 1) &&
+        (par.per_shear == 0 || par.per_shear == 1))) {
     *st = VF_EINVAL;
     return NULL;
   }

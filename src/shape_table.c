@@ -1,5 +1,5 @@
 /* shape_table.c -- Chebyshev tables of the fixed-V* family in s
- * (model.md sections 2-4; layout documented in shape_table.h). */
+ * (docs/model.md sections 2-4; layout documented in shape_table.h). */
 #include "vesflow/shape_table.h"
 
 #include <math.h>
@@ -63,7 +63,7 @@ void vf_shape_table_free(vf_shape_table *t) {
   free(t);
 }
 
-/* The five primary quantities F, q, f2, f3dev, f3full at s (model.md
+/* The five primary quantities F, q, f2, f3dev, f3full at s (docs/model.md
  * sections 3-4) with the quadrature w. */
 static int sample_point(const vf_family *fam, const vf_surface_quad *w, double s,
                         double out[5]) {
@@ -274,7 +274,7 @@ int vf_shape_table_eval(const vf_shape_table *t, double s, vf_shape_point *o) {
   o->d2F_ds2 = v[S_FSS];
   /* F' = dF/dalpha = (dF/ds)/(d alpha/ds) = -(dF/ds)/(2s): infinite at s = 0 */
   o->dF_dalpha = -v[S_FS] / (2.0 * s);
-  /* P = 1 - (alpha/am)^2 = s^2 (am + alpha)/am^2 (model.md section 5) */
+  /* P = 1 - (alpha/am)^2 = s^2 (am + alpha)/am^2 (docs/model.md section 5) */
   o->P = s * s * (am + alpha) / (am * am);
   o->PdF = -s * (am + alpha) * v[S_FS] / (2.0 * am * am);
   o->f0 = (1.0 - alpha * alpha) / (1.0 + alpha * alpha);

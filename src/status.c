@@ -14,6 +14,7 @@ const char *vf_strerror(int status) {
   case VF_ECALLBACK: return "callback reported a fatal failure";
   case VF_EUNDECIDED: return "classification undecided within its cap";
   case VF_EFAILED: return "numerical failure";
+  case VF_EWORK: return "work limit reached (more integration steps than max_steps allows)";
   default: return "unknown status";
   }
 }

@@ -1,4 +1,4 @@
-/* sweep.c -- parallel classification maps (sweep.h; issue 5 item 3). */
+/* sweep.c -- parallel classification maps (sweep.h). */
 #include "vesflow/sweep.h"
 
 #include <math.h>
@@ -10,6 +10,8 @@
 #endif
 
 #include "vesflow/status.h"
+
+#include "parallel_internal.h"
 
 void vf_sweep_grid_default(vf_sweep_grid *g) {
   g->x_param = VF_PAR_ETA_IN;
@@ -58,8 +60,11 @@ double vf_sweep_x(const vf_sweep_grid *g, size_t i) {
 
 double vf_sweep_y(const vf_sweep_grid *g, size_t j) {
   if (!g->log_y) return lin(g->y_min, g->y_max, j, g->ny);
-  if (g->ny > 1 && j == g->ny - 1) return g->y_max; /* exact end point */
-  return exp(lin(log(g->y_min), log(g->y_max), j, g->ny));
+  /* both end points exactly as given (exp(log(0.1)) is 0.10000000000000002),
+   * in between y_min (y_max/y_min)^(j/(n-1)) */
+  if (g->ny == 1 || j == 0) return g->y_min;
+  if (j == g->ny - 1) return g->y_max;
+  return g->y_min * exp((double)j * log(g->y_max / g->y_min) / (double)(g->ny - 1));
 }
 
 /* One cell: set the two swept parameters on the thread's model, classify
@@ -84,26 +89,41 @@ static void sweep_cell(vf_model *m, vf_classify_workspace *w,
   c->n_undecided = r.n_undecided;
 }
 
+size_t vf_sweep_partition(size_t ncells, int nparts, int part, size_t *index) {
+  size_t n = 0;
+  if (nparts < 1 || part < 0 || part >= nparts) return 0;
+  for (size_t k = (size_t)part; k < ncells; k += (size_t)nparts) {
+    if (index) index[n] = k;
+    n++;
+  }
+  return n;
+}
+
 int vf_sweep_run(const vf_shape_table *table, const vf_params *base,
                  const vf_sweep_grid *g, const vf_classify_params *cp,
                  vf_sweep_cell *cells, vf_sweep_progress_fn progress,
                  void *progress_params) {
-  if (!table || !base || !cells ||
+  if (!g) return VF_EINVAL;
+  return vf_sweep_run_cells(table, base, g, cp, NULL, g->nx * g->ny, cells,
+                            progress, progress_params);
+}
+
+int vf_sweep_run_cells(const vf_shape_table *table, const vf_params *base,
+                       const vf_sweep_grid *g, const vf_classify_params *cp,
+                       const size_t *index, size_t total, vf_sweep_cell *cells,
+                       vf_sweep_progress_fn progress, void *progress_params) {
+  if (!table || !base || (!cells && total > 0) ||
       vf_sweep_grid_check(g, NULL, 0) != VF_SUCCESS ||
       vf_params_check(base, NULL, 0) != VF_SUCCESS ||
       (cp && vf_classify_params_check(cp, NULL, 0) != VF_SUCCESS))
     return VF_EINVAL;
-  const size_t total = g->nx * g->ny;
+  for (size_t k = 0; index && k < total; k++)
+    if (index[k] >= g->nx * g->ny) return VF_EINVAL;
   size_t done = 0;
   vf_coexist_params xp;
   vf_coexist_params_default(&xp);
   xp.n_ic = g->n_ic;
-  int nthreads = g->n_threads;
-#ifdef _OPENMP
-  if (nthreads <= 0) nthreads = omp_get_max_threads();
-#else
-  nthreads = 1;
-#endif
+  int nthreads = vf__thread_count(g->n_threads);
   (void)nthreads;
 #pragma omp parallel num_threads(nthreads)
   {
@@ -114,13 +134,14 @@ int vf_sweep_run(const vf_shape_table *table, const vf_params *base,
 #pragma omp for schedule(dynamic, 1)
     for (k = 0; k < (long)total; k++) {
       vf_sweep_cell *c = &cells[k];
+      size_t cell = index ? index[k] : (size_t)k; /* grid cell in storage order */
       if (!w) {
         memset(c, 0, sizeof *c);
-        c->x = vf_sweep_x(g, (size_t)k / g->ny);
-        c->shear = vf_sweep_y(g, (size_t)k % g->ny);
+        c->x = vf_sweep_x(g, cell / g->ny);
+        c->shear = vf_sweep_y(g, cell % g->ny);
         c->status = st != VF_SUCCESS ? st : VF_ENOMEM;
       } else {
-        sweep_cell(m, w, g, &xp, (size_t)k / g->ny, (size_t)k % g->ny, c);
+        sweep_cell(m, w, g, &xp, cell / g->ny, cell % g->ny, c);
       }
 #pragma omp critical(vf_sweep_progress)
       {
@@ -131,8 +152,12 @@ int vf_sweep_run(const vf_shape_table *table, const vf_params *base,
     vf_classify_free(w);
     vf_model_free(m);
   }
+  return vf_sweep_status(cells, total);
+}
+
+int vf_sweep_status(const vf_sweep_cell *cells, size_t n) {
   int overall = VF_SUCCESS;
-  for (size_t k = 0; k < total; k++) {
+  for (size_t k = 0; k < n; k++) {
     int s = cells[k].status;
     if (s != VF_SUCCESS && s != VF_EUNDECIDED) return s;
     if (s == VF_EUNDECIDED) overall = VF_EUNDECIDED;

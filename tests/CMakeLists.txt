@@ -25,4 +25,18 @@ foreach(t ${cli_tests})
   get_filename_component(name ${t} NAME_WE)
   add_test(NAME cli/${name} COMMAND bash ${t} ${CMAKE_BINARY_DIR}/vesflow)
   set_tests_properties(cli/${name} PROPERTIES TIMEOUT 600)
+  if(VESFLOW_SANITIZE)
+    # instrumented binaries run several times slower: per-case time limits scale
+    set_tests_properties(cli/${name} PROPERTIES TIMEOUT 1800
+                         ENVIRONMENT "VESFLOW_TEST_SLOWDOWN=4")
+  endif()
 endforeach()
+
+# The distributed sweep (VESFLOW_MPI=ON builds only): 1, 2 and 3 ranks give the
+# single-process table byte for byte; a failing rank is reported.  Label mpi.
+if(VESFLOW_HAVE_MPI)
+  add_test(NAME mpi/sweep_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/sweep_ranks.sh
+           ${CMAKE_BINARY_DIR}/vesflow ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(mpi/sweep_ranks PROPERTIES TIMEOUT 600 LABELS mpi
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()

@@ -494,6 +494,8 @@ int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
   }
   if (jsel < 0 || jsel + 1 >= n) return CONT_EFAILED;
   double om = w->im[jsel];
+  *omega = om; /* kept when a later stage of l1 fails */
+  *l1 = NAN;
   const double *VR = cont_eig_right(w->eigLR), *VL = cont_eig_left(w->eigLR);
   double *buf = w->l1buf;
   double *qr = buf, *qi = qr + n, *pr = qi + n, *pi = pr + n, *ar = pi + n,
@@ -651,6 +653,30 @@ static int d2H(cont_codim1 *w, int k, const double *y, const double *p,
   return CONT_SUCCESS;
 }
 
+/* The two real roots (al, be), unit length, of the branching equation
+ * a11 al^2 + 2 a12 al be + a22 be^2 = 0, from the eigen-decomposition of
+ * the symmetric form A = [a11 a12; a12 a22] = l1 v1 v1^T + l2 v2 v2^T: with
+ * l1 l2 <= 0 the roots are sqrt|l2| v1 +- sqrt|l1| v2 (then Q = l1 |l2| +
+ * l2 |l1| = 0).  Never a zero-length root, also when coefficients vanish
+ * exactly (a11 = a22 = 0 at a Z2-symmetric pitchfork).  CONT_EFAILED if
+ * A = 0 (the quadratic terms do not decide) or l1 l2 > 0 (no real root). */
+static int branching_roots(double a11, double a12, double a22, double *al,
+                           double *be) {
+  double th = 0.5 * atan2(2 * a12, a11 - a22), c = cos(th), s = sin(th);
+  double l1 = a11 * c * c + 2 * a12 * s * c + a22 * s * s;
+  double l2 = a11 * s * s - 2 * a12 * s * c + a22 * c * c;
+  double amax = fmax(fabs(l1), fabs(l2));
+  if (!(amax > 0) || !isfinite(amax) || l1 * l2 > 0) return CONT_EFAILED;
+  double r1 = sqrt(fabs(l2) / amax), r2 = sqrt(fabs(l1) / amax);
+  double nr = hypot(r1, r2);
+  for (int r = 0; r < 2; r++) {
+    double sg = r ? -1.0 : 1.0; /* r1 v1 +- r2 v2, v1 = (c, s), v2 = (-s, c) */
+    al[r] = (r1 * c - sg * r2 * s) / nr;
+    be[r] = (r1 * s + sg * r2 * c) / nr;
+  }
+  return CONT_SUCCESS;
+}
+
 int cont_bp_direction(cont_codim1 *w, int k, const double *x, const double *p,
                       const double *t, double *d) {
   if (!w || w->sparse || !x || !p || !t || !d || k < 0 || k >= w->np)
@@ -688,27 +714,10 @@ int cont_bp_direction(cont_codim1 *w, int k, const double *x, const double *p,
   a12 = cont_dot(n, psi, bv);
   if ((st = d2H(w, k, w->sol, p, phi2, phi2, bv))) return st;
   a22 = cont_dot(n, psi, bv);
-  /* roots of a11 al^2 + 2 a12 al be + a22 be^2 = 0 */
-  double disc = a12 * a12 - a11 * a22;
-  if (disc < 0) return CONT_EFAILED;
-  double sq = sqrt(disc), al[2], be[2];
-  if (fabs(a22) >= fabs(a11)) {
-    for (int r = 0; r < 2; r++) {
-      al[r] = a22;
-      be[r] = -a12 + (r ? sq : -sq);
-    }
-  } else {
-    for (int r = 0; r < 2; r++) {
-      be[r] = a11;
-      al[r] = -a12 + (r ? sq : -sq);
-    }
-  }
-  /* keep the root least parallel to the known tangent */
-  int rsel = 0;
-  double c0 = fabs(al[0]) / hypot(al[0], be[0]),
-         c1 = fabs(al[1]) / hypot(al[1], be[1]);
-  if (!(c0 <= c1)) rsel = 1;
-  if (!isfinite(c0 + c1) && isfinite(c1)) rsel = 1;
+  double al[2], be[2];
+  if ((st = branching_roots(a11, a12, a22, al, be))) return st;
+  /* keep the root least parallel to the known tangent (e1 = (1, 0)) */
+  int rsel = fabs(al[1]) < fabs(al[0]);
   double nr = hypot(al[rsel], be[rsel]);
   if (!(nr > 0)) return CONT_EFAILED;
   for (int j = 0; j < n1; j++)

@@ -78,7 +78,9 @@ static void fill_point(const cont_curve2 *W, const double *y, const double *val,
  * failure, a singular bordered matrix, a non-finite value), < 0 fatal. */
 static int to_cb(int st) {
   if (st == CONT_SUCCESS) return 0;
-  if (st == CONT_ERECOVER || st == CONT_ESING || st == CONT_EFAILED) return 1;
+  if (st == CONT_ERECOVER || st == CONT_ESING || st == CONT_EFAILED ||
+      st == CONT_ENAN)
+    return 1;
   return -1;
 }
 
@@ -323,6 +325,7 @@ static int tangent_estimate(cont_curve2 *W, const double *y, int direction,
 
 int cont_curve2_set(cont_curve2 *W, const double *x, const double *p,
                     const double *vec, int direction) {
+  if (W) cont_curve_reset(W->tr); /* a failed start: nothing to iterate on */
   if (!W || !x || !p || (direction != 1 && direction != -1))
     return CONT_EINVAL;
   int n = W->n, st;
@@ -530,15 +533,10 @@ static const char *kind_name(int kind) {
 
 static const char *stop_text(int reason) {
   switch (reason) {
-  case CONT_CURVE_RUNNING: return "still running (not stopped)";
-  case CONT_CURVE_MAXPOINTS: return "maximum number of points";
-  case CONT_CURVE_BOX: return "left the parameter box";
-  case CONT_CURVE_CLOSED: return "closed curve";
-  case CONT_CURVE_FAILED: return "FAILED";
   case CONT_CURVE2_STOP_BT: return "Bogdanov-Takens point: hand over to the "
                                    "fold curve";
   case CONT_CURVE2_STOP_FULL: return "point store full (max_special)";
-  default: return "unknown";
+  default: return cont_curve_stop_name(reason);
   }
 }
 

@@ -49,6 +49,12 @@ struct cont_curve {
   int nev;
   int *ev_which, *ev_status;
   double *ev_s, *ev_y, *ev_t, *ev_tf;
+  /* location: the best corrected iterate so far (smallest |tf[i]|) */
+  double *yb, *tb, *tfb;
+  double s_last;             /* arclength of the last accepted step */
+  double *rscale;           /* N: size of the terms of H (weighted residual) */
+  double *t0;               /* M: tangent at the start (closed-curve test) */
+  int dh_valid;             /* DH holds a Jacobian (rscale can be formed) */
 };
 
 void cont_curve_params_default(cont_curve_params *par) {
@@ -70,21 +76,70 @@ void cont_curve_params_default(cont_curve_params *par) {
   par->closed_frac = 0.5;
   par->sparse_band_max = 32;
   par->box_on_edge = 0;
+  par->hmax_rel_index = -1;
+  par->refine = 1;
+  par->refine_hmin = 1e-4;
+  par->refine_max = 24;
+  par->angle_target = 0.5 * par->max_angle;
 }
 
-static int params_ok(const cont_curve_params *p) {
-  return p->h0 > 0 && p->hmin > 0 && p->hmax >= p->h0 && p->h0 >= p->hmin &&
-         p->grow >= 1 && p->shrink > 0 && p->shrink < 1 && p->nit_fast >= 0 &&
-         p->nit_slow > p->nit_fast && p->newton_maxit >= 1 &&
-         p->tol_res > 0 && p->tol_step > 0 && p->max_angle > 0 &&
-         p->max_points >= 1 && p->fd_step > 0 && p->loc_tol > 0 &&
-         p->loc_maxit >= 1 && p->closed_frac > 0 && p->sparse_band_max >= 0 &&
-         (p->box_on_edge == 0 || p->box_on_edge == 1);
+const char *cont_curve_params_check(const cont_curve_params *p) {
+  if (!p) return "parameters: NULL";
+  if (!(p->h0 > 0) || !(p->hmin > 0)) return "h0 and hmin must be > 0";
+  if (!(p->h0 >= p->hmin)) return "h0 (initial step) is below hmin";
+  if (!(p->hmax >= p->h0)) return "hmax (maximum step) is below h0 (initial "
+                                  "step)";
+  if (!(p->grow >= 1)) return "grow must be >= 1";
+  if (!(p->shrink > 0 && p->shrink < 1)) return "shrink must be in (0, 1)";
+  if (!(p->nit_fast >= 0 && p->nit_slow > p->nit_fast))
+    return "need 0 <= nit_fast < nit_slow";
+  if (!(p->newton_maxit >= 1)) return "newton_maxit must be >= 1";
+  if (!(p->tol_res > 0 && p->tol_step > 0)) return "tol_res and tol_step "
+                                                   "must be > 0";
+  if (!(p->max_angle > 0)) return "max_angle must be > 0";
+  if (!(p->max_points >= 1)) return "max_points must be >= 1";
+  if (!(p->fd_step > 0)) return "fd_step must be > 0";
+  if (!(p->loc_tol > 0 && p->loc_maxit >= 1))
+    return "loc_tol must be > 0 and loc_maxit >= 1";
+  if (!(p->closed_frac > 0)) return "closed_frac must be > 0";
+  if (!(p->sparse_band_max >= 0)) return "sparse_band_max must be >= 0";
+  if (p->box_on_edge != 0 && p->box_on_edge != 1) return "box_on_edge must "
+                                                         "be 0 or 1";
+  if ((p->refine != 0 && p->refine != 1) ||
+      p->hmax_rel_index < CONT_CURVE_REL_LAST)
+    return "refine must be 0 or 1 and hmax_rel_index >= -2";
+  if (!(p->refine_hmin > 0) || p->refine_max < 0)
+    return "refine_hmin must be > 0 and refine_max >= 0";
+  if (!(p->angle_target >= 0)) return "angle_target must be >= 0";
+  return NULL;
+}
+
+static const char *fns_check(const cont_curve_fns *fns) {
+  if (!fns) return "functions: NULL";
+  if (fns->N < 1) return "N must be >= 1";
+  if (!fns->H) return "H is required";
+  if (fns->ntf < 0) return "ntf must be >= 0";
+  if (fns->ntf > 0 && !fns->monitor) return "a monitor is required when "
+                                           "ntf > 0";
+  if (fns->DH_sparse && fns->nnz < 1) return "nnz must be >= 1 with "
+                                             "DH_sparse";
+  return NULL;
+}
+
+static int c_par_index_bad(const cont_curve_params *p, int N) {
+  return p->hmax_rel_index > N;
+}
+
+static void set_status(int *status, const char **why, int st,
+                       const char *text) {
+  if (status) *status = st;
+  if (why) *why = text;
 }
 
 void cont_curve_free(cont_curve *c) {
   if (!c) return;
   free(c->block);
+  free(c->yb);
   free(c->ipiv);
   free(c->want);
   free(c->ev_which);
@@ -95,34 +150,8 @@ void cont_curve_free(cont_curve *c) {
   free(c);
 }
 
-cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
-                             const cont_curve_params *par) {
-  if (!fns || fns->N < 1 || !fns->H || fns->ntf < 0) return NULL;
-  if (fns->ntf > 0 && !fns->monitor) return NULL;
-  if (fns->DH_sparse && fns->nnz < 1) return NULL;
-  cont_curve *c = calloc(1, sizeof *c);
-  if (!c) return NULL;
-  c->F = *fns;
-  if (par) c->par = *par; else cont_curve_params_default(&c->par);
-  if (!params_ok(&c->par)) {
-    free(c);
-    return NULL;
-  }
-  size_t N = (size_t)fns->N, M = N + 1, T = (size_t)fns->ntf;
-  c->N = (int)N;
-  c->M = (int)M;
-  size_t nd = 13 * M + 3 * T + 3 * N + N * M + M * M +
-              (size_t)c->par.newton_maxit + 1 + T * (2 * M + T + 1) + N;
-  double *b = calloc(nd, sizeof(double));
-  c->y = c->block = b;
-  c->ipiv = calloc(M, sizeof(int));
-  c->want = calloc(2 * (T + 1), sizeof(int));
-  c->ev_which = calloc(T + 1, sizeof(int));
-  c->ev_status = calloc(T + 1, sizeof(int));
-  if (!b || !c->ipiv || !c->want || !c->ev_which || !c->ev_status) {
-    cont_curve_free(c);
-    return NULL;
-  }
+/* The work arrays inside the one block b (sizes as counted in _alloc). */
+static void carve(cont_curve *c, double *b, size_t N, size_t M, size_t T) {
   c->want_acc = c->want + T + 1;
   c->t = b += M;
   c->yp = b += M;
@@ -150,6 +179,54 @@ cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
   c->ev_t = b += T * M;
   c->ev_tf = b += T * M;
   c->bcol = b += T * T;
+  c->tb = c->yb + M;
+  c->tfb = c->tb + M;
+  c->rscale = c->tfb + T;
+  c->t0 = c->rscale + N;
+}
+
+cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
+                             const cont_curve_params *par) {
+  return cont_curve_alloc_status(fns, par, NULL, NULL);
+}
+
+cont_curve *cont_curve_alloc_status(const cont_curve_fns *fns,
+                                    const cont_curve_params *par, int *status,
+                                    const char **why) {
+  const char *bad = fns_check(fns);
+  cont_curve_params pd;
+  cont_curve_params_default(&pd);
+  if (!bad) bad = cont_curve_params_check(par ? par : &pd);
+  if (bad) {
+    set_status(status, why, CONT_EINVAL, bad);
+    return NULL;
+  }
+  set_status(status, why, CONT_ENOMEM, "out of memory");
+  cont_curve *c = calloc(1, sizeof *c);
+  if (!c) return NULL;
+  if (c_par_index_bad(par ? par : &pd, fns->N)) {
+    set_status(status, why, CONT_EINVAL, "hmax_rel_index must be < N + 1");
+    return NULL;
+  }
+  c->F = *fns;
+  c->par = par ? *par : pd;
+  size_t N = (size_t)fns->N, M = N + 1, T = (size_t)fns->ntf;
+  c->N = (int)N;
+  c->M = (int)M;
+  size_t nd = 13 * M + 3 * T + 3 * N + N * M + M * M +
+              (size_t)c->par.newton_maxit + 1 + T * (2 * M + T + 1) + N;
+  double *b = calloc(nd, sizeof(double));
+  c->y = c->block = b;
+  c->ipiv = calloc(M, sizeof(int));
+  c->want = calloc(2 * (T + 1), sizeof(int));
+  c->ev_which = calloc(T + 1, sizeof(int));
+  c->ev_status = calloc(T + 1, sizeof(int));
+  c->yb = calloc(3 * M + T + N + 1, sizeof(double));
+  if (!b || !c->ipiv || !c->want || !c->ev_which || !c->ev_status || !c->yb) {
+    cont_curve_free(c);
+    return NULL;
+  }
+  carve(c, b, N, M, T);
   for (size_t k = 0; k < M; k++) {
     c->lo[k] = -INFINITY;
     c->hi[k] = INFINITY;
@@ -168,6 +245,7 @@ cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
   c->fail.res = c->reshist;
   c->fail.what = "";
   c->clamp_k = -1;
+  set_status(status, why, CONT_SUCCESS, "");
   return c;
 }
 
@@ -187,7 +265,7 @@ static int eval_H(cont_curve *c, const double *y, double *h) {
   int st = cb_status(c->F.H(y, h, c->F.user));
   if (st) return st;
   for (int i = 0; i < c->N; i++)
-    if (!isfinite(h[i])) return CONT_EFAILED;
+    if (!isfinite(h[i])) return CONT_ENAN;
   return CONT_SUCCESS;
 }
 
@@ -208,7 +286,19 @@ static int DH_fd(cont_curve *c, const double *y) {
   return CONT_SUCCESS;
 }
 
+static int eval_DH_raw(cont_curve *c, const double *y);
+
+/* DH(y), and the term sizes rscale of H at y from it (cont_dense.h). */
 static int eval_DH(cont_curve *c, const double *y) {
+  int st = eval_DH_raw(c, y);
+  c->dh_valid = st == CONT_SUCCESS;
+  if (st) return st;
+  if (c->F.DH_sparse) cont_csc_row_scale(c->A, c->bcol, y, c->rscale);
+  else cont_dense_row_scale(c->N, c->M, c->DH, y, c->rscale);
+  return CONT_SUCCESS;
+}
+
+static int eval_DH_raw(cont_curve *c, const double *y) {
   int st;
   if (c->F.DH_sparse) {
     st = cb_status(c->F.DH_sparse(y, c->A, c->bcol, c->F.user));
@@ -218,7 +308,7 @@ static int eval_DH(cont_curve *c, const double *y) {
     st = cb_status(c->F.DH(y, c->DH, c->F.user));
     if (st) return st;
     for (int i = 0; i < c->N * c->M; i++)
-      if (!isfinite(c->DH[i])) return CONT_EFAILED;
+      if (!isfinite(c->DH[i])) return CONT_ENAN;
     return CONT_SUCCESS;
   }
   return DH_fd(c, y);
@@ -261,28 +351,39 @@ static int solve_bordered(cont_curve *c, const double *v) {
 static int corrector(cont_curve *c, double *y, const double *anchor,
                      const double *v, double s, int *iters) {
   int N = c->N, M = c->M, st;
-  double dn = INFINITY;
+  double dn = INFINITY, dn_prev = INFINITY;
   c->fail.nres = 0;
   for (int it = 0;; it++) {
     if ((st = eval_H(c, y, c->hres))) return st;
-    double rn = cont_norm_inf(N, c->hres);
-    c->reshist[c->fail.nres++] = rn;
-    if (it > 0 && rn <= c->par.tol_res &&
-        dn <= c->par.tol_step * (1 + cont_norm_inf(M, y))) {
+    c->reshist[c->fail.nres++] = cont_norm_inf(N, c->hres);
+    /* weighted residual |H_i| / (1 + sum_j |DH_ij| |y_j|) (cont_dense.h),
+     * the term sizes from the latest DH (none yet at the very start) */
+    double rn = c->dh_valid ? cont_res_scaled(N, c->hres, c->rscale)
+                            : c->reshist[c->fail.nres - 1];
+    /* converged: residual and correction small; or residual small and the
+     * corrections stopped contracting (rounding floor: near a branch point
+     * the bordered matrix is nearly singular and amplifies the rounding of
+     * H into corrections along the crossing branch that never shrink) */
+    double gap = s, ytol = c->par.tol_step * (1 + cont_norm_inf(M, y));
+    for (int j = 0; j < M; j++) gap -= v[j] * (y[j] - anchor[j]);
+    /* a point that already satisfies both equations (e.g. a location
+     * iterate on a straight branch) is accepted as it is: a Newton step
+     * from it would only amplify rounding where [DH; v^T] is singular */
+    if (rn <= c->par.tol_res &&
+        ((it == 0 && fabs(gap) <= ytol) ||
+         (it > 0 && (dn <= ytol || (it > 1 && dn > 0.25 * dn_prev))))) {
       if (iters) *iters = it;
       return CONT_SUCCESS;
     }
+    dn_prev = dn;
     if (it == c->par.newton_maxit) return CONT_EMAXITER;
     if ((st = eval_DH(c, y))) return st;
-    double gap = s;
-    for (int j = 0; j < M; j++) gap -= v[j] * (y[j] - anchor[j]);
     for (int i = 0; i < N; i++) c->rhs[i] = -c->hres[i];
     c->rhs[N] = gap;
     if ((st = solve_bordered(c, v))) {
       /* exactly singular bordered matrix (a branch point hit exactly) at a
        * point that already satisfies both equations: accept it */
-      if (st == CONT_ESING && rn <= c->par.tol_res &&
-          fabs(gap) <= c->par.tol_step * (1 + cont_norm_inf(M, y))) {
+      if (st == CONT_ESING && rn <= c->par.tol_res && fabs(gap) <= ytol) {
         if (iters) *iters = it;
         return CONT_SUCCESS;
       }
@@ -342,17 +443,38 @@ static void set_failure(cont_curve *c, int st, const char *what) {
   c->stop_reason = CONT_CURVE_FAILED;
 }
 
+void cont_curve_reset(cont_curve *c) {
+  if (!c) return;
+  c->is_set = 0;
+  c->nev = 0;
+  c->npoints = 0;
+}
+
 int cont_curve_set(cont_curve *c, const double *y0, const double *dir) {
-  if (!c || !y0 || !dir) return CONT_EINVAL;
+  if (!c) return CONT_EINVAL;
+  cont_curve_reset(c); /* a failed set leaves no curve to iterate on */
+  const char *bad = "start point: invalid point or direction (NULL, zero "
+                    "or not finite)";
+  if (!y0 || !dir) {
+    set_failure(c, CONT_EINVAL, bad);
+    return CONT_EINVAL;
+  }
   int M = c->M, st;
   double nd = cont_norm2(M, dir);
-  if (!(nd > 0) || !isfinite(nd)) return CONT_EINVAL;
+  if (!(nd > 0) || !isfinite(nd)) {
+    set_failure(c, CONT_EINVAL, bad);
+    return CONT_EINVAL;
+  }
   for (int j = 0; j < M; j++) {
-    if (!isfinite(y0[j])) return CONT_EINVAL;
+    if (!isfinite(y0[j])) {
+      set_failure(c, CONT_EINVAL, bad);
+      return CONT_EINVAL;
+    }
     c->tp[j] = dir[j] / nd;
     c->yw[j] = y0[j];
   }
   c->is_set = 0;
+  c->dh_valid = 0;
   c->nev = 0;
   c->h = c->par.h0;
   c->fail.status = 0;
@@ -369,11 +491,14 @@ int cont_curve_set(cont_curve *c, const double *y0, const double *dir) {
   }
   memcpy(c->y, c->yw, sizeof(double) * M);
   memcpy(c->y0, c->yw, sizeof(double) * M);
+  memcpy(c->t0, c->t, sizeof(double) * M);
   if ((st = call_monitor(c, c->y, c->t, 0, 0.0, c->tf))) {
     set_failure(c, st, "start point: monitor failed");
     return st;
   }
+  memcpy(c->want_acc, c->want, sizeof(int) * c->F.ntf);
   c->npoints = 1;
+  c->s_last = 0.0;
   c->on_edge = 0;
   c->maxdist0 = 0.0;
   c->stop_reason = CONT_CURVE_RUNNING;
@@ -461,16 +586,37 @@ static int point_at(cont_curve *c, double s, double s1) {
     c->log_abs_det = -INFINITY;
   } else if (st) {
     return st;
+  } else if (cont_dot(M, c->tw, c->tp) < cos(2 * c->par.max_angle)) {
+    /* next to a branch point [DH; t^T] is nearly singular and the computed
+     * tangent is any vector of the two-dimensional null space of DH; inside
+     * an accepted step the tangent turns by less than max_angle, so the
+     * interpolated tangent of the step stands in */
+    for (int j = 0; j < M; j++)
+      c->tw[j] = c->tp[j] + (s / s1) * (c->t[j] - c->tp[j]);
+    double nt = cont_norm2(M, c->tw);
+    for (int j = 0; j < M; j++) c->tw[j] /= nt;
   }
   return call_monitor(c, c->yw, c->tw, -1, s, c->tfw);
 }
 
-/* Illinois regula falsi for the zero of tf[i] on s in [0, s1]. */
-static int locate(cont_curve *c, int i, double *s_out) {
+static void keep_best(cont_curve *c, double s, double *s_best) {
+  memcpy(c->yb, c->yw, sizeof(double) * c->M);
+  memcpy(c->tb, c->tw, sizeof(double) * c->M);
+  memcpy(c->tfb, c->tfw, sizeof(double) * c->F.ntf);
+  *s_best = s;
+}
+
+/* Illinois regula falsi for the zero of tf[i] on s in [0, s1].  On
+ * failure (e.g. the corrector no longer converges within its limit next to
+ * a branch point, where two branches cut the constraint plane close
+ * together) *have_best says whether yw/tw/tfw hold the best corrected
+ * iterate (smallest |tf[i]|), the approximation handed to the event. */
+static int locate(cont_curve *c, int i, double *s_out, int *have_best) {
   double s1 = cont_dot(c->M, c->tp, c->y) - cont_dot(c->M, c->tp, c->yp);
   double sa = 0.0, fa = c->tfp[i], sb = s1, fb = c->tf[i];
-  double sc = sb, sprev = NAN;
+  double sc = sb, sprev = NAN, fbest = INFINITY, sbest = sb;
   int side = 0, st = CONT_EMAXITER;
+  *have_best = 0;
   for (int it = 0; it < c->par.loc_maxit; it++) {
     sc = (sa * fb - sb * fa) / (fb - fa);
     if (!(sc > fmin(sa, sb) && sc < fmax(sa, sb))) sc = 0.5 * (sa + sb);
@@ -480,6 +626,10 @@ static int locate(cont_curve *c, int i, double *s_out) {
       break;
     }
     double fc = c->tfw[i];
+    if (fabs(fc) < fbest) {
+      fbest = fabs(fc);
+      keep_best(c, sc, &sbest);
+    }
     if (fc == 0.0 || fabs(sc - sprev) <= c->par.loc_tol * fabs(s1) ||
         fabs(sb - sa) <= c->par.loc_tol * fabs(s1)) {
       st = CONT_SUCCESS;
@@ -499,6 +649,13 @@ static int locate(cont_curve *c, int i, double *s_out) {
     }
   }
   *s_out = sc;
+  if (st && isfinite(fbest) && !is_fatal(st)) {
+    memcpy(c->yw, c->yb, sizeof(double) * c->M);
+    memcpy(c->tw, c->tb, sizeof(double) * c->M);
+    memcpy(c->tfw, c->tfb, sizeof(double) * c->F.ntf);
+    *s_out = sbest;
+    *have_best = 1;
+  }
   return st;
 }
 
@@ -552,9 +709,11 @@ static int handle_events(cont_curve *c) {
                   cont_dot(M, c->tp, c->yp), c->y, c->t, c->tf);
       continue;
     }
-    st = locate(c, i, &s);
+    int have_best = 0;
+    st = locate(c, i, &s, &have_best);
     if (is_fatal(st)) return st;
-    if (st == CONT_SUCCESS) store_event(c, i, st, s, c->yw, c->tw, c->tfw);
+    if (st == CONT_SUCCESS || have_best)
+      store_event(c, i, st, s, c->yw, c->tw, c->tfw);
     else store_event(c, i, st, s, c->y, c->t, c->tf);
   }
   sort_events(c);
@@ -585,10 +744,75 @@ static int handle_events(cont_curve *c) {
   return CONT_SUCCESS;
 }
 
+/* Does the parabola through (-s_pp, fpp), (0, fp), (h, fw) (previous,
+ * current and trial point) have its extremum strictly inside (0, h) with
+ * the sign opposite to fp and fw? */
+static int parabola_hides_zeros(double fpp, double fp, double fw,
+                                double s_pp, double h) {
+  double d1 = (fp - fpp) / s_pp, d2 = (fw - fp) / h;
+  double cq = (d2 - d1) / (h + s_pp), bq = d1 + cq * s_pp;
+  if (!(cq != 0.0) || !isfinite(cq)) return 0;
+  double sx = -bq / (2 * cq);
+  if (!(sx > 0 && sx < h)) return 0;
+  double fx = fp - bq * bq / (4 * cq);
+  return fp > 0 ? fx < 0 : fx > 0;
+}
+
+/* Step control (cont_curve.h): is the trial step (y -> yw, arclength h)
+ * suspect of having crossed zeros its end values do not show? */
+static int step_suspect(const cont_curve *c, double h) {
+  int nchange = 0;
+  for (int i = 0; i < c->F.ntf; i++) {
+    double fp = c->tf[i], fw = c->tfw[i];
+    /* only test functions the monitor wants at either end (a test switched
+     * off, or vetoed at both ends, cannot hide a wanted zero) */
+    if (!c->want_acc[i] && !c->want[i]) continue;
+    if (!isfinite(fp) || !isfinite(fw)) continue;
+    if (sign_changed(fp, fw)) {
+      nchange++;
+      continue;
+    }
+    if (c->s_last > 0 && fp != 0.0 && fw != 0.0 && isfinite(c->tfp[i]) &&
+        parabola_hides_zeros(c->tfp[i], fp, fw, c->s_last, h))
+      return 1;
+  }
+  return nchange >= 2;
+}
+
+/* The step cap at the accepted point (cont_curve_params.hmax_rel_index). */
+static double hmax_at(const cont_curve *c) {
+  int k = c->par.hmax_rel_index;
+  if (k == CONT_CURVE_REL_LAST) k = c->N;
+  if (k < 0 || k >= c->M) return c->par.hmax;
+  return c->par.hmax * fmax(1.0, fabs(c->y[k]));
+}
+
+/* Curvature control: the next step turns the tangent by about
+ * angle_target at most (alpha / hused = curvature of the last step). */
+static void curvature_cap(cont_curve *c, double hused) {
+  if (!(c->par.angle_target > 0)) return;
+  double ct = cont_dot(c->M, c->t, c->tp);
+  double alpha = acos(fmin(1.0, fmax(-1.0, ct)));
+  if (!(alpha > 0)) return;
+  double hc = hused * c->par.angle_target / alpha;
+  if (hc < c->h) c->h = fmax(hc, c->par.hmin);
+}
+
+/* Step control: shrink an accepted trial step that is suspect (while
+ * allowed); 1 = retry with the shorter step, 0 = accept. */
+static int refine_again(cont_curve *c, int *nref) {
+  if (!(c->par.refine && *nref < c->par.refine_max &&
+        c->h * c->par.shrink >= c->par.refine_hmin && step_suspect(c, c->h)))
+    return 0;
+  (*nref)++;
+  c->h *= c->par.shrink;
+  return 1;
+}
+
 int cont_curve_iterate(cont_curve *c) {
   if (!c || !c->is_set) return CONT_EINVAL;
   if (c->stop_reason == CONT_CURVE_FAILED) return c->fail.status;
-  int st;
+  int st, nref = 0;
   c->nev = 0;
   for (;;) {
     double s_edge = 0.0, edge = 0.0;
@@ -607,7 +831,10 @@ int cont_curve_iterate(cont_curve *c) {
       if (c->h > s_edge) c->h = s_edge;
     } else {
       st = try_step(c, c->h);
-      if (st == CONT_SUCCESS) break;
+      if (st == CONT_SUCCESS) {
+        if (!refine_again(c, &nref)) break;
+        continue;
+      }
     }
     if (is_fatal(st)) {
       set_failure(c, st, st == CONT_ECALLBACK ? "callback reported a fatal "
@@ -620,6 +847,8 @@ int cont_curve_iterate(cont_curve *c) {
       set_failure(c, CONT_ESTEP, st == CURVE_EANGLE ? "step below minimum "
                   "(tangent angle too large)" : st == CONT_ERECOVER ?
                   "step below minimum (callback recoverable failures)" :
+                  st == CONT_ENAN ? "step below minimum (H or DH returned "
+                  "NaN or Inf with status 0)" :
                   "step below minimum (corrector did not converge)");
       return CONT_ESTEP;
     }
@@ -635,8 +864,10 @@ int cont_curve_iterate(cont_curve *c) {
   for (int j = 0; j < c->M; j++) d0 += (c->y[j] - c->y0[j]) * (c->y[j] - c->y0[j]);
   if (sqrt(d0) > c->maxdist0) c->maxdist0 = sqrt(d0);
   double hused = c->h;
-  if (c->nit <= c->par.nit_fast) c->h = fmin(c->h * c->par.grow, c->par.hmax);
+  c->s_last = hused;
+  if (c->nit <= c->par.nit_fast) c->h = fmin(c->h * c->par.grow, hmax_at(c));
   else if (c->nit >= c->par.nit_slow) c->h = fmax(c->h * c->par.shrink, c->par.hmin);
+  curvature_cap(c, hused);
   c->fail.h_last = hused;
   if (c->F.ntf > 0 && (st = handle_events(c))) {
     set_failure(c, st, "event location or event callback failed");
@@ -661,6 +892,24 @@ static double dist_to_segment(int M, const double *q, const double *a,
   return sqrt(d);
 }
 
+/* Closed curve (cont_curve.h closed_frac): the last segment passes the
+ * start point within closed_frac len max(alpha, 0.02) (the chord of an arc
+ * of length len turning by alpha deviates from it by <= len alpha / 8),
+ * travelling the way the curve left it (t . t0 > 0, t0.t > 0 at both
+ * ends), after it went more than 3 len away. */
+static int closed_here(const cont_curve *c) {
+  int M = c->M;
+  double len = 0;
+  for (int j = 0; j < M; j++) len += (c->y[j] - c->yp[j]) * (c->y[j] - c->yp[j]);
+  len = sqrt(len);
+  if (!(c->maxdist0 > 3 * len)) return 0;
+  if (cont_dot(M, c->t, c->t0) <= 0 || cont_dot(M, c->tp, c->t0) <= 0)
+    return 0;
+  double alpha = acos(fmin(1.0, fmax(-1.0, cont_dot(M, c->t, c->tp))));
+  double seg = dist_to_segment(M, c->y0, c->yp, c->y);
+  return seg <= c->par.closed_frac * len * fmax(alpha, 0.02);
+}
+
 int cont_curve_test(cont_curve *c) {
   if (!c || !c->is_set) return CONT_EINVAL;
   if (c->stop_reason == CONT_CURVE_FAILED) return CONT_EDONE;
@@ -675,15 +924,9 @@ int cont_curve_test(cont_curve *c) {
       c->stop_reason = CONT_CURVE_BOX;
       return CONT_EDONE;
     }
-  if (c->npoints > 3) {
-    double len = 0;
-    for (int j = 0; j < c->M; j++) len += (c->y[j] - c->yp[j]) * (c->y[j] - c->yp[j]);
-    len = sqrt(len);
-    double seg = dist_to_segment(c->M, c->y0, c->yp, c->y);
-    if (c->maxdist0 > 3 * len && seg <= c->par.closed_frac * len) {
-      c->stop_reason = CONT_CURVE_CLOSED;
-      return CONT_EDONE;
-    }
+  if (c->npoints > 3 && closed_here(c)) {
+    c->stop_reason = CONT_CURVE_CLOSED;
+    return CONT_EDONE;
   }
   return CONT_SUCCESS;
 }
@@ -696,19 +939,33 @@ int cont_curve_run(cont_curve *c, const double *y0, const double *dir) {
   return CONT_SUCCESS;
 }
 
-const double *cont_curve_y(const cont_curve *c) { return c->y; }
-const double *cont_curve_tangent(const cont_curve *c) { return c->t; }
-const double *cont_curve_tf(const cont_curve *c) { return c->tf; }
-int cont_curve_npoints(const cont_curve *c) { return c->npoints; }
-double cont_curve_step(const cont_curve *c) { return c->h; }
+const double *cont_curve_y(const cont_curve *c) { return c ? c->y : NULL; }
+const double *cont_curve_tangent(const cont_curve *c) {
+  return c ? c->t : NULL;
+}
+const double *cont_curve_tf(const cont_curve *c) { return c ? c->tf : NULL; }
+int cont_curve_npoints(const cont_curve *c) { return c ? c->npoints : -1; }
+double cont_curve_step(const cont_curve *c) { return c ? c->h : NAN; }
 void cont_curve_set_step(cont_curve *c, double h) {
-  if (c && h >= c->par.hmin && h <= c->par.hmax) c->h = h;
+  if (c && h >= c->par.hmin && h <= hmax_at(c)) c->h = h;
 }
-int cont_curve_stop_reason(const cont_curve *c) { return c->stop_reason; }
+int cont_curve_stop_reason(const cont_curve *c) {
+  return c ? c->stop_reason : CONT_CURVE_FAILED;
+}
+const char *cont_curve_stop_name(int reason) {
+  switch (reason) {
+  case CONT_CURVE_RUNNING: return "still running (not stopped)";
+  case CONT_CURVE_MAXPOINTS: return "maximum number of points";
+  case CONT_CURVE_BOX: return "left the parameter box";
+  case CONT_CURVE_CLOSED: return "closed curve";
+  case CONT_CURVE_FAILED: return "FAILED";
+  default: return "unknown";
+  }
+}
 const cont_curve_failure_info *cont_curve_failure(const cont_curve *c) {
-  return &c->fail;
+  return c ? &c->fail : NULL;
 }
-int cont_curve_nevents(const cont_curve *c) { return c->nev; }
+int cont_curve_nevents(const cont_curve *c) { return c ? c->nev : -1; }
 int cont_curve_event(const cont_curve *c, int k, int *which, int *status,
                      const double **y, const double **t, const double **tf) {
   if (!c || k < 0 || k >= c->nev) return CONT_EINVAL;

@@ -53,3 +53,32 @@ double cont_dot(int n, const double *a, const double *b) {
 }
 
 double cont_norm2(int n, const double *v) { return sqrt(cont_dot(n, v, v)); }
+
+void cont_dense_row_scale(int n, int m, const double *A, const double *y,
+                          double *r) {
+  for (int i = 0; i < n; i++) r[i] = 0.0;
+  for (int j = 0; j < m; j++) {
+    double yj = fabs(y[j]);
+    const double *col = &A[(size_t)j * n];
+    for (int i = 0; i < n; i++) r[i] += fabs(col[i]) * yj;
+  }
+}
+
+void cont_csc_row_scale(const cont_csc *A, const double *b, const double *y,
+                        double *r) {
+  int n = A->n;
+  for (int i = 0; i < n; i++) r[i] = b ? fabs(b[i]) * fabs(y[n]) : 0.0;
+  for (int j = 0; j < n; j++)
+    for (int k = A->colptr[j]; k < A->colptr[j + 1]; k++)
+      r[A->rowind[k]] += fabs(A->val[k]) * fabs(y[j]);
+}
+
+/* max_i |f_i| / (1 + r_i): <= tol is the weighted residual test. */
+double cont_res_scaled(int n, const double *f, const double *r) {
+  double m = 0.0;
+  for (int i = 0; i < n; i++) {
+    double e = fabs(f[i]) / (1.0 + r[i]);
+    if (!(e <= m)) m = e;
+  }
+  return m;
+}

@@ -10,7 +10,7 @@
 #include "cont_dense.h"
 
 typedef struct {
-  int type, status, row, neig, piters;
+  int type, status, row, neig, piters, user_index;
   double *x, *p, *t, *re, *im;  /* one block */
   double omega, l1, a;
 } sp_store;
@@ -33,6 +33,18 @@ struct cont_eq {
   double *pend_x, pend_tf[CONT_EQ_NTF];
   double pend_pk;
   int pend_nunst, pend_valid;
+  double *prev_y;               /* n + 1: the previous accepted point */
+  double *xq, *pq;              /* n, np: scratch of bp_at_same_point */
+  /* user test functions (cont_eq_set_user_functions) and the box, kept
+   * to re-apply it when the tracer is rebuilt for them */
+  int nuser, uz_index;
+  cont_eq_user_fn ufn;
+  void *udata;
+  double box_lo, box_hi;
+  int have_box;
+  /* a start that failed before the tracer was set (arguments, Newton) */
+  int start_failed;
+  cont_curve_failure_info start_fail;
   /* rows */
   int nrows, caprows;
   double *rx, *rp, *rtf;
@@ -47,6 +59,7 @@ const char *cont_sp_label(int type) {
   case CONT_SP_FOLD: return "LP";
   case CONT_SP_BP: return "BP";
   case CONT_SP_HOPF: return "HB";
+  case CONT_SP_USER: return "UZ";
   case CONT_SP_START:
   case CONT_SP_END: return "EP";
   default: return "";
@@ -55,6 +68,7 @@ const char *cont_sp_label(int type) {
 
 void cont_eq_params_default(cont_eq_params *par) {
   cont_curve_params_default(&par->curve);
+  par->curve.hmax_rel_index = CONT_CURVE_REL_LAST; /* relative to p_k */
   cont_newton_params_default(&par->newton);
   cont_eig_params_default(&par->eig);
   cont_codim1_params_default(&par->codim1);
@@ -69,6 +83,7 @@ void cont_eq_params_default(cont_eq_params *par) {
 static int to_cb(int st) {
   if (st == CONT_SUCCESS) return 0;
   return (st == CONT_ERECOVER || st == CONT_EFAILED || st == CONT_ESING ||
+          st == CONT_ENAN ||
           st == CONT_EMAXITER || st == CONT_ESPARSE || st == CONT_EARPACK)
              ? 1 : -1;
 }
@@ -78,10 +93,18 @@ static void params_at(const cont_eq *b, const double *y, double *p) {
   p[b->k] = y[b->n];
 }
 
+/* A NaN from f with status 0 is handed on as a NaN (the tracer reports
+ * it as CONT_ENAN), not as a recoverable callback failure. */
+static int nan_through(int st, int len, double *out) {
+  if (st != CONT_ENAN) return to_cb(st);
+  for (int i = 0; i < len; i++) out[i] = NAN;
+  return 0;
+}
+
 static int eq_H(const double *y, double *h, void *user) {
   cont_eq *b = user;
   params_at(b, y, b->pH);
-  return to_cb(cont_eval_f(b->E, y, b->pH, h));
+  return nan_through(cont_eval_f(b->E, y, b->pH, h), b->n, h);
 }
 
 static int eq_DH(const double *y, double *DH, void *user) {
@@ -89,7 +112,7 @@ static int eq_DH(const double *y, double *DH, void *user) {
   params_at(b, y, b->pD);
   int st = cont_eval_jac(b->E, y, b->pD, DH);
   if (!st) st = cont_eval_fp(b->E, y, b->pD, b->k, DH + (size_t)b->n * b->n);
-  return to_cb(st);
+  return nan_through(st, b->n * (b->n + 1), DH);
 }
 
 static int eq_DHsp(const double *y, cont_csc *A, double *bcol, void *user) {
@@ -145,6 +168,11 @@ static int eq_monitor(const cont_curve_point *pt, double *tf, int *want,
   want[0] = want[0] && b->par.detect_fold;
   want[1] = want[1] && b->par.detect_bp;
   want[2] = want[2] && b->par.detect_hopf;
+  if (b->nuser > 0) {
+    params_at(b, pt->y, b->pM);
+    int ust = b->ufn(pt->y, b->pM, tf + CONT_EQ_NTF, b->udata);
+    if (ust) return ust;
+  }
   if (pt->index < 0) return 0;
   /* accepted point: stability, then keep it pending until its events are in */
   int nun = -1;
@@ -201,6 +229,8 @@ static int add_row(cont_eq *b, const double *x, const double *p,
 static int commit_pending(cont_eq *b, int type) {
   if (!b->pend_valid) return CONT_SUCCESS;
   b->pend_valid = 0;
+  memcpy(b->prev_y, b->pend_x, sizeof(double) * b->n);
+  b->prev_y[b->n] = b->pend_pk;
   memcpy(b->pM, b->p0, sizeof(double) * b->np);
   b->pM[b->k] = b->pend_pk;
   return add_row(b, b->pend_x, b->pM, b->pend_tf, b->pend_nunst, type, -1);
@@ -242,6 +272,7 @@ static int add_special(cont_eq *b, int type, int status, const double *t,
   s->l1 = l1;
   s->a = a;
   s->piters = piters;
+  s->user_index = type == CONT_SP_USER ? b->uz_index : -1;
   s->row = b->nrows;
   b->nsp++;
   return add_row(b, s->x, s->p, tf, nun, type, b->nsp - 1);
@@ -273,6 +304,71 @@ static int genuine_hopf(cont_eq *b, const double *x, const double *p,
   return cplx;
 }
 
+/* Is the polished point (xs, ps) within one step length of the located
+ * approximation y?  (A polish started from a failed location must not
+ * land on a point outside the step.) */
+static int polish_near(const cont_eq *b, const double *y) {
+  int n = b->n;
+  double d2 = 0.0, h2 = 0.0, e;
+  for (int i = 0; i <= n; i++) {
+    double yi = i < n ? b->xs[i] : b->ps[b->k];
+    double ei = i < n ? b->pend_x[i] : b->pend_pk;
+    e = yi - y[i];
+    d2 += e * e;
+    e = ei - b->prev_y[i];
+    h2 += e * e;
+  }
+  return d2 <= h2;
+}
+
+/* Polish of a located point; when location failed (status != 0) the
+ * polish starts from the best location iterate and its success replaces
+ * the location status.  0 = fold, 1 = BP, 2 = Hopf. */
+static int polish_point(cont_eq *b, int which, const cont_curve_point *pt,
+                        int status, int *piters) {
+  if (!b->par.polish) return status;
+  if (which == 1 && b->sparse) return status;
+  int st;
+  if (which == 0)
+    st = cont_fold_polish(b->cd, b->k, b->xs, b->ps, pt->t, piters);
+  else if (which == 1)
+    st = cont_bp_polish(b->cd, b->k, b->xs, b->ps, piters);
+  else
+    st = cont_hopf_polish(b->cd, b->k, b->xs, b->ps, piters);
+  if (status == CONT_SUCCESS) return st;
+  if (st == CONT_SUCCESS && polish_near(b, pt->y)) return CONT_SUCCESS;
+  /* keep the located approximation and the location status */
+  memcpy(b->xs, pt->y, sizeof(double) * b->n);
+  params_at(b, pt->y, b->ps);
+  *piters = -1;
+  return status;
+}
+
+/* Was a branch point located in this step at (about) the point y?  At a
+ * pitchfork the fold test t_n changes sign too, since the branch turns
+ * back in p_k there; the point is reported as BP only (as MatCont does).
+ * The BP location is compared polished (cont_bp_polish on a copy; dense),
+ * since regula falsi on the bordered determinant may stop a little off:
+ * same point if |y_bp - y|_inf <= 1e-6 (1 + |y|_inf). */
+static int bp_at_same_point(cont_eq *b, const double *y) {
+  int n = b->n, which = -1, status = 0;
+  double tol = 1e-6 * (1 + cont_norm_inf(n + 1, y));
+  if (!b->par.detect_bp) return 0;
+  for (int k = 0; k < cont_curve_nevents(b->c); k++) {
+    const double *ye = NULL;
+    if (cont_curve_event(b->c, k, &which, &status, &ye, NULL, NULL) ||
+        which != 1)
+      continue;
+    memcpy(b->xq, ye, sizeof(double) * n);
+    params_at(b, ye, b->pq);
+    if (!b->sparse) cont_bp_polish(b->cd, b->k, b->xq, b->pq, NULL);
+    double d = fabs(b->pq[b->k] - y[n]);
+    for (int i = 0; i < n; i++) d = fmax(d, fabs(b->xq[i] - y[i]));
+    if (d <= tol) return 1;
+  }
+  return 0;
+}
+
 static int eq_event(const cont_curve_point *pt, int which, int status,
                     const double *tf, void *user) {
   cont_eq *b = user;
@@ -281,9 +377,14 @@ static int eq_event(const cont_curve_point *pt, int which, int status,
   memcpy(b->xs, pt->y, sizeof(double) * n);
   params_at(b, pt->y, b->ps);
   /* the events of a step come before its end point: commit nothing yet */
+  if (which >= CONT_EQ_NTF) { /* a user function's zero: located only */
+    b->uz_index = which - CONT_EQ_NTF;
+    return add_special(b, CONT_SP_USER, st, pt->t, tf, omega, l1, a, piters)
+               ? -1 : 0;
+  }
   if (which == 0) {
-    if (st == CONT_SUCCESS && b->par.polish)
-      st = cont_fold_polish(b->cd, b->k, b->xs, b->ps, pt->t, &piters);
+    if (bp_at_same_point(b, pt->y)) return 0;
+    st = polish_point(b, 0, pt, st, &piters);
     if (st == CONT_SUCCESS &&
         (st = cont_fold_coefficient(b->cd, b->xs, b->ps, pt->t, &a, NULL,
                                     NULL)))
@@ -294,8 +395,7 @@ static int eq_event(const cont_curve_point *pt, int which, int status,
   if (which == 1) {
     /* dense: polish on the (2n+2) branch-point system (cont_codim1.h); on
      * failure the located point stays, with the polish status */
-    if (st == CONT_SUCCESS && b->par.polish && !b->sparse)
-      st = cont_bp_polish(b->cd, b->k, b->xs, b->ps, &piters);
+    st = polish_point(b, 1, pt, st, &piters);
     return add_special(b, CONT_SP_BP, st, pt->t, tf, omega, l1, a, piters)
                ? -1 : 0;
   }
@@ -304,11 +404,10 @@ static int eq_event(const cont_curve_point *pt, int which, int status,
     b->nneutral++;
     return 0;
   }
-  if (st == CONT_SUCCESS && b->par.polish)
-    st = cont_hopf_polish(b->cd, b->k, b->xs, b->ps, &piters);
+  if (st == CONT_SUCCESS) st = polish_point(b, 2, pt, st, &piters);
   if (st == CONT_SUCCESS &&
       (st = cont_hopf_l1(b->cd, b->xs, b->ps, wguess, &omega, &l1)))
-    omega = l1 = NAN;
+    l1 = NAN; /* omega stays if the eigenvalue pair was found */
   return add_special(b, CONT_SP_HOPF, st, pt->t, tf, omega, l1, a, piters)
              ? -1 : 0;
 }
@@ -331,12 +430,37 @@ void cont_eq_free(cont_eq *b) {
   free(b);
 }
 
+/* The tracer with CONT_EQ_NTF + nuser test functions. */
+static cont_curve *make_tracer(cont_eq *b, int nuser) {
+  const cont_problem *P = cont_eval_problem(b->E);
+  cont_curve_fns F = {P->n, eq_H, b->sparse ? NULL : eq_DH,
+                      b->sparse ? eq_DHsp : NULL, b->sparse ? P->nnz : 0,
+                      CONT_EQ_NTF + nuser, eq_monitor, eq_event, b};
+  return cont_curve_alloc(&F, &b->par.curve);
+}
+
 cont_eq *cont_eq_alloc(cont_eval *E, int k, const cont_eq_params *par) {
-  if (!E) return NULL;
+  return cont_eq_alloc_status(E, k, par, NULL, NULL);
+}
+
+static cont_eq *refuse(int *status, const char **why, int st,
+                       const char *text) {
+  if (status) *status = st;
+  if (why) *why = text;
+  return NULL;
+}
+
+cont_eq *cont_eq_alloc_status(cont_eval *E, int k, const cont_eq_params *par,
+                              int *status, const char **why) {
+  if (!E) return refuse(status, why, CONT_EINVAL, "evaluation workspace: NULL");
   const cont_problem *P = cont_eval_problem(E);
-  if (k < 0 || k >= P->np) return NULL;
+  if (k < 0 || k >= P->np)
+    return refuse(status, why, CONT_EINVAL, "parameter index k outside "
+                  "0 .. np-1");
+  const char *bad = par ? cont_curve_params_check(&par->curve) : NULL;
+  if (bad) return refuse(status, why, CONT_EINVAL, bad);
   cont_eq *b = calloc(1, sizeof *b);
-  if (!b) return NULL;
+  if (!b) return refuse(status, why, CONT_ENOMEM, "out of memory");
   b->E = E;
   b->k = k;
   b->n = P->n;
@@ -345,23 +469,21 @@ cont_eq *cont_eq_alloc(cont_eval *E, int k, const cont_eq_params *par) {
   if (par) b->par = *par; else cont_eq_params_default(&b->par);
   /* ARPACK needs nev <= n - 2 */
   if (b->sparse && b->par.eig.nev > P->n - 2) b->par.eig.nev = P->n - 2;
-  cont_curve_fns F = {P->n, eq_H, b->sparse ? NULL : eq_DH,
-                      b->sparse ? eq_DHsp : NULL, b->sparse ? P->nnz : 0,
-                      CONT_EQ_NTF, eq_monitor, eq_event, b};
-  b->c = cont_curve_alloc(&F, &b->par.curve);
+  b->c = make_tracer(b, 0);
   b->cd = cont_codim1_alloc(E, &b->par.codim1);
   b->es = cont_eig_solver_alloc(E, &b->par.eig);
   if (!b->sparse) b->eigd = cont_eig_alloc(P->n, 0);
   if (!b->c || !b->cd || !b->es || (!b->sparse && !b->eigd)) {
     cont_eq_free(b);
-    return NULL;
+    return refuse(status, why, CONT_EINVAL, "codim1, newton or eig "
+                  "parameters refused (or out of memory)");
   }
   b->neig = cont_eig_solver_count(b->es);
   size_t n = (size_t)P->n, np = (size_t)P->np;
-  b->p0 = calloc(5 * np + 2 * (size_t)b->neig + 4 * n + 2, sizeof(double));
+  b->p0 = calloc(6 * np + 2 * (size_t)b->neig + 6 * n + 3, sizeof(double));
   if (!b->p0) {
     cont_eq_free(b);
-    return NULL;
+    return refuse(status, why, CONT_ENOMEM, "out of memory");
   }
   b->pH = b->p0 + np;
   b->pD = b->pH + np;
@@ -373,13 +495,23 @@ cont_eq *cont_eq_alloc(cont_eval *E, int k, const cont_eq_params *par) {
   b->pend_x = b->xs + n;
   b->yst = b->pend_x + n;
   b->dv = b->yst + n + 1;
+  b->prev_y = b->dv + n + 1;
+  b->xq = b->prev_y + n + 1;
+  b->pq = b->xq + n;
+  refuse(status, why, CONT_SUCCESS, "");
   return b;
 }
 
 int cont_eq_set_pbox(cont_eq *b, double lo, double hi) {
   if (!b) return CONT_EINVAL;
-  return cont_curve_set_box(b->c, b->n, lo, hi);
+  int st = cont_curve_set_box(b->c, b->n, lo, hi);
+  if (st) return st;
+  b->box_lo = lo;
+  b->box_hi = hi;
+  b->have_box = 1;
+  return CONT_SUCCESS;
 }
+
 
 static void clear(cont_eq *b) {
   b->nrows = 0;
@@ -388,6 +520,22 @@ static void clear(cont_eq *b) {
   b->nneutral = 0;
   b->have_ref_bp = b->have_ref_h = 0;
   b->pend_valid = 0;
+  b->start_failed = 0;
+}
+
+int cont_eq_set_user_functions(cont_eq *b, int nuser, cont_eq_user_fn fn,
+                               void *data) {
+  if (!b || nuser < 0 || (nuser > 0 && !fn)) return CONT_EINVAL;
+  cont_curve *c = make_tracer(b, nuser);
+  if (!c) return CONT_ENOMEM;
+  if (b->have_box) cont_curve_set_box(c, b->n, b->box_lo, b->box_hi);
+  cont_curve_free(b->c);
+  b->c = c;
+  b->nuser = nuser;
+  b->ufn = nuser > 0 ? fn : NULL;
+  b->udata = data;
+  clear(b); /* the old tracer's curve is gone */
+  return CONT_SUCCESS;
 }
 
 static int start_curve(cont_eq *b, const double *dir) {
@@ -396,14 +544,31 @@ static int start_curve(cont_eq *b, const double *dir) {
   return commit_pending(b, CONT_SP_START);
 }
 
+/* The start failed before the tracer was set: the stop reason becomes
+ * CONT_CURVE_FAILED with this status and text (cont_eq_failure). */
+static int start_failure(cont_eq *b, int st, const char *what) {
+  b->start_failed = 1;
+  b->start_fail.status = st;
+  b->start_fail.h_last = 0.0;
+  b->start_fail.nres = 0;
+  b->start_fail.res = NULL;
+  b->start_fail.what = what;
+  return st;
+}
+
 int cont_eq_set(cont_eq *b, const double *x0, const double *p0, double dir) {
-  if (!b || !x0 || !p0 || !(dir == 1.0 || dir == -1.0)) return CONT_EINVAL;
-  int n = b->n, st;
+  if (!b) return CONT_EINVAL;
+  cont_curve_reset(b->c);
   clear(b);
+  if (!x0 || !p0 || !(dir == 1.0 || dir == -1.0))
+    return start_failure(b, CONT_EINVAL, "start: invalid arguments");
+  int n = b->n, st;
   memcpy(b->p0, p0, sizeof(double) * b->np);
   memcpy(b->yst, x0, sizeof(double) * n);
   st = cont_newton_solve(b->E, b->yst, p0, &b->par.newton, NULL);
-  if (st) return st;
+  if (st)
+    return start_failure(b, st, "start: no equilibrium found at the start "
+                         "parameters (damped Newton, cont_newton.h)");
   b->yst[n] = p0[b->k];
   memset(b->dv, 0, sizeof(double) * (n + 1));
   b->dv[n] = dir;
@@ -412,9 +577,12 @@ int cont_eq_set(cont_eq *b, const double *x0, const double *p0, double dir) {
 
 int cont_eq_set_along(cont_eq *b, const double *x0, const double *p0,
                       const double *d, double offset) {
-  if (!b || !x0 || !p0 || !d || !isfinite(offset)) return CONT_EINVAL;
-  int n = b->n;
+  if (!b) return CONT_EINVAL;
+  cont_curve_reset(b->c);
   clear(b);
+  if (!x0 || !p0 || !d || !isfinite(offset))
+    return start_failure(b, CONT_EINVAL, "start: invalid arguments");
+  int n = b->n;
   memcpy(b->p0, p0, sizeof(double) * b->np);
   for (int i = 0; i < n; i++) b->yst[i] = x0[i] + offset * d[i];
   b->yst[n] = p0[b->k] + offset * d[n];
@@ -459,7 +627,7 @@ int cont_eq_run(cont_eq *b, const double *x0, const double *p0, double dir) {
   return CONT_SUCCESS;
 }
 
-int cont_eq_nrows(const cont_eq *b) { return b->nrows; }
+int cont_eq_nrows(const cont_eq *b) { return b ? b->nrows : -1; }
 
 int cont_eq_get_row(const cont_eq *b, int i, cont_eq_row *row) {
   if (!b || !row || i < 0 || i >= b->nrows) return CONT_EINVAL;
@@ -472,7 +640,7 @@ int cont_eq_get_row(const cont_eq *b, int i, cont_eq_row *row) {
   return CONT_SUCCESS;
 }
 
-int cont_eq_nspecial(const cont_eq *b) { return b->nsp; }
+int cont_eq_nspecial(const cont_eq *b) { return b ? b->nsp : -1; }
 
 int cont_eq_get_special(const cont_eq *b, int s, cont_eq_special *out) {
   if (!b || !out || s < 0 || s >= b->nsp) return CONT_EINVAL;
@@ -490,21 +658,28 @@ int cont_eq_get_special(const cont_eq *b, int s, cont_eq_special *out) {
   out->l1 = sp->l1;
   out->a = sp->a;
   out->polish_iters = sp->piters;
+  out->user_index = sp->user_index;
   return CONT_SUCCESS;
 }
 
-int cont_eq_nneutral(const cont_eq *b) { return b->nneutral; }
-int cont_eq_dim(const cont_eq *b) { return b->n; }
+int cont_eq_nneutral(const cont_eq *b) { return b ? b->nneutral : -1; }
+int cont_eq_dim(const cont_eq *b) { return b ? b->n : -1; }
 int cont_eq_tf_defined(const cont_eq *b, int j) {
   if (!b || j < 0 || j >= CONT_EQ_NTF) return 0;
   if (j == 2) /* no Hopf test: one dimension, sparse path, or switched off */
     return b->par.detect_hopf && !b->sparse && b->n >= 2;
   return 1;
 }
-int cont_eq_nparams(const cont_eq *b) { return b->np; }
-int cont_eq_param_index(const cont_eq *b) { return b->k; }
-int cont_eq_stop_reason(const cont_eq *b) { return cont_curve_stop_reason(b->c); }
+int cont_eq_nparams(const cont_eq *b) { return b ? b->np : -1; }
+int cont_eq_param_index(const cont_eq *b) { return b ? b->k : -1; }
+int cont_eq_stop_reason(const cont_eq *b) {
+  if (!b) return CONT_CURVE_FAILED;
+  if (b->start_failed) return CONT_CURVE_FAILED;
+  return cont_curve_stop_reason(b->c);
+}
 const cont_curve_failure_info *cont_eq_failure(const cont_eq *b) {
+  if (!b) return NULL;
+  if (b->start_failed) return &b->start_fail;
   return cont_curve_failure(b->c);
 }
-cont_curve *cont_eq_curve(cont_eq *b) { return b->c; }
+cont_curve *cont_eq_curve(cont_eq *b) { return b ? b->c : NULL; }

@@ -2,6 +2,8 @@
 #include "cont/cont_io.h"
 
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "cont/cont_status.h"
 #include "cont_tsv.h"
@@ -19,16 +21,6 @@ static void put_cell_named(cont_tsv *t, double v, int applies,
   else cont_tsv_num(t, v, applies, pre, i);
 }
 
-static const char *stop_text(int reason) {
-  switch (reason) {
-  case CONT_CURVE_RUNNING: return "still running (not stopped)";
-  case CONT_CURVE_MAXPOINTS: return "maximum number of points";
-  case CONT_CURVE_BOX: return "left the parameter box";
-  case CONT_CURVE_CLOSED: return "closed curve";
-  case CONT_CURVE_FAILED: return "FAILED";
-  default: return "unknown";
-  }
-}
 
 static void describe(FILE *fp, const cont_eq *b, const char *fmt_name) {
   fprintf(fp, "# %s 1\n", fmt_name);
@@ -72,7 +64,7 @@ int cont_eq_write_branch(FILE *fp, const cont_eq *b, const char *const *xnames,
       cont_tsv_endrow(&t);
     }
   int reason = cont_eq_stop_reason(b); /* after the warnings */
-  fprintf(fp, "# stopped: %s\n", stop_text(reason));
+  fprintf(fp, "# stopped: %s\n", cont_curve_stop_name(reason));
   if (reason == CONT_CURVE_FAILED) {
     const cont_curve_failure_info *fi = cont_eq_failure(b);
     fprintf(fp, "# failure: %s (%s); last step tried %.6g\n",
@@ -138,4 +130,49 @@ int cont_eq_write_special(FILE *fp, const cont_eq *b,
       cont_tsv_endrow(&t);
     }
   return ferror(fp) ? CONT_EIO : CONT_SUCCESS;
+}
+
+/* Parse the data line of a branch table if its row index is `row`: np
+ * parameters, n states ("-" = no value: refused).  x, p are written only
+ * for that row. */
+static int parse_row(char *line, int n, int np, int row, double *x,
+                     double *p) {
+  char *save = NULL, *tok = strtok_r(line, "\t\n", &save), *end;
+  if (!tok) return 0;
+  long rv = strtol(tok, &end, 10);
+  if (end == tok || *end || rv != row) return 0;
+  for (int j = 0; j < np + n; j++) {
+    tok = strtok_r(NULL, "\t\n", &save);
+    if (!tok) return 0;
+    double v = strtod(tok, &end);
+    if (end == tok || *end || !isfinite(v)) return 0;
+    if (j < np) p[j] = v; else x[j - np] = v;
+  }
+  return 1;
+}
+
+int cont_eq_read_row(FILE *fp, int row, int n, int np, double *x,
+                     double *p) {
+  if (!fp || row < 0 || n < 1 || np < 1 || !x || !p) return CONT_EINVAL;
+  char *line = NULL;
+  size_t cap = 0;
+  int st = CONT_EINVAL, header = 0, dims_ok = 0, nf = -1, npf = -1;
+  while (getline(&line, &cap, fp) >= 0) {
+    if (line[0] == '#') {
+      if (sscanf(line, "# n=%d np=%d", &nf, &npf) == 2)
+        dims_ok = nf == n && npf == np;
+      continue;
+    }
+    if (!header) { /* the column header */
+      header = 1;
+      continue;
+    }
+    if (dims_ok && parse_row(line, n, np, row, x, p)) {
+      st = CONT_SUCCESS;
+      break;
+    }
+  }
+  if (st && ferror(fp)) st = CONT_EIO;
+  free(line);
+  return st;
 }

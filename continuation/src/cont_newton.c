@@ -13,6 +13,7 @@ struct cont_newton {
   cont_newton_params par;
   int n, np, iters, set;
   double *x, *p, *f, *dx, *xt, *ft, *J;
+  double *rscale; /* n: term sizes of f from the latest J (cont_dense.h) */
   int *ipiv;
   double fnorm, dxnorm;
   cont_csc *A;
@@ -54,7 +55,7 @@ cont_newton *cont_newton_alloc(cont_eval *E, const cont_newton_params *par) {
   s->n = P->n;
   s->np = P->np;
   int sparse = P->jac_sparse != NULL;
-  double *b = calloc(5 * n + (size_t)P->np + (sparse ? 0 : n * n), sizeof(double));
+  double *b = calloc(6 * n + (size_t)P->np + (sparse ? 0 : n * n), sizeof(double));
   s->ipiv = calloc(n, sizeof(int));
   if (!b || !s->ipiv) {
     free(b);
@@ -80,6 +81,7 @@ cont_newton *cont_newton_alloc(cont_eval *E, const cont_newton_params *par) {
   } else {
     s->J = b + 5 * n + P->np;
   }
+  s->rscale = b + 5 * n + P->np + (sparse ? 0 : n * n);
   return s;
 }
 
@@ -94,6 +96,7 @@ int cont_newton_set(cont_newton *s, const double *x0, const double *p) {
   s->iters = 0;
   s->dxnorm = INFINITY;
   s->set = 0;
+  memset(s->rscale, 0, sizeof(double) * s->n); /* absolute until J is known */
   int st = cont_eval_f(s->E, s->x, s->p, s->f);
   if (st) return st;
   s->fnorm = cont_norm_inf(s->n, s->f);
@@ -107,10 +110,12 @@ static int newton_direction(cont_newton *s) {
   for (int i = 0; i < n; i++) s->ft[i] = -s->f[i];
   if (s->A) {
     if ((st = cont_eval_jac_sparse(s->E, s->x, s->p, s->A))) return st;
+    cont_csc_row_scale(s->A, NULL, s->x, s->rscale);
     if ((st = cont_splu_factor(s->lu, s->A))) return st;
     return cont_splu_solve(s->lu, 0, s->ft, s->dx);
   }
   if ((st = cont_eval_jac(s->E, s->x, s->p, s->J))) return st;
+  cont_dense_row_scale(n, n, s->J, s->x, s->rscale);
   if ((st = cont_dense_lu(n, s->J, s->ipiv))) return st;
   memcpy(s->dx, s->ft, sizeof(double) * n);
   return cont_dense_lu_solve(n, s->J, s->ipiv, 0, 1, s->dx);
@@ -135,7 +140,8 @@ int cont_newton_iterate(cont_newton *s) {
     /* (or the trial residual already meets the tolerance: near the root
      * rounding can defeat the decrease test) */
     if (cont_dot(n, s->ft, s->ft) <= (1 - 2 * s->par.armijo * lam) * f2 ||
-        f2 == 0.0 || cont_norm_inf(n, s->ft) <= s->par.tol_res || at_root) {
+        f2 == 0.0 || cont_res_scaled(n, s->ft, s->rscale) <= s->par.tol_res ||
+        at_root) {
       memcpy(s->x, s->xt, sizeof(double) * n);
       memcpy(s->f, s->ft, sizeof(double) * n);
       s->fnorm = cont_norm_inf(n, s->f);
@@ -148,7 +154,7 @@ int cont_newton_iterate(cont_newton *s) {
 }
 
 int cont_newton_test(const cont_newton *s) {
-  return s && s->set && s->fnorm <= s->par.tol_res &&
+  return s && s->set && cont_res_scaled(s->n, s->f, s->rscale) <= s->par.tol_res &&
          s->dxnorm <= s->par.tol_step * (1 + cont_norm_inf(s->n, s->x));
 }
 

@@ -17,6 +17,7 @@ const char *cont_strerror(int status) {
   case CONT_EIO: return "output error";
   case CONT_EDONE: return "stop condition reached";
   case CONT_EFAILED: return "numerical failure";
+  case CONT_ENAN: return "callback returned NaN or Inf with status 0";
   default: return "unknown status";
   }
 }

@@ -1,5 +1,5 @@
 /* vesflow/boundary.h -- the curves that bound the tank-treading region in a
- * parameter plane, by two-parameter continuation (issue 4 item 5; model.md
+ * parameter plane, by two-parameter continuation (docs/model.md
  * sections 5-6; the paper's "linear stability analysis" paragraph, Fig. 4).
  *
  * Planes.  VF_BD_PLANE_ETA_IN: (eta_in*, shear) at the base eta_mb*;
@@ -17,10 +17,10 @@
  *   - the field is divided by the shear (f / shear; the curves are
  *     unchanged, but residuals and J are O(1) up to shear 1e6, so the
  *     engine's absolute Newton tolerance means the same along a curve);
- *   - through the model's domain edge visc = 0 the field is continued by
- *     its odd reflection F(-q) = 2 F(0) - F(q), so that the engine's
- *     central differences in the viscosity exist at visc = 0 (the eta_mb
- *     plane starts there); no point with visc < 0 is stored.
+ *   - the model's domain visc >= 0 is the engine's parameter domain
+ *     (cont_problem p_lo): the engine's differences in the viscosity turn
+ *     one-sided next to visc = 0 (the eta_mb plane starts there), so the
+ *     model is never evaluated at a negative viscosity.
  * Hopf curves are continued through BT (stop_at_bt = 0): the part with
  * det J < 0 is neutral saddles (real eigenvalues +-k), labelled
  * VF_BD_LABEL_NEUTRAL, never Hopf.
@@ -58,7 +58,7 @@
  *     curve that is a graph over the shape s: sin 2theta = c F'/shear
  *     (c = 3/(16 pi V*)) does not involve the viscosities, and then
  *     cos 2theta = 1/B(visc) is solved for the viscosity in closed form
- *     (model.md sections 4-5).  The graph visc(s) is sampled on
+ *     (docs/model.md sections 4-5).  The graph visc(s) is sampled on
  *     seed_samples points of (0, s_edge_frac s_max] and bisected wherever
  *     theta or visc jump (manifold_dtheta, manifold_dvisc), so steep parts
  *     (small shear, where theta(s) is nearly vertical at the prolate shape)

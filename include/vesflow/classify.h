@@ -1,10 +1,10 @@
 /* vesflow/classify.h -- which attractor a vesicle trajectory settles on
  * (tank-treading, tumbling, swinging with resets, smooth swinging), decided
  * by convergence of Poincare returns, plus coexistence from several initial
- * conditions.  (issue 5 items 1-2; model.md sections 5-6.)
+ * conditions.  (docs/model.md sections 5-6.)
  *
  * Method.  The trajectory is integrated with the adaptive integrator of
- * ode.h (rk8pd) with the reset rule of model.md section 5 located as an
+ * ode.h (rk8pd) with the reset rule of docs/model.md section 5 located as an
  * event, and sampled densely.  A sign change between samples (of theta -
  * level, of d alpha_D/dt, of d theta/dt, all from the exact vector field)
  * is located exactly by re-integrating that sample interval with the
@@ -28,7 +28,7 @@
  * means tank-treading.  The run stops at the first of these; if neither
  * happens before the cap
  *     t_cap = max(cap_strain / shear, cap_bending * tau_b),
- *     tau_b = V* (32 + 23 eta_in*) / 45 = V* / (8 pi A0)   (model.md sec. 5)
+ *     tau_b = V* (32 + 23 eta_in*) / 45 = V* / (8 pi A0)   (docs/model.md sec. 5)
  * the result is VF_ATTR_UNDECIDED and the status VF_EUNDECIDED.  tau_b is
  * the bending (shape relaxation) time, which sets the transients at large
  * shear where the strain count alone would stop too early.
@@ -91,6 +91,14 @@ const char *vf_attractor_name(int kind);
 /* The reset rule (vf_reset_rule: VF_RESET_NEAREST / VF_RESET_PAPER) and
  * vf_reset_theta are dynamics.h's; see "Reset resolution" above. */
 
+/* Work limit of one classification run: 4e6 accepted rk8pd steps, a few
+ * seconds on one core.  The cost of a run scales like t_cap / (time step):
+ * at shear <~ 1e-3 the inclination relaxes on a time ~ 1/shear and at
+ * shear >~ 1e3 the steps are ~ 1/shear long while the cap is ~ 500 tau_b,
+ * so without this limit a cell at shear 1e-12 or 1e7 runs for hours.
+ * Decided runs at shear 1e-3 .. 1e3 take ~1e3 .. 2e5 steps. */
+#define VF_CLASSIFY_MAX_STEPS_DEFAULT 4000000UL
+
 /* Every tolerance, step factor and cap of the classification. */
 typedef struct {
   double int_rtol;        /* integrator relative tolerance; default 1e-10 */
@@ -106,7 +114,11 @@ typedef struct {
   double period_rtol;     /* successive return intervals agree to this,
                              relative; default 1e-8 */
   double section_atol;    /* successive section values of alpha_D agree to
-                             this; default 1e-8 */
+                             this, and their net drift rate over the last
+                             n_confirm periods times tau_b is below it too
+                             (a drift below it per period is not convergence
+                             where tau_b spans many periods, large shear);
+                             default 1e-8 */
   int n_confirm;          /* agreeing successive periods required; 3 */
   int max_period_returns; /* largest p of a period-p return map; 3, in
                              [1, 4], n_confirm + 2p <= 15 */
@@ -124,13 +136,19 @@ typedef struct {
   int fixed_shape;        /* 1: alpha_D frozen at alpha0 (dynamics.h
                              fixed-shape mode, the Keller-Skalak limit);
                              default 0 */
-  double alpha_reset;     /* the reset rule (model.md section 5) is applied
+  double alpha_reset;     /* the reset rule (docs/model.md section 5) is applied
                              when alpha_D falls to alpha_reset, and the
                              integration restarts there at theta = pi/4 +
                              k pi; default 1e-9, in [1e-10, 1e-6] (below
                              1e-10 the flip is too stiff: step underflow).  See
                              "Reset resolution" above. */
   int reset_rule;         /* vf_reset_rule; default VF_RESET_NEAREST */
+  unsigned long max_steps;/* work limit: integrator steps of one
+                             classification run (the trajectory's and the
+                             event location's), >= 1000; default
+                             VF_CLASSIFY_MAX_STEPS_DEFAULT.  One more ends
+                             the run with VF_EWORK (the time cap t_cap
+                             ends it with VF_EUNDECIDED) */
 } vf_classify_params;
 
 /* Fill with the defaults documented above. */
@@ -160,6 +178,9 @@ typedef struct {
   double t_used;       /* reduced time integrated */
   double t_cap;        /* the cap that applied */
   long resets_total;   /* resets during the whole run */
+  unsigned long steps; /* integrator steps of the run, trajectory and
+                          event location (the work counted against
+                          max_steps) */
 } vf_attractor;
 
 typedef struct vf_classify_workspace vf_classify_workspace;
@@ -177,7 +198,7 @@ const vf_classify_params *vf_classify_get_params(
     const vf_classify_workspace *w);
 
 /* The bending (shape relaxation) time tau_b = V* (32 + 23 eta_in*) / 45 =
- * V* / (8 pi A0) (A0 of model.md section 5), in reduced time units: the
+ * V* / (8 pi A0) (A0 of docs/model.md section 5), in reduced time units: the
  * scale of the shape transients that sets the cap at large shear. */
 double vf_bending_time(const vf_params *p);
 
@@ -192,7 +213,8 @@ int vf_classify_set_params(vf_classify_workspace *w,
 int vf_classify_set(vf_classify_workspace *w, double alpha0, double theta0);
 
 /* Integrate one check interval and update the section histories.
- * VF_SUCCESS, or the integrator's failure status. */
+ * VF_SUCCESS, VF_EWORK (params.max_steps spent: the work limit), or the
+ * integrator's failure status. */
 int vf_classify_iterate(vf_classify_workspace *w);
 
 /* VF_SUCCESS when decided, VF_EUNDECIDED when the cap has been reached
@@ -205,12 +227,13 @@ int vf_classify_test(const vf_classify_workspace *w);
 const vf_attractor *vf_classify_result(const vf_classify_workspace *w);
 
 /* Driver: set, then iterate until test says stop.  Fills *out (also when
- * undecided).  VF_SUCCESS, VF_EUNDECIDED, VF_EINVAL or an integrator
- * failure. */
+ * undecided).  VF_SUCCESS, VF_EUNDECIDED, VF_EINVAL, VF_EWORK (the work
+ * limit params.max_steps; *out holds the state of the run so far) or an
+ * integrator failure. */
 int vf_classify(vf_classify_workspace *w, double alpha0, double theta0,
                 vf_attractor *out);
 
-/* ---- coexistence (issue 5 item 2) ----
+/* ---- coexistence ----
  * The documented initial-condition set, in this order (alpha_pro is the
  * prolate rest shape of the table, alpha_max its end):
  *   0: (alpha_pro,          +pi/4)   the rest shape at the spherical angle
@@ -254,7 +277,7 @@ typedef struct {
 int vf_coexist(vf_classify_workspace *w, const vf_coexist_params *cp,
                vf_coexist_result *out);
 
-/* ---- the tumbling-to-swinging line (issue 5 item 4) ----
+/* ---- the tumbling-to-swinging line ----
  * For the model's viscosities, the shear at which the attractor reached
  * from initial condition `ic` of the set above stops being tumbling and
  * becomes swinging (with resets or smooth), by bisection in shear between
@@ -296,6 +319,20 @@ typedef struct {
 int vf_tsline(vf_classify_workspace *w, double shear_lo, double shear_hi,
               const vf_tsline_params *tp, vf_tsline_result *out, char *msg,
               size_t msglen);
+
+/* The bracket search alone: classify from initial condition ic at n_scan
+ * shears lo (hi/lo)^(i/(n_scan-1)) over [shear_min, shear_max] (the end
+ * point exact), upward, and stop at the first adjacent pair tumbling ->
+ * swinging: *found = 1 and [*lo, *hi] that pair; *found = 0 if the scan has
+ * none.  A classification that hits its cap counts as undecided (it breaks
+ * a pair) and the scan goes on.  VF_SUCCESS; VF_EINVAL (n_scan outside
+ * [2, 1e5], not 0 < shear_min < shear_max, ic outside the set); or a
+ * classification's failure, with *lo the last shear classified before it.
+ * The model's shear is restored.  *n_classify (may be NULL): the
+ * classifications spent. */
+int vf_tsline_bracket(vf_classify_workspace *w, double shear_min,
+                      double shear_max, int n_scan, int ic, double *lo,
+                      double *hi, int *found, int *n_classify);
 
 /* Bracket search + vf_tsline: classify at n_scan shears spaced
  * logarithmically over [shear_min, shear_max] (n_scan >= 2), take the first

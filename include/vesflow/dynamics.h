@@ -1,15 +1,21 @@
-/* vesflow/dynamics.h -- trajectories of the vesicle model (model.md
+/* vesflow/dynamics.h -- trajectories of the vesicle model (docs/model.md
  * section 5) with the alpha_D = 0 reset rule.
  *
- * State and coordinate.  The integrators work in y = (s, theta),
- * s = sqrt(alpha_max - alpha_D) (model.h); every output reports alpha_D and
- * theta.  theta is UNWRAPPED: it is integrated as a real number and never
+ * State and coordinate.  The integrators work in y = (u, theta),
+ * u = s_max - s with s = sqrt(alpha_max - alpha_D) (model.h), i.e.
+ * alpha_D = u (2 s_max - u) (+ the rounding of s_max^2): an affine change of
+ * s that resolves alpha_D near 0 to its own relative precision (in s it is
+ * resolved to ~1e-16 absolute only, and B ~ 1/alpha_D makes the theta rate
+ * there that noisy: an error-controlled step then fails at alpha_D ~ 1e-12).
+ * Below alpha_D = 1e-4 the theta rate is evaluated from that accurate
+ * alpha_D.  Every output reports alpha_D and theta.  theta is UNWRAPPED: it is integrated as a real number and never
  * reduced mod pi, so tumbling shows as theta decreasing without bound (by pi
  * per period) and swinging as a bounded theta.
  *
- * Reset rule (model.md section 5, the paper's "when alpha_D becomes zero we
- * set (alpha_D, theta) = (0, pi/4)").  The event is g = s_max - s = 0,
- * located inside the step (ode.h: RK4 dense output, Heun straight line,
+ * Reset rule (docs/model.md section 5, the paper's "when alpha_D becomes zero we
+ * set (alpha_D, theta) = (0, pi/4)").  alpha_D = 0 is resolved to
+ * VF_DYN_EVENT_FRACTION * reset_alpha: the event is alpha_D falling to that
+ * level, located inside the step (ode.h: RK4 dense output, Heun straight line,
  * adaptive re-stepping) to params.ode.event_ttol (default 1e-13) in t; it is
  * not a clamp of the step end.  At the located event
  *   theta <- vf_reset_theta(params.reset_rule, theta)
@@ -21,13 +27,20 @@
  * O(alpha_D)), so the integration restarts at alpha_D = params.reset_alpha
  * (default 1e-10), theta = pi/4 + k pi: the trajectory of the limit, offset
  * by O(reset_alpha).  test_dynamics checks that the result does not depend on
- * this offset.
+ * this offset.  Why the event is not at alpha_D = 0 itself: the exact flow
+ * turns theta by +-pi/2 within O(alpha_D / shear) of its closest approach
+ * (the turn the nearest reset rule reproduces); for an orbit passing within
+ * ~1e-14 t shear of alpha_D = 0 that turn is shorter than the time
+ * resolution of t, and no step can resolve it (V* 0.78, eta_mb* 10,
+ * shear 8 .. 12 failed so).  Meeting the event at half the restart level is
+ * within the O(reset_alpha) the restart already accepts, and the margin keeps
+ * a noise-driven re-hit right after a restart a crossing.
  *
  * Beyond alpha_D = 0.  A step can overshoot s_max before the event is seen
  * (that is how the paper's RK4 met the rule).  Stages beyond s_max are
  * evaluated with the exact symmetry of the ellipsoid: alpha_D < 0 is the
  * shape |alpha_D| with a1 and a2 exchanged, i.e. (alpha_D, theta) ~
- * (-alpha_D, theta + pi/2) (model.md section 1; F is even and B odd in
+ * (-alpha_D, theta + pi/2) (docs/model.md section 1; F is even and B odd in
  * alpha_D).  In s: s' = sqrt(2 alpha_max - s^2), ds/dt = -(s'/s) ds'/dt,
  * dtheta/dt = dtheta'/dt.  A stage exactly at s_max (or beyond sqrt(2) s_max)
  * is a recoverable failure and the step is split (ode.h).
@@ -68,7 +81,7 @@
 extern "C" {
 #endif
 
-/* The two readings of the reset rule theta <- pi/4 + k pi (model.md
+/* The two readings of the reset rule theta <- pi/4 + k pi (docs/model.md
  * section 5).  At alpha_D = 0 the cross-section is a circle, so both give
  * the same orbit mod pi; they differ in whether the flip counts as a
  * rotation (tumbling) or a jump back (swinging).
@@ -88,14 +101,26 @@ typedef enum {
   VF_RESET_NEAREST = 1
 } vf_reset_rule;
 
+/* The reset event is met where alpha_D falls to this fraction of
+ * params.reset_alpha (the restart level). */
+#define VF_DYN_EVENT_FRACTION 0.5
+
 /* theta after a reset at unwrapped theta under rule (VF_RESET_*). */
 double vf_reset_theta(int rule, double theta);
+
+/* Work limit of one vf_dyn_run (params.ode.max_steps): 1e7 steps, about
+ * 5 s of rk4 and 15 s of adaptive rk8pd on one core (2e6 rk4 and 7e5
+ * rk8pd steps/s measured with `vesflow run`).  Beyond it vf_dyn_run returns
+ * VF_EWORK with the samples so far delivered, instead of running for hours
+ * (e.g. t_end = 1e9 adaptive). */
+#define VF_DYN_MAX_STEPS_DEFAULT 10000000UL
 
 typedef struct {
   vf_ode_method method; /* VF_ODE_RK4 (default), VF_ODE_ADAPTIVE, VF_ODE_HEUN */
   vf_ode_params ode;    /* step, tolerances, event tolerance (ode.h defaults,
                            except h = 1e-3, rtol = 1e-10, atol = 1e-12,
-                           max_events_per_step = 1) */
+                           max_events_per_step = 1, and the work limit
+                           max_steps = VF_DYN_MAX_STEPS_DEFAULT) */
   double t_end;         /* end time (reduced, t/tau), > 0; default 100 */
   double dt_out;        /* output interval, > 0; default 0.05 */
   double reset_alpha;   /* alpha_D restarted from after a reset, in
@@ -126,9 +151,10 @@ typedef int (*vf_dyn_sample_fn)(const vf_dyn_sample *smp, void *params);
 /* Record of one reset, passed to the optional reset hook. */
 typedef struct {
   double t;             /* located event time */
-  double s_located;     /* s at the event (s_max to ~1e-13 when located) */
-  double alpha_located; /* alpha_max - s_located^2: 0 to ~1e-12 when located;
-                           < 0 for a step-end reset (see Noise above) */
+  double s_located;     /* s at the event */
+  double alpha_located; /* alpha_D at the event: VF_DYN_EVENT_FRACTION *
+                           reset_alpha to ~1e-12 when located; below it for
+                           a step-end reset (see Noise above) */
   double theta_before;  /* unwrapped theta at the event */
   double theta_after;   /* pi/4 + k pi */
   unsigned long index;  /* 1 for the first reset */
@@ -158,7 +184,8 @@ int vf_dyn_step(vf_dyn *d, double t_limit);
 void vf_dyn_get(const vf_dyn *d, vf_dyn_sample *out);
 
 /* Convenience driver: from the current state to params.t_end, sampling every
- * params.dt_out through fn (may be NULL).  Allocates nothing. */
+ * params.dt_out through fn (may be NULL).  Allocates nothing.  VF_EWORK when
+ * params.ode.max_steps steps did not reach t_end (the work limit). */
 int vf_dyn_run(vf_dyn *d, vf_dyn_sample_fn fn, void *params);
 
 /* The underlying solver (statistics: steps, events, splits). */

@@ -1,6 +1,6 @@
 /* vesflow/energy.h -- surface integrals over an ellipsoid: the bending
- * energy F (model.md section 3) and the membrane-dissipation integrals of
- * the Keller-Skalak f3 (model.md section 4).
+ * energy F (docs/model.md section 3) and the membrane-dissipation integrals of
+ * the Keller-Skalak f3 (docs/model.md section 4).
  *
  * Quadrature: Gauss-Legendre in t = cos u on [0, 1] times the midpoint rule
  * in v on [0, pi/2] (the periodic trapezoid rule, shifted), using the

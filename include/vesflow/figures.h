@@ -3,7 +3,7 @@
  * from the library: classification (classify.h), noise ensembles
  * (noise.h), trajectories (dynamics.h), tank-treading boundaries
  * (boundary.h) and the shape table (shape_table.h).  The CLI only writes
- * and plots what these return (issue 5 items 6-7; model.md section 6).
+ * and plots what these return (docs/model.md section 6).
  *
  * Tables.  Every driver fills a vf_fig_table: named columns of doubles,
  * one row per point, all values finite (a driver never stores NaN or inf;
@@ -62,7 +62,7 @@ double vf_fig_log_grid(double lo, double hi, size_t j, size_t n);
 
 /* Fig. 2 of the paper: the tumbling frequency normalised by the
  * Keller-Skalak frequency f_KS = shear sqrt(1 - B^2)/(2 pi), B of the
- * prolate rest shape (model.md section 5), against shear, at one
+ * prolate rest shape (docs/model.md section 5), against shear, at one
  * (V*, eta_in*, eta_mb*).  Three estimates per shear:
  *   exact  the noise-free flow, adaptive integration, attractor from
  *          classify.h (initial condition 0: prolate rest shape at pi/4);
@@ -157,7 +157,7 @@ int vf_fig3_compute(const vf_shape_table *table, const vf_fig3_params *p,
                     size_t len);
 
 /* The inset of Fig. 3: F(alpha_D)/(8 pi kappa) of the fixed-V* ellipsoid
- * family (model.md section 3) on npts points alpha_D = alpha_max k/(npts-1)
+ * family (docs/model.md section 3) on npts points alpha_D = alpha_max k/(npts-1)
  * for each of the nv reduced volumes.  Columns: vstar, alpha_D, F_8pi,
  * alpha_rel (alpha_D / alpha_max). */
 int vf_fig3_inset(const double *vstar, size_t nv, size_t npts,
@@ -173,9 +173,9 @@ int vf_fig3_inset(const double *vstar, size_t nv, size_t npts,
  *           viscosity sample the shear where the attractor of initial
  *           condition 0 passes from tumbling to swinging, bisected to
  *           ts.rel_tol with the tighter-tolerance check.  Its bracket comes
- *           from a coarse scan of scan_shear log-spaced shears (the first
- *           adjacent tumbling -> swinging pair); a viscosity with no such
- *           pair has no point.  Samples: n_visc equally spaced on
+ *           from a coarse scan of scan_shear log-spaced shears (classify.h
+ *           vf_tsline_bracket: the first adjacent tumbling -> swinging
+ *           pair); a viscosity with no such pair has no point.  Samples: n_visc equally spaced on
  *           [visc_lo, visc_hi]; then, in up to refine_rounds rounds, the
  *           midpoint of every neighbouring pair whose ln(shear) differ by
  *           more than refine_dln, or of which only one has a point, is
@@ -239,7 +239,7 @@ int vf_fig_states(const vf_params *points, size_t n, vf_fig_table **out,
                   char *msg, size_t len);
 
 /* The fixed-shape threshold of the rest shape: the eta_in* at which B of
- * the prolate rest shape equals 1 at the given eta_mb* (model.md section 6:
+ * the prolate rest shape equals 1 at the given eta_mb* (docs/model.md section 6:
  * 3.978, 4.535, 5.269 for V* 0.78, 0.85, 0.90 at eta_mb* = 0), by
  * bisection on [1, 100] to 1e-12.  VF_EDOM when there is no sign change. */
 int vf_fig_threshold_eta_in(const vf_shape_table *table, double eta_mb,

@@ -1,6 +1,6 @@
 /* vesflow/fixed_points.h -- ALL tank-treading fixed points of the model.
  *
- * Method (model.md section 5).  A fixed point satisfies
+ * Method (docs/model.md section 5).  A fixed point satisfies
  *     cos 2theta = 1/B(alpha),   sin 2theta = c F'(alpha),
  *     c = 3 / (16 pi V* gamma_dot*)      (A0/A1 = 3/(16 pi)).
  * Eliminating theta and multiplying by s^2 (s = sqrt(alpha_max - alpha_D),
@@ -34,16 +34,25 @@
  * Three roots merging at once (a cusp) give two nearly coincident critical
  * points and may be resolved as one.
  *
+ * Each root is polished by 2-D Newton on the full vector field
+ * (vf_model_rhs / vf_model_jac in y = (s, theta)) until a Newton step is at
+ * rounding size in the regular coordinate (newton_tol), checked by the
+ * residual scaled by the size of each component (vf_fp_scaled_residual:
+ * d theta/dt ~ shear, so an absolute residual means nothing at shear 1e-12),
+ * merged with any polished point within dedup_tol in (s, theta), and
+ * classified from the closed-form 2x2 eigenvalues.
+ *
  * Tested range: V* in [0.6, 0.95] (and 0.78, 0.85, 0.90 in detail), shear in
  * [1e-3, 1e3], eta_in*, eta_mb* in [0, 100]: every call succeeds and every
  * point has residual < 1e-12 for shear <= 100 (at shear 1e3 near the oblate
- * end the roundoff floor of the field, ~1e-16 shear B, is reached).  Far
- * outside (shear 1e-8 or 1e8, V* 0.995 with shear 1e4) the polish can fail:
- * a status is returned, never a wrong point.
- *
- * Each root is polished by 2-D Newton on the full vector field
- * (vf_model_rhs / vf_model_jac in y = (s, theta)) to a residual below
- * newton_tol, and classified from the closed-form 2x2 eigenvalues.
+ * end the roundoff floor of the field, ~1e-16 shear B, is reached); and the
+ * edges of the accepted shear range, 1e-12 .. 1e8 (V* 0.78, eta_in* 1,
+ * eta_mb* 0 and 10): the count equals an independent sign scan of the field
+ * and every point has scaled residual < 1e-13.  At small shear the pair of
+ * fixed points near the rest shape is ~shear apart in s (and unresolved by
+ * h below shear ~1e-8) but at theta = +-(1/2) acos(1/B), far apart in theta:
+ * the 2-D polish separates them from whatever candidate s the scalar
+ * equation gives.  A failed polish returns a status, never a wrong point.
  *
  * Thread safety: a workspace is used by one thread at a time; the model is
  * only read. */
@@ -104,18 +113,25 @@ typedef struct {
  *   root_maxiter     200    bracketing iterations per root
  *   double_root_tol  1e-13  |h| at a critical point below this (relative to
  *                           max |h|) is reported as a double root
- *   newton_tol       1e-13  residual target of the 2-D polish (max norm)
+ *   newton_tol       1e-12  the polish ends after a Newton step below this in
+ *                           the regular coordinate (s relative to |s|, theta
+ *                           relative to max(1, |theta|)); the point is then at
+ *                           rounding distance from the root.  A step size,
+ *                           not a residual: d theta/dt ~ shear, so an absolute
+ *                           residual of 1e-13 would leave theta ~1e-13/shear
+ *                           off (1e-1 at shear 1e-12)
  *   newton_maxiter   50
- *   roundoff_rel     1e-13  when no Newton step decreases the residual any
- *                           more, the point is accepted if max|f| <=
- *                           roundoff_rel * max(1, shear max(1, B), max|J|):
- *                           the roundoff floor of the field (reached only for extreme
- *                           parameters, e.g. eta_mb* ~ 1e4 or shear ~ 1e4;
- *                           the residual field reports what was reached)
+ *   scaled_tol       1e-13  the polished point must have a scaled residual
+ *                           (vf_fp_scaled_residual) below this, else the
+ *                           polish fails (VF_EMAXITER)
  *   polish_jump_tol  1e-6   the polished s may differ from the scalar root by
  *                           at most this times s_max (else VF_EFAILED: Newton
  *                           jumped to another root, which is never hidden)
- *   dedup_tol        1e-9   points closer than this in (s, theta) are one
+ *   dedup_tol        1e-9   polished points closer than this in both s
+ *                           (relative to s_max) and theta are one (the
+ *                           distance in the regular coordinate after a
+ *                           step-converged polish does not depend on how the
+ *                           equations are scaled)
  *   hyperbolic_tol   1e-12  vf_fp_classify's tol_rel
  *   b_tol            1e-9   a root is kept if B >= 1 - b_tol (B = 1 exactly
  *                           where a fixed point crosses theta = 0) */
@@ -130,7 +146,7 @@ typedef struct {
   double double_root_tol;
   double newton_tol;
   size_t newton_maxiter;
-  double roundoff_rel;
+  double scaled_tol;
   double polish_jump_tol;
   double dedup_tol;
   double hyperbolic_tol;
@@ -156,10 +172,18 @@ void vf_fp_free(vf_fp_workspace *w);
  * min(*n_found, max_out) of them are written to out (caller-owned; out may
  * be NULL when max_out = 0, to count only).  VF_FP_MAX_POINTS is always
  * enough in practice (the count is bounded by the series degree).
+ * Every candidate (a sign change of h, or a critical point with small |h|)
+ * is polished from theta = (1/2) atan2(u, v) and from the mirrored theta
+ * (the other root of cos 2theta = 1/B); a polish that fails at a sign
+ * change is an error, one that fails at a critical point means there is no
+ * (double) root there (e.g. the rest shape at small shear with B < 1, where
+ * |h| is small only against the global scale of h ~ c^2), and a mirrored
+ * polish counts only if it converges to a root.
  * Returns VF_SUCCESS, VF_EINVAL (shear <= 0, NULL arguments),
  * VF_EMAXITER (the Chebyshev series did not converge within
- * cheb_max_points, or a root failed to polish: nothing is silently
- * dropped), VF_EFAILED (LAPACK failure), or a model status. */
+ * cheb_max_points, or a root at a sign change of h failed to polish),
+ * VF_EFAILED (LAPACK failure, or Newton jumped away from a sign change), or
+ * a model status. */
 int vf_fp_find(vf_fp_workspace *w, const vf_model *m, vf_fixed_point *out,
                size_t max_out, size_t *n_found);
 
@@ -167,26 +191,46 @@ int vf_fp_find(vf_fp_workspace *w, const vf_model *m, vf_fixed_point *out,
  * s in [0, s_max]. */
 int vf_fp_scalar(const vf_model *m, double s, double *h);
 
+/* Residual of the vector field at y scaled by the size of each component,
+ * row by row: max(|ds/dt| / sigma_s, |dtheta/dt| / sigma_theta) with
+ *   sigma_theta = (shear/2)(1 + B) + |J10| |s| + |J11| max(1, |theta|),
+ *   sigma_s = |bending part of ds/dt| + shear A1 P / (2 s)
+ *             + |J00| |s| + |J01| max(1, |theta|)
+ * (docs/model.md section 5; the Jacobian terms are what a relative change of
+ * the state moves the component by): dimensionless, ~ the relative distance
+ * to the root in (s, theta), ~1e-16 at a root for any shear, where
+ * max|dy/dt| scales with the shear.  Needs shear > 0 (VF_EINVAL) and
+ * s in (0, s_max) (VF_EDOM). */
+int vf_fp_scaled_residual(const vf_model *m, const double y[2], double *r);
+
 /* Largest degree of the Chebyshev series of the last vf_fp_find (diagnostics). */
 size_t vf_fp_last_degree(const vf_fp_workspace *w);
 
 /* Classify a point from its Jacobian J (row-major 2x2): fills trace, det,
  * eigenvalues, stable, type of *fp; other fields untouched.  tol_rel
- * decides NONHYPERBOLIC: |det| <= tol_rel * |J|^2 or (focus) |tr| <= tol_rel * |J|. */
+ * decides NONHYPERBOLIC: |det| <= tol_rel * |row 0| |row 1| (max norms of the
+ * rows) or, det > 0, |tr| <= tol_rel * (|J00| + |J11|); both are invariant to
+ * scaling one equation of the field. */
 void vf_fp_classify(const double J[4], double tol_rel, vf_fixed_point *fp);
 
 /* ---- 2-D Newton on the full vector field (set / iterate / test) -------- */
 /* The polish used by vf_fp_find, exposed for callers that have their own
  * initial guess.  State lives in the workspace. */
 int vf_fp_newton_set(vf_fp_workspace *w, const vf_model *m, const double y0[2]);
-/* One Newton step.  VF_ESING for a singular Jacobian, VF_EDOM if the step
- * leaves the model's domain even after halving. */
+/* One Newton step, damped on the residual scaled by the row sizes
+ * (vf_fp_scaled_residual).  VF_ESING for a singular Jacobian, VF_ESTEP if
+ * no damped step decreases the scaled residual (rounding level reached, or
+ * a poor start). */
 int vf_fp_newton_iterate(vf_fp_workspace *w);
-/* VF_SUCCESS when max|f| <= tol, else VF_EMAXITER (continue iterating). */
+/* VF_SUCCESS when the last step taken was below tol (size in the regular
+ * coordinate: |ds|/|s| and |dtheta|/max(1, |theta|)), else VF_EMAXITER
+ * (continue iterating; also before the first step). */
 int vf_fp_newton_test(const vf_fp_workspace *w, double tol);
 /* Current iterate and residual. */
 void vf_fp_newton_state(const vf_fp_workspace *w, double y[2], double *residual);
-/* Driver: set, iterate until test passes or newton_maxiter. */
+/* Driver: set, iterate until test(newton_tol) passes, no step decreases the
+ * scaled residual, or newton_maxiter (VF_EMAXITER); then the scaled
+ * residual must be below scaled_tol (else VF_EMAXITER). */
 int vf_fp_polish(vf_fp_workspace *w, const vf_model *m, const double y0[2],
                  vf_fixed_point *fp);
 

@@ -1,5 +1,5 @@
 /* vesflow/geometry.h -- ellipsoid geometry and the fixed-V* shape family
- * (model.md sections 1-2).
+ * (docs/model.md sections 1-2).
  *
  * Axes a1, a2, a3 are semi-axes (any length unit; every reduced quantity is
  * scale-free).  a1 >= a2 lie in the shear plane, a3 along the vorticity. */
@@ -11,12 +11,12 @@ extern "C" {
 #endif
 
 /* Carlson's symmetric integral R_G(x, y, z) for x, y, z >= 0 finite, at most
- * one of them zero (built from GSL's R_F and R_D, model.md section 1, with
+ * one of them zero (built from GSL's R_F and R_D, docs/model.md section 1, with
  * the median argument in the z slot so that every term is non-negative).
  * VF_EINVAL (and *rg untouched) otherwise. */
 int vf_carlson_rg(double x, double y, double z, double *rg);
 
-/* All the geometry of one ellipsoid (model.md section 1). */
+/* All the geometry of one ellipsoid (docs/model.md section 1). */
 typedef struct {
   double volume;  /* V = 4 pi a1 a2 a3 / 3 */
   double area;    /* S = 4 pi a1 a2 a3 R_G(a1^-2, a2^-2, a3^-2) */
@@ -34,7 +34,7 @@ int vf_ellipsoid_eval(double a1, double a2, double a3, vf_ellipsoid *g);
  * (dR_G/dz = (R_F - z R_D / 3) / 4).  Used by the fold solve and tests. */
 int vf_vstar_log_grad(double p, double q, double *dlnv_dp, double *dlnv_dq);
 
-/* The fixed-V* family of model.md section 2, a1 = 1, a2 = p, a3 = q. */
+/* The fixed-V* family of docs/model.md section 2, a1 = 1, a2 = p, a3 = q. */
 typedef struct {
   double vstar;     /* the reduced volume */
   double p_min;     /* fold: where the two roots q of V*(1,p,q) = V* merge */
@@ -54,7 +54,7 @@ int vf_family_init(vf_family *fam, double vstar, double tol, int maxiter);
 
 /* Axes (p, q) of the member at regular coordinate s in [-s_max, s_max]:
  * alpha = alpha_max - s^2, p = (1-alpha)/(1+alpha), q the lower root for
- * s > 0, the upper root for s < 0, q_fold at s = 0 (model.md section 2).
+ * s > 0, the upper root for s < 0, q_fold at s = 0 (docs/model.md section 2).
  * Near s = 0 the root is ill-conditioned: |error in q| ~ 1e-16 / |s|. */
 int vf_family_axes(const vf_family *fam, double s, double *p, double *q);
 

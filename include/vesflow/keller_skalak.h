@@ -1,5 +1,5 @@
 /* vesflow/keller_skalak.h -- the Keller-Skalak coefficients f0..f3 and B
- * (model.md section 4).
+ * (docs/model.md section 4).
  *
  * f0, f1 depend on alpha_D only; f2 is the ellipsoidal integral
  * f2 = (1/2) a1 a2 a3 (a1^2 + a2^2) g3', evaluated with Carlson's R_D;
@@ -35,7 +35,7 @@ int vf_ks_f2(double a1, double a2, double a3, double *f2);
 /* Everything at one ellipsoid; w supplies the surface quadrature for f3. */
 typedef struct {
   double f0, f1, f2;
-  double f3dev;  /* deviatoric reading (model.md section 4 default); sphere 6/5 */
+  double f3dev;  /* deviatoric reading (docs/model.md section 4 default); sphere 6/5 */
   double f3full; /* full reading; sphere 7/5 */
 } vf_ks_coeffs;
 
@@ -49,7 +49,7 @@ int vf_ks_coeffs_from_integrals(double a1, double a2, double a3,
 
 /* B = f0 { f1 + 1/[f1 (1 + f2 (eta_in - 1) + f2 f3 eta_mb)] } written as
  * B = 2a/(1+a^2) + (1-a^2)^2 / [2a (1+a^2) D], D = 1 + f2(eta_in-1) + f2 f3 eta_mb
- * (model.md section 4).  alpha in (0, 1), eta_in >= 0, eta_mb >= 0, f2 > 0,
+ * (docs/model.md section 4).  alpha in (0, 1), eta_in >= 0, eta_mb >= 0, f2 > 0,
  * f3 > 0; VF_EDOM if alpha <= 0 (B ~ 1/alpha) or D <= 0, VF_EINVAL for other
  * bad input. */
 int vf_ks_B(double alpha, double f2, double f3, double eta_in, double eta_mb,

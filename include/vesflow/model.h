@@ -1,12 +1,11 @@
-/* vesflow/model.h -- the two-variable vesicle model (model.md section 5).
+/* vesflow/model.h -- the two-variable vesicle model (docs/model.md section 5).
  *
- * CONTRACT HEADER: written before the implementation so that the integrator,
- * the CLI and the continuation adapter can be built against it in parallel.
- * The implementer may add functions; changing these signatures needs every
- * caller changed in the same commit.
+ * The integrator, the classification, the CLI and the continuation adapter
+ * are all built on these signatures: functions may be added, but changing
+ * one means changing every caller with it.
  *
  * State.  Internally the model lives in the regular coordinate
- *     y = (s, theta),   s = sqrt(alpha_max - alpha_D)      (model.md section 2)
+ *     y = (s, theta),   s = sqrt(alpha_max - alpha_D)      (docs/model.md section 2)
  * s = 0 is the maximal extension alpha_D = alpha_max (where dF/dalpha_D
  * diverges but every right-hand side in s is smooth), s = s_max =
  * sqrt(alpha_max) is the oblate end alpha_D = 0 (where B ~ 1/alpha_D and the
@@ -28,13 +27,21 @@
 extern "C" {
 #endif
 
-/* The two readings of the membrane dissipation in f3 (model.md section 4). */
+/* The two readings of the membrane dissipation in f3 (docs/model.md section 4). */
 typedef enum {
   VF_F3_DEVIATORIC = 0, /* phi = 2[2 - 2(n1^2+n2^2) + 2 n1^2 n2^2], default */
   VF_F3_FULL = 1        /* phi = 2[2 - 2(n1^2+n2^2) + 4 n1^2 n2^2] */
 } vf_f3_reading;
 
-/* Physical parameters, all reduced (model.md section 1). */
+/* Upper limits of vf_params_check (closed; the lower limits are 0):
+ * viscosities eta_in*, eta_mb* <= VF_ETA_MAX, shear and kT <= VF_SHEAR_MAX,
+ * VF_KT_MAX.  They bound the input to finite, representable scales; they
+ * are not claims of accuracy (those are documented per command). */
+#define VF_ETA_MAX 1e6
+#define VF_SHEAR_MAX 1e8
+#define VF_KT_MAX 1e8
+
+/* Physical parameters, all reduced (docs/model.md section 1). */
 typedef struct {
   double vstar;       /* reduced volume V* in [VF_VSTAR_MIN, VF_VSTAR_MAX]; must equal the table's */
   double eta_in;      /* eta_in* = eta_in / eta0, >= 0 */
@@ -79,7 +86,7 @@ double vf_model_s_max(const vf_model *m);
 double vf_model_alpha_of_s(const vf_model *m, double s);   /* alpha_max - s^2 */
 double vf_model_s_of_alpha(const vf_model *m, double alpha);
 
-/* Vector field in y = (s, theta): dydt = dy/dt (model.md section 5, eq. for
+/* Vector field in y = (s, theta): dydt = dy/dt (docs/model.md section 5, eq. for
  * d alpha_D/dt and d theta/dt transformed by ds = -d alpha / (2 s)).
  * Defined and smooth for s in [0, s_max); returns VF_EDOM for s outside
  * [-s_max, s_max) or non-finite input (dydt then untouched). */
@@ -98,11 +105,11 @@ int vf_model_dparam(const vf_model *m, const double y[2], vf_param_id which,
 int vf_model_rhs_alpha(const vf_model *m, double alpha, double theta,
                        double *dalpha_dt, double *dtheta_dt);
 
-/* Keller-Skalak B at shape alpha_D (model.md section 4) for the model's
+/* Keller-Skalak B at shape alpha_D (docs/model.md section 4) for the model's
  * viscosities and f3 reading. */
 double vf_model_B(const vf_model *m, double alpha);
 
-/* Noise intensities of model.md section 5 at state y (reduced units):
+/* Noise intensities of docs/model.md section 5 at state y (reduced units):
  * the Stratonovich SDE is dy = f dt + G dW with diagonal G = (g_s, g_theta);
  * g_s is the alpha noise amplitude sqrt(2 kT A0 P / V*) mapped through
  * ds = -d alpha / (2 s) (finite at s = 0), g_theta = sqrt(kT / (4 pi)). */
@@ -131,7 +138,7 @@ int vf_model_noise(const vf_model *m, const double y[2], double g[2]);
  * the range of vf_shape_table_alloc), viscosities, shear and kT in
  * [0, 1e6 / 1e8]. */
 
-/* Coefficients of model.md section 5 for the model's eta_in:
+/* Coefficients of docs/model.md section 5 for the model's eta_in:
  * A0 = 45/[8 pi (32 + 23 eta_in)], A1 = 30/(32 + 23 eta_in). */
 void vf_model_coefficients(const vf_model *m, double *A0, double *A1);
 

@@ -1,6 +1,6 @@
 /* vesflow/noise.h -- thermal-noise ensembles: the tumbling frequency with a
- * standard error from independent stochastic Heun runs (issue 5 item 5;
- * model.md section 5, "Thermal noise").
+ * standard error from independent stochastic Heun runs (docs/model.md
+ * section 5, "Thermal noise").
  *
  * Each member is a dynamics.h trajectory with method VF_ODE_HEUN (the
  * paper's stochastic RK2, Stratonovich) from (alpha0, theta0), the model's
@@ -79,7 +79,7 @@ void vf_noise_params_default(vf_noise_params *p);
 int vf_noise_params_check(const vf_noise_params *p, char *msg, size_t len);
 
 /* The paper's noise level for Figs 1-2: gamma_dot eta0 R_S^3 / k_B T = 36.8,
- * i.e. kT = shear / 36.8 (model.md section 5). */
+ * i.e. kT = shear / 36.8 (docs/model.md section 5). */
 double vf_noise_kT_paper(double shear);
 
 typedef struct {
@@ -101,7 +101,7 @@ int vf_noise_ensemble(const vf_shape_table *table, const vf_params *p,
                       vf_noise_result *out);
 
 /* The Keller-Skalak reference frequency f_KS = shear sqrt(1 - B^2) / (2 pi)
- * with B of the prolate rest shape (model.md section 5).  VF_EDOM when
+ * with B of the prolate rest shape (docs/model.md section 5).  VF_EDOM when
  * B >= 1 (no tumbling at fixed shape), *f = 0 then. */
 int vf_ks_frequency(const vf_model *m, double *f);
 

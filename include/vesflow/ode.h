@@ -114,8 +114,10 @@ typedef struct {
                                straight back after a reset) is applied at the
                                step end without location (counted by
                                vf_ode_solver_nevents_unlocated) */
-  unsigned long max_steps;  /* accepted steps per vf_ode_solver_evolve call,
-                               default 1e9 (then VF_EMAXITER) */
+  unsigned long max_steps;  /* work limit: steps per vf_ode_solver_evolve
+                               call, >= 1, default 1e9; one more returns
+                               VF_EWORK with the state at the last step
+                               (the samples so far delivered) */
 } vf_ode_params;
 
 /* Fill *p with the defaults documented above. */

@@ -1,6 +1,6 @@
 /* vesflow/problem.h -- the vesicle model as a cont_ engine problem.
  *
- * The adapter exposes the vector field of model.md section 5 as a
+ * The adapter exposes the vector field of docs/model.md section 5 as a
  * cont_problem (continuation/include/cont/cont_problem.h):
  *   state      x = (s, theta), n = 2, s = sqrt(alpha_max - alpha_D) (the
  *              regular coordinate of model.h; smooth through alpha_max, so a
@@ -14,8 +14,17 @@
  * ANALYTIC Jacobian (error O(h^2) with one derivative order less lost to
  * roundoff than the engine's f-based fallbacks: ~1e-10 for B, ~1e-8 for C).
  * Callback status: 0 ok; +1 (recoverable: the engine shrinks its step) when
- * x leaves the model's domain (s outside [-s_max, s_max)) or a parameter is
- * out of range (e.g. a negative viscosity); -1 for anything else.
+ * x leaves the model's domain (s outside [-s_max, s_max), or s < 0 with
+ * physical_only) or a parameter is out of range (e.g. a negative
+ * viscosity); -1 for anything else.
+ *
+ * The physical family is s >= 0 (alpha_D <= alpha_max, docs/model.md section 2);
+ * s < 0 is the analytic continuation of the field through the fold of the
+ * shape family (alpha_D(-s) = alpha_D(s), but the field is not even in s),
+ * where fixed points are not fixed points of the vesicle.  With
+ * physical_only = 1 the callbacks refuse it (+1), so a tracer halves its
+ * step instead of crossing to s < 0; the stencils of B and C may still
+ * reach s < 0 by their step (the field is smooth through s = 0).
  *
  * Every output reports alpha_D and theta: vf_problem_physical() converts.
  * theta is an angle mod pi; the engine sees it as a real number, so a
@@ -24,9 +33,10 @@
  * Continuing from a fixed point of vf_fp_find (already exact to ~1e-16):
  * start with cont_eq_set_along(b, x0, p0, d, 0) and d = (0, 0, +-1) (the
  * parameter axis; the tracer corrects at fixed parameter and orients its
- * tangent along d).  cont_eq_set's damped Newton currently returns
- * CONT_EMAXITER from an exact root (its Armijo test cannot be met at the
- * roundoff level) -- see tests/vf/test_continue.c and src/cli/cmd_continue.c.
+ * tangent along d).  An exact root is accepted as such: the engine's damped
+ * Newton takes a full step already below its step tolerance without the
+ * Armijo decrease test, which rounding could not meet there
+ * (continuation/src/cont_newton.c).
  *
  * Ownership and threads.  The adapter borrows the table (which must outlive
  * it) and owns a private vf_model whose parameters the callbacks set, so one
@@ -45,14 +55,28 @@ extern "C" {
 #define VF_PROBLEM_NP 3 /* shear, eta_in, eta_mb (vf_param_id order) */
 
 /* Finite-difference steps of the B and C callbacks (relative to
- * max(1, |x|_inf); directions are normalised first) and the tolerance of
- * vf_problem_classify.  Defaults (vf_problem_params_default): B_step 6e-6
- * ~ eps^(1/3), C_step 1e-4 ~ eps^(1/4), classify_tol 1e-12 (as
- * vf_fp_params.hyperbolic_tol). */
+ * max(1, |x|_inf); directions are normalised first), the tolerance of
+ * vf_problem_classify, and two choices of the engine view.  Defaults
+ * (vf_problem_params_default): B_step 6e-6 ~ eps^(1/3), C_step 1e-4 ~
+ * eps^(1/4), classify_tol 1e-12 (as vf_fp_params.hyperbolic_tol),
+ * physical_only 0, per_shear 0.
+ *   physical_only  1: s < 0 is refused by every callback (+1, see above).
+ *   per_shear      1: the callbacks return the field in the time unit
+ *                  1/shear, f / shear, and its derivatives (f_x, B, C
+ *                  divided by the shear; f_p chain-ruled through the shear,
+ *                  also when it is logarithmic).  The equilibria, folds and
+ *                  Hopf points are unchanged, residuals and J are O(1) from
+ *                  shear 1e-3 to 1e6, so absolute Newton tolerances mean
+ *                  the same along a branch; eigenvalues, omega and the fold
+ *                  coefficient a of the engine scale by 1/shear, l1 is
+ *                  unchanged (a time rescaling).  vf_problem_classify always
+ *                  reports the unscaled Jacobian. */
 typedef struct {
   double B_step;
   double C_step;
   double classify_tol;
+  int physical_only;
+  int per_shear;
 } vf_problem_params;
 
 void vf_problem_params_default(vf_problem_params *pp);

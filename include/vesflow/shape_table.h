@@ -1,8 +1,8 @@
 /* vesflow/shape_table.h -- the fixed-V* shape family tabulated in the
- * regular coordinate s (model.md sections 2-4).
+ * regular coordinate s (docs/model.md sections 2-4).
  *
  * Coordinate.  With a1 = 1, p = a2/a1, q = a3/a1 the family is the lower
- * root q_lo(p) of V*(1, p, q) = V* (model.md section 2).  The regular
+ * root q_lo(p) of V*(1, p, q) = V* (docs/model.md section 2).  The regular
  * coordinate is
  *     s = sqrt(alpha_max - alpha_D),   s in [0, s_max],  s_max = sqrt(alpha_max)
  * s = 0 is the fold alpha_D = alpha_max (where the two roots merge), s = s_max
@@ -57,7 +57,7 @@ typedef struct {
                           whose F series tail is below tail_tol */
   double tail_tol;     /* automatic degree target, relative; default 1e-14 */
   size_t quad_u;       /* Gauss-Legendre points in cos u on [0, 1] for the
-                          surface integrals (model.md section 3), [8, 512];
+                          surface integrals (docs/model.md section 3), [8, 512];
                           default 96 */
   size_t quad_v;       /* midpoint points in v on [0, pi/2] (equivalent to the
                           periodic trapezoid rule), [8, 512]; default 96 */

@@ -21,7 +21,9 @@ enum {
   VF_EIO = 7,       /* file could not be opened or written */
   VF_ECALLBACK = 8, /* a user callback reported a fatal failure */
   VF_EUNDECIDED = 9,/* a classification did not settle within its cap */
-  VF_EFAILED = 10   /* generic numerical failure (see the message) */
+  VF_EFAILED = 10,  /* generic numerical failure (see the message) */
+  VF_EWORK = 11     /* work limit reached: a trajectory or classification
+                       took more steps than its params' max_steps allows */
 };
 
 /* Human-readable text for a status code; never NULL. */

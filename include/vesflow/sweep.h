@@ -1,5 +1,5 @@
 /* vesflow/sweep.h -- classification maps over a (viscosity, shear) grid,
- * in parallel (issue 5 item 3).
+ * in parallel.
  *
  * Grid.  x is eta_in* or eta_mb* (the other viscosity fixed at its value in
  * the base parameters), linearly spaced from x_min to x_max in nx points;
@@ -80,6 +80,30 @@ int vf_sweep_run(const vf_shape_table *table, const vf_params *base,
                  const vf_sweep_grid *g, const vf_classify_params *cp,
                  vf_sweep_cell *cells, vf_sweep_progress_fn progress,
                  void *progress_params);
+
+/* Part of a sweep: the cells index[0..n-1] (grid indices in storage order,
+ * i * ny + j; index NULL = cells 0..n-1) into cells[0..n-1], with the same
+ * threads, results and status rule as vf_sweep_run (which is this with
+ * every cell).  A cell's result does not depend on which other cells are
+ * run with it, so the parts of a partition put together are bit-identical
+ * to the whole sweep (how `mpirun -n N vesflow sweep` splits the grid over
+ * processes).  VF_EINVAL also for an index outside the grid. */
+int vf_sweep_run_cells(const vf_shape_table *table, const vf_params *base,
+                       const vf_sweep_grid *g, const vf_classify_params *cp,
+                       const size_t *index, size_t n, vf_sweep_cell *cells,
+                       vf_sweep_progress_fn progress, void *progress_params);
+
+/* The status rule of vf_sweep_run over n cells: the first failure in
+ * storage order, else VF_EUNDECIDED if a cell has undecided runs, else
+ * VF_SUCCESS (for cells put together from several parts). */
+int vf_sweep_status(const vf_sweep_cell *cells, size_t n);
+
+/* The cells of part `part` of `nparts` of a grid of ncells: cyclic,
+ * k = part, part + nparts, ... (neighbouring cells, which cost alike, go to
+ * different parts, so the parts take about equally long).  Writes them to
+ * index (if non-NULL; room for ncells / nparts + 1) and returns how many;
+ * 0 for a bad part. */
+size_t vf_sweep_partition(size_t ncells, int nparts, int part, size_t *index);
 
 #ifdef __cplusplus
 }

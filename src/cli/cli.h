@@ -19,12 +19,18 @@
  * cli_option (a local variable of the command, so nothing here is global
  * state); cli_parse() builds the getopt_long table from it, converts and
  * range-checks every value, reports the first error as one line naming the
- * option and its allowed range, and generates --help from the same array. */
+ * option and its allowed range, and generates --help from the same array:
+ * the range printed by --help is the range enforced, element by element for
+ * the list options (A:B, A:B:N).  The options shared by several commands
+ * (CLI_OPTION_VSTAR, _ETA_IN, _ETA_MB, _SHEAR, _KT below) take their limits
+ * from the library's (shape_table.h, model.h), so every command states and
+ * enforces the same ranges with the same defaults. */
 #ifndef VESFLOW_CLI_H
 #define VESFLOW_CLI_H
 
 #include <stddef.h>
 
+#include "vesflow/model.h"       /* VF_ETA_MAX, VF_SHEAR_MAX, VF_KT_MAX */
 #include "vesflow/shape_table.h" /* VF_VSTAR_MIN, VF_VSTAR_MAX */
 
 enum {
@@ -51,8 +57,19 @@ typedef enum {
   CLI_OPT_LONG,   /* target: long*;   range lo/hi with `bounds` (inclusive) */
   CLI_OPT_CHOICE, /* target: int*, index into `choices` (NULL-terminated) */
   CLI_OPT_STRING, /* target: const char** (points into argv) */
-  CLI_OPT_FLAG    /* target: int*, set to 1; takes no value */
+  CLI_OPT_FLAG,   /* target: int*, set to 1; takes no value */
+  CLI_OPT_SPAN,   /* "A:B", A < B; target: double[2]; range lo/hi with
+                     `bounds` and `floor` apply to both ends */
+  CLI_OPT_GRID    /* "A:B:N", A <= B, N in [1, CLI_GRID_MAX] (N = 1 needs
+                     A = B); target: cli_grid*; range as CLI_OPT_SPAN */
 } cli_opt_kind;
+
+/* Value of a CLI_OPT_GRID option: n points from a to b. */
+typedef struct {
+  double a, b;
+  long n;
+} cli_grid;
+#define CLI_GRID_MAX 100000
 
 /* Range bounds of a DOUBLE / LONG option (bitwise or). */
 enum {
@@ -77,6 +94,11 @@ typedef struct {
   const char *default_text; /* --help: NULL prints the target's value
                                before parsing (the default), "" nothing,
                                else this text */
+  double floor;        /* DOUBLE, SPAN, GRID: a nonzero value must have
+                          magnitude >= floor (0: the smallest normal double,
+                          so that subnormal input is always refused) */
+  const char *why;     /* why the range is limited (printed by --help and
+                          with a range error), or NULL */
 } cli_option;
 
 /* The --vstar entry of an option table (required; target a double*): the
@@ -84,13 +106,39 @@ typedef struct {
  * message state the same limits that vf_params_check enforces. */
 #define CLI_OPTION_VSTAR(target)                                                        \
   {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", VF_VSTAR_MIN, VF_VSTAR_MAX, \
-   CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, (target), 1, 0, NULL}
+   CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, (target), 1, 0, NULL, 0,                     \
+   "the range of the shape table, shape_table.h"}
+
+/* "0.5, 0.995": the library's V* range as text, for help strings. */
+#define CLI_STR2(x) #x
+#define CLI_STR(x) CLI_STR2(x)
+#define CLI_VSTAR_RANGE_TEXT CLI_STR(VF_VSTAR_MIN) ", " CLI_STR(VF_VSTAR_MAX)
+
+/* The viscosity entries (target a double*, default the target's value:
+ * vf_params_default's eta_in* = 1, eta_mb* = 0) and their range
+ * [0, VF_ETA_MAX] of vf_params_check. */
+#define CLI_WHY_MODEL "the range the model accepts, vf_params_check in model.h"
+#define CLI_OPTION_ETA_IN(target, help)                                                  \
+  {"eta-in", 0, CLI_OPT_DOUBLE, "X", help, 0, VF_ETA_MAX,                               \
+   CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, (target), 0, 0, NULL, 0, CLI_WHY_MODEL}
+#define CLI_OPTION_ETA_MB(target, help)                                                  \
+  {"eta-mb", 0, CLI_OPT_DOUBLE, "Y", help, 0, VF_ETA_MAX,                               \
+   CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, (target), 0, 0, NULL, 0, CLI_WHY_MODEL}
+/* The --shear entry: [0, VF_SHEAR_MAX] or (lo_open: 0 excluded, for the
+ * commands that need a flow) (0, VF_SHEAR_MAX]. */
+#define CLI_OPTION_SHEAR(target, help, lo_open, required)                                \
+  {"shear", 0, CLI_OPT_DOUBLE, "G", help, 0, VF_SHEAR_MAX,                              \
+   ((lo_open) ? CLI_LO_OPEN : CLI_LO_CLOSED) | CLI_HI_CLOSED, NULL, (target), (required), \
+   0, NULL, 0, CLI_WHY_MODEL}
+#define CLI_OPTION_KT(target, help)                                                      \
+  {"kT", 0, CLI_OPT_DOUBLE, "K", help, 0, VF_KT_MAX, CLI_LO_CLOSED | CLI_HI_CLOSED,     \
+   NULL, (target), 0, 0, NULL, 0, CLI_WHY_MODEL}
 
 /* The --f3 entry (target an int*, index into cli_f3_names of cli_model.h:
  * 0 deviatoric, 1 full, i.e. a vf_f3_reading). */
 #define CLI_OPTION_F3(target)                                                            \
   {"f3", 0, CLI_OPT_CHOICE, "R", "membrane-dissipation reading of f3: deviatoric or full", \
-   0, 0, 0, cli_f3_names, (target), 0, 0, NULL}
+   0, 0, 0, cli_f3_names, (target), 0, 0, NULL, 0, NULL}
 
 /* The --reset-rule entry (target an int*, index into cli_reset_rule_names
  * of cli_model.h: 0 nearest, 1 paper; cli_reset_rule_value maps it to
@@ -98,7 +146,7 @@ typedef struct {
 #define CLI_OPTION_RESET_RULE(target, what)                                              \
   {"reset-rule", 0, CLI_OPT_CHOICE, "R", what " (dynamics.h): nearest pi/4 + k pi "      \
    "(the exact flow's limit) or paper (the paper's upward jump)",                        \
-   0, 0, 0, cli_reset_rule_names, (target), 0, 0, NULL}
+   0, 0, 0, cli_reset_rule_names, (target), 0, 0, NULL, 0, NULL}
 
 /* Result of cli_parse. */
 enum {
@@ -126,6 +174,14 @@ void cli_error(const cli_command *cmd, const char *fmt, ...)
  * buf; returns buf. */
 const char *cli_range_text(const cli_option *opt, char *buf, size_t len);
 
+/* Check a value computed from options (a grid point, the --from of the
+ * varied parameter) against the range and floor of table entry opt, exactly
+ * as cli_parse checks a typed value; on failure print one line naming
+ * `name` (e.g. "--x-range", NULL: the option's own) with the range.
+ * Returns CLI_PARSE_OK or CLI_PARSE_ERROR. */
+int cli_check_value(const cli_command *cmd, const cli_option *opt,
+                    const char *name, double v);
+
 /* Look up an option of the table by long name (NULL if absent). */
 cli_option *cli_find_option(cli_option *opts, size_t n, const char *name);
 
@@ -139,5 +195,7 @@ int cli_cmd_boundary(const cli_command *self, int argc, char **argv);
 int cli_cmd_sweep(const cli_command *self, int argc, char **argv);
 int cli_cmd_phase_diagram(const cli_command *self, int argc, char **argv);
 int cli_cmd_paper(const cli_command *self, int argc, char **argv);
+int cli_cmd_plot(const cli_command *self, int argc, char **argv);
+int cli_cmd_tsline(const cli_command *self, int argc, char **argv);
 
 #endif

@@ -1,5 +1,5 @@
 /* src/cli/cli_figplot.c -- styled gnuplot figures (cli_figplot.h).  The
- * round trip (script file, gnuplot run, temporary image, rename) is
+ * round trip (script, gnuplot run, image; cli_output.h) is
  * cli_plot.h's cli_plot_render; this file only writes the styled script. */
 #include "cli_figplot.h"
 

@@ -7,8 +7,8 @@
  * ensembles) and points.  Same conventions as cli_plot.h: the script is
  * written next to the PNG (<stem>.gp, kept so the figure can be redrawn with
  * `cd <dir> && gnuplot <stem>.gp`), gnuplot runs in the PNG's directory so
- * data files there are referred to by base name, the image is written to a
- * temporary name and renamed on success (no partial image), pngcairo when
+ * data files there are referred to by base name, script and image are
+ * written through cli_output.h (no partial image or script), pngcairo when
  * available.  Text is UTF-8 in gnuplot's enhanced syntax ("η_{in}"). */
 #ifndef VESFLOW_CLI_FIGPLOT_H
 #define VESFLOW_CLI_FIGPLOT_H

@@ -31,12 +31,8 @@ static const char *option_of_message(const char *msg) {
   return NULL;
 }
 
-int cli_model_setup(const cli_command *cmd, const vf_params *p,
-                    vf_shape_table **table, vf_model **model) {
+int cli_model_check(const cli_command *cmd, const vf_params *p) {
   char msg[256] = "";
-  int status = VF_SUCCESS;
-  *table = NULL;
-  *model = NULL;
   /* the CLI ranges are checked by cli_parse; the library has the last word
    * (e.g. the V* range the shape table supports) */
   if (vf_params_check(p, msg, sizeof msg) != VF_SUCCESS) {
@@ -45,6 +41,15 @@ int cli_model_setup(const cli_command *cmd, const vf_params *p,
               msg[0] ? msg : "invalid");
     return CLI_EXIT_USAGE;
   }
+  return CLI_EXIT_OK;
+}
+
+int cli_model_setup(const cli_command *cmd, const vf_params *p,
+                    vf_shape_table **table, vf_model **model) {
+  int status = VF_SUCCESS;
+  *table = NULL;
+  *model = NULL;
+  if (cli_model_check(cmd, p) != CLI_EXIT_OK) return CLI_EXIT_USAGE;
   *table = vf_shape_table_alloc(p->vstar, NULL, &status);
   if (!*table) {
     cli_error(cmd, "--vstar %g: shape table: %s", p->vstar,

@@ -15,6 +15,10 @@ extern const char *const cli_reset_rule_names[];
 /* vf_reset_rule value of choice index i. */
 int cli_reset_rule_value(int i);
 
+/* vf_params_check with its message naming the option: CLI_EXIT_OK or
+ * CLI_EXIT_USAGE (one line printed). */
+int cli_model_check(const cli_command *cmd, const vf_params *p);
+
 /* Validate p with vf_params_check, then allocate the table for p->vstar
  * and a model on it.  Returns CLI_EXIT_OK, CLI_EXIT_USAGE (parameters
  * rejected; message printed) or CLI_EXIT_NUMERIC (table build failed;

@@ -3,6 +3,7 @@
 #include "cli.h"
 
 #include <errno.h>
+#include <float.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdarg.h>
@@ -22,13 +23,30 @@ void cli_error(const cli_command *cmd, const char *fmt, ...) {
   fputc('\n', stderr);
 }
 
+/* A bound as the user would type it: "%g" without the exponent's "+" and
+ * leading zeros (1e6, 2.5e-5, not 1e+06, 2.5e-05). */
 static void format_bound(char *buf, size_t len, double v, int is_long) {
-  if (is_long) snprintf(buf, len, "%ld", (long)v);
-  else snprintf(buf, len, "%g", v);
+  char raw[40], *e;
+  if (is_long) {
+    snprintf(buf, len, "%ld", (long)v);
+    return;
+  }
+  snprintf(raw, sizeof raw, "%g", v);
+  e = strchr(raw, 'e');
+  if (!e) {
+    snprintf(buf, len, "%s", raw);
+    return;
+  }
+  *e = '\0';
+  const char *exp = e + 1;
+  int neg = *exp == '-';
+  if (*exp == '+' || *exp == '-') exp++;
+  while (*exp == '0' && exp[1]) exp++;
+  snprintf(buf, len, "%se%s%s", raw, neg ? "-" : "", exp);
 }
 
 const char *cli_range_text(const cli_option *opt, char *buf, size_t len) {
-  char lo[32], hi[32];
+  char lo[48], hi[48];
   unsigned b = opt->bounds;
   int is_long = opt->kind == CLI_OPT_LONG;
   int has_lo = (b & (CLI_LO_CLOSED | CLI_LO_OPEN)) != 0;
@@ -60,32 +78,142 @@ static int in_range(const cli_option *opt, double v) {
   return 1;
 }
 
-static int range_error(const cli_command *cmd, const cli_option *opt,
-                       const char *text) {
-  char range[96];
-  unsigned b = opt->bounds;
-  int two_sided = (b & (CLI_LO_CLOSED | CLI_LO_OPEN)) && (b & (CLI_HI_CLOSED | CLI_HI_OPEN));
-  /* one-sided integer ranges read ">= 2"; everything else is an interval */
-  int interval = two_sided || opt->kind == CLI_OPT_DOUBLE;
-  cli_error(cmd, "--%s must be %s%s, got %s", opt->name, interval ? "in " : "",
-            cli_range_text(opt, range, sizeof range), text);
-  return CLI_PARSE_ERROR;
+/* The smallest magnitude a nonzero value may have: the option's floor, at
+ * least the smallest normal double (subnormals carry fewer than 53 bits and
+ * no option is meaningful there). */
+static double floor_of(const cli_option *opt) {
+  return opt->floor > DBL_MIN ? opt->floor : DBL_MIN;
+}
+
+/* v with the fewest digits (15..17) that read back to the same double. */
+static const char *shortest(char *buf, size_t len, double v) {
+  for (int digits = 15; digits <= 17; digits++) {
+    snprintf(buf, len, "%.*g", digits, v);
+    if (strtod(buf, NULL) == v) break;
+  }
+  return buf;
+}
+
+/* The check of cli_check_value; text: the value as typed (NULL: v). */
+static int check_value(const cli_command *cmd, const cli_option *opt,
+                       const char *name, double v, const char *text) {
+  char range[128], fl[48], opt_name[80], num[40];
+  if (!text) text = shortest(num, sizeof num, v);
+  if (!name) {
+    snprintf(opt_name, sizeof opt_name, "--%s", opt->name);
+    name = opt_name;
+  }
+  const char *why_open = opt->why ? " (" : "", *why = opt->why ? opt->why : "",
+             *why_close = opt->why ? ")" : "";
+  if (!in_range(opt, v)) {
+    unsigned b = opt->bounds;
+    int two_sided = (b & (CLI_LO_CLOSED | CLI_LO_OPEN)) &&
+                    (b & (CLI_HI_CLOSED | CLI_HI_OPEN));
+    /* one-sided integer ranges read ">= 2"; everything else is an interval */
+    int interval = two_sided || opt->kind != CLI_OPT_LONG;
+    cli_error(cmd, "%s must be %s%s, got %s%s%s%s", name,
+              interval ? "in " : "", cli_range_text(opt, range, sizeof range),
+              text, why_open, why, why_close);
+    return CLI_PARSE_ERROR;
+  }
+  if (opt->kind != CLI_OPT_LONG && v != 0 && fabs(v) < floor_of(opt)) {
+    format_bound(fl, sizeof fl, floor_of(opt), 0);
+    if (opt->floor > DBL_MIN)
+      cli_error(cmd, "%s must be %sat least %s in magnitude, got %s%s%s%s",
+                name, in_range(opt, 0.0) ? "0 or " : "", fl, text, why_open,
+                why, why_close);
+    else
+      cli_error(cmd, "%s: %s is subnormal (nonzero, below the smallest "
+                     "normal double %.17g); give 0 or a normal number",
+                name, text, DBL_MIN);
+    return CLI_PARSE_ERROR;
+  }
+  return CLI_PARSE_OK;
+}
+
+int cli_check_value(const cli_command *cmd, const cli_option *opt,
+                    const char *name, double v) {
+  return check_value(cmd, opt, name, v, NULL);
+}
+
+/* One number of an option's value (the whole value, or an element of
+ * A:B[:N]) read by strtod up to one of the characters in `stops` (or the
+ * end).  Rejects empty text, garbage, nan/inf and overflow (NULL, nothing
+ * printed); an underflow is passed on to the floor check, which names the
+ * right reason.  Returns the character after the number. */
+static const char *read_number(const char *text, const char *stops, double *v) {
+  char *end = NULL;
+  errno = 0;
+  *v = strtod(text, &end);
+  int overflow = errno == ERANGE && fabs(*v) > 1.0;
+  if (end == text || (*end != '\0' && !strchr(stops, *end)) || overflow ||
+      !isfinite(*v))
+    return NULL;
+  /* strtod flushes some underflows to 0: refuse them as subnormal too */
+  if (*v == 0 && errno == ERANGE) *v = DBL_TRUE_MIN;
+  return end;
 }
 
 static int convert_double(const cli_command *cmd, cli_option *opt,
                           const char *text) {
-  char *end = NULL;
   double v;
-  errno = 0;
-  v = strtod(text, &end);
-  /* Reject empty strings, trailing garbage, overflow and nan/inf spelled
-   * out: every accepted value is a finite number the user typed. */
-  if (end == text || *end != '\0' || errno == ERANGE || !isfinite(v)) {
+  if (!read_number(text, "", &v)) {
     cli_error(cmd, "--%s expects a finite number, got '%s'", opt->name, text);
     return CLI_PARSE_ERROR;
   }
-  if (!in_range(opt, v)) return range_error(cmd, opt, text);
+  if (check_value(cmd, opt, NULL, v, text) != CLI_PARSE_OK) return CLI_PARSE_ERROR;
   *(double *)opt->target = v;
+  return CLI_PARSE_OK;
+}
+
+/* Syntax of a list value: "A:B" or "A:B:N" into a, b (and n). */
+static int read_list(const char *text, int grid, double *a, double *b,
+                     long *n) {
+  const char *p = read_number(text, ":", a);
+  if (!p || *p != ':') return -1;
+  p = read_number(p + 1, grid ? ":" : "", b);
+  if (!p) return -1;
+  if (!grid) return 0;
+  if (*p != ':') return -1;
+  char *end = NULL;
+  errno = 0;
+  *n = strtol(p + 1, &end, 10);
+  return end == p + 1 || *end != '\0' || errno == ERANGE ? -1 : 0;
+}
+
+/* "A:B" (span) or "A:B:N" (grid): every element read and range-checked. */
+static int convert_list(const cli_command *cmd, cli_option *opt,
+                        const char *text) {
+  double a, b;
+  long n = 2;
+  int grid = opt->kind == CLI_OPT_GRID;
+  if (read_list(text, grid, &a, &b, &n) != 0) {
+    cli_error(cmd, "--%s expects %s, got '%s'", opt->name,
+              grid ? "A:B:N (two finite numbers and an integer)"
+                   : "A:B (two finite numbers)", text);
+    return CLI_PARSE_ERROR;
+  }
+  char each[80];
+  snprintf(each, sizeof each, "--%s: each value", opt->name);
+  if (check_value(cmd, opt, each, a, NULL) != CLI_PARSE_OK ||
+      check_value(cmd, opt, each, b, NULL) != CLI_PARSE_OK)
+    return CLI_PARSE_ERROR;
+  if (grid && (n < 1 || n > CLI_GRID_MAX)) {
+    cli_error(cmd, "--%s: N must be in [1, %d], got %ld", opt->name,
+              CLI_GRID_MAX, n);
+    return CLI_PARSE_ERROR;
+  }
+  if (grid ? (b < a || (n == 1 && b != a)) : !(a < b)) {
+    cli_error(cmd, "--%s needs %s, got '%s'", opt->name,
+              grid ? "A <= B (and A = B for N = 1)" : "A < B", text);
+    return CLI_PARSE_ERROR;
+  }
+  if (grid) {
+    *(cli_grid *)opt->target = (cli_grid){a, b, n};
+  } else {
+    ((double *)opt->target)[0] = a;
+    ((double *)opt->target)[1] = b;
+  }
   return CLI_PARSE_OK;
 }
 
@@ -99,7 +227,8 @@ static int convert_long(const cli_command *cmd, cli_option *opt,
     cli_error(cmd, "--%s expects an integer, got '%s'", opt->name, text);
     return CLI_PARSE_ERROR;
   }
-  if (!in_range(opt, (double)v)) return range_error(cmd, opt, text);
+  if (check_value(cmd, opt, NULL, (double)v, text) != CLI_PARSE_OK)
+    return CLI_PARSE_ERROR;
   *(long *)opt->target = v;
   return CLI_PARSE_OK;
 }
@@ -132,6 +261,8 @@ static int convert_value(const cli_command *cmd, cli_option *opt,
   case CLI_OPT_DOUBLE: return convert_double(cmd, opt, text);
   case CLI_OPT_LONG: return convert_long(cmd, opt, text);
   case CLI_OPT_CHOICE: return convert_choice(cmd, opt, text);
+  case CLI_OPT_SPAN:
+  case CLI_OPT_GRID: return convert_list(cmd, opt, text);
   case CLI_OPT_STRING:
     if (text[0] == '\0') {
       cli_error(cmd, "--%s expects a non-empty value", opt->name);
@@ -234,6 +365,12 @@ int cli_parse(const cli_command *cmd, cli_option *opts, size_t n, int argc,
                   offending_word(argc, argv), cmd->name);
       return CLI_PARSE_ERROR;
     }
+    /* a repeated option is refused, not silently overridden: which value
+     * was meant cannot be known (README, "Exit status") */
+    if (opts[i].given) {
+      cli_error(cmd, "--%s given more than once", opts[i].name);
+      return CLI_PARSE_ERROR;
+    }
     if (convert_value(cmd, &opts[i], optarg ? optarg : "") != CLI_PARSE_OK)
       return CLI_PARSE_ERROR;
     opts[i].given = 1;
@@ -267,20 +404,44 @@ static void print_default(const cli_option *opt) {
     if (*(const char *const *)opt->target)
       printf("; default %s", *(const char *const *)opt->target);
     break;
+  case CLI_OPT_SPAN: {
+    const double *ab = opt->target;
+    printf("; default %.10g:%.10g", ab[0], ab[1]);
+    break;
+  }
   default: break;
   }
 }
 
+static int has_range(const cli_option *opt) {
+  return opt->kind == CLI_OPT_DOUBLE || opt->kind == CLI_OPT_LONG ||
+         opt->kind == CLI_OPT_SPAN || opt->kind == CLI_OPT_GRID;
+}
+
+/* "; range [0, 1e6]" (each element for A:B, A:B:N), the floor and why. */
+static void print_range(const cli_option *opt) {
+  char range[128], fl[48];
+  if (!has_range(opt)) return;
+  int list = opt->kind == CLI_OPT_SPAN || opt->kind == CLI_OPT_GRID;
+  if (opt->bounds || list)
+    printf("; %s %s", list ? "each value in" : "range",
+           cli_range_text(opt, range, sizeof range));
+  if (opt->kind != CLI_OPT_LONG && opt->floor > DBL_MIN) {
+    format_bound(fl, sizeof fl, opt->floor, 0);
+    printf(", nonzero values >= %s in magnitude", fl);
+  }
+  if (opt->why) printf(" (%s)", opt->why);
+}
+
 static void print_option(const cli_option *opt) {
-  char left[64], range[96];
+  char left[64];
   char alias[8] = "    ";
   if (opt->short_name) snprintf(alias, sizeof alias, "-%c, ", opt->short_name);
   if (opt->kind == CLI_OPT_FLAG) snprintf(left, sizeof left, "--%s", opt->name);
   else snprintf(left, sizeof left, "--%s %s", opt->name, opt->metavar);
   printf("  %s%-22s %s", alias, left, opt->help);
   print_default(opt);
-  if (opt->bounds && (opt->kind == CLI_OPT_DOUBLE || opt->kind == CLI_OPT_LONG))
-    printf("; range %s", cli_range_text(opt, range, sizeof range));
+  print_range(opt);
   if (opt->required) printf(" (required)");
   printf("\n");
 }

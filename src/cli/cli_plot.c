@@ -6,33 +6,15 @@
 #include "cli_plot.h"
 
 #include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
-#define CLI_PLOT_PATH_MAX 4096
-
-/* Quote s for /bin/sh: wrap in '...', each ' becomes '\''. */
-static int shell_quote(char *out, size_t len, const char *s) {
-  size_t k = 0;
-  if (len < 3) return -1;
-  out[k++] = '\'';
-  for (; *s; s++) {
-    if (*s == '\'') {
-      if (k + 5 >= len) return -1;
-      memcpy(out + k, "'\\''", 4);
-      k += 4;
-    } else {
-      if (k + 2 >= len) return -1;
-      out[k++] = *s;
-    }
-  }
-  out[k++] = '\'';
-  out[k] = '\0';
-  return 0;
-}
+#include "cli_output.h"
 
 void cli_plot_gp_string(FILE *fp, const char *s) {
   fputc('\'', fp);
@@ -72,80 +54,152 @@ void cli_plot_preamble(FILE *fp, const char *png_path, size_t dlen,
   fprintf(fp, "set terminal %s enhanced size %d,%d%s\n",
           cairo ? "pngcairo" : "png", width > 0 ? width : 900,
           height > 0 ? height : 600, cairo ? " font 'Sans,13'" : "");
-  /* vesflow passes -e "outfile='<temporary>'" and renames the image on
-   * success; run by hand the script writes the final name. */
+  /* vesflow sets outfile = '-' and takes the image from gnuplot's standard
+   * output (cli_output.h decides where it goes); run by hand the script
+   * writes the final name. */
   fprintf(fp, "if (!exists('outfile')) outfile = ");
   cli_plot_gp_string(fp, png_path + dlen);
-  fprintf(fp, "\nset output outfile\n");
+  fprintf(fp, "\nif (outfile eq '-') { set output } else { set output outfile }\n");
   fprintf(fp, "set datafile commentschars '#'\nset datafile separator '\\t'\n");
 }
 
-/* cd <dir> && gnuplot -e "outfile='<tmp>'" <script>, all names relative. */
-static int run_gnuplot(const char *png_path, size_t dlen, const char *script,
-                       const char *png_tmp, char *err, size_t errlen) {
-  char dir[CLI_PLOT_PATH_MAX], assign[CLI_PLOT_PATH_MAX];
-  char q_dir[2 * CLI_PLOT_PATH_MAX], q_assign[2 * CLI_PLOT_PATH_MAX];
-  char q_script[2 * CLI_PLOT_PATH_MAX], cmd[7 * CLI_PLOT_PATH_MAX];
-  snprintf(dir, sizeof dir, "%.*s", (int)(dlen ? dlen : 2),
-           dlen ? png_path : "./");
-  snprintf(assign, sizeof assign, "outfile='%s'", png_tmp + dlen);
-  if (shell_quote(q_dir, sizeof q_dir, dir) != 0 ||
-      shell_quote(q_assign, sizeof q_assign, assign) != 0 ||
-      shell_quote(q_script, sizeof q_script, script + dlen) != 0) {
-    snprintf(err, errlen, "plot path too long");
-    return -1;
+/* The script's text, built in memory so that it can go both to the .gp
+ * output (whatever that is) and to gnuplot's standard input. */
+static char *script_text(cli_plot_script_fn write, const void *ctx,
+                         size_t dlen, size_t *len) {
+  char *text = NULL;
+  FILE *fp = open_memstream(&text, len);
+  if (!fp) return NULL;
+  fprintf(fp, "outfile = '-'\n"); /* seen by gnuplot, not in the .gp */
+  write(fp, dlen, has_pngcairo(), ctx);
+  if (fclose(fp) != 0) {
+    free(text);
+    return NULL;
   }
-  snprintf(cmd, sizeof cmd, "cd %s && gnuplot -e %s %s", q_dir, q_assign,
-           q_script);
-  if (system(cmd) != 0) {
+  return text;
+}
+
+/* Child side: cd to the PNG's directory (data are named relative to it),
+ * script on stdin, image on stdout. */
+static void exec_gnuplot(const char *dir, int script_fd, int png_fd) {
+  cli_output_forget_temporaries();
+  if (chdir(dir) != 0 || dup2(script_fd, STDIN_FILENO) < 0 ||
+      dup2(png_fd, STDOUT_FILENO) < 0)
+    _exit(127);
+  execlp("gnuplot", "gnuplot", (char *)NULL);
+  _exit(127);
+}
+
+/* Write all of text to fd, with SIGPIPE ignored meanwhile (gnuplot may stop
+ * reading on an error; its exit status says so). */
+static void feed(int fd, const char *text, size_t len) {
+  struct sigaction ign, old;
+  memset(&ign, 0, sizeof ign);
+  ign.sa_handler = SIG_IGN;
+  sigemptyset(&ign.sa_mask);
+  sigaction(SIGPIPE, &ign, &old);
+  while (len > 0) {
+    ssize_t k = write(fd, text, len);
+    if (k < 0 && errno == EINTR) continue;
+    if (k <= 0) break;
+    text += k;
+    len -= (size_t)k;
+  }
+  sigaction(SIGPIPE, &old, NULL);
+}
+
+/* gnuplot reading text, in directory dir, its image going to png_fd.
+ * Signals are blocked across fork so that the child cannot run the
+ * parent's handler before it forgot the parent's temporaries. */
+static int run_gnuplot(const char *dir, const char *text, size_t len,
+                       int png_fd) {
+  int pipefd[2], status = -1;
+  sigset_t all, old;
+  if (pipe(pipefd) != 0) return -1;
+  sigfillset(&all);
+  sigprocmask(SIG_BLOCK, &all, &old);
+  pid_t pid = fork();
+  if (pid == 0) {
+    close(pipefd[1]);
+    sigprocmask(SIG_SETMASK, &old, NULL);
+    exec_gnuplot(dir, pipefd[0], png_fd);
+  }
+  sigprocmask(SIG_SETMASK, &old, NULL);
+  close(pipefd[0]);
+  if (pid > 0) feed(pipefd[1], text, len);
+  close(pipefd[1]);
+  while (pid > 0 && waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return pid > 0 && WIFEXITED(status) && WEXITSTATUS(status) == 0 ? 0 : -1;
+}
+
+/* <stem>.gp next to <stem>.png (newly allocated). */
+static char *script_path(const char *png_path) {
+  size_t stem = strlen(png_path);
+  if (stem > 4 && strcmp(png_path + stem - 4, ".png") == 0) stem -= 4;
+  char *p = malloc(stem + 4);
+  if (p) {
+    memcpy(p, png_path, stem);
+    memcpy(p + stem, ".gp", 4);
+  }
+  return p;
+}
+
+/* Write the script (minus its first line, which only gnuplot sees). */
+static int write_script(const char *path, const char *text, size_t len,
+                        char *err, size_t errlen) {
+  const char *body = memchr(text, '\n', len);
+  body = body ? body + 1 : text + len;
+  cli_output *out = cli_output_open(path, err, errlen);
+  if (!out) return -1;
+  if (cli_output_write(out, body, len - (size_t)(body - text)) != 0) {
+    /* the commit below reports the error and removes the temporary */
+  }
+  return cli_output_commit(out, err, errlen);
+}
+
+/* The image: gnuplot into png (a temporary or the stream), then commit. */
+static int render_image(cli_output *png, const char *png_path, size_t dlen,
+                        const char *text, size_t len, char *err,
+                        size_t errlen) {
+  char *dir = dlen ? strndup(png_path, dlen) : strdup(".");
+  int fd = cli_output_fd(png);
+  int r = dir && fd >= 0 ? run_gnuplot(dir, text, len, fd) : -1;
+  free(dir);
+  if (r != 0) {
     snprintf(err, errlen, "gnuplot failed on '%s' (its message is above)",
-             script);
+             png_path);
+    cli_output_discard(png);
     return -1;
   }
-  return 0;
+  if (!cli_output_is_stream(png) && cli_output_size(png) <= 0) {
+    snprintf(err, errlen, "gnuplot did not produce '%s'", png_path);
+    cli_output_discard(png);
+    return -1;
+  }
+  return cli_output_commit(png, err, errlen);
 }
 
 int cli_plot_render(const char *png_path, cli_plot_script_fn write,
                     const void *ctx, char *err, size_t errlen) {
-  char script[CLI_PLOT_PATH_MAX], png_tmp[CLI_PLOT_PATH_MAX];
-  struct stat st;
-  size_t dlen = cli_plot_dir_len(png_path);
-  size_t stem = strlen(png_path);
-  if (strchr(png_path, '\'') || stem + 32 > CLI_PLOT_PATH_MAX) {
-    snprintf(err, errlen, "bad plot request for '%s'", png_path);
-    return -1;
-  }
+  size_t dlen = cli_plot_dir_len(png_path), len = 0;
   if (!gnuplot_available()) {
     snprintf(err, errlen, "gnuplot not found in PATH (install gnuplot-nox, "
                           "e.g. bash scripts/install-deps.sh)");
     return -1;
   }
-  if (stem > 4 && strcmp(png_path + stem - 4, ".png") == 0) stem -= 4;
-  snprintf(script, sizeof script, "%.*s.gp", (int)stem, png_path);
-  snprintf(png_tmp, sizeof png_tmp, "%s.tmp.%ld", png_path, (long)getpid());
-  FILE *fp = fopen(script, "w");
-  if (!fp) {
-    snprintf(err, errlen, "cannot write '%s': %s", script, strerror(errno));
-    return -1;
-  }
-  write(fp, dlen, has_pngcairo(), ctx);
-  int failed = ferror(fp) != 0;
-  failed |= fclose(fp) != 0;
-  if (failed) {
-    snprintf(err, errlen, "write error on '%s'", script);
-    return -1;
-  }
-  if (run_gnuplot(png_path, dlen, script, png_tmp, err, errlen) != 0) {
-    unlink(png_tmp);
-    return -1;
-  }
-  if (stat(png_tmp, &st) != 0 || st.st_size == 0 ||
-      rename(png_tmp, png_path) != 0) {
-    snprintf(err, errlen, "gnuplot did not produce '%s'", png_path);
-    unlink(png_tmp);
-    return -1;
-  }
-  return 0;
+  char *script = script_path(png_path);
+  char *text = script ? script_text(write, ctx, dlen, &len) : NULL;
+  cli_output *png = text ? cli_output_open(png_path, err, errlen) : NULL;
+  int r = -1;
+  if (!text) snprintf(err, errlen, "out of memory");
+  else if (png && write_script(script, text, len, err, errlen) != 0)
+    cli_output_discard(png);
+  else if (png)
+    r = render_image(png, png_path, dlen, text, len, err, errlen);
+  free(script);
+  free(text);
+  return r;
 }
 
 void cli_plot_labels(FILE *fp, const char *title, const char *xlabel,

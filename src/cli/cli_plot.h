@@ -5,8 +5,11 @@
  * is kept so that the figure can be restyled by hand and re-run.  Terminal:
  * pngcairo if this gnuplot has it (anti-aliased, UTF-8 labels), else png.
  * Fails with a clear message (and status -1) if gnuplot is not installed or
- * reports an error; the PNG is written to a temporary name and renamed, so
- * a failed plot leaves no partial image.
+ * reports an error.  Script and image go through cli_output.h: a regular
+ * file is replaced atomically (a failed plot or a full disk leaves no
+ * partial or empty image or script), a link's target is replaced, a FIFO or
+ * device is written straight into.  gnuplot reads the script on its
+ * standard input and writes the image to its standard output.
  *
  * Text (title, labels, legend) is UTF-8 in gnuplot's enhanced syntax:
  * "η_{in}" is a subscript, "x^{2}" a superscript; a literal _ or ^ must be
@@ -45,10 +48,12 @@ int cli_plot_png(const cli_plot_spec *spec, const cli_plot_series *series,
 typedef void (*cli_plot_script_fn)(FILE *fp, size_t dlen, int cairo,
                                    const void *ctx);
 
-/* The whole round trip: checks gnuplot is installed, writes <stem>.gp via
- * write (the script must `set output outfile`, see cli_plot_preamble), runs
- * gnuplot in the PNG's directory with outfile set to a temporary name,
- * renames the image on success.  0, or -1 with a reason in err. */
+/* The whole round trip: checks gnuplot is installed, opens the PNG's output
+ * (refused before anything is written if it cannot be), builds the script
+ * with write (it must start with cli_plot_preamble, which selects the
+ * output), commits it to <stem>.gp, runs gnuplot in the PNG's directory
+ * with outfile = '-' (the image on its standard output, into the PNG's
+ * output) and commits the image.  0, or -1 with a reason in err. */
 int cli_plot_render(const char *png_path, cli_plot_script_fn write,
                     const void *ctx, char *err, size_t errlen);
 

@@ -17,11 +17,18 @@ typedef struct {
 } cli_run_config;
 
 /* Default theta0: pi/4, the inclination of the spherical limit (the angle
- * the reset rule of model.md section 5 restarts from). */
+ * the reset rule of docs/model.md section 5 restarts from). */
 #define CLI_RUN_THETA0_DEFAULT 0.78539816339744830962
 
 /* Defaults of `vesflow run` (documented in its --help). */
 void cli_run_config_default(cli_run_config *c);
+
+/* Every check of cli_run_write that needs no shape table (option
+ * combinations, the work estimated against dyn.ode.max_steps, the
+ * library's parameter checks): CLI_EXIT_OK or CLI_EXIT_USAGE (one line
+ * printed).  For commands made of several runs, to refuse bad input before
+ * anything is written. */
+int cli_run_check(const cli_command *cmd, const cli_run_config *c);
 
 /* Build the model, integrate, write the table to path (NULL or "-":
  * stdout).  Returns a CLI exit status: CLI_EXIT_OK; CLI_EXIT_USAGE for

@@ -19,12 +19,15 @@
  * nothing for that row.  A command that stops on a numerical failure adds a
  * "# error: ..." line and still commits what it computed.
  *
- * Atomic output.  For a file path the rows go to a hidden temporary file in
- * the same directory (".<name>.tmp.<pid>"), renamed over the target by
- * cli_tsv_commit; cli_tsv_discard removes it.  So a failed run never leaves a
- * partial file under the requested name, and an unwritable path is detected
- * by cli_tsv_open before anything is computed.  Path NULL or "-" writes to
- * stdout (then nothing can be taken back). */
+ * Output (cli_output.h).  A new path or a regular file is written to a
+ * hidden temporary file in the same directory, fsync'ed and renamed over
+ * the target by cli_tsv_commit; cli_tsv_discard removes it.  So a failed
+ * run never leaves a partial file under the requested name, and an
+ * unwritable path is detected by cli_tsv_open before anything is computed.
+ * A symbolic link is resolved and its target replaced (the link stays); a
+ * character device, FIFO or socket, and path NULL or "-" (stdout), are
+ * written straight into (then nothing can be taken back); a directory is
+ * refused. */
 #ifndef VESFLOW_CLI_TSV_H
 #define VESFLOW_CLI_TSV_H
 
@@ -33,7 +36,7 @@
 typedef struct cli_tsv cli_tsv;
 
 /* Open a table for `path` (NULL or "-" = stdout).  Returns NULL if the
- * temporary file cannot be created; err receives a one-line reason. */
+ * target is refused or cannot be opened; err receives a one-line reason. */
 cli_tsv *cli_tsv_open(const char *path, char *err, size_t errlen);
 
 /* "# vesflow <version> <command>" -- call first. */
@@ -70,8 +73,10 @@ cli_tsv_cell cli_tsv_word(const char *text);
  * nothing. */
 int cli_tsv_row_cells(cli_tsv *w, const cli_tsv_cell *cells);
 
-/* Number of data rows written so far. */
-size_t cli_tsv_rows(const cli_tsv *w);
+/* Flush what is buffered and return the number of data rows that reached
+ * the output (its temporary file, or the stream): rows still buffered when
+ * a write failed are not counted. */
+size_t cli_tsv_rows(cli_tsv *w);
 /* Message of the last failure ("" if none). */
 const char *cli_tsv_message(const cli_tsv *w);
 /* Path shown in messages ("stdout" for stdout). */

@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "cli_model.h"
+#include "cli_output.h"
 #include "cli_tsv.h"
 #include "vesflow/boundary.h"
 #include "vesflow/model.h"
@@ -31,23 +32,10 @@ static const char *const special_columns[] = {
 typedef struct {
   vf_params params;
   int plane;
-  const char *shear_range, *visc_range, *prefix;
+  double shear_range[2], visc_range[2]; /* as given (cli_parse) */
+  const char *prefix;
   vf_bd_params bd;
 } bd_options;
-
-/* "A:B" with finite A < B into lo, hi; -1 on a bad string. */
-static int parse_range(const char *text, double *lo, double *hi) {
-  char *end;
-  double a = strtod(text, &end);
-  if (end == text || *end != ':') return -1;
-  const char *rest = end + 1;
-  double b = strtod(rest, &end);
-  if (end == rest || *end != 0 || !isfinite(a) || !isfinite(b) || !(a < b))
-    return -1;
-  *lo = a;
-  *hi = b;
-  return 0;
-}
 
 static int parse_boundary(const cli_command *cmd, int argc, char **argv,
                           bd_options *o, cli_option **eta_in_opt,
@@ -70,18 +58,6 @@ static int validate(const cli_command *cmd, bd_options *o, int eta_in_given,
   if (o->plane == VF_BD_PLANE_ETA_MB && eta_mb_given) {
     cli_error(cmd, "--eta-mb is the varied parameter of the plane "
                    "eta-mb:shear; fix --eta-in instead");
-    return -1;
-  }
-  if (o->shear_range &&
-      parse_range(o->shear_range, &o->bd.shear_lo, &o->bd.shear_hi)) {
-    cli_error(cmd, "--shear-range: expected A:B with A < B, got '%s'",
-              o->shear_range);
-    return -1;
-  }
-  if (o->visc_range &&
-      parse_range(o->visc_range, &o->bd.visc_lo, &o->bd.visc_hi)) {
-    cli_error(cmd, "--visc-range: expected A:B with A < B, got '%s'",
-              o->visc_range);
     return -1;
   }
   char msg[256];
@@ -242,18 +218,22 @@ static int write_specials(cli_tsv *w, const bd_options *o,
 /* Open both outputs before computing (an unwritable prefix is bad input). */
 static int open_outputs(const cli_command *cmd, const char *prefix,
                         cli_tsv **wc, cli_tsv **ws) {
-  char path[1024], err[512];
+  char err[512] = "";
+  char *curves = NULL, *special = NULL;
+  *wc = *ws = NULL;
   if (prefix && strcmp(prefix, "-") != 0) {
-    snprintf(path, sizeof path, "%s_curves.tsv", prefix);
-    *wc = cli_tsv_open(path, err, sizeof err);
-    if (*wc) {
-      snprintf(path, sizeof path, "%s_special.tsv", prefix);
-      *ws = cli_tsv_open(path, err, sizeof err);
-    }
+    curves = cli_output_derived(prefix, "_curves.tsv", err, sizeof err);
+    special = curves ? cli_output_derived(prefix, "_special.tsv", err, sizeof err) : NULL;
+    if (special && cli_output_same_file(curves, special))
+      snprintf(err, sizeof err, "'%s' and '%s' name the same file", curves, special);
+    else if (special && (*wc = cli_tsv_open(curves, err, sizeof err)))
+      *ws = cli_tsv_open(special, err, sizeof err);
   } else {
     *wc = cli_tsv_open(NULL, err, sizeof err);
     *ws = *wc ? cli_tsv_open(NULL, err, sizeof err) : NULL;
   }
+  free(curves);
+  free(special);
   if (!*wc || !*ws) {
     cli_error(cmd, "-o: %s", err);
     cli_tsv_discard(*wc);
@@ -292,36 +272,37 @@ int cli_cmd_boundary(const cli_command *self, int argc, char **argv) {
   o.params.eta_mb = 0.0;
   o.plane = VF_BD_PLANE_ETA_IN;
   vf_bd_params_default(&o.bd);
+  o.shear_range[0] = o.bd.shear_lo; /* the defaults --help prints */
+  o.shear_range[1] = o.bd.shear_hi;
   int f3 = VF_F3_DEVIATORIC;
   cli_option opts[] = {
-      {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", 0, 1,
-       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &o.params.vstar, 1, 0, ""},
+      CLI_OPTION_VSTAR(&o.params.vstar),
       {"plane", 0, CLI_OPT_CHOICE, "P",
        "parameter plane: eta-in:shear (at fixed --eta-mb) or eta-mb:shear "
        "(at fixed --eta-in)",
-       0, 0, 0, plane_names, &o.plane, 0, 0, "eta-in:shear"},
-      {"shear-range", 0, CLI_OPT_STRING, "A:B",
-       "shear range of the box (log axis)", 0, 0, 0, NULL, &o.shear_range, 0, 0,
-       "0.1:100"},
-      {"visc-range", 0, CLI_OPT_STRING, "A:B",
-       "viscosity range of the box (eta_in* or eta_mb*)", 0, 0, 0, NULL,
-       &o.visc_range, 0, 0, "1:10 (eta-in), 0:10 (eta-mb)"},
-      {"eta-in", 0, CLI_OPT_DOUBLE, "X",
-       "fixed eta_in* of the plane eta-mb:shear", 0, 0, CLI_LO_CLOSED, NULL,
-       &o.params.eta_in, 0, 0, NULL},
-      {"eta-mb", 0, CLI_OPT_DOUBLE, "Y",
-       "fixed eta_mb* of the plane eta-in:shear", 0, 0, CLI_LO_CLOSED, NULL,
-       &o.params.eta_mb, 0, 0, NULL},
+       0, 0, 0, plane_names, &o.plane, 0, 0, "eta-in:shear", 0, NULL},
+      {"shear-range", 0, CLI_OPT_SPAN, "A:B",
+       "shear range of the box (log axis)", 0, VF_SHEAR_MAX,
+       CLI_LO_OPEN | CLI_HI_CLOSED, NULL, o.shear_range, 0, 0, NULL, 0,
+       CLI_WHY_MODEL},
+      {"visc-range", 0, CLI_OPT_SPAN, "A:B",
+       "viscosity range of the box (eta_in* or eta_mb*)", 0, VF_ETA_MAX,
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, o.visc_range, 0, 0,
+       "1:10 (eta-in), 0:10 (eta-mb)", 0, CLI_WHY_MODEL},
+      CLI_OPTION_ETA_IN(&o.params.eta_in,
+                        "fixed eta_in* of the plane eta-mb:shear"),
+      CLI_OPTION_ETA_MB(&o.params.eta_mb,
+                        "fixed eta_mb* of the plane eta-in:shear"),
       {"f3", 0, CLI_OPT_CHOICE, "R",
        "membrane-dissipation reading of f3: deviatoric or full", 0, 0, 0,
-       cli_f3_names, &f3, 0, 0, "deviatoric"},
+       cli_f3_names, &f3, 0, 0, "deviatoric", 0, NULL},
       {"outside", 0, CLI_OPT_FLAG, NULL,
        "integrate just outside the saddle-node boundary: attractor column "
        "and TS points (slow, seconds)",
-       0, 0, 0, NULL, &o.bd.classify_outside, 0, 0, ""},
+       0, 0, 0, NULL, &o.bd.classify_outside, 0, 0, "", 0, NULL},
       {"output", 'o', CLI_OPT_STRING, "PREFIX",
        "write PREFIX_curves.tsv and PREFIX_special.tsv (atomically)", 0, 0, 0,
-       NULL, &o.prefix, 0, 0, "both tables to stdout"},
+       NULL, &o.prefix, 0, 0, "both tables to stdout", 0, NULL},
   };
   size_t nopts = sizeof opts / sizeof opts[0];
   cli_option *ein, *emb;
@@ -330,6 +311,14 @@ int cli_cmd_boundary(const cli_command *self, int argc, char **argv) {
     return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   o.params.f3 = (vf_f3_reading)f3;
   if (o.plane == VF_BD_PLANE_ETA_IN) o.bd.visc_lo = 1.0;
+  if (cli_find_option(opts, nopts, "shear-range")->given) {
+    o.bd.shear_lo = o.shear_range[0];
+    o.bd.shear_hi = o.shear_range[1];
+  }
+  if (cli_find_option(opts, nopts, "visc-range")->given) {
+    o.bd.visc_lo = o.visc_range[0];
+    o.bd.visc_hi = o.visc_range[1];
+  }
   if (validate(self, &o, ein->given, emb->given)) return CLI_EXIT_USAGE;
 
   vf_shape_table *table = NULL;

@@ -1,20 +1,19 @@
 /* src/cli/cmd_continue.c -- `vesflow continue`: equilibrium branches of the
- * model in one parameter, from every fixed point at the start value, with
+ * model in one parameter, through every fixed point at either end, with
  * folds (LP) and Hopf points (HB, with omega and the first Lyapunov
- * coefficient l1) labelled.  Numerics: vf_fp_find (fixed_points.h), the
- * adapter vf_problem (problem.h) and the engine's cont_eq
- * (cont_equilibrium.h). */
+ * coefficient l1) labelled.  Numerics: vf_continue (vesflow/continue.h);
+ * this file only parses, calls and writes. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "cli.h"
 #include "cli_model.h"
+#include "cli_output.h"
 #include "cli_tsv.h"
-#include "cont/cont_equilibrium.h"
 #include "cont/cont_status.h"
+#include "vesflow/continue.h"
 #include "vesflow/fixed_points.h"
-#include "vesflow/problem.h"
 #include "vesflow/status.h"
 
 static const char *const vary_names[] = {"shear", "eta-in", "eta-mb", NULL};
@@ -37,6 +36,7 @@ typedef struct {
   int log_scale;
   long max_points;
   double step_max;
+  double step_min;    /* the tracer's hmin: the floor of --step-max */
   const char *output;
   const char *special;
 } cont_options;
@@ -44,7 +44,7 @@ typedef struct {
 typedef struct {
   const cli_command *cmd;
   const cont_options *o;
-  vf_problem *pr;
+  vf_continue *w;
   cli_tsv *br, *sp; /* sp may be NULL (no --special) */
   int code;
 } cont_run;
@@ -54,30 +54,31 @@ static int parse_cont(const cli_command *cmd, int argc, char **argv, cont_option
   cli_option opts[] = {
       CLI_OPTION_VSTAR(&o->params.vstar),
       {"vary", 0, CLI_OPT_CHOICE, "P", "the continuation parameter: shear, eta-in or eta-mb",
-       0, 0, 0, vary_names, &o->vary, 1, 0, NULL},
+       0, 0, 0, vary_names, &o->vary, 1, 0, NULL, 0, NULL},
       {"from", 0, CLI_OPT_DOUBLE, "A", "start value of the varied parameter", 0, 0,
-       CLI_LO_CLOSED, NULL, &o->from, 1, 0, NULL},
+       CLI_LO_CLOSED, NULL, &o->from, 1, 0, NULL, 0,
+       "and within the range of the --vary option"},
       {"to", 0, CLI_OPT_DOUBLE, "B", "end value of the varied parameter (!= --from)", 0, 0,
-       CLI_LO_CLOSED, NULL, &o->to, 1, 0, NULL},
-      {"eta-in", 0, CLI_OPT_DOUBLE, "X", "inner viscosity eta_in* (unless varied)", 0, 0,
-       CLI_LO_CLOSED, NULL, &o->params.eta_in, 0, 0, NULL},
-      {"eta-mb", 0, CLI_OPT_DOUBLE, "Y", "membrane viscosity eta_mb* (unless varied)", 0, 0,
-       CLI_LO_CLOSED, NULL, &o->params.eta_mb, 0, 0, NULL},
-      {"shear", 0, CLI_OPT_DOUBLE, "G", "reduced shear rate gamma_dot* (unless varied)", 0, 0,
-       CLI_LO_OPEN, NULL, &o->params.shear, 0, 0, NULL},
+       CLI_LO_CLOSED, NULL, &o->to, 1, 0, NULL, 0,
+       "and within the range of the --vary option"},
+      CLI_OPTION_ETA_IN(&o->params.eta_in, "inner viscosity eta_in* (unless varied)"),
+      CLI_OPTION_ETA_MB(&o->params.eta_mb, "membrane viscosity eta_mb* (unless varied)"),
+      CLI_OPTION_SHEAR(&o->params.shear, "reduced shear rate gamma_dot* (unless varied)", 1, 0),
       CLI_OPTION_F3(&f3),
       {"log", 0, CLI_OPT_FLAG, NULL,
        "continue in ln(parameter): steps uniform in decades (needs --from, --to > 0)", 0, 0, 0,
-       NULL, &o->log_scale, 0, 0, ""},
+       NULL, &o->log_scale, 0, 0, "", 0, NULL},
       {"max-points", 0, CLI_OPT_LONG, "N", "accepted points per branch at most", 10, 1000000,
-       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->max_points, 0, 0, NULL},
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->max_points, 0, 0, NULL, 0, NULL},
       {"step-max", 0, CLI_OPT_DOUBLE, "H",
-       "largest arclength step in (s, theta, parameter or its log)", 0, 10,
-       CLI_LO_OPEN | CLI_HI_CLOSED, NULL, &o->step_max, 0, 0, NULL},
+       "largest arclength step in (s, theta, parameter), times max(1, |parameter|); "
+       "with --log in (s, theta, ln parameter)", o->step_min, 10,
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->step_max, 0, 0, NULL, 0,
+       "the tracer's smallest step hmin, cont_curve.h"},
       {"output", 'o', CLI_OPT_STRING, "FILE", "write the branch table to FILE (atomically)", 0,
-       0, 0, NULL, &o->output, 0, 0, "stdout"},
+       0, 0, NULL, &o->output, 0, 0, "stdout", 0, NULL},
       {"special", 0, CLI_OPT_STRING, "FILE", "write the special-point table to FILE", 0, 0, 0,
-       NULL, &o->special, 0, 0, "none"},
+       NULL, &o->special, 0, 0, "none", 0, NULL},
   };
   size_t nopt = sizeof opts / sizeof opts[0];
   int r = cli_parse(cmd, opts, nopt, argc, argv);
@@ -98,9 +99,14 @@ static int parse_cont(const cli_command *cmd, int argc, char **argv, cont_option
     cli_error(cmd, "--%s is the varied parameter: give its range with --from/--to only", pname);
     return CLI_PARSE_ERROR;
   }
-  if (o->special && o->output && strcmp(o->special, o->output) == 0 &&
-      strcmp(o->output, "-") != 0) {
-    cli_error(cmd, "--special and -o name the same file '%s'", o->output);
+  /* both ends in the varied option's own range, as if typed to it */
+  if (cli_check_value(cmd, given, "--from", o->from) != CLI_PARSE_OK ||
+      cli_check_value(cmd, given, "--to", o->to) != CLI_PARSE_OK)
+    return CLI_PARSE_ERROR;
+  /* the same file under two spellings (./x, a link, dir/../x) too */
+  if (o->special && cli_output_same_file(o->special, o->output)) {
+    cli_error(cmd, "-o '%s' and --special '%s' name the same file",
+              o->output, o->special);
     return CLI_PARSE_ERROR;
   }
   return CLI_PARSE_OK;
@@ -127,9 +133,10 @@ static int write_header(cli_tsv *w, const cont_options *o, const char *const *co
   bad |= cli_tsv_param(w, "step_max", o->step_max);
   bad |= cli_tsv_comment(w, "(the %s value above is the start; it is the varied parameter)",
                          param_column[o->vary]);
-  bad |= cli_tsv_comment(w, "branch k starts at fixed point k (sorted by alpha_D) at %s = from; "
-                            "a branch that returns to from via a fold is traced from both ends",
-                         param_column[o->vary]);
+  bad |= cli_tsv_comment(w, "branches start at every fixed point at %s = from and at %s = to "
+                            "(first those at from); a branch through fixed points at both ends "
+                            "is traced once; s >= 0 (alpha_D <= alpha_max) on every branch",
+                         param_column[o->vary], param_column[o->vary]);
   bad |= cli_tsv_comment(w, "label (a word): - regular point, LP fold, BP branch point, "
                             "HB Hopf, EP start or end of a branch");
   if (special)
@@ -152,71 +159,50 @@ static int emit(cont_run *R, cli_tsv *w, const cli_tsv_cell *row) {
   return -1;
 }
 
-/* The label word of a branch row or special point: cont_sp_label's name,
- * "-" for a regular point (an empty cell would shift the columns). */
-static const char *label_word(int type) {
-  const char *label = cont_sp_label(type);
-  return label[0] ? label : "-";
-}
-
-static int write_rows(cont_run *R, int branch, const cont_eq *b) {
-  for (int i = 0; i < cont_eq_nrows(b); i++) {
-    cont_eq_row row;
-    vf_fixed_point fp;
-    cont_eq_get_row(b, i, &row);
-    int st = vf_problem_classify(R->pr, row.x, row.p, &fp);
-    if (st != VF_SUCCESS) {
-      cli_error(R->cmd, "branch %d point %d: %s", branch, i, vf_strerror(st));
-      R->code = CLI_EXIT_NUMERIC;
-      return -1;
-    }
-    double pv = vf_problem_param_value(R->pr, row.p, (vf_param_id)R->o->vary);
+static int write_rows(cont_run *R, size_t branch) {
+  const vf_continue_branch *b = vf_continue_get_branch(R->w, branch);
+  for (size_t i = 0; i < b->nrows; i++) {
+    const vf_continue_row *r = vf_continue_get_row(R->w, branch, i);
     cli_tsv_cell v[BR_NCOL] = {
-        cli_tsv_num(branch),    cli_tsv_num(i),          cli_tsv_num(pv),
-        cli_tsv_num(fp.alpha),  cli_tsv_num(fp.theta),   cli_tsv_num(fp.s),
-        cli_tsv_num(row.nunstable), cli_tsv_num(fp.trace), cli_tsv_num(fp.det),
-        cli_tsv_word(vf_fp_type_name(fp.type)), cli_tsv_word(label_word(row.type))};
+        cli_tsv_num((double)branch), cli_tsv_num((double)i), cli_tsv_num(r->param),
+        cli_tsv_num(r->fp.alpha), cli_tsv_num(r->fp.theta), cli_tsv_num(r->fp.s),
+        cli_tsv_num(r->n_unstable), cli_tsv_num(r->fp.trace), cli_tsv_num(r->fp.det),
+        cli_tsv_word(vf_fp_type_name(r->fp.type)), cli_tsv_word(vf_continue_label_name(r->label))};
     if (emit(R, R->br, v) != 0) return -1;
   }
   return 0;
 }
 
 /* The special-point row; returns 0 if every number in it is finite. */
-static int special_row(cont_run *R, int branch, const cont_eq_special *sp,
-                       cli_tsv_cell v[SP_NCOL], double *pv, double *alpha, double *theta) {
-  *pv = vf_problem_param_value(R->pr, sp->p, (vf_param_id)R->o->vary);
-  vf_problem_physical(R->pr, sp->x, alpha, theta);
-  double omega = sp->type == CONT_SP_HOPF ? sp->omega : 0.0;
-  double coef = sp->type == CONT_SP_HOPF ? sp->l1 : sp->type == CONT_SP_FOLD ? sp->a : 0.0;
-  double num[SP_NCOL] = {branch, sp->row, 0.0, sp->status, *pv, *alpha, *theta, sp->x[0],
-                         omega, coef,
-                         sp->neig > 0 ? sp->ev_re[0] : NAN, sp->neig > 0 ? sp->ev_im[0] : NAN,
-                         sp->neig > 1 ? sp->ev_re[1] : NAN, sp->neig > 1 ? sp->ev_im[1] : NAN};
+static int special_row(size_t branch, const vf_continue_special *sp, cli_tsv_cell v[SP_NCOL]) {
+  double num[SP_NCOL] = {(double)branch, (double)sp->row, 0.0, sp->status, sp->param,
+                         sp->alpha, sp->theta, sp->s, sp->omega, sp->coef,
+                         sp->ev_re[0], sp->ev_im[0], sp->ev_re[1], sp->ev_im[1]};
   int finite = 1;
   for (size_t j = 0; j < SP_NCOL; j++) {
     v[j] = cli_tsv_num(num[j]);
     finite &= isfinite(num[j]) != 0;
   }
-  v[2] = cli_tsv_word(label_word(sp->type)); /* the "label" column */
+  v[2] = cli_tsv_word(vf_continue_label_name(sp->type)); /* the "label" column */
   return finite ? 0 : -1;
 }
 
-static int write_specials(cont_run *R, int branch, const cont_eq *b) {
-  for (int k = 0; k < cont_eq_nspecial(b); k++) {
-    cont_eq_special sp;
+static int write_specials(cont_run *R, size_t branch) {
+  const vf_continue_branch *b = vf_continue_get_branch(R->w, branch);
+  const char *pname = param_column[R->o->vary];
+  for (size_t k = 0; k < b->nspecial; k++) {
+    const vf_continue_special *sp = vf_continue_get_special(R->w, branch, k);
     cli_tsv_cell v[SP_NCOL];
-    double pv, alpha, theta;
-    cont_eq_get_special(b, k, &sp);
-    if (special_row(R, branch, &sp, v, &pv, &alpha, &theta) != 0) {
+    if (special_row(branch, sp, v) != 0) {
       /* e.g. l1 could not be computed: say so instead of printing a NaN */
-      cli_error(R->cmd, "branch %d: %s at %s = %.10g, alpha_D = %.10g: normal form or "
-                "eigenvalues not available (%s)", branch, cont_sp_label(sp.type),
-                param_column[R->o->vary], pv, alpha, cont_strerror(sp.status));
+      const char *label = vf_continue_label_name(sp->type);
+      cli_error(R->cmd, "branch %zu: %s at %s = %.10g, alpha_D = %.10g: normal form or "
+                "eigenvalues not available (%s)", branch, label, pname, sp->param, sp->alpha,
+                cont_strerror(sp->status));
       if (R->sp)
-        cli_tsv_comment(R->sp, "branch %d: %s at %s = %.17g, alpha_D = %.17g, theta = %.17g: "
+        cli_tsv_comment(R->sp, "branch %zu: %s at %s = %.17g, alpha_D = %.17g, theta = %.17g: "
                         "not tabulated, normal form or eigenvalues not available",
-                        branch, cont_sp_label(sp.type), param_column[R->o->vary], pv, alpha,
-                        theta);
+                        branch, label, pname, sp->param, sp->alpha, sp->theta);
       R->code = CLI_EXIT_NUMERIC;
       continue;
     }
@@ -226,103 +212,80 @@ static int write_specials(cont_run *R, int branch, const cont_eq *b) {
 }
 
 /* Report why a branch stopped early, with its last good point. */
-static void report_failure(cont_run *R, int branch, const cont_eq *b, int st) {
-  const cont_curve_failure_info *fi = cont_eq_failure(b);
-  const char *what = fi && fi->what ? fi->what : "";
-  int n = cont_eq_nrows(b);
+static void report_failure(cont_run *R, size_t branch) {
+  const vf_continue_branch *b = vf_continue_get_branch(R->w, branch);
   char last[256] = "no point";
-  if (n > 0) {
-    cont_eq_row row;
-    cont_eq_get_row(b, n - 1, &row);
-    double alpha, theta;
-    vf_problem_physical(R->pr, row.x, &alpha, &theta);
+  if (b->nrows > 0) {
+    const vf_continue_row *r = vf_continue_get_row(R->w, branch, b->nrows - 1);
     snprintf(last, sizeof last, "%s = %.10g, alpha_D = %.10g, theta = %.10g",
-             param_column[R->o->vary],
-             vf_problem_param_value(R->pr, row.p, (vf_param_id)R->o->vary), alpha, theta);
+             param_column[R->o->vary], r->param, r->fp.alpha, r->fp.theta);
   }
-  cli_error(R->cmd, "branch %d stopped: %s%s%s after %d points; last good point %s", branch,
-            cont_strerror(st), what[0] ? ": " : "", what, n, last);
-  cli_tsv_comment(R->br, "error: branch %d stopped: %s%s%s; last good point %s", branch,
-                  cont_strerror(st), what[0] ? ": " : "", what, last);
+  cli_error(R->cmd, "branch %zu stopped: %s after %zu points; last good point %s", branch,
+            b->message, b->nrows, last);
+  cli_tsv_comment(R->br, "error: branch %zu stopped: %s; last good point %s", branch,
+                  b->message, last);
   R->code = CLI_EXIT_NUMERIC;
 }
 
-/* A viscosity cannot go below 0 (the model rejects it), so a branch that
- * comes back to eta = 0 ends with the tracer's step shrinking onto the
- * bound: that is the end of the range, not a failure.  "At the bound" =
- * within BOUND_TOL of 0 relative to the range. */
-#define BOUND_TOL 1e-7
-
-static int ended_at_bound(const cont_run *R, const cont_eq *b, int st) {
-  int n = cont_eq_nrows(b);
-  if (st != CONT_ESTEP || R->o->vary == VF_PAR_SHEAR || n == 0) return 0;
-  cont_eq_row row;
-  cont_eq_get_row(b, n - 1, &row);
-  double v = vf_problem_param_value(R->pr, row.p, (vf_param_id)R->o->vary);
-  return fabs(v) <= BOUND_TOL * fmax(1.0, fabs(R->o->to - R->o->from));
-}
-
-/* Continue one branch from the fixed point x0 at the engine parameters p0:
- * the start direction is the parameter axis, oriented towards --to (the
- * tracer corrects the start at fixed parameter and orients its tangent). */
-static int trace_branch(cont_run *R, cont_eq *b, int branch, const double x0[2],
-                        const double *p0) {
-  double dir[3] = {0.0, 0.0, R->o->to > R->o->from ? 1.0 : -1.0};
-  int st = cont_eq_set_along(b, x0, p0, dir, 0.0);
-  while (st == CONT_SUCCESS && cont_eq_test(b) == CONT_SUCCESS) st = cont_eq_iterate(b);
-  if (ended_at_bound(R, b, st))
-    cli_tsv_comment(R->br, "branch %d ended at the bound %s = 0", branch, param_column[R->o->vary]);
-  else if (st != CONT_SUCCESS)
-    report_failure(R, branch, b, st);
-  else if (cont_eq_stop_reason(b) == CONT_CURVE_MAXPOINTS)
-    cli_tsv_comment(R->br, "branch %d stopped at --max-points %ld before leaving [from, to]",
+/* The comment that says how branch k ended. */
+static void report_stop(cont_run *R, size_t branch) {
+  const vf_continue_branch *b = vf_continue_get_branch(R->w, branch);
+  if (b->stop == VF_CONT_STOP_FAILED) {
+    report_failure(R, branch);
+  } else if (b->stop == VF_CONT_STOP_JOINED) {
+    const vf_fixed_point *fp = vf_continue_get_start(R->w, (size_t)b->joined);
+    cli_tsv_comment(R->br, "branch %zu ended at %s = %s on the fixed point alpha_D = %.17g: "
+                    "it is not continued again", branch, param_column[R->o->vary],
+                    (size_t)b->joined < vf_continue_nstart_from(R->w) ? "from" : "to",
+                    fp->alpha);
+  } else if (b->stop == VF_CONT_STOP_MAXPOINTS) {
+    cli_tsv_comment(R->br, "branch %zu stopped at --max-points %ld before leaving [from, to]",
                     branch, R->o->max_points);
-  else if (cont_eq_stop_reason(b) == CONT_CURVE_CLOSED)
-    cli_tsv_comment(R->br, "branch %d is a closed curve (returned to its start)", branch);
-  if (write_rows(R, branch, b) != 0) return -1;
-  return write_specials(R, branch, b);
+  } else {
+    cli_tsv_comment(R->br, "branch %zu ended: %s", branch, vf_continue_stop_name(b->stop));
+  }
 }
 
-static int continue_all(cont_run *R, const vf_model *model) {
+static int write_results(cont_run *R) {
   const cont_options *o = R->o;
-  vf_fp_workspace *ws = vf_fp_alloc(NULL);
-  cont_eval *E = cont_eval_alloc(vf_problem_cont(R->pr), NULL);
-  cont_eq_params par;
-  cont_eq_params_default(&par);
-  par.curve.max_points = (int)o->max_points;
-  par.curve.hmax = o->step_max;
-  if (par.curve.h0 > par.curve.hmax) par.curve.h0 = par.curve.hmax;
-  cont_eq *b = E ? cont_eq_alloc(E, o->vary, &par) : NULL;
-  int ret = -1;
-  if (!ws || !E || !b) {
-    cli_error(R->cmd, "continuation workspace: %s", vf_strerror(VF_ENOMEM));
-    goto done;
+  size_t n = vf_continue_nstart(R->w), nfrom = vf_continue_nstart_from(R->w);
+  const char *pname = param_column[o->vary];
+  cli_tsv_comment(R->br, "%zu fixed point(s) at %s = %.17g (from), %zu at %s = %.17g (to)",
+                  nfrom, pname, o->from, n - nfrom, pname, o->to);
+  for (size_t b = 0; b < vf_continue_nbranches(R->w); b++) {
+    size_t k = vf_continue_get_branch(R->w, b)->start;
+    const vf_fixed_point *fp = vf_continue_get_start(R->w, k);
+    cli_tsv_comment(R->br, "branch %zu starts at %s = %s, alpha_D = %.17g, theta = %.17g", b,
+                    pname, k < nfrom ? "from" : "to", fp->alpha, fp->theta);
+    report_stop(R, b);
+    if (write_rows(R, b) != 0 || write_specials(R, b) != 0) return -1;
   }
-  double lo = vf_problem_param_coord(R->pr, fmin(o->from, o->to), (vf_param_id)o->vary);
-  double hi = vf_problem_param_coord(R->pr, fmax(o->from, o->to), (vf_param_id)o->vary);
-  cont_eq_set_pbox(b, lo, hi);
-  vf_fixed_point fp[VF_FP_MAX_POINTS];
-  size_t n = 0;
-  int st = vf_fp_find(ws, model, fp, VF_FP_MAX_POINTS, &n);
+  return 0;
+}
+
+static int continue_all(cont_run *R) {
+  int st = vf_continue_set(R->w);
   if (st != VF_SUCCESS) {
-    cli_error(R->cmd, "fixed points at %s = %g: %s", param_column[o->vary], o->from,
-              vf_strerror(st));
-    goto done;
+    cli_error(R->cmd, "fixed points at %s = %g (--from): %s", param_column[R->o->vary],
+              R->o->from, vf_strerror(st));
+    return -1;
   }
-  if (n > VF_FP_MAX_POINTS) n = VF_FP_MAX_POINTS;
-  cli_tsv_comment(R->br, "%zu fixed point(s) at %s = %.17g", n, param_column[o->vary], o->from);
-  double p0[VF_PROBLEM_NP];
-  vf_problem_param_vector(R->pr, p0);
-  ret = 0;
-  for (size_t i = 0; i < n && ret == 0; i++) {
-    double x0[2] = {fp[i].s, fp[i].theta};
-    ret = trace_branch(R, b, (int)i, x0, p0);
+  int st_to = vf_continue_end_status(R->w, 1);
+  if (st_to != VF_SUCCESS) {
+    cli_error(R->cmd, "fixed points at %s = %g (--to): %s; branches are traced from --from only",
+              param_column[R->o->vary], R->o->to, vf_strerror(st_to));
+    cli_tsv_comment(R->br, "error: fixed points at %s = %.17g (to): %s; branches traced from "
+                    "from only", param_column[R->o->vary], R->o->to, vf_strerror(st_to));
+    R->code = CLI_EXIT_NUMERIC;
   }
-done:
-  cont_eq_free(b);
-  cont_eval_free(E);
-  vf_fp_free(ws);
-  return ret;
+  while (st == VF_SUCCESS && vf_continue_test(R->w) == VF_CONT_CONTINUE)
+    st = vf_continue_iterate(R->w);
+  int bad = write_results(R);
+  if (st != VF_SUCCESS) {
+    cli_error(R->cmd, "branch %zu: %s", vf_continue_nbranches(R->w) - 1, vf_strerror(st));
+    return -1;
+  }
+  return bad;
 }
 
 static int open_tables(cont_run *R) {
@@ -369,8 +332,11 @@ int cli_cmd_continue(const cli_command *self, int argc, char **argv) {
   o.params.eta_in = 1.0;
   o.params.eta_mb = 0.0;
   o.params.shear = 1.0;
-  o.max_points = 2000;
-  o.step_max = 0.1;
+  vf_continue_params defaults;
+  vf_continue_params_default(&defaults);
+  o.max_points = defaults.eq.curve.max_points;
+  o.step_max = defaults.eq.curve.hmax;
+  o.step_min = defaults.eq.curve.hmin;
   int r = parse_cont(self, argc, argv, &o);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   set_varied(&o.params, o.vary, o.from);
@@ -388,22 +354,28 @@ int cli_cmd_continue(const cli_command *self, int argc, char **argv) {
     cli_model_release(table, model);
     return CLI_EXIT_USAGE;
   }
+  vf_continue_params par;
+  vf_continue_params_default(&par);
+  par.eq.curve.max_points = (int)o.max_points;
+  par.eq.curve.hmax = o.step_max;
+  if (par.eq.curve.h0 > par.eq.curve.hmax) par.eq.curve.h0 = par.eq.curve.hmax;
   int st;
-  cont_run R = {self, &o, vf_problem_alloc(table, &o.params, NULL, &st), NULL, NULL, CLI_EXIT_OK};
-  if (!R.pr || (o.log_scale && vf_problem_set_log(R.pr, (vf_param_id)o.vary, 1) != VF_SUCCESS)) {
-    cli_error(self, "continuation problem: %s", vf_strerror(R.pr ? VF_EINVAL : st));
-    vf_problem_free(R.pr);
+  cont_run R = {self, &o, NULL, NULL, NULL, CLI_EXIT_OK};
+  R.w = vf_continue_alloc(table, &o.params, (vf_param_id)o.vary, o.from, o.to, o.log_scale, &par,
+                          &st, msg, sizeof msg);
+  if (!R.w) {
+    cli_error(self, "continuation: %s (%s)", vf_strerror(st), msg);
     cli_model_release(table, model);
     return CLI_EXIT_NUMERIC;
   }
   if (open_tables(&R) != 0) {
-    vf_problem_free(R.pr);
+    vf_continue_free(R.w);
     cli_model_release(table, model);
     return CLI_EXIT_USAGE;
   }
-  if (continue_all(&R, model) != 0) R.code = CLI_EXIT_NUMERIC;
+  if (continue_all(&R) != 0) R.code = CLI_EXIT_NUMERIC;
   commit_tables(&R);
-  vf_problem_free(R.pr);
+  vf_continue_free(R.w);
   cli_model_release(table, model);
   return R.code;
 }

@@ -21,7 +21,7 @@
 #define FIG1B_NCURVES 3
 #define FIG1B_PATH_MAX 4096
 
-/* The paper's parameters (Fig. 1 caption; model.md section 6). */
+/* The paper's parameters (Fig. 1 caption; docs/model.md section 6). */
 static const double fig1b_shear[FIG1B_NCURVES] = {1.8, 3.0, 10.0};
 static const double fig1b_vstar = 0.78;
 static const double fig1b_eta_in = 1.0;
@@ -49,19 +49,35 @@ static void curve_path(char *buf, size_t len, const char *dir, double shear) {
   snprintf(buf, len, "%s/fig1b_shear%g.tsv", dir, shear);
 }
 
+/* The run behind curve i (the same options `vesflow run` would take). */
+static void curve_config(const fig1b_options *o, int i, cli_run_config *c) {
+  cli_run_config_default(c);
+  c->model.vstar = fig1b_vstar;
+  c->model.eta_in = fig1b_eta_in;
+  c->model.eta_mb = fig1b_eta_mb;
+  c->model.shear = fig1b_shear[i];
+  c->dyn.method = (vf_ode_method)o->method;
+  c->dyn.ode.h = o->dt;
+  c->dyn.t_end = o->strain_end / fig1b_shear[i];
+  c->dyn.dt_out = o->strain_out / fig1b_shear[i];
+}
+
+/* Every run's options checked before the folder or any table is made. */
+static int check_curves(const cli_command *self, const fig1b_options *o) {
+  for (int i = 0; i < FIG1B_NCURVES; i++) {
+    cli_run_config c;
+    curve_config(o, i, &c);
+    int code = cli_run_check(self, &c);
+    if (code != CLI_EXIT_OK) return code;
+  }
+  return CLI_EXIT_OK;
+}
+
 static int run_curves(const cli_command *self, const fig1b_options *o,
                       char paths[FIG1B_NCURVES][FIG1B_PATH_MAX]) {
   for (int i = 0; i < FIG1B_NCURVES; i++) {
     cli_run_config c;
-    cli_run_config_default(&c);
-    c.model.vstar = fig1b_vstar;
-    c.model.eta_in = fig1b_eta_in;
-    c.model.eta_mb = fig1b_eta_mb;
-    c.model.shear = fig1b_shear[i];
-    c.dyn.method = (vf_ode_method)o->method;
-    c.dyn.ode.h = o->dt;
-    c.dyn.t_end = o->strain_end / fig1b_shear[i];
-    c.dyn.dt_out = o->strain_out / fig1b_shear[i];
+    curve_config(o, i, &c);
     curve_path(paths[i], FIG1B_PATH_MAX, o->outdir, fig1b_shear[i]);
     int code = cli_run_write(self, &c, paths[i]);
     if (code != CLI_EXIT_OK) return code;
@@ -103,18 +119,22 @@ int cli_cmd_fig1b(const cli_command *self, int argc, char **argv) {
   cli_option opts[] = {
       {"outdir", 0, CLI_OPT_STRING, "DIR",
        "directory for fig1b_shear{1.8,3,10}.tsv, fig1b.png, fig1b.gp", 0, 0,
-       0, NULL, &o.outdir, 0, 0, NULL},
+       0, NULL, &o.outdir, 0, 0, NULL, 0, NULL},
       {"strain-end", 0, CLI_OPT_DOUBLE, "X",
-       "end of each run in strain units gamma_dot* t", 0, 1e6,
-       CLI_LO_OPEN | CLI_HI_CLOSED, NULL, &o.strain_end, 0, 0, NULL},
+       "end of each run in strain units gamma_dot* t", 0, 1e3,
+       CLI_LO_OPEN | CLI_HI_CLOSED, NULL, &o.strain_end, 0, 0, NULL, 0,
+       "the figure shows 40; 1e3 takes seconds, longer runs are `vesflow "
+       "run`'s"},
       {"strain-every", 0, CLI_OPT_DOUBLE, "DX",
        "output interval in strain units", 0, 0, CLI_LO_OPEN, NULL,
-       &o.strain_out, 0, 0, NULL},
+       &o.strain_out, 0, 0, NULL, 0, "at most 1e7 rows per run"},
       {"dt", 0, CLI_OPT_DOUBLE, "H", "integrator step in tau (first step "
-       "for adaptive)", 0, 0, CLI_LO_OPEN, NULL, &o.dt, 0, 0, NULL},
+       "for adaptive)", 0, 0, CLI_LO_OPEN, NULL, &o.dt, 0, 0, NULL, 0,
+       "rk4: a run needs strain / (shear --dt) steps, at most the run's "
+       "work limit"},
       {"method", 0, CLI_OPT_CHOICE, "M", "adaptive (GSL rk8pd, rtol 1e-10) "
        "or rk4 (the paper's; not converged at shear 3 for --dt > 2e-6)", 0,
-       0, 0, fig1b_methods, &o.method, 0, 0, NULL},
+       0, 0, fig1b_methods, &o.method, 0, 0, NULL, 0, NULL},
   };
   int r = cli_parse(self, opts, sizeof opts / sizeof opts[0], argc, argv);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
@@ -122,7 +142,8 @@ int cli_cmd_fig1b(const cli_command *self, int argc, char **argv) {
     cli_error(self, "--outdir: path too long");
     return CLI_EXIT_USAGE;
   }
-  int code = ensure_dir(self, o.outdir);
+  int code = check_curves(self, &o);
+  if (code == CLI_EXIT_OK) code = ensure_dir(self, o.outdir);
   if (code == CLI_EXIT_OK) code = run_curves(self, &o, paths);
   if (code == CLI_EXIT_OK) code = plot_curves(self, &o, paths);
   return code;

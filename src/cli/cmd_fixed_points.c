@@ -1,6 +1,6 @@
 /* src/cli/cmd_fixed_points.c -- `vesflow fixed-points`: every tank-treading
  * fixed point of the model at one parameter set (vf_fp_find,
- * include/vesflow/fixed_points.h; model.md section 5). */
+ * include/vesflow/fixed_points.h; docs/model.md section 5). */
 #include <stdio.h>
 
 #include "cli.h"
@@ -24,16 +24,13 @@ static int parse_fp(const cli_command *cmd, int argc, char **argv, fp_options *o
   int f3 = VF_F3_DEVIATORIC;
   cli_option opts[] = {
       CLI_OPTION_VSTAR(&o->params.vstar),
-      {"eta-in", 0, CLI_OPT_DOUBLE, "X", "inner viscosity eta_in*", 0, 0,
-       CLI_LO_CLOSED, NULL, &o->params.eta_in, 1, 0, NULL},
-      {"eta-mb", 0, CLI_OPT_DOUBLE, "Y", "membrane viscosity eta_mb*", 0, 0,
-       CLI_LO_CLOSED, NULL, &o->params.eta_mb, 1, 0, NULL},
-      {"shear", 0, CLI_OPT_DOUBLE, "G", "reduced shear rate gamma_dot* (> 0)", 0, 0,
-       CLI_LO_OPEN, NULL, &o->params.shear, 1, 0, NULL},
+      CLI_OPTION_ETA_IN(&o->params.eta_in, "inner viscosity eta_in*"),
+      CLI_OPTION_ETA_MB(&o->params.eta_mb, "membrane viscosity eta_mb*"),
+      CLI_OPTION_SHEAR(&o->params.shear, "reduced shear rate gamma_dot*", 1, 1),
       CLI_OPTION_F3(&f3),
       {"output", 'o', CLI_OPT_STRING, "FILE",
        "write the table to FILE (atomically)", 0, 0, 0, NULL, &o->output, 0, 0,
-       "stdout"},
+       "stdout", 0, NULL},
   };
   int r = cli_parse(cmd, opts, sizeof opts / sizeof opts[0], argc, argv);
   o->params.f3 = (vf_f3_reading)f3;

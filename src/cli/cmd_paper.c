@@ -107,7 +107,7 @@ static int fig2_write(const cli_command *cmd, const vf_fig2_params *p,
       {"reset_rule", 0, p->reset_rule == VF_RESET_PAPER ? "paper" : "nearest"},
   };
   const char *comments[] = {
-      "f_KS = shear sqrt(1 - B_rest^2)/(2 pi), B_rest = Keller-Skalak B of the prolate rest shape (model.md section 5)",
+      "f_KS = shear sqrt(1 - B_rest^2)/(2 pi), B_rest = Keller-Skalak B of the prolate rest shape (docs/model.md section 5)",
       "exact: noise-free flow, adaptive rk8pd + located reset (classify.h); state_exact 2 tumbling, 3 swinging with resets, 4 smooth swinging (f_exact = 0)",
       "rk4: the paper's noise-free method, RK4 step rk4_h with the reset rule at alpha_D = 0; f_rk4 = net rotation of theta by pi per unit time over the window (reset jumps included)",
       "noise: stochastic Heun ensembles (noise.h), kT = shear/kT_ratio; member i at shear row j has seed seed_first + i (seed_first = base_seed + j n_runs); f_noise_se = standard error of the mean",
@@ -248,7 +248,7 @@ static int paper_inset(const cli_command *cmd, const paper_options *o) {
     return CLI_EXIT_NUMERIC;
   }
   const char *comments[] = {
-      "F_8pi = F/(8 pi kappa), bending energy of the fixed-V* ellipsoid family (model.md sections 2-3) on alpha_D = alpha_max * alpha_rel"};
+      "F_8pi = F/(8 pi kappa), bending energy of the fixed-V* ellipsoid family (docs/model.md sections 2-3) on alpha_D = alpha_max * alpha_rel"};
   path_in(path, o, "fig3_inset.tsv");
   int code = cli_fig_table_write(cmd, t, path, NULL, 0, comments, 1);
   vf_fig_table_free(t);
@@ -343,16 +343,16 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
   paper_options o = {"results", 0, 0, 0, NULL};
   cli_option opts[] = {
       {"outdir", 'o', CLI_OPT_STRING, "DIR", "directory for every table and "
-       "figure", 0, 0, 0, NULL, &o.dir, 0, 0, NULL},
+       "figure", 0, 0, 0, NULL, &o.dir, 0, 0, NULL, 0, NULL},
       {"threads", 0, CLI_OPT_LONG, "N", "OpenMP threads (0 = default); the "
        "tables do not depend on it", 0, 1024, CLI_LO_CLOSED | CLI_HI_CLOSED,
-       NULL, &o.threads, 0, 0, NULL},
+       NULL, &o.threads, 0, 0, NULL, 0, NULL},
       {"quick", 0, CLI_OPT_FLAG, "", "low resolution (seconds; for tests), "
-       "NOT the published tables", 0, 0, 0, NULL, &o.quick, 0, 0, ""},
+       "NOT the published tables", 0, 0, 0, NULL, &o.quick, 0, 0, "", 0, NULL},
       CLI_OPTION_RESET_RULE(&o.reset_rule, "reset rule of the Fig. 2 RK4 and noise runs"),
       {"only", 0, CLI_OPT_STRING, "LIST", "only these steps (comma-separated: "
        "fig1b,fig2,fig3,fig3-inset,fig4a,fig4b,ks-points)", 0, 0, 0, NULL,
-       &o.only, 0, 0, "all"},
+       &o.only, 0, 0, "all", 0, NULL},
   };
   int r = cli_parse(self, opts, sizeof opts / sizeof opts[0], argc, argv);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
@@ -385,9 +385,15 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
     cli_error(self, "--only: empty list");
     return CLI_EXIT_USAGE;
   }
+  if (o.only && o.only[strlen(o.only) - 1] == ',') {
+    cli_error(self, "--only: empty step name at the end of '%s'", o.only);
+    return CLI_EXIT_USAGE;
+  }
   code = cli_fig_ensure_dir(self, "--outdir", o.dir);
   if (code != CLI_EXIT_OK) return code;
   double t_all = wall_now();
+  size_t ran = 0;
+  char names[128] = "";
   for (size_t k = 0; k < nsteps; k++) {
     if (!selected(&o, steps[k].name)) continue;
     double t0 = wall_now();
@@ -395,7 +401,13 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
     fprintf(stderr, "paper: %-10s %s in %.1f s\n", steps[k].name,
             code == CLI_EXIT_OK ? "done" : "FAILED", wall_now() - t0);
     if (code != CLI_EXIT_OK) return code;
+    size_t used = strlen(names);
+    snprintf(names + used, sizeof names - used, "%s%s", ran++ ? ", " : "", steps[k].name);
   }
-  fprintf(stderr, "paper: all figures in %.1f s (wall)\n", wall_now() - t_all);
+  if (ran == nsteps)
+    fprintf(stderr, "paper: all %zu steps in %.1f s (wall)\n", nsteps, wall_now() - t_all);
+  else
+    fprintf(stderr, "paper: %zu of %zu steps (%s) in %.1f s (wall)\n", ran, nsteps, names,
+            wall_now() - t_all);
   return CLI_EXIT_OK;
 }

@@ -11,12 +11,15 @@
 #include "cli.h"
 #include "cli_figplot.h"
 #include "cli_figtable.h"
+#include "cli_output.h"
 #include "cli_tsv.h"
 #include "vesflow/figures.h"
 #include "vesflow/status.h"
 
 #define PD_MAX_VSTAR 8
 #define PD_PATH_MAX 4096
+/* the largest shear of vf_pd_params_check (figures.h) */
+#define PD_SHEAR_MAX 1e6
 
 static const char *const pd_planes[] = {"eta-in:shear", "eta-mb:shear", NULL};
 /* one colour per V* (colour-blind safe palette) */
@@ -25,7 +28,9 @@ static const char *const pd_colors[PD_MAX_VSTAR] = {
     "#e69f00", "#56b4e9", "#000000", "#999999"};
 
 typedef struct {
-  const char *vstar_text, *visc_range, *shear_range, *prefix;
+  const char *vstar_text, *prefix;
+  double visc_range[2], shear_range[2]; /* as given (cli_parse) */
+  int visc_given, shear_given;
   int plane;
   double eta_in, eta_mb;
   long n_visc, scan_shear, refine, threads;
@@ -34,26 +39,19 @@ typedef struct {
   vf_pd_params pd;
 } pd_options;
 
-static int parse_pair(const char *text, double *lo, double *hi) {
-  char *end;
-  *lo = strtod(text, &end);
-  if (end == text || *end != ':') return -1;
-  const char *b = end + 1;
-  *hi = strtod(b, &end);
-  if (end == b || *end != '\0') return -1;
-  return isfinite(*lo) && isfinite(*hi) && *lo < *hi ? 0 : -1;
-}
-
-/* "0.78,0.85,0.9" -> o->vstar[], each in [0.5, 0.995] (shape_table.h). */
+/* "0.78,0.85,0.9" -> o->vstar[], each in [VF_VSTAR_MIN, VF_VSTAR_MAX]
+ * (shape_table.h); an empty element (",," or a trailing comma) is refused. */
 static int parse_vstars(const cli_command *cmd, pd_options *o) {
   const char *p = o->vstar_text;
   o->nv = 0;
   while (*p) {
     char *end;
     double v = strtod(p, &end);
-    if (end == p || (*end != ',' && *end != '\0') || !(v >= 0.5 && v <= 0.995)) {
+    if (end == p || (*end != ',' && *end != '\0') || (*end == ',' && !end[1]) ||
+        !(v >= VF_VSTAR_MIN && v <= VF_VSTAR_MAX)) {
       cli_error(cmd, "--vstar: expected a comma-separated list of values in "
-                     "[0.5, 0.995], got '%s'", o->vstar_text);
+                     "[%g, %g], got '%s'", VF_VSTAR_MIN, VF_VSTAR_MAX,
+                o->vstar_text);
       return CLI_EXIT_USAGE;
     }
     if (o->nv == PD_MAX_VSTAR) {
@@ -70,17 +68,26 @@ static int parse_vstars(const cli_command *cmd, pd_options *o) {
   return CLI_EXIT_OK;
 }
 
-/* Refuse an unwritable -o before computing anything (cli_tsv.h: the
- * temporary file is created and removed). */
+/* Refuse a bad -o before computing anything: PREFIX.tsv, PREFIX.png and
+ * PREFIX.gp must each be writable (cli_output_probe creates nothing that
+ * stays and opens no FIFO) and must be three different files. */
 static int writable(const cli_command *cmd, const char *prefix) {
-  char path[PD_PATH_MAX], err[512];
-  snprintf(path, sizeof path, "%s.tsv", prefix);
-  cli_tsv *w = cli_tsv_open(path, err, sizeof err);
-  if (!w) {
+  static const char *const suffix[3] = {".tsv", ".png", ".gp"};
+  char *path[3] = {NULL, NULL, NULL}, err[600] = "";
+  int bad = 0;
+  for (int k = 0; k < 3 && !bad; k++) {
+    path[k] = cli_output_derived(prefix, suffix[k], err, sizeof err);
+    bad = !path[k] || cli_output_probe(path[k], err, sizeof err) != 0;
+  }
+  for (int k = 0; k < 3 && !bad; k++)
+    for (int j = k + 1; j < 3 && !bad; j++)
+      if ((bad = cli_output_same_file(path[k], path[j])))
+        snprintf(err, sizeof err, "'%s' and '%s' name the same file", path[k], path[j]);
+  for (int k = 0; k < 3; k++) free(path[k]);
+  if (bad) {
     cli_error(cmd, "-o: %s", err);
     return CLI_EXIT_USAGE;
   }
-  cli_tsv_discard(w);
   return CLI_EXIT_OK;
 }
 
@@ -104,19 +111,13 @@ static int validate(const cli_command *cmd, pd_options *o, int eta_in_given,
   o->pd.fixed_visc = o->plane == 0 ? o->eta_mb : o->eta_in;
   o->pd.visc_lo = o->plane == 0 ? 1.0 : 0.0;
   o->pd.visc_hi = 10.0;
-  if (o->visc_range &&
-      (parse_pair(o->visc_range, &o->pd.visc_lo, &o->pd.visc_hi) ||
-       o->pd.visc_lo < 0 || o->pd.visc_hi > 1e6)) {
-    cli_error(cmd, "--visc-range: expected A:B with 0 <= A < B <= 1e6, got "
-                   "'%s'", o->visc_range);
-    return CLI_EXIT_USAGE;
+  if (o->visc_given) {
+    o->pd.visc_lo = o->visc_range[0];
+    o->pd.visc_hi = o->visc_range[1];
   }
-  if (o->shear_range &&
-      (parse_pair(o->shear_range, &o->pd.shear_lo, &o->pd.shear_hi) ||
-       !(o->pd.shear_lo > 0) || o->pd.shear_hi > 1e6)) {
-    cli_error(cmd, "--shear-range: expected A:B with 0 < A < B <= 1e6, got "
-                   "'%s'", o->shear_range);
-    return CLI_EXIT_USAGE;
+  if (o->shear_given) {
+    o->pd.shear_lo = o->shear_range[0];
+    o->pd.shear_hi = o->shear_range[1];
   }
   o->pd.n_visc = (size_t)o->n_visc;
   o->pd.scan_shear = (size_t)o->scan_shear;
@@ -261,42 +262,46 @@ static int plot(const cli_command *cmd, const pd_options *o,
 }
 
 int cli_cmd_phase_diagram(const cli_command *self, int argc, char **argv) {
-  pd_options o = {"0.78,0.85,0.9", NULL, NULL, "phase_diagram", 0, 1.0, 0.0,
-                  8, 10, 2, 0, {0}, 0, {0}};
+  pd_options o = {.vstar_text = "0.78,0.85,0.9", .prefix = "phase_diagram",
+                  .eta_in = 1.0, .eta_mb = 0.0, .n_visc = 8, .scan_shear = 10,
+                  .refine = 2};
+  vf_pd_params_default(&o.pd);
+  o.shear_range[0] = o.pd.shear_lo; /* the default --help prints */
+  o.shear_range[1] = o.pd.shear_hi;
   cli_option opts[] = {
       {"vstar", 0, CLI_OPT_STRING, "V1,V2,...",
-       "reduced volumes, comma-separated, each in [0.5, 0.995]", 0, 0, 0, NULL,
-       &o.vstar_text, 0, 0, NULL},
+       "reduced volumes, comma-separated, each in [" CLI_VSTAR_RANGE_TEXT "]", 0, 0, 0, NULL,
+       &o.vstar_text, 0, 0, NULL, 0, NULL},
       {"plane", 0, CLI_OPT_CHOICE, "P", "parameter plane", 0, 0, 0, pd_planes,
-       &o.plane, 0, 0, NULL},
-      {"eta-mb", 0, CLI_OPT_DOUBLE, "Y", "fixed eta_mb* in the eta-in:shear "
-       "plane", 0, 1e6, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.eta_mb, 0, 0,
-       NULL},
-      {"eta-in", 0, CLI_OPT_DOUBLE, "X", "fixed eta_in* in the eta-mb:shear "
-       "plane", 0, 1e6, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.eta_in, 0, 0,
-       NULL},
-      {"visc-range", 0, CLI_OPT_STRING, "A:B", "viscosity axis", 0, 0, 0,
-       NULL, &o.visc_range, 0, 0, "1:10 (eta-in), 0:10 (eta-mb)"},
-      {"shear-range", 0, CLI_OPT_STRING, "A:B", "shear axis (log)", 0, 0, 0,
-       NULL, &o.shear_range, 0, 0, "0.1:100"},
+       &o.plane, 0, 0, NULL, 0, NULL},
+      CLI_OPTION_ETA_MB(&o.eta_mb, "fixed eta_mb* in the eta-in:shear plane"),
+      CLI_OPTION_ETA_IN(&o.eta_in, "fixed eta_in* in the eta-mb:shear plane"),
+      {"visc-range", 0, CLI_OPT_SPAN, "A:B", "viscosity axis", 0, VF_ETA_MAX,
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, o.visc_range, 0, 0,
+       "1:10 (eta-in), 0:10 (eta-mb)", 0, CLI_WHY_MODEL},
+      {"shear-range", 0, CLI_OPT_SPAN, "A:B", "shear axis (log)", 0, PD_SHEAR_MAX,
+       CLI_LO_OPEN | CLI_HI_CLOSED, NULL, o.shear_range, 0, 0, NULL, 0,
+       "vf_pd_params_check's limit (figures.h)"},
       {"n-visc", 0, CLI_OPT_LONG, "N", "initial viscosity samples of the "
        "tumbling-to-swinging line (bisection in shear)", 2, 10000,
-       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.n_visc, 0, 0, NULL},
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.n_visc, 0, 0, NULL, 0, NULL},
       {"scan-shear", 0, CLI_OPT_LONG, "N", "log-spaced shears: bracket scan "
        "and samples of the bisection in viscosity", 2, 10000,
-       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.scan_shear, 0, 0, NULL},
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.scan_shear, 0, 0, NULL, 0, NULL},
       {"refine", 0, CLI_OPT_LONG, "R", "refinement rounds of the viscosity "
        "samples", 0, 20, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.refine, 0, 0,
-       NULL},
+       NULL, 0, NULL},
       {"threads", 0, CLI_OPT_LONG, "N", "OpenMP threads (0 = default); the "
        "output does not depend on it", 0, 1024, CLI_LO_CLOSED | CLI_HI_CLOSED,
-       NULL, &o.threads, 0, 0, NULL},
+       NULL, &o.threads, 0, 0, NULL, 0, NULL},
       {"output", 'o', CLI_OPT_STRING, "PREFIX", "writes PREFIX.tsv, "
-       "PREFIX.png, PREFIX.gp", 0, 0, 0, NULL, &o.prefix, 0, 0, NULL},
+       "PREFIX.png, PREFIX.gp", 0, 0, 0, NULL, &o.prefix, 0, 0, NULL, 0, NULL},
   };
   size_t nopt = sizeof opts / sizeof opts[0];
   int r = cli_parse(self, opts, nopt, argc, argv);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
+  o.visc_given = cli_find_option(opts, nopt, "visc-range")->given;
+  o.shear_given = cli_find_option(opts, nopt, "shear-range")->given;
   int code = validate(self, &o, cli_find_option(opts, nopt, "eta-in")->given,
                       cli_find_option(opts, nopt, "eta-mb")->given);
   if (code != CLI_EXIT_OK) return code;

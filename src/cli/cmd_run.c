@@ -1,7 +1,8 @@
 /* src/cli/cmd_run.c -- `vesflow run`: one trajectory (t, alpha_D, theta,
- * resets) of the two-variable model (model.md section 5) through the
+ * resets) of the two-variable model (docs/model.md section 5) through the
  * dynamics driver (dynamics.h). */
 #include <stdio.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "cli_model.h"
@@ -14,6 +15,10 @@
 /* Guard against requests that would print absurdly many rows (a typo in
  * --output-every should be an error, not a disk full of output). */
 #define CLI_RUN_MAX_ROWS 1e7
+/* --rtol: rk8pd cannot control a relative error of a few ulps */
+#define CLI_RUN_RTOL_FLOOR 1e-14
+/* --alpha0: the lower limit of dynamics.h's reset_alpha */
+#define CLI_RUN_ALPHA0_FLOOR 1e-14
 
 static const char *const method_names[] = {"rk4", "adaptive", "heun", NULL};
 static const char *const run_columns[] = {"t", "alpha_D", "theta", "resets"};
@@ -57,10 +62,26 @@ static int write_header(cli_tsv *w, const cli_run_config *c, double alpha0) {
   return bad ? -1 : 0;
 }
 
+/* Where the samples go, and the progress shown on a terminal. */
+typedef struct {
+  cli_tsv *w;
+  double t_end;
+  int tty;      /* stderr is a terminal: show progress there */
+  int percent;  /* last percentage shown */
+} run_sink;
+
 static int write_sample(const vf_dyn_sample *smp, void *params) {
-  cli_tsv *w = params;
+  run_sink *sink = params;
   double row[4] = {smp->t, smp->alpha, smp->theta, (double)smp->resets};
-  return cli_tsv_row(w, row) == 0 ? 0 : -1;
+  if (sink->tty) {
+    int pct = (int)(100.0 * smp->t / sink->t_end);
+    if (pct != sink->percent) {
+      sink->percent = pct;
+      fprintf(stderr, "\rrun: t = %.6g of %.6g (%d%%)%s", smp->t,
+              sink->t_end, pct, pct >= 100 ? "\n" : "");
+    }
+  }
+  return cli_tsv_row(sink->w, row) == 0 ? 0 : -1;
 }
 
 /* Initial alpha_D: the given one, checked against this V*'s alpha_max
@@ -82,14 +103,21 @@ static int initial_alpha(const cli_command *cmd, const cli_run_config *c,
 }
 
 /* Integrate into w; on failure report the last good point. */
-static int integrate(const cli_command *cmd, vf_dyn *d, cli_tsv *w) {
-  int st = vf_dyn_run(d, write_sample, w);
+static int integrate(const cli_command *cmd, const cli_run_config *c,
+                     vf_dyn *d, cli_tsv *w) {
+  char work[160];
+  run_sink sink = {w, c->dyn.t_end, isatty(fileno(stderr)), -1};
+  int st = vf_dyn_run(d, write_sample, &sink);
+  if (sink.tty && sink.percent >= 0 && sink.percent < 100) fputc('\n', stderr);
   if (st == VF_SUCCESS) return CLI_EXIT_OK;
   vf_dyn_sample last;
   vf_dyn_get(d, &last);
+  snprintf(work, sizeof work, "%s: --max-steps %lu spent before --t-end %g",
+           vf_strerror(st), c->dyn.ode.max_steps, c->dyn.t_end);
   const char *why = st == VF_ECALLBACK && cli_tsv_message(w)[0]
                         ? cli_tsv_message(w)
-                        : vf_strerror(st);
+                    : st == VF_EWORK ? work
+                                     : vf_strerror(st);
   cli_error(cmd, "integration stopped: %s; last good point t = %.10g, "
                  "alpha_D = %.10g, theta = %.10g (%zu rows written to %s)",
             why, last.t, last.alpha, last.theta, cli_tsv_rows(w),
@@ -127,7 +155,7 @@ static int run_with_model(const cli_command *cmd, const cli_run_config *c,
     cli_error(cmd, "%s", cli_tsv_message(w));
     code = CLI_EXIT_NUMERIC;
   } else {
-    code = integrate(cmd, d, w);
+    code = integrate(cmd, c, d, w);
   }
   /* a failure already reported above usually explains a failed commit */
   if (cli_tsv_commit(w, err, sizeof err) != 0 && code == CLI_EXIT_OK) {
@@ -138,41 +166,55 @@ static int run_with_model(const cli_command *cmd, const cli_run_config *c,
   return code;
 }
 
-/* Cross-option rules that a single option's range cannot express. */
+/* Cross-option rules that a single option's range cannot express: the
+ * work of the run estimated up front against the work limit. */
 static int check_combinations(const cli_command *cmd, const cli_run_config *c) {
-  if (c->model.kT > 0.0 && c->dyn.method != VF_ODE_HEUN) {
+  const vf_dyn_params *d = &c->dyn;
+  if (c->model.kT > 0.0 && d->method != VF_ODE_HEUN) {
     cli_error(cmd, "--kT > 0 needs --method heun (rk4 and adaptive are "
                    "deterministic)");
     return CLI_EXIT_USAGE;
   }
-  /* a fixed-step run longer than the integrator's step cap would only fail
-   * after hours (ode.h max_steps): refuse it up front */
-  if (c->dyn.method != VF_ODE_ADAPTIVE &&
-      c->dyn.t_end / c->dyn.ode.h > (double)c->dyn.ode.max_steps) {
-    cli_error(cmd, "--t-end %g / --dt %g is more than the integrator's cap "
-                   "of %lu steps", c->dyn.t_end, c->dyn.ode.h,
-              c->dyn.ode.max_steps);
+  /* a fixed-step run needs t_end / h steps; an adaptive one at least
+   * t_end / h_max: more than the work limit would only fail after it */
+  if (d->method != VF_ODE_ADAPTIVE &&
+      d->t_end / d->ode.h > (double)d->ode.max_steps) {
+    cli_error(cmd, "--dt %g: --t-end %g / --dt is more than --max-steps %lu "
+                   "steps", d->ode.h, d->t_end, d->ode.max_steps);
     return CLI_EXIT_USAGE;
   }
-  if (c->dyn.t_end / c->dyn.dt_out > CLI_RUN_MAX_ROWS) {
+  if (d->method == VF_ODE_ADAPTIVE && d->ode.h_max > 0 &&
+      d->t_end / d->ode.h_max > (double)d->ode.max_steps) {
+    cli_error(cmd, "--h-max %g: --t-end %g / --h-max is more than "
+                   "--max-steps %lu steps", d->ode.h_max, d->t_end,
+              d->ode.max_steps);
+    return CLI_EXIT_USAGE;
+  }
+  if (d->t_end / d->dt_out > CLI_RUN_MAX_ROWS) {
     cli_error(cmd, "--output-every %g gives more than %.0e rows up to "
-                   "--t-end %g", c->dyn.dt_out, CLI_RUN_MAX_ROWS, c->dyn.t_end);
+                   "--t-end %g", d->dt_out, CLI_RUN_MAX_ROWS, d->t_end);
     return CLI_EXIT_USAGE;
   }
   return CLI_EXIT_OK;
 }
 
-int cli_run_write(const cli_command *cmd, const cli_run_config *c,
-                  const char *path) {
+int cli_run_check(const cli_command *cmd, const cli_run_config *c) {
   char msg[256] = "";
-  vf_shape_table *table = NULL;
-  vf_model *model = NULL;
   int code = check_combinations(cmd, c);
   if (code != CLI_EXIT_OK) return code;
   if (vf_dyn_params_check(&c->dyn, msg, sizeof msg) != VF_SUCCESS) {
     cli_error(cmd, "%s", msg[0] ? msg : "invalid integration parameters");
     return CLI_EXIT_USAGE;
   }
+  return cli_model_check(cmd, &c->model);
+}
+
+int cli_run_write(const cli_command *cmd, const cli_run_config *c,
+                  const char *path) {
+  vf_shape_table *table = NULL;
+  vf_model *model = NULL;
+  int code = cli_run_check(cmd, c);
+  if (code != CLI_EXIT_OK) return code;
   code = cli_model_setup(cmd, &c->model, &table, &model);
   if (code != CLI_EXIT_OK) return code;
   code = run_with_model(cmd, c, table, model, path);
@@ -184,54 +226,68 @@ int cli_cmd_run(const cli_command *self, int argc, char **argv) {
   cli_run_config c;
   const char *output = NULL;
   int method, f3 = VF_F3_DEVIATORIC, reset_rule = 0;
-  long seed;
+  long seed, max_steps;
   cli_run_config_default(&c);
   method = (int)c.dyn.method;
   seed = (long)c.dyn.seed;
+  max_steps = (long)c.dyn.ode.max_steps;
   cli_option opts[] = {
       CLI_OPTION_VSTAR(&c.model.vstar),
-      {"eta-in", 0, CLI_OPT_DOUBLE, "X", "inner viscosity eta_in*", 0, 0,
-       CLI_LO_CLOSED, NULL, &c.model.eta_in, 1, 0, NULL},
-      {"eta-mb", 0, CLI_OPT_DOUBLE, "Y", "membrane viscosity eta_mb*", 0, 0,
-       CLI_LO_CLOSED, NULL, &c.model.eta_mb, 1, 0, NULL},
-      {"shear", 0, CLI_OPT_DOUBLE, "G", "reduced shear rate gamma_dot*", 0, 0,
-       CLI_LO_CLOSED, NULL, &c.model.shear, 1, 0, NULL},
+      CLI_OPTION_ETA_IN(&c.model.eta_in, "inner viscosity eta_in*"),
+      CLI_OPTION_ETA_MB(&c.model.eta_mb, "membrane viscosity eta_mb*"),
+      CLI_OPTION_SHEAR(&c.model.shear, "reduced shear rate gamma_dot*", 0, 1),
       {"t-end", 0, CLI_OPT_DOUBLE, "T", "end time in tau", 0, 0,
-       CLI_LO_OPEN, NULL, &c.dyn.t_end, 0, 0, NULL},
+       CLI_LO_OPEN, NULL, &c.dyn.t_end, 0, 0, NULL, 0,
+       "a run is also stopped by --max-steps"},
       {"dt", 0, CLI_OPT_DOUBLE, "H",
        "step (rk4, heun) or first step (adaptive) in tau", 0,
-       0, CLI_LO_OPEN, NULL, &c.dyn.ode.h, 0, 0, NULL},
+       0, CLI_LO_OPEN, NULL, &c.dyn.ode.h, 0, 0, NULL, 0,
+       "rk4, heun: --t-end/--dt must not exceed --max-steps"},
       {"method", 0, CLI_OPT_CHOICE, "M",
        "adaptive (GSL rk8pd, error control, located resets), rk4 (the "
        "paper's, fixed step) or heun (stochastic, needed for --kT > 0)", 0, 0, 0, method_names, &method,
-       0, 0, NULL},
+       0, 0, NULL, 0, NULL},
       {"rtol", 0, CLI_OPT_DOUBLE, "R", "adaptive: relative tolerance", 0, 1,
-       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.dyn.ode.rtol, 0, 0, NULL},
+       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.dyn.ode.rtol, 0, 0, NULL,
+       CLI_RUN_RTOL_FLOOR, "below ~100 ulps the rk8pd error estimate is "
+       "round-off and the step collapses"},
       {"atol", 0, CLI_OPT_DOUBLE, "A", "adaptive: absolute tolerance", 0, 1,
-       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.dyn.ode.atol, 0, 0, NULL},
+       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.dyn.ode.atol, 0, 0, NULL, 0, NULL},
       {"h-max", 0, CLI_OPT_DOUBLE, "H", "adaptive: largest step in tau, 0 = "
-       "unlimited", 0, 0, CLI_LO_CLOSED, NULL, &c.dyn.ode.h_max, 0, 0, NULL},
-      {"kT", 0, CLI_OPT_DOUBLE, "K", "thermal energy k_B T/kappa (heun only)",
-       0, 0, CLI_LO_CLOSED, NULL, &c.model.kT, 0, 0, NULL},
+       "unlimited", 0, 0, CLI_LO_CLOSED, NULL, &c.dyn.ode.h_max, 0, 0, NULL, 0,
+       "--t-end/--h-max must not exceed --max-steps"},
+      CLI_OPTION_KT(&c.model.kT, "thermal energy k_B T/kappa (heun only)"),
       {"seed", 0, CLI_OPT_LONG, "S", "heun: random seed", 0,
-       4294967295.0, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &seed, 0, 0, NULL},
+       4294967295.0, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &seed, 0, 0, NULL, 0,
+       "the generator's 32-bit seed"},
       {"alpha0", 0, CLI_OPT_DOUBLE, "A", "initial alpha_D, at most alpha_max(V*)",
        0, 1, CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.alpha0, 0, 0,
-       "the prolate rest shape"},
-      {"theta0", 0, CLI_OPT_DOUBLE, "T0", "initial theta in radians", 0, 0,
-       0, NULL, &c.theta0, 0, 0, "pi/4 (the spherical-limit angle)"},
-      {"output-every", 0, CLI_OPT_DOUBLE, "DT", "output interval in tau", 0, 0, CLI_LO_OPEN, NULL, &c.dyn.dt_out, 0, 0, NULL},
+       "the prolate rest shape", CLI_RUN_ALPHA0_FLOOR,
+       "closer to alpha_D = 0 the state is the reset point itself; the "
+       "smallest restart offset reset_alpha of dynamics.h"},
+      {"theta0", 0, CLI_OPT_DOUBLE, "T0", "initial theta in radians", -1e6, 1e6,
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &c.theta0, 0, 0,
+       "pi/4 (the spherical-limit angle)", 0,
+       "an unwrapped angle of 1e6 rad still resolves 1e-10 rad"},
+      {"output-every", 0, CLI_OPT_DOUBLE, "DT", "output interval in tau", 0, 0,
+       CLI_LO_OPEN, NULL, &c.dyn.dt_out, 0, 0, NULL, 0,
+       "at most 1e7 rows up to --t-end"},
+      {"max-steps", 0, CLI_OPT_LONG, "N", "work limit: integrator steps of the "
+       "run (then exit 1 with the rows so far)", 1000, 1e10,
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &max_steps, 0, 0, NULL, 0,
+       "the default is about 5 s of rk4, 15 s of adaptive on one core"},
       CLI_OPTION_F3(&f3),
       CLI_OPTION_RESET_RULE(&reset_rule, "reset rule at alpha_D = 0"),
       {"output", 'o', CLI_OPT_STRING, "FILE",
        "write the table to FILE (atomically)", 0, 0, 0, NULL,
-       &output, 0, 0, "stdout"},
+       &output, 0, 0, "stdout", 0, NULL},
   };
   size_t n = sizeof opts / sizeof opts[0];
   int r = cli_parse(self, opts, n, argc, argv);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   c.dyn.method = (vf_ode_method)method;
   c.dyn.seed = (unsigned long)seed;
+  c.dyn.ode.max_steps = (unsigned long)max_steps;
   c.model.f3 = (vf_f3_reading)f3;
   c.dyn.reset_rule = cli_reset_rule_value(reset_rule);
   c.alpha0_given = cli_find_option(opts, n, "alpha0")->given;

@@ -1,5 +1,5 @@
 /* src/cli/cmd_shape.c -- `vesflow shape`: the fixed-V* family as a table
- * (model.md sections 2-4), one row per point of the regular coordinate. */
+ * (docs/model.md sections 2-4), one row per point of the regular coordinate. */
 #include <math.h>
 #include <stdio.h>
 
@@ -114,16 +114,13 @@ static int parse_shape(const cli_command *cmd, int argc, char **argv,
       CLI_OPTION_VSTAR(&o->params.vstar),
       CLI_OPTION_F3(&f3),
       {"points", 0, CLI_OPT_LONG, "N", "number of rows", 2,
-       1000000, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->points, 0, 0, NULL},
-      {"eta-in", 0, CLI_OPT_DOUBLE, "X",
-       "eta_in* for the column B", 0, 0, CLI_LO_CLOSED, NULL,
-       &o->params.eta_in, 0, 0, NULL},
-      {"eta-mb", 0, CLI_OPT_DOUBLE, "Y",
-       "eta_mb* for the column B", 0, 0, CLI_LO_CLOSED, NULL,
-       &o->params.eta_mb, 0, 0, NULL},
+       100000, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->points, 0, 0, NULL, 0,
+       "1e5 rows take seconds; the table itself has 40-48 Chebyshev nodes"},
+      CLI_OPTION_ETA_IN(&o->params.eta_in, "eta_in* for the column B"),
+      CLI_OPTION_ETA_MB(&o->params.eta_mb, "eta_mb* for the column B"),
       {"output", 'o', CLI_OPT_STRING, "FILE",
        "write the table to FILE (atomically)", 0, 0, 0, NULL,
-       &o->output, 0, 0, "stdout"},
+       &o->output, 0, 0, "stdout", 0, NULL},
   };
   int r = cli_parse(cmd, opts, sizeof opts / sizeof opts[0], argc, argv);
   o->params.f3 = (vf_f3_reading)f3;

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "cli_mpi.h"
 #include "cli_model.h"
 #include "cli_tsv.h"
 #include "vesflow/classify.h"
@@ -20,84 +21,65 @@
 static const char *const sweep_x_names[] = {"eta-in", "eta-mb", NULL};
 static const char *const sweep_y_names[] = {"shear", NULL};
 
+/* The shear range of `sweep`: the decades over which the classification
+ * was measured to decide every run well inside its work limit (V* 0.78,
+ * eta_in* 3 and 8, eta_mb* 2.9: at most 2.2e5 steps, < 0.5 s per initial
+ * condition at both ends).  The cost of a run grows as 1/shear below 0.1
+ * and as shear above 10 (classify.h VF_CLASSIFY_MAX_STEPS_DEFAULT), so a
+ * wider range would hit the work limit: below 1e-5 or above 1e5 every run
+ * does. */
+#define SWEEP_SHEAR_MIN 1e-3
+#define SWEEP_SHEAR_MAX 1e3
+#define SWEEP_MAX_CELLS 1000000
+
 typedef struct {
   vf_params params;
   vf_sweep_grid grid;
-  const char *x_range, *y_range, *output;
-  long threads, ics;
+  cli_grid x_range, y_range;
+  const char *output;
+  long threads, ics, max_steps;
   int x_axis, y_axis, log_y, eta_in_given, eta_mb_given;
 } sweep_options;
-
-/* "A:B:N" -> a, b, n.  Returns 0, or -1 with the reason in msg. */
-static int parse_range(const char *text, double *a, double *b, size_t *n,
-                       char *msg, size_t len) {
-  char *end;
-  errno = 0;
-  *a = strtod(text, &end);
-  if (end == text || *end != ':' || errno) goto bad;
-  const char *p = end + 1;
-  *b = strtod(p, &end);
-  if (end == p || *end != ':' || errno) goto bad;
-  p = end + 1;
-  long k = strtol(p, &end, 10);
-  if (end == p || *end != '\0' || errno) goto bad;
-  if (!isfinite(*a) || !isfinite(*b)) goto bad;
-  if (k < 1 || k > 100000) {
-    snprintf(msg, len, "N must be in [1, 100000], got %ld", k);
-    return -1;
-  }
-  if (*b < *a) {
-    snprintf(msg, len, "need A <= B, got %g:%g", *a, *b);
-    return -1;
-  }
-  if (k == 1 && *b != *a) {
-    snprintf(msg, len, "N = 1 needs A = B");
-    return -1;
-  }
-  *n = (size_t)k;
-  return 0;
-bad:
-  snprintf(msg, len, "expected A:B:N (two finite numbers and an integer), "
-                     "got '%s'", text);
-  return -1;
-}
 
 static int parse_sweep(const cli_command *cmd, int argc, char **argv,
                        sweep_options *o) {
   int f3 = VF_F3_DEVIATORIC;
   cli_option opts[] = {
-      {"vstar", 0, CLI_OPT_DOUBLE, "V", "reduced volume V*", 0, 1,
-       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &o->params.vstar, 1, 0, NULL},
+      CLI_OPTION_VSTAR(&o->params.vstar),
       {"x", 0, CLI_OPT_CHOICE, "AXIS", "swept viscosity: eta-in or eta-mb",
-       0, 0, 0, sweep_x_names, &o->x_axis, 1, 0, NULL},
-      {"x-range", 0, CLI_OPT_STRING, "A:B:N",
-       "viscosity from A to B (>= 0) in N points", 0, 0, 0, NULL,
-       &o->x_range, 1, 0, NULL},
+       0, 0, 0, sweep_x_names, &o->x_axis, 1, 0, NULL, 0, NULL},
+      {"x-range", 0, CLI_OPT_GRID, "A:B:N",
+       "viscosity from A to B in N points", 0, VF_ETA_MAX,
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->x_range, 1, 0, NULL, 0,
+       CLI_WHY_MODEL},
       {"y", 0, CLI_OPT_CHOICE, "AXIS", "second axis: shear", 0, 0, 0,
-       sweep_y_names, &o->y_axis, 0, 0, "shear"},
-      {"y-range", 0, CLI_OPT_STRING, "A:B:N",
-       "reduced shear gamma_dot* from A (> 0) to B in N points", 0, 0, 0,
-       NULL, &o->y_range, 1, 0, NULL},
+       sweep_y_names, &o->y_axis, 0, 0, "shear", 0, NULL},
+      {"y-range", 0, CLI_OPT_GRID, "A:B:N",
+       "reduced shear gamma_dot* from A to B in N points", SWEEP_SHEAR_MIN,
+       SWEEP_SHEAR_MAX, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->y_range, 1,
+       0, NULL, 0,
+       "where every run was measured to decide well inside its work limit; "
+       "the cost grows as 1/shear below 0.1 and as shear above 10"},
       {"log-y", 0, CLI_OPT_FLAG, NULL, "logarithmic spacing in shear", 0, 0,
-       0, NULL, &o->log_y, 0, 0, ""},
-      {"eta-in", 0, CLI_OPT_DOUBLE, "X",
-       "inner viscosity eta_in* when --x eta-mb", 0, 0, CLI_LO_CLOSED, NULL,
-       &o->params.eta_in, 0, 0, NULL},
-      {"eta-mb", 0, CLI_OPT_DOUBLE, "Y",
-       "membrane viscosity eta_mb* when --x eta-in", 0, 0, CLI_LO_CLOSED,
-       NULL, &o->params.eta_mb, 0, 0, NULL},
+       0, NULL, &o->log_y, 0, 0, "", 0, NULL},
+      CLI_OPTION_ETA_IN(&o->params.eta_in,
+                        "inner viscosity eta_in* when --x eta-mb"),
+      CLI_OPTION_ETA_MB(&o->params.eta_mb,
+                        "membrane viscosity eta_mb* when --x eta-in"),
       {"threads", 0, CLI_OPT_LONG, "N", "OpenMP threads (0 = all cores)", 0,
-       1024, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->threads, 0, 0, NULL},
+       1024, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->threads, 0, 0, NULL, 0, NULL},
       {"ics", 0, CLI_OPT_LONG, "N",
-       "initial conditions per cell for coexistence (1..4)", 1,
+       "initial conditions per cell for coexistence", 1,
        VF_COEXIST_NIC, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->ics, 0, 0,
-       NULL},
-      {"f3", 0, CLI_OPT_CHOICE, "R",
-       "membrane-dissipation reading of f3: deviatoric or full", 0, 0, 0,
-       cli_f3_names, &f3, 0, 0, NULL},
+       NULL, 0, "the documented set of classify.h"},
+      {"max-steps", 0, CLI_OPT_LONG, "N", "work limit: integrator steps per "
+       "initial condition (a cell over it fails with status 11, exit 1)",
+       1000, 1e10, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->max_steps, 0, 0,
+       NULL, 0, "the default is a few seconds per initial condition"},
+      CLI_OPTION_F3(&f3),
       {"output", 'o', CLI_OPT_STRING, "FILE",
        "write the table to FILE (atomically)", 0, 0, 0, NULL, &o->output, 0,
-       0, "stdout"},
+       0, "stdout", 0, NULL},
   };
   size_t nopt = sizeof opts / sizeof opts[0];
   int r = cli_parse(cmd, opts, nopt, argc, argv);
@@ -106,6 +88,35 @@ static int parse_sweep(const cli_command *cmd, int argc, char **argv,
   o->eta_in_given = cli_find_option(opts, nopt, "eta-in")->given;
   o->eta_mb_given = cli_find_option(opts, nopt, "eta-mb")->given;
   return CLI_PARSE_OK;
+}
+
+/* Every grid value, not only the ends, through the model's own check:
+ * a cell the model refuses would otherwise fail mid-run. */
+static int check_grid_values(const cli_command *cmd, const sweep_options *o) {
+  char msg[256];
+  const vf_sweep_grid *g = &o->grid;
+  vf_params p = o->params;
+  for (size_t i = 0; i < g->nx; i++) {
+    double x = vf_sweep_x(g, i);
+    if (g->x_param == VF_PAR_ETA_IN) p.eta_in = x;
+    else p.eta_mb = x;
+    if (vf_params_check(&p, msg, sizeof msg) != VF_SUCCESS) {
+      cli_error(cmd, "--x-range: grid value %.17g (point %zu of %zu) "
+                     "rejected by the model: %s", x, i + 1, g->nx, msg);
+      return -1;
+    }
+  }
+  for (size_t j = 0; j < g->ny; j++) {
+    p.shear = vf_sweep_y(g, j);
+    if (!(p.shear >= SWEEP_SHEAR_MIN && p.shear <= SWEEP_SHEAR_MAX) ||
+        vf_params_check(&p, msg, sizeof msg) != VF_SUCCESS) {
+      cli_error(cmd, "--y-range: grid value %.17g (point %zu of %zu) must "
+                     "be in [%g, %g]", p.shear, j + 1, g->ny,
+                SWEEP_SHEAR_MIN, SWEEP_SHEAR_MAX);
+      return -1;
+    }
+  }
+  return 0;
 }
 
 /* Cross-option checks and the grid.  Returns 0 or -1 (message printed). */
@@ -120,26 +131,15 @@ static int build_grid(const cli_command *cmd, sweep_options *o) {
                    "viscosity", sweep_x_names[o->x_axis]);
     return -1;
   }
-  if (parse_range(o->x_range, &g->x_min, &g->x_max, &g->nx, msg,
-                  sizeof msg) != 0) {
-    cli_error(cmd, "--x-range: %s", msg);
-    return -1;
-  }
-  if (g->x_min < 0) {
-    cli_error(cmd, "--x-range: viscosities must be >= 0, got %g", g->x_min);
-    return -1;
-  }
-  if (parse_range(o->y_range, &g->y_min, &g->y_max, &g->ny, msg,
-                  sizeof msg) != 0) {
-    cli_error(cmd, "--y-range: %s", msg);
-    return -1;
-  }
-  if (!(g->y_min > 0)) {
-    cli_error(cmd, "--y-range: shear must be > 0, got %g", g->y_min);
-    return -1;
-  }
-  if (g->nx * g->ny > 1000000) {
-    cli_error(cmd, "grid of %zu cells exceeds 1e6", g->nx * g->ny);
+  g->x_min = o->x_range.a;
+  g->x_max = o->x_range.b;
+  g->nx = (size_t)o->x_range.n;
+  g->y_min = o->y_range.a;
+  g->y_max = o->y_range.b;
+  g->ny = (size_t)o->y_range.n;
+  if ((double)g->nx * (double)g->ny > SWEEP_MAX_CELLS) {
+    cli_error(cmd, "--x-range, --y-range: %zu x %zu cells, more than %d",
+              g->nx, g->ny, SWEEP_MAX_CELLS);
     return -1;
   }
   g->log_y = o->log_y;
@@ -149,7 +149,7 @@ static int build_grid(const cli_command *cmd, sweep_options *o) {
     cli_error(cmd, "%s", msg);
     return -1;
   }
-  return 0;
+  return check_grid_values(cmd, o);
 }
 
 static const char *const sweep_columns[] = {
@@ -163,6 +163,7 @@ static int write_header(cli_tsv *w, const sweep_options *o) {
   const vf_sweep_grid *g = &o->grid;
   vf_classify_params cp;
   vf_classify_params_default(&cp);
+  cp.max_steps = (unsigned long)o->max_steps;
   int bad = cli_tsv_header(w, "sweep");
   bad |= cli_tsv_model_params(w, &o->params);
   bad |= cli_tsv_comment(w, "the swept viscosity and shear above are the "
@@ -196,8 +197,10 @@ static int write_header(cli_tsv *w, const sweep_options *o) {
                             "first decided (primary_ic); n_attractors = "
                             "distinct attractors found");
   bad |= cli_tsv_comment(w, "status: 0 ok, 9 some initial condition "
-                            "undecided within the cap, other = vf_ status "
-                            "of a failed cell");
+                            "undecided within the cap, 11 work limit "
+                            "(max_steps) reached, other = vf_ status of a "
+                            "failed cell");
+  bad |= cli_tsv_param(w, "max_steps", (double)cp.max_steps);
   bad |= cli_tsv_columns(w, sweep_columns, SWEEP_NCOL);
   return bad ? -1 : 0;
 }
@@ -242,6 +245,7 @@ int cli_cmd_sweep(const cli_command *self, int argc, char **argv) {
   vf_params_default(&o.params);
   o.threads = 0;
   o.ics = VF_COEXIST_NIC;
+  o.max_steps = (long)VF_CLASSIFY_MAX_STEPS_DEFAULT;
   int r = parse_sweep(self, argc, argv, &o);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
   if (build_grid(self, &o) != 0) return CLI_EXIT_USAGE;
@@ -255,17 +259,32 @@ int cli_cmd_sweep(const cli_command *self, int argc, char **argv) {
   int code = cli_model_setup(self, &o.params, &table, &model);
   if (code != CLI_EXIT_OK) return code;
   size_t n = o.grid.nx * o.grid.ny;
-  cli_tsv *w = cli_tsv_open(o.output, err, sizeof err);
-  vf_sweep_cell *cells = w ? calloc(n, sizeof *cells) : NULL;
-  if (!w || !cells) {
+  int root = cli_mpi_begin(); /* under mpirun only rank 0 writes (cli_mpi.h) */
+  cli_tsv *w = root ? cli_tsv_open(o.output, err, sizeof err) : NULL;
+  vf_sweep_cell *cells = w || !root ? calloc(n, sizeof *cells) : NULL;
+  if (!cli_mpi_all_ok(cells != NULL)) {
+    if (!root) {
+      free(cells);
+      cli_model_release(table, model);
+      return CLI_EXIT_USAGE;
+    }
     if (!w) cli_error(self, "-o: %s", err);
     else cli_error(self, "cells: %s", vf_strerror(VF_ENOMEM));
+    free(cells);
     cli_tsv_discard(w);
     cli_model_release(table, model);
     return w ? CLI_EXIT_NUMERIC : CLI_EXIT_USAGE;
   }
-  int st = vf_sweep_run(table, &o.params, &o.grid, NULL, cells,
-                        isatty(fileno(stderr)) ? progress_bar : NULL, NULL);
+  vf_classify_params cp;
+  vf_classify_params_default(&cp);
+  cp.max_steps = (unsigned long)o.max_steps;
+  int st = cli_mpi_sweep_run(table, &o.params, &o.grid, &cp, cells,
+                             isatty(fileno(stderr)) ? progress_bar : NULL, NULL);
+  if (!root) { /* its cells went to rank 0 */
+    free(cells);
+    cli_model_release(table, model);
+    return CLI_EXIT_OK;
+  }
   if (write_header(w, &o) != 0) {
     cli_error(self, "header: %s", cli_tsv_message(w));
     code = CLI_EXIT_NUMERIC;
@@ -277,8 +296,12 @@ int cli_cmd_sweep(const cli_command *self, int argc, char **argv) {
     if (cells[k].n_undecided) undecided++;
     if (cells[k].status != VF_SUCCESS && cells[k].status != VF_EUNDECIDED) {
       if (failed++ == 0)
-        cli_error(self, "cell x = %g, shear = %g: %s", cells[k].x,
-                  cells[k].shear, vf_strerror(cells[k].status));
+        cli_error(self, "cell x = %g, shear = %g: %s%s", cells[k].x,
+                  cells[k].shear, vf_strerror(cells[k].status),
+                  cells[k].status == VF_EWORK
+                      ? " (--max-steps, per initial condition); the other "
+                        "cells are kept"
+                      : "");
     }
     if (cli_tsv_row(w, row) != 0) {
       cli_error(self, "%s", cli_tsv_message(w));

@@ -1,6 +1,7 @@
 /* src/cli/main.c -- `vesflow <command> [options]`: the command table and
  * the dispatcher.  To add a command: one entry below + one file
  * src/cli/cmd_<name>.c (declare its function in cli.h). */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -17,19 +18,19 @@ static const cli_command commands[] = {
      "is sampled: dF/dalpha_D is infinite at alpha_max, B at alpha_D = 0).\n"
      "Columns: alpha_D, a1 a2 a3 (a1 = 1), F_8pi = F/(8 pi kappa), dF_dalpha\n"
      "and P_dF_dalpha (kappa; P = 1 - (alpha_D/alpha_max)^2), f0 f1 f2 f3 and B\n"
-     "(Keller-Skalak, model.md section 4, at --eta-in/--eta-mb), s.  The header\n"
+     "(Keller-Skalak, docs/model.md section 4, at --eta-in/--eta-mb), s.  The header\n"
      "gives alpha_max, p_min, the prolate member and F at both ends.\n",
      cli_cmd_shape},
     {"run", "integrate one trajectory (t, alpha_D, theta, resets) of the "
             "two-variable model",
-     "--vstar V --eta-in X --eta-mb Y --shear G [--t-end T] [--dt H] "
+     "--vstar V [--eta-in X] [--eta-mb Y] --shear G [--t-end T] [--dt H] "
      "[--method adaptive|rk4|heun] [--rtol R] [--atol A] [--h-max H] [--kT K] [--seed S] "
-     "[--alpha0 A] [--theta0 T0] [--output-every DT] [--f3 deviatoric|full] "
-     "[-o FILE]",
+     "[--alpha0 A] [--theta0 T0] [--output-every DT] [--max-steps N] "
+     "[--f3 deviatoric|full] [-o FILE]",
      "Output: TSV with columns t (in tau = eta0 R_S^3/kappa), alpha_D, theta\n"
      "(radians, unwrapped: tumbling decreases without bound, swinging stays\n"
      "bounded) and resets (how often alpha_D reached 0 and (alpha_D, theta)\n"
-     "was reset to (0, pi/4 mod pi), model.md section 5), every\n"
+     "was reset to (0, pi/4 mod pi), docs/model.md section 5), every\n"
      "--output-every from t = 0 to --t-end.  Default start: the prolate rest\n"
      "shape of this V* at theta = pi/4.  --kT > 0 adds thermal noise and\n"
      "needs --method heun; the same --seed gives the same table.  The default\n"
@@ -46,7 +47,7 @@ static const cli_command commands[] = {
      "gnuplot script DIR/fig1b.gp.  Needs gnuplot.\n",
      cli_cmd_fig1b},
     {"fixed-points", "all tank-treading fixed points with eigenvalues and type",
-     "--vstar V --eta-in X --eta-mb Y --shear G [--f3 deviatoric|full] [-o FILE]",
+     "--vstar V [--eta-in X] [--eta-mb Y] --shear G [--f3 deviatoric|full] [-o FILE]",
      "Output: TSV, one row per fixed point (sorted by alpha_D): alpha_D, theta\n"
      "(radians, (-pi/2, pi/2]), s = sqrt(alpha_max - alpha_D), trace and det of\n"
      "the Jacobian, eigenvalues ev1 (larger real part) and ev2, stable (0/1),\n"
@@ -57,8 +58,10 @@ static const cli_command commands[] = {
      "--vstar V --vary shear|eta-in|eta-mb --from A --to B [--eta-in X] [--eta-mb Y] "
      "[--shear G] [--f3 R] [--log] [--max-points N] [--step-max H] [-o FILE] "
      "[--special FILE]",
-     "Starts from every fixed point at --from and continues each (pseudo-\n"
-     "arclength, in (s, theta, parameter)) until the parameter leaves [from, to].\n"
+     "Starts from every fixed point at --from and at --to and continues each\n"
+     "(pseudo-arclength in (s, theta, parameter), vesflow/continue.h) until it\n"
+     "ends on from or to (a branch through fixed points at both ends is traced\n"
+     "once), or at an end of the shape family; s >= 0 on every branch.\n"
      "Branch table (-o): branch, point, the parameter, alpha_D, theta, s,\n"
      "n_unstable, trace, det, type (a word, as fixed-points), label (a word:\n"
      "- regular, LP fold, BP branch point, HB Hopf, EP start/end).  Special\n"
@@ -72,7 +75,7 @@ static const cli_command commands[] = {
      "Two-parameter continuation (vesflow/boundary.h) of the fold (det J = 0)\nand Hopf (tr J = 0) curves of the fixed points in the plane, in\n(s, theta, viscosity, ln shear), seeded on several shear lines from the\nfixed points in closed form (sin 2theta = c F'/shear, then B = 1/cos 2theta\nsolved for the viscosity).  PREFIX_curves.tsv: one row per curve point\n(curve, kind, segment label, boundary / bistable-edge flags, viscosity,\nshear, alpha_D, theta, eigenvalues, l1, a, outside attractor).\nPREFIX_special.tsv: BT, cusp, GH, crossings (with boundary-switch flag),\nTS (--outside: tumbling -> swinging beyond the saddle-node) and curve\nends.  A curve that fails is reported with its reason and last good point\n(exit 1), rows kept.\n",
      cli_cmd_boundary},
     {"sweep", "map of attractors (tank-treading, tumbling, swinging) over a viscosity x shear grid",
-     "--vstar V --x eta-in|eta-mb --x-range A:B:N [--y shear] --y-range A:B:N [--log-y] [--threads N] [--eta-in X | --eta-mb Y] [--ics N] [--f3 R] [-o FILE]",
+     "--vstar V --x eta-in|eta-mb --x-range A:B:N [--y shear] --y-range A:B:N [--log-y] [--threads N] [--eta-in X | --eta-mb Y] [--ics N] [--max-steps N] [--f3 R] [-o FILE]",
      "Each cell is classified by direct integration until Poincare returns\nconverge (vesflow/classify.h), from --ics initial conditions (default 4)\nfor coexistence.  Columns: x (the swept viscosity), shear, state (0\nundecided, 1 tank-treading, 2 tumbling, 3 swinging with resets, 4 smooth\nswinging), branch (tank-treading: +1 theta* > 0, -1 theta* < 0),\nalpha_min alpha_max theta_min theta_max over one period, period, frequency,\nf_tumble (half-turns of theta per tau), rotations, resets_per_period,\nn_attractors, bistable, n_undecided, primary_ic, status.  Rows are x outer,\nshear inner; the table is identical for any --threads.  A progress bar is\nshown on stderr when it is a terminal.\n",
      cli_cmd_sweep},
     {"phase-diagram", "the dynamic phase diagram (paper Fig. 4): tank-treading boundaries and tumbling-to-swinging lines for several V*",
@@ -83,6 +86,14 @@ static const cli_command commands[] = {
      "[-o DIR] [--threads N] [--reset-rule nearest|paper] [--quick] [--only LIST]",
      "Writes into DIR (default results): fig1b_* (as `vesflow fig1b`),\nfig2_etamb2.9.tsv, fig2_etamb4.1.tsv, fig2.png (f_tum/f_KS: exact flow,\nRK4 with the reset rule, noise ensembles with standard errors and seeds),\nfig3.tsv/png (amplitudes at V* 0.9, eta_in* 6, eta_mb* 0), fig3_inset.*\n(F(alpha_D)), fig4a.* and fig4b.* (as `vesflow phase-diagram` in the\neta-mb and eta-in planes), ks_points.tsv (the Kantsler-Steinberg points).\nEvery .png has its gnuplot script .gp.  --quick: low resolution, for tests.\n",
      cli_cmd_paper},
+    {"tsline", "the tumbling-to-swinging line of the exact flow, continued as a connection at alpha_D = 0",
+     "--vstar V [--plane eta-in:shear|eta-mb:shear] [--shear-range A:B] [--visc-range A:B] [--eta-mb Y | --eta-in X] [--f3 R] [--alpha-reset A] [-o FILE]",
+     "The line where the orbit leaving alpha_D = 0 (theta = pi/4) returns to it\nexactly along the incoming separatrix (theta = -pi/4) (vesflow/tsconnect.h),\nseeded by a scan from the box's right edge and traced by pseudo-arclength\nin (viscosity, ln shear) in both directions, to the box edge and to where\nthe connection ends at the tank-treading boundary.  No reset level enters;\n--alpha-reset A > 0 traces instead the reading of a classifier that resets\nevery orbit reaching alpha_D = A upward.  Columns: half, point, visc,\nshear, dvisc, dlnshear (unit tangent), turning.  A failure is reported with\nits reason and last good point (exit 1), rows kept.\n",
+     cli_cmd_tsline},
+    {"plot", "draw any table vesflow writes (branches, boundaries, sweeps, phase diagrams, runs) as a PNG",
+     "FILE.tsv [-o FILE.png]",
+     "Reads the table's header (the '# vesflow <version> <command>' line and\n'# columns:', or the engine's '# cont-branch 1', '# cont-special 1',\n'# cont-curve2 1', '# cont-special2 1' format lines) to decide what it is,\nand draws it through gnuplot: continue branches solid where stable and\ndashed where unstable, special points (LP, HB, BP) labelled; boundary\ncurves (solid where they bound tank-treading) with the special points of\nthe PREFIX_special.tsv beside them (BT, CP, GH, X, TS); sweep maps as one\ncoloured cell per state, bistable cells marked; phase diagrams; run\ntrajectories as alpha_D(t), theta(t) and the (alpha_D, theta) plane; the\npaper's tables, fixed points and the shape family.  The gnuplot script is\nkept beside the image (.gp).  A file that is not such a table: exit 2.\n",
+     cli_cmd_plot},
 };
 static const size_t ncommands = sizeof commands / sizeof commands[0];
 
@@ -102,6 +113,15 @@ static void print_usage(FILE *fp) {
               "kept),\n             2 bad input (nothing written)\n");
 }
 
+/* What went to stdout through stdio (usage, --help, --version) must have
+ * reached it: a write error is a failure like any other output's (exit 1),
+ * not a silent success. */
+static int stdout_status(int code) {
+  if (fflush(stdout) == 0 && !ferror(stdout)) return code;
+  fprintf(stderr, "vesflow: write error on stdout: %s\n", strerror(errno));
+  return code == CLI_EXIT_OK ? CLI_EXIT_NUMERIC : code;
+}
+
 int main(int argc, char **argv) {
   if (argc < 2) {
     print_usage(stderr);
@@ -110,15 +130,15 @@ int main(int argc, char **argv) {
   if (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0 ||
       strcmp(argv[1], "help") == 0) {
     print_usage(stdout);
-    return CLI_EXIT_OK;
+    return stdout_status(CLI_EXIT_OK);
   }
   if (strcmp(argv[1], "--version") == 0) {
     printf("vesflow %s\n", VESFLOW_VERSION);
-    return CLI_EXIT_OK;
+    return stdout_status(CLI_EXIT_OK);
   }
   for (size_t i = 0; i < ncommands; i++)
     if (strcmp(argv[1], commands[i].name) == 0)
-      return commands[i].fn(&commands[i], argc - 1, argv + 1);
+      return stdout_status(commands[i].fn(&commands[i], argc - 1, argv + 1));
   fprintf(stderr, "vesflow: unknown command '%s' (see 'vesflow --help')\n",
           argv[1]);
   return CLI_EXIT_USAGE;

@@ -21,7 +21,7 @@ expect_usage "--vstar"     shape --points 9
 expect_usage "--vstar"     run --vstar abc --eta-in 1 --eta-mb 0 --shear 2
 expect_usage "--shear"     run --vstar 0.78 --eta-in 1 --eta-mb 0 --shear 2x
 expect_usage "--eta-in"    run --vstar 0.78 --eta-in nan --eta-mb 0 --shear 2
-expect_usage "--t-end"     "${good_run[@]}" --t-end inf
+expect_usage "--t-end"     run --vstar 0.78 --eta-in 1.37 --eta-mb 2.9 --shear 3.1 --t-end inf
 expect_usage "--eta-mb"    run --vstar 0.78 --eta-in 1 --eta-mb "" --shear 2
 expect_usage "--points"    shape --vstar 0.78 --points 2.5
 expect_usage "--seed"      "${good_run[@]}" --seed 12abc
@@ -44,10 +44,10 @@ expect_usage "--eta-mb"    shape --vstar 0.78 --eta-mb -2
 expect_usage "--points"    shape --vstar 0.78 --points 1
 expect_usage "--points"    shape --vstar 0.78 --points -4
 expect_usage "--dt"        "${good_run[@]}" --dt 0
-expect_usage "--t-end"     "${good_run[@]}" --t-end -1
+expect_usage "--t-end"     run --vstar 0.78 --eta-in 1.37 --eta-mb 2.9 --shear 3.1 --t-end -1
 expect_usage "--output-every" "${good_run[@]}" --output-every 0
-expect_usage "--output-every" "${good_run[@]}" --t-end 1e9 --output-every 1
-expect_usage "--dt"        "${good_run[@]}" --method rk4 --t-end 1e7 --dt 1e-3
+expect_usage "--output-every" run --vstar 0.78 --eta-in 1.37 --eta-mb 2.9 --shear 3.1 --t-end 1e9 --output-every 1
+expect_usage "--dt"        run --vstar 0.78 --eta-in 1.37 --eta-mb 2.9 --shear 3.1 --method rk4 --t-end 1e7 --dt 1e-3
 expect_usage "--alpha0"    "${good_run[@]}" --alpha0 0.9
 expect_usage "--alpha0"    "${good_run[@]}" --alpha0 -0.1
 expect_usage "--method"    "${good_run[@]}" --method euler

@@ -64,11 +64,15 @@ check "continue: special labels are LP, BP or HB" \
 check "continue: stable_* type exactly where n_unstable = 0 off the fold rows" \
   awk -F'\t' '!/^#/ && $11 != "LP" && (($7 == 0) != ($10 ~ /^stable_/)) {bad = 1} END {exit bad}' "$br"
 check "continue: no nan/inf in the special table" no_nan "$sp"
+# the two fixed points at --from that merge at the fold lie on one branch,
+# traced once: one LP, the same as continuing from --to back to --from
 nlp=$(grep -v '^#' "$br" | awk -F'\t' '$11 == "LP"' | wc -l)
-check "continue: two rows labelled LP in the branch table ($nlp)" test "$nlp" -eq 2
-mapfile -t folds < <(grep -v '^#' "$sp" | awk -F'\t' '$3 == "LP" {printf "%.17g\n", $5}')
-check "continue: two LP special points (${#folds[@]})" test "${#folds[@]}" -eq 2
-check "continue: LP from both branches agree (${folds[0]:-?} ${folds[1]:-?})" \
+check "continue: one row labelled LP in the branch table ($nlp)" test "$nlp" -eq 1
+"$bin" continue --vstar 0.78 --eta-in 2.385 --vary shear --from 50 --to 0.37 --log \
+  -o "$work/br_down.tsv" --special "$work/sp_down.tsv"
+mapfile -t folds < <(cat "$sp" "$work/sp_down.tsv" | grep -v '^#' | awk -F'\t' '$3 == "LP" {printf "%.17g\n", $5}')
+check "continue: one LP special point in each direction (${#folds[@]})" test "${#folds[@]}" -eq 2
+check "continue: LP from both directions agree (${folds[0]:-?} ${folds[1]:-?})" \
   near "${folds[0]:-0}" "${folds[1]:-1}" 1e-10
 below=$(awk -v f="${folds[0]:-1}" 'BEGIN {printf "%.17g", f * (1 - 1e-7)}')
 above=$(awk -v f="${folds[0]:-1}" 'BEGIN {printf "%.17g", f * (1 + 1e-7)}')
@@ -86,7 +90,12 @@ check "continue in eta-mb: no nan/inf" no_nan "$work/brh.tsv"
 # --- bad input: exit 2, one line naming the option, nothing written --------------
 expect_usage "--shear"  fixed-points --vstar 0.78 --eta-in 1 --eta-mb 0 --shear 0
 expect_usage "--vstar"  fixed-points --vstar 1.3 --eta-in 1 --eta-mb 0 --shear 1
-expect_usage "--eta-mb" fixed-points --vstar 0.78 --eta-in 1 --shear 1
+expect_usage "--eta-mb" fixed-points --vstar 0.78 --eta-in 1 --eta-mb -1 --shear 1
+# --eta-mb defaults to 0 and --eta-in to 1, as in every command
+"$bin" fixed-points --vstar 0.78 --shear 1 -o "$work/fpdef.tsv" &&
+  "$bin" fixed-points --vstar 0.78 --eta-in 1 --eta-mb 0 --shear 1 -o "$work/fpexp.tsv"
+check "fixed-points: default --eta-in 1 --eta-mb 0 gives the explicit table" \
+  cmp -s "$work/fpdef.tsv" "$work/fpexp.tsv"
 expect_usage "--eta-in" fixed-points --vstar 0.78 --eta-in -2 --eta-mb 0 --shear 1
 expect_usage "--vary"   continue --vstar 0.78 --vary bogus --from 1 --to 2
 expect_usage "--from"   continue --vstar 0.78 --vary shear --from 2 --to 2
@@ -106,10 +115,12 @@ check "fixed-points: unwritable -o -> exit 2" test $? -eq 2
 # --- a numerical failure: exit 1, reason and last good point, rows kept -----------
 "$bin" continue --vstar 0.78 --eta-in 2.385 --vary shear --from 0.5 --to 1e-300 --log \
   -o "$work/fail.tsv" 2>"$work/fail.err"
-check "continue into the oblate singularity: exit 1" test $? -eq 1
-check "continue failure: stderr names the reason and the last good point" \
-  grep -q "stopped: .*last good point shear = " "$work/fail.err"
-check "continue failure: '# error:' line in the table" grep -q '^# error: branch 0 stopped' "$work/fail.tsv"
+check "continue to shear 1e-300: exit 1 (no fixed points computable there)" test $? -eq 1
+check "continue failure: stderr names the reason" \
+  grep -q "fixed points at shear = 1e-300 (--to): " "$work/fail.err"
+check "continue failure: '# error:' line in the table" grep -q '^# error: fixed points at shear' "$work/fail.tsv"
+check "continue failure: the branch into the oblate end says so" \
+  grep -q '^# branch 0 ended: oblate end of the shape family' "$work/fail.tsv"
 check "continue failure: rows kept ($(rows "$work/fail.tsv"))" test "$(rows "$work/fail.tsv")" -gt 100
 check "continue failure: no nan/inf" no_nan "$work/fail.tsv"
 

@@ -30,7 +30,7 @@ no_nan() { ! grep -v '^#' "$1" | grep -qiE 'nan|inf'; }
 out="$work/res"
 "$bin" paper -o "$out" --quick --threads 2 >"$work/stdout" 2>"$work/stderr"
 check "paper --quick exits 0" test $? -eq 0
-check "paper reports its wall time" grep -q "paper: all figures in" "$work/stderr"
+check "paper reports its wall time" grep -qE "paper: all [0-9]+ steps in" "$work/stderr"
 
 for f in fig1b_shear1.8 fig1b_shear3 fig1b_shear10 fig2_etamb2.9 fig2_etamb4.1 \
          fig3 fig3_inset fig4a fig4b ks_points; do

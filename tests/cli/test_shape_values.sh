@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # tests/cli/test_shape_values.sh -- the numbers `vesflow shape` prints are the
-# right ones in the right columns: the header values reproduce model.md
+# right ones in the right columns: the header values reproduce docs/model.md
 # section 2 (6 digits), and every row satisfies the closed forms that tie the
-# columns together (model.md sections 2 and 4):
+# columns together (docs/model.md sections 2 and 4):
 #   a2 = (1 - alpha)/(1 + alpha), alpha = alpha_max - s^2,
 #   f0 = (1 - alpha^2)/(1 + alpha^2), f1 = 2 alpha/(1 - alpha^2),
 #   P_dF_dalpha = (1 - (alpha/alpha_max)^2) dF_dalpha,
@@ -43,7 +43,7 @@ declare -A Fmax=([0.78]=1.618830 [0.85]=1.373996 [0.90]=1.230470)
 for v in 0.78 0.85 0.90; do
   f="$work/shape_$v.tsv"
   "$bin" shape --vstar $v --points 41 >"$f"
-  check "V* $v: alpha_max (model.md 2)" header_close "$f" alpha_max ${amax[$v]} 6e-7
+  check "V* $v: alpha_max (docs/model.md 2)" header_close "$f" alpha_max ${amax[$v]} 6e-7
   check "V* $v: p_min" header_close "$f" p_min ${pmin[$v]} 6e-7
   check "V* $v: prolate alpha_D" header_close "$f" alpha_prolate ${apro[$v]} 6e-7
   check "V* $v: F/8pi at the prolate" header_close "$f" F_8pi_prolate ${Fpro[$v]} 6e-7

@@ -85,7 +85,8 @@ if grep -q '^# shear_spacing = linear' "$work/t1.tsv" && grep -q '^# x = eta_mb'
 else
   bad "header lacks the grid"
 fi
-"$bin" sweep "${good[@]}" --log-y --y-range 1:100:3 --ics 1 -o "$work/log.tsv" 2>/dev/null
+"$bin" sweep --vstar 0.78 --x eta-mb --x-range 0.5:2.9:2 --eta-in 1 --log-y --y-range 1:100:3 --ics 1 \
+  -o "$work/log.tsv" 2>/dev/null
 mid=$(grep -v '^#' "$work/log.tsv" | awk -F'\t' 'NR == 2 {print $2}')
 if [ "$mid" = "10" ] || [ "$mid" = "9.9999999999999982" ] || [ "$mid" = "10.000000000000002" ]; then
   ok "--log-y 1:100:3: middle shear 10 ($mid)"

@@ -1,5 +1,5 @@
 /* tests/cont/ab_problem.h -- the A->B reaction in a stirred tank (Uppal,
- * Ray & Poore 1974; shared/benchmarks.md), shared by the engine's tests and
+ * Ray & Poore 1974; docs/benchmarks.md), shared by the engine's tests and
  * benchmarks so that the problem is written once:
  *     u1' = -u1 + Da (1 - u1) e^{u2}
  *     u2' = -u2 + Da B (1 - u1) e^{u2} - beta u2

@@ -1,5 +1,5 @@
 /* test_bratu.c -- Bratu u'' + lambda e^u = 0, u(0) = u(1) = 0, second-order
- * finite differences on N interior points (benchmarks.md).  The fold of the
+ * finite differences on N interior points (docs/benchmarks.md).  The fold of the
  * equilibrium branch in lambda, through the sparse path (UMFPACK bordered
  * LU in the tracer and the fold polish, ARPACK for stability):
  *  - N = 1001 and 2001: lambda_c -> 3.51383071912516 with observed order 2

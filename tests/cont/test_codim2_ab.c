@@ -1,5 +1,5 @@
 /* test_codim2_ab.c -- fold and Hopf curves of the A->B reaction (ab) in the
- * (Da, B) plane, benchmarks.md: BT at (e^{-4/3}/3, 64/3), cusp at
+ * (Da, B) plane, docs/benchmarks.md: BT at (e^{-4/3}/3, 64/3), cusp at
  * (e^{-2}, 16) with u = (1/2, 2), generalised Hopf at B = 11.0158490927,
  * Da = 0.2789854145, the Hopf curve's minimum B = 6 + sqrt(20) at
  * Da = 0.3663016744 followed through; every curve point checked against the

@@ -1,5 +1,5 @@
 /* test_codim2_chain.c -- cont_curve2_chain on the ab problem
- * (benchmarks.md) in the (Da, B) plane: from the Hopf point at B = 14 in
+ * (docs/benchmarks.md) in the (Da, B) plane: from the Hopf point at B = 14 in
  * both directions, the chain must trace the Hopf curve to BT at
  * (e^{-4/3}/3, 64/3) on one side (stopping there) and through GH and its B
  * minimum 6 + sqrt(20) on the other, then hand over at BT to the fold curve

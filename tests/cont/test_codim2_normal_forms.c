@@ -1,5 +1,5 @@
 /* test_codim2_normal_forms.c -- two-parameter curves of the normal forms of
- * benchmarks.md, through the public API (finite-difference derivatives
+ * docs/benchmarks.md, through the public API (finite-difference derivatives
  * only: the problems give f alone):
  *  - cusp  x' = b1 + b2 x - x^3 (padded y' = -y): fold curve on
  *    27 b1^2 = 4 b2^3, cusp at the origin with cubic coefficient c = -1;

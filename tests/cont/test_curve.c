@@ -254,6 +254,7 @@ static void veto_same_step(check_tally *T) {
   cont_curve_params par;
   cont_curve_params_default(&par);
   par.h0 = par.hmax = 0.3; /* steps of 0.3 >> XB - XA: both in one step */
+  par.refine = 0;          /* (the step control would separate them) */
   cont_curve *c = cont_curve_alloc(&F, &par);
   double y0[2] = {0.0, -R}, dir[2] = {1.0, 0.0};
   int st = cont_curve_run(c, y0, dir);

@@ -19,7 +19,7 @@ static const double PI = 3.14159265358979323846;
 
 /* Finite-difference Bratu Jacobian on N interior points, h = 1/(N+1):
  * J = D2/h^2 + lambda diag(e^{u_i}), u_i = amp x_i (1 - x_i)
- * (benchmarks.md, Bratu: second-order differences of u'' + lambda e^u). */
+ * (docs/benchmarks.md, Bratu: second-order differences of u'' + lambda e^u). */
 static cont_csc *bratu_jacobian(int N, double lambda, double amp) {
   double inv_h2 = (double)(N + 1) * (N + 1); /* exact for N < 2^26 */
   int *r = malloc(3 * N * sizeof *r), *c = malloc(3 * N * sizeof *c);

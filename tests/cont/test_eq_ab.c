@@ -1,4 +1,4 @@
-/* test_eq_ab.c -- the A->B reaction (benchmarks.md "ab"): equilibrium
+/* test_eq_ab.c -- the A->B reaction (docs/benchmarks.md "ab"): equilibrium
  * continuation in Da at B = 14, 16, 17 (beta = 3), both directions; every
  * fold and Hopf point against the closed forms
  *   fold:  B u1^2 - B u1 + (1+beta) = 0,
@@ -205,13 +205,19 @@ static void run_B(check_tally *T, double B, double dir, int analytic_jac) {
              "%s: %d Hopf points reported (want %d)", tag,
              count_special(b, CONT_SP_HOPF), nhw);
   check_true(T, count_special(b, CONT_SP_BP) == 0, "%s: no branch point", tag);
-  /* stability along the branch: count changes only at LP/HB rows */
+  /* stability along the branch: count changes only at LP/HB rows.  At
+   * B = 16 the fold polynomial 16u^2 - 16u + 4 = 4 (2u - 1)^2 has a double
+   * root: u1 = 1/2 is the cusp, where a real eigenvalue touches 0 without
+   * crossing and its counted sign is rounding; the step control resolves
+   * the cusp (it may hide a fold pair), so rows land next to it. */
   int ok = 1;
   for (int r = 1; r < cont_eq_nrows(b); r++) {
     cont_eq_row r0, r1;
     cont_eq_get_row(b, r - 1, &r0);
     cont_eq_get_row(b, r, &r1);
-    if (r0.nunstable != r1.nunstable && r0.type != CONT_SP_FOLD &&
+    int at_cusp = B == 16 && (fabs(r0.x[0] - 0.5) < 1e-4 ||
+                              fabs(r1.x[0] - 0.5) < 1e-4);
+    if (r0.nunstable != r1.nunstable && !at_cusp && r0.type != CONT_SP_FOLD &&
         r0.type != CONT_SP_HOPF && r1.type != CONT_SP_FOLD &&
         r1.type != CONT_SP_HOPF)
       ok = 0;

@@ -1,4 +1,4 @@
-/* test_eq_brusselator.c -- Brusselator (benchmarks.md): equilibrium (A, B/A),
+/* test_eq_brusselator.c -- Brusselator (docs/benchmarks.md): equilibrium (A, B/A),
  * Hopf at B = 1 + A^2 with omega = A, l1 = -0.5 (A = 1) and -1.5 (A = 0.5),
  * no folds; continuation in B from both sides.  Then n = 3: the Brusselator
  * with a third equation w' = -1.7 w, seen in rotated coordinates z = Q

@@ -1,4 +1,4 @@
-/* test_eq_normal_forms.c -- normal forms of benchmarks.md through the
+/* test_eq_normal_forms.c -- normal forms of docs/benchmarks.md through the
  * public API:
  *  - Bogdanov-Takens x' = y, y' = b1 + b2 x + x^2 + s x y at b2 = -1,
  *    continued in b1: Hopf at b1 = 0 (omega = 1, l1 = -1/4 for s = -1,

@@ -1,7 +1,7 @@
 /* test_param_domain.c -- parameter domains of cont_problem (p_lo / p_hi:
  * one-sided parameter differences at a domain edge) and the public corrector
  * of the two-parameter curves (cont_curve2_correct), on the A->B reaction
- * (ab, benchmarks.md) with beta = 3:
+ * (ab, docs/benchmarks.md) with beta = 3:
  *   - cont_problem_param_side picks central / forward / backward stencils;
  *   - df/dDa by the one-sided stencil (Da bounded below / above within one
  *     step of the point) agrees with the central one to 1e-7 and with the

@@ -2,7 +2,7 @@
  * known answers:
  *  - the fixed-shape (Keller-Skalak) limit: tumbling exactly when B < 1,
  *    frequency shear sqrt(1 - B^2) / (2 pi); tank-treading at
- *    theta* = acos(1/B) / 2 when B > 1 (model.md section 5);
+ *    theta* = acos(1/B) / 2 when B > 1 (docs/model.md section 5);
  *  - a point where the fixed-point finder (fixed_points.h) sees one stable
  *    fixed point: every initial condition tank-treads onto it;
  *  - a point with two stable fixed points: the coexistence set finds both;
@@ -11,7 +11,9 @@
  *    measurement on a fixed-step RK4 trajectory of dynamics.h;
  *  - refinement: the period moves by less than 1e-8 under 100x tighter
  *    integration tolerances;
- *  - the cap (undecided) and bad input. */
+ *  - the cap (undecided) and bad input;
+ *  - large shear with slow shape relaxation: one tumbling state from every
+ *    start (the drift of the returns must be resolved, not only small). */
 #include <math.h>
 #include <stdlib.h>
 
@@ -309,11 +311,55 @@ static void test_bad_input(check_tally *T) {
   vf_shape_table_free(t);
 }
 
+/* Large shear, slow shape relaxation: one tumbling state (V* 0.78,
+ * eta_in* 20 > the fixed-shape threshold 3.978, eta_mb* 0).  The shape
+ * relaxes over the bending time tau_b ~ 8.5 while a period is ~12/shear, so
+ * a transient drifts by less than section_atol per period long before it
+ * has converged.  Every initial condition of the coexistence set must reach
+ * the same orbit: one attractor, not bistable, alpha_D extremes within a few
+ * section_atol of each other (they approach from both sides, each within
+ * ~section_atol).  Before the drift test the four starts ended 5e-7
+ * (shear 100) and 6e-6 (shear 1e3) apart. */
+static void test_slow_relaxation(check_tally *T) {
+  int st;
+  vf_shape_table *t = vf_shape_table_alloc(0.78, NULL, &st);
+  const double shears[2] = {100.0, 1e3};
+  for (int k = 0; k < 2; k++) {
+    vf_model *m = make_model(t, 0.78, 20.0, 0.0, shears[k]);
+    vf_classify_workspace *w = vf_classify_alloc(m, NULL, &st);
+    vf_coexist_result r;
+    st = vf_coexist(w, NULL, &r);
+    check_true(T, st == VF_SUCCESS && r.n_distinct == 1 && !r.bistable,
+               "slow relaxation, shear %g: one attractor (status %d, %d distinct)",
+               shears[k], st, r.n_distinct);
+    double lo_min = INFINITY, hi_min = -INFINITY, lo_max = INFINITY, hi_max = -INFINITY;
+    int tumbling = 0;
+    for (int i = 0; i < r.n_used; i++) {
+      tumbling += r.attr[i].kind == VF_ATTR_TUMBLING;
+      lo_min = fmin(lo_min, r.attr[i].alpha_min);
+      hi_min = fmax(hi_min, r.attr[i].alpha_min);
+      lo_max = fmin(lo_max, r.attr[i].alpha_max);
+      hi_max = fmax(hi_max, r.attr[i].alpha_max);
+    }
+    double tol = 3.0 * vf_classify_get_params(w)->section_atol;
+    check_true(T, tumbling == r.n_used, "slow relaxation, shear %g: %d of %d starts tumble",
+               shears[k], tumbling, r.n_used);
+    check_le(T, hi_min - lo_min, tol, "slow relaxation, shear %g: spread of alpha_min over the starts",
+             shears[k]);
+    check_le(T, hi_max - lo_max, tol, "slow relaxation, shear %g: spread of alpha_max over the starts",
+             shears[k]);
+    vf_classify_free(w);
+    vf_model_free(m);
+  }
+  vf_shape_table_free(t);
+}
+
 int main(void) {
   check_tally T = {0, 0};
   test_fixed_shape(&T);
   test_tank_treading(&T);
   test_fig1b(&T);
   test_bad_input(&T);
+  test_slow_relaxation(&T);
   return check_done(&T);
 }

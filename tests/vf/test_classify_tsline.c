@@ -131,6 +131,30 @@ int main(void) {
   st = vf_tsline_find(w, 0.5, 2.0, 4, &tp, &rf, msg, sizeof msg);
   check_true(&T, st == VF_EFAILED && strstr(msg, "no tumbling"),
              "no transition in range: VF_EFAILED (%s)", msg);
+  /* the bracket search alone: no pair here, which is not an error */
+  double blo = 0, bhi = 0;
+  int found = 1, nb = 0;
+  st = vf_tsline_bracket(w, 0.5, 2.0, 4, tp.ic, &blo, &bhi, &found, &nb);
+  check_true(&T, st == VF_SUCCESS && !found && nb == 4,
+             "vf_tsline_bracket without a transition: found 0 after %d "
+             "classifications (status %d)", nb, st);
+  /* ... and with one: the adjacent pair of the 12-point grid around the
+   * line bisected above, the shear restored */
+  vf_model_set_param(m, VF_PAR_ETA_MB, 2.9);
+  vf_model_set_param(m, VF_PAR_SHEAR, 2.385);
+  st = vf_tsline_bracket(w, 0.5, 30.0, 12, tp.ic, &blo, &bhi, &found, &nb);
+  check_true(&T, st == VF_SUCCESS && found && blo < r.shear_hi &&
+                     r.shear_lo < bhi,
+             "vf_tsline_bracket over [0.5, 30]: [%.8f, %.8f] holds the line "
+             "[%.8f, %.8f]", blo, bhi, r.shear_lo, r.shear_hi);
+  check_close(&T, bhi / blo, pow(60.0, 1.0 / 11.0), 1e-12, 0.0,
+              "the pair is adjacent on the log grid: ratio hi/lo");
+  check_true(&T, vf_model_params(m)->shear == 2.385,
+             "vf_tsline_bracket restores the shear (%.17g)",
+             vf_model_params(m)->shear);
+  st = vf_tsline_bracket(w, 0.5, 30.0, 1, tp.ic, &blo, &bhi, &found, NULL);
+  check_true(&T, st == VF_EINVAL, "vf_tsline_bracket n_scan 1: EINVAL (%d)",
+             st);
   /* bad brackets */
   vf_model_set_param(m, VF_PAR_ETA_MB, 2.9);
   st = vf_tsline(w, 5.0, 2.0, &tp, &r, msg, sizeof msg);

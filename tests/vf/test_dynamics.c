@@ -6,7 +6,8 @@
  *   adaptive agree to 1e-8 at shear 1.8 and 10 over t in [0, 30], and at
  *   shear 3 up to the first close approach to alpha_D = 0; shear 1.8 and 3
  *   tumble (theta decreases without bound), shear 10 swings (bounded);
- * - the alpha_D = 0 reset: located to alpha_D <= 1e-12, theta set to the
+ * - the alpha_D = 0 reset: located at alpha_D = VF_DYN_EVENT_FRACTION *
+ *   reset_alpha to 1e-12, theta set to the
  *   pi/4 + k pi of the paper's branch (an upward jump), counter consistent, result insensitive to the
  *   restart offset reset_alpha;
  * - Heun with the model's noise: same seed bit-identical, different seeds
@@ -16,6 +17,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "vesflow/classify.h"
 #include "vesflow/dynamics.h"
 #include "vesflow/status.h"
 
@@ -147,6 +149,7 @@ static void test_fig1b(check_tally *T, const vf_shape_table *tab) {
 
 typedef struct {
   vf_dyn_reset_info first;
+  double alpha_event; /* where the event is located: VF_DYN_EVENT_FRACTION * reset_alpha */
   double max_alpha, max_s_dev, max_jump, min_jump;
   int n, bad_theta;
 } reset_log;
@@ -154,7 +157,8 @@ typedef struct {
 static void on_reset(const vf_dyn_reset_info *r, void *p) {
   reset_log *l = p;
   if (l->n == 0) l->first = *r;
-  if (fabs(r->alpha_located) > l->max_alpha) l->max_alpha = fabs(r->alpha_located);
+  double dev = fabs(r->alpha_located - l->alpha_event);
+  if (dev > l->max_alpha) l->max_alpha = dev;
   double k = (r->theta_after - 0.25 * PI) / PI;
   if (fabs(k - nearbyint(k)) > 1e-12) l->bad_theta++;
   double jump = r->theta_after - r->theta_before; /* signed: must be upward */
@@ -174,6 +178,7 @@ static int run_reset_rule(const vf_model *m, vf_ode_method meth, double h, doubl
   dp.seed = 777;
   vf_dyn *d = vf_dyn_alloc(m, &dp, NULL);
   memset(log, 0, sizeof *log);
+  log->alpha_event = VF_DYN_EVENT_FRACTION * reset_alpha;
   vf_dyn_set_reset_hook(d, on_reset, log);
   int st = vf_dyn_set(d, 0.4978, 0.0);
   if (st == VF_SUCCESS) st = vf_dyn_run(d, NULL, NULL);
@@ -201,7 +206,7 @@ static void test_reset(check_tally *T, const vf_shape_table *tab) {
   check_true(T, l1.n >= 1, "reset: rk4 h = 1e-3 at shear 3 triggers resets (%d)", l1.n);
   check_true(T, (unsigned long)l1.n == s1.resets && n1 == s1.resets,
              "reset: counter = hook calls = solver events (%lu)", s1.resets);
-  check_le(T, l1.max_alpha, 1e-12, "reset: located alpha_D = 0 to 1e-12");
+  check_le(T, l1.max_alpha, 1e-12, "reset: located at alpha_D = %g reset_alpha to 1e-12", VF_DYN_EVENT_FRACTION);
   check_true(T, l1.bad_theta == 0, "reset: theta set to pi/4 + k pi");
   /* Default rule: the nearest representative, a jump of at most pi/2. */
   check_le(T, fmax(fabs(l1.min_jump), fabs(l1.max_jump)), 0.5 * PI + 1e-12,
@@ -257,10 +262,12 @@ static int record(const vf_dyn_sample *s, void *p) {
 }
 
 typedef struct { int located, unlocated_alpha_neg; } heun_resets;
+/* default reset_alpha 1e-10: the event level is VF_DYN_EVENT_FRACTION of it */
 static void on_heun_reset(const vf_dyn_reset_info *r, void *p) {
   heun_resets *h = p;
-  if (fabs(r->alpha_located) <= 1e-12) h->located++;
-  else if (r->alpha_located < 0) h->unlocated_alpha_neg++;
+  double alpha_event = VF_DYN_EVENT_FRACTION * 1e-10;
+  if (fabs(r->alpha_located - alpha_event) <= 1e-12) h->located++;
+  else if (r->alpha_located < alpha_event) h->unlocated_alpha_neg++;
 }
 
 static void heun_run(const vf_model *m, unsigned long seed, trace *tr, heun_resets *hr,
@@ -291,9 +298,9 @@ static void test_heun(check_tally *T, const vf_shape_table *tab) {
   check_true(T, a.status == VF_SUCCESS && b.status == VF_SUCCESS && c.status == VF_SUCCESS, "heun: runs succeed");
   check_true(T, a.n == 2001 && b.n == 2001 && c.n == 2001, "heun: 2001 samples");
   check_true(T, nev > 0 && (unsigned long)ra.located == nev - nun,
-             "heun: %lu resets, the %lu located ones at alpha_D = 0 to 1e-12", nev, nev - nun);
+             "heun: %lu resets, the %lu located ones at the event level to 1e-12", nev, nev - nun);
   check_true(T, (unsigned long)ra.unlocated_alpha_neg == nun,
-             "heun: %lu step-end resets (re-hit in the same step), all past alpha_D = 0", nun);
+             "heun: %lu step-end resets (re-hit in the same step), all past the event level", nun);
   check_true(T, memcmp(a.buf, b.buf, sizeof a.buf) == 0, "heun: same seed, bit-identical trajectory");
   check_true(T, memcmp(a.buf, c.buf, sizeof a.buf) != 0, "heun: different seed, different trajectory");
   check_true(T, a.bad == 0 && c.bad == 0, "heun: no NaN");
@@ -334,6 +341,78 @@ static void test_bad_input(check_tally *T, const vf_shape_table *tab) {
   vf_model_free(m);
 }
 
+/* ---- orbits that pass within ~1e-12 of alpha_D = 0 -------------------------
+ * V* 0.78, eta_in 1, eta_mb 10, shear 8 .. 12: the tumbling / swinging orbit
+ * passes so close to alpha_D = 0 that the flow's own pi/2 turn of theta
+ * there was shorter than any step could resolve (the adaptive run failed
+ * with "step size below its minimum" at alpha_D ~ 6e-12).  The run (default
+ * adaptive settings of `vesflow run`) must reach t_end and agree with the
+ * classifier, which integrates its own copy of the flow with its own reset
+ * level (classify.h, alpha_reset 1e-9): the same kind (theta falls by pi
+ * between successive resets for tumbling, returns for swinging) and the
+ * same period, the interval between the last two resets, to 1e-6. */
+typedef struct { double t[2], th[2]; int n; } last_resets;
+
+static void on_last_reset(const vf_dyn_reset_info *r, void *p) {
+  last_resets *l = p;
+  l->t[0] = l->t[1];
+  l->th[0] = l->th[1];
+  l->t[1] = r->t;
+  l->th[1] = r->theta_after;
+  l->n++;
+}
+
+static void check_near_zero_orbit(check_tally *T, const vf_shape_table *tab, double shear,
+                                  vf_f3_reading f3) {
+  vf_params p;
+  vf_params_default(&p);
+  p.vstar = 0.78;
+  p.eta_in = 1.0;
+  p.eta_mb = 10.0;
+  p.shear = shear;
+  p.f3 = f3;
+  vf_model *m = vf_model_alloc(tab, &p, NULL);
+  vf_dyn_params dp;
+  vf_dyn_params_default(&dp);
+  dp.method = VF_ODE_ADAPTIVE;
+  dp.t_end = 40.0;
+  vf_dyn *d = vf_dyn_alloc(m, &dp, NULL);
+  last_resets lr;
+  memset(&lr, 0, sizeof lr);
+  vf_dyn_set_reset_hook(d, on_last_reset, &lr);
+  double alpha0 = vf_shape_table_alpha_prolate(tab);
+  int st = vf_dyn_set(d, alpha0, 0.25 * PI);
+  if (st == VF_SUCCESS) st = vf_dyn_run(d, NULL, NULL);
+  const char *tag = f3 == VF_F3_FULL ? "full" : "deviatoric";
+  check_true(T, st == VF_SUCCESS, "near alpha_D = 0, shear %g f3 %s: adaptive run to t = 40 (%s)",
+             shear, tag, vf_strerror(st));
+  vf_classify_workspace *cw = vf_classify_alloc(m, NULL, NULL);
+  vf_attractor a;
+  int cst = vf_classify(cw, alpha0, 0.25 * PI, &a);
+  check_true(T, cst == VF_SUCCESS && a.resets_per_period == 1 && lr.n >= 3,
+             "near alpha_D = 0, shear %g f3 %s: classified (%s, %d reset/period), run resets %d",
+             shear, tag, vf_attractor_name(a.kind), a.resets_per_period, lr.n);
+  double dth = lr.th[1] - lr.th[0];
+  int run_tumbles = fabs(dth + PI) < 1e-9, run_swings = fabs(dth) < 1e-9;
+  check_true(T, (a.kind == VF_ATTR_TUMBLING && run_tumbles) ||
+                    (a.kind == VF_ATTR_SWINGING_RESET && run_swings),
+             "near alpha_D = 0, shear %g f3 %s: run theta change per period %.6f matches %s",
+             shear, tag, dth, vf_attractor_name(a.kind));
+  check_close(T, lr.t[1] - lr.t[0], a.period, 1e-6, 0.0,
+              "near alpha_D = 0, shear %g f3 %s: period between resets = classifier period",
+              shear, tag);
+  vf_classify_free(cw);
+  vf_dyn_free(d);
+  vf_model_free(m);
+}
+
+static void test_near_zero_orbits(check_tally *T, const vf_shape_table *tab) {
+  check_near_zero_orbit(T, tab, 8.0, VF_F3_DEVIATORIC);
+  check_near_zero_orbit(T, tab, 10.0, VF_F3_DEVIATORIC);
+  check_near_zero_orbit(T, tab, 12.0, VF_F3_DEVIATORIC);
+  check_near_zero_orbit(T, tab, 10.0, VF_F3_FULL);
+}
+
 int main(void) {
   check_tally T = {0, 0};
   int st;
@@ -344,6 +423,7 @@ int main(void) {
   test_fig1b(&T, tab);
   test_reset(&T, tab);
   test_heun(&T, tab);
+  test_near_zero_orbits(&T, tab);
   test_bad_input(&T, tab);
   vf_shape_table_free(tab);
   return check_done(&T);

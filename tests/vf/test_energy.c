@@ -1,4 +1,4 @@
-/* test_energy.c -- bending energy and surface integrals (model.md 3-4). */
+/* test_energy.c -- bending energy and surface integrals (docs/model.md 3-4). */
 #include <math.h>
 #include <stdio.h>
 
@@ -21,9 +21,9 @@ int main(void) {
   vf_surface_quad *w = vf_surface_quad_alloc(64, 64, &st);
   check_true(&t, w && st == VF_SUCCESS, "alloc 64 x 64 rule");
   check_close(&t, F_of(w, 2.385, 2.385, 2.385) / (8 * PI), 1.0, 1e-14, 0, "sphere F = 8 pi kappa");
-  check_close(&t, F_of(w, 2, 1, 1) / (8 * PI), 1.2295998, 0, 5e-8, "2:1:1 prolate F/8pi (model.md 3)");
-  check_close(&t, F_of(w, 2, 2, 1) / (8 * PI), 1.3450432, 0, 5e-8, "2:2:1 oblate F/8pi (model.md 3)");
-  check_close(&t, F_of(w, 3, 2, 1) / (8 * PI), 1.6889862, 0, 5e-8, "3:2:1 F/8pi (model.md 3)");
+  check_close(&t, F_of(w, 2, 1, 1) / (8 * PI), 1.2295998, 0, 5e-8, "2:1:1 prolate F/8pi (docs/model.md 3)");
+  check_close(&t, F_of(w, 2, 2, 1) / (8 * PI), 1.3450432, 0, 5e-8, "2:2:1 oblate F/8pi (docs/model.md 3)");
+  check_close(&t, F_of(w, 3, 2, 1) / (8 * PI), 1.6889862, 0, 5e-8, "3:2:1 F/8pi (docs/model.md 3)");
   /* scale invariance and axis permutation (the rule is not symmetric under
    * permutations, so agreement is a genuine check of convergence) */
   double f321 = F_of(w, 3, 2, 1);

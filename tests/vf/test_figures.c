@@ -2,8 +2,8 @@
  * that would be wrong if the drivers were: analytic limits (f_tum/f_KS -> 1
  * where the shape is frozen at the prolate rest shape), agreement of two
  * independent integrations (RK4 level crossings vs the adaptive
- * classification), the reference energies of model.md section 2, the
- * fixed-shape thresholds of model.md section 6, direct re-classification
+ * classification), the reference energies of docs/model.md section 2, the
+ * fixed-shape thresholds of docs/model.md section 6, direct re-classification
  * on both sides of every tumbling-to-swinging point, and the trends the
  * paper states (amplitudes decrease and saturate, gamma_os increases with
  * the viscosity).  The multi-V* phase diagram is in test_figures_slow.c. */
@@ -65,7 +65,7 @@ static double ks_closed_form(const vf_shape_table *tab, double eta_mb,
   vf_model *m = vf_model_alloc(tab, &p, &st);
   double B = vf_model_B(m, vf_shape_table_alpha_prolate(tab));
   vf_model_free(m);
-  return shear * sqrt(1 - B * B) / (2 * M_PI); /* model.md section 5 */
+  return shear * sqrt(1 - B * B) / (2 * M_PI); /* docs/model.md section 5 */
 }
 
 static void test_fig2(check_tally *T, const vf_shape_table *t78) {
@@ -248,7 +248,7 @@ static void test_fig3(check_tally *T, const vf_shape_table *t90) {
 }
 
 static void test_inset(check_tally *T) {
-  /* model.md section 2: F/8pi at the oblate end and at alpha_max */
+  /* docs/model.md section 2: F/8pi at the oblate end and at alpha_max */
   static const double vs[3] = {0.78, 0.85, 0.9};
   static const double F_obl[3] = {1.728938, 1.424866, 1.254424};
   static const double F_max[3] = {1.618830, 1.373996, 1.230470};
@@ -279,7 +279,7 @@ static void test_inset(check_tally *T) {
 
 static void test_thresholds(check_tally *T) {
   static const double vs[3] = {0.78, 0.85, 0.9};
-  static const double ref[3] = {3.978, 4.535, 5.269}; /* model.md sec. 6 */
+  static const double ref[3] = {3.978, 4.535, 5.269}; /* docs/model.md sec. 6 */
   for (int k = 0; k < 3; k++) {
     int st;
     vf_shape_table *tab = vf_shape_table_alloc(vs[k], NULL, &st);
@@ -287,7 +287,7 @@ static void test_thresholds(check_tally *T) {
     vf_fig_threshold_eta_in(tab, 0.0, VF_F3_DEVIATORIC, &dev);
     st = vf_fig_threshold_eta_in(tab, 0.0, VF_F3_FULL, &full);
     check_close(T, dev, ref[k], 0, 5e-4,
-                "threshold: V* %g eta_in^c (4 digits of model.md)", vs[k]);
+                "threshold: V* %g eta_in^c (4 digits of docs/model.md)", vs[k]);
     check_close(T, full, dev, 0, 1e-10,
                 "threshold: V* %g same for the full f3 reading at eta_mb 0",
                 vs[k]);

@@ -1,6 +1,6 @@
 /* test_fixed_points.c -- vf_fp_find: every tank-treading fixed point.
  *
- * Checks (model.md section 5):
+ * Checks (docs/model.md section 5):
  *  - every point: residual < 1e-12, a root of the scalar equation h(s), the
  *    two conditions cos 2theta = 1/B and sin 2theta = 3 F'/(16 pi V* shear)
  *    (F' from the shape table, independent of h), B >= 1;
@@ -20,6 +20,7 @@
  *  - bad input gives a status, not a crash. */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
@@ -426,6 +427,159 @@ static void check_sweep(check_tally *T) {
   vf_fp_free(w);
 }
 
+/* ---- edges of the accepted shear range (1e-12 .. 1e8) -------------------
+ * Independent count: for every s where B(s) >= 1 the theta equation
+ * cos 2theta = 1/B has the two roots theta = +-(1/2) acos(1/B) (mod pi);
+ * ds/dt along each of these two branches is a function of s alone, whose
+ * sign changes on a dense grid (uniform in s, plus geometric towards both
+ * ends, where the fixed points sit at large and small shear) are the fixed
+ * points.  Each sign change is refined by bisection.  This uses only
+ * vf_model_B and vf_model_rhs: no h(s), no Chebyshev series, no Newton. */
+#define EDGE_GRID 6000
+#define EDGE_MAXR 16
+
+static double branch_theta_at(const vf_model *m, double s, int sign, int *ok) {
+  double B = vf_model_B(m, vf_model_alpha_of_s(m, s));
+  *ok = isfinite(B) && B >= 1.0;
+  return *ok ? sign * 0.5 * acos(1.0 / B) : 0.0;
+}
+
+static double branch_ds(const vf_model *m, double s, int sign, int *ok) {
+  double y[2] = {s, branch_theta_at(m, s, sign, ok)}, f[2];
+  if (!*ok || vf_model_rhs(m, y, f) != VF_SUCCESS) {
+    *ok = 0;
+    return 0.0;
+  }
+  return f[0];
+}
+
+static int cmp_dbl(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* The scan grid in (0, s_max): uniform, plus 1e-16 .. 1e-1 geometric from
+ * each end; sorted. */
+static int scan_grid(const vf_model *m, double *g) {
+  double smax = vf_model_s_max(m);
+  int n = 0;
+  for (int i = 1; i < EDGE_GRID / 3; i++) g[n++] = smax * i / (EDGE_GRID / 3);
+  for (int i = 0; i < EDGE_GRID / 3; i++) {
+    double d = smax * pow(10.0, -16.0 + 15.0 * i / (EDGE_GRID / 3 - 1));
+    g[n++] = d;
+    if (smax - d < smax) g[n++] = smax - d;
+  }
+  qsort(g, (size_t)n, sizeof *g, cmp_dbl);
+  /* where B crosses 1 the two branches meet at theta = 0: add the crossing
+   * (bisected to rounding, on its B >= 1 side) so that a fixed point with
+   * theta ~ 0 between it and the next grid point is bracketed */
+  int n0 = n, ok, prev;
+  branch_theta_at(m, g[0], 1, &prev);
+  for (int i = 1; i < n0; i++, prev = ok) {
+    branch_theta_at(m, g[i], 1, &ok);
+    if (ok == prev) continue;
+    double in = ok ? g[i] : g[i - 1], out = ok ? g[i - 1] : g[i];
+    for (int it = 0; it < 200 && fabs(in - out) > 1e-16 * in; it++) {
+      double c = 0.5 * (in + out);
+      int okc;
+      branch_theta_at(m, c, 1, &okc);
+      if (okc) in = c; else out = c;
+    }
+    if (n < EDGE_GRID + 64) g[n++] = in;
+  }
+  qsort(g, (size_t)n, sizeof *g, cmp_dbl);
+  return n;
+}
+
+/* Roots (s, theta) of ds/dt on both branches. */
+static int scan_roots(const vf_model *m, pt2 *roots) {
+  static double g[EDGE_GRID + 64];
+  int ng = scan_grid(m, g), nr = 0;
+  for (int sign = -1; sign <= 1; sign += 2)
+    for (int i = 0; i + 1 < ng; i++) {
+      int oka, okb;
+      double a = g[i], b = g[i + 1];
+      double fa = branch_ds(m, a, sign, &oka), fb = branch_ds(m, b, sign, &okb);
+      if (!oka || !okb || fa == 0.0 || (fa < 0.0) == (fb < 0.0)) continue;
+      for (int it = 0; it < 200 && b - a > 2e-16 * b; it++) {
+        double c = 0.5 * (a + b), fc = branch_ds(m, c, sign, &oka);
+        if ((fc < 0.0) == (fa < 0.0)) { a = c; fa = fc; } else b = c;
+      }
+      double r = 0.5 * (a + b);
+      if (nr < EDGE_MAXR) roots[nr++] = (pt2){r, branch_theta_at(m, r, sign, &oka)};
+    }
+  return nr;
+}
+
+static void check_edge_set(check_tally *T, vf_fp_workspace *w, vf_model *m,
+                           double eta_in, double eta_mb, double shear) {
+  vf_params p = *vf_model_params(m);
+  p.eta_in = eta_in;
+  p.eta_mb = eta_mb;
+  p.shear = shear;
+  vf_model_set_params(m, &p);
+  pt2 ref[EDGE_MAXR];
+  int nref = scan_roots(m, ref);
+  vf_fixed_point fp[VF_FP_MAX_POINTS];
+  size_t n = 0;
+  int st = vf_fp_find(w, m, fp, VF_FP_MAX_POINTS, &n);
+  char tag[96];
+  snprintf(tag, sizeof tag, "edge V* %.2f eta_in %g eta_mb %g shear %g", p.vstar, eta_in,
+           eta_mb, shear);
+  check_true(T, st == VF_SUCCESS, "%s: vf_fp_find succeeds (status %d)", tag, st);
+  check_true(T, nref >= 1 && (int)n == nref, "%s: %zu fixed points, sign scan of the field %d",
+             tag, n, nref);
+  double smax = vf_model_s_max(m);
+  for (size_t i = 0; i < n && i < VF_FP_MAX_POINTS; i++) {
+    double y[2] = {fp[i].s, fp[i].theta}, r = INFINITY;
+    vf_fp_scaled_residual(m, y, &r);
+    check_le(T, r, 1e-13, "%s: point %zu scaled residual", tag, i);
+    /* theta condition, dimensionless whatever the shear */
+    /* near the oblate end cos 2theta = 1/B ~ shear is a difference taken at
+     * theta ~ -pi/4: absolute rounding ~1e-16 there, amplified by the
+     * steepness of B(s) (the bug this guards against left theta 1e-8 off,
+     * cos 2theta 2e-8) */
+    check_le(T, fabs(cos(2.0 * fp[i].theta) - 1.0 / fp[i].B), 1e-12 / fp[i].B + 1e-14,
+             "%s: point %zu |cos 2theta - 1/B| <= 1e-12/B + 1e-14", tag, i);
+    double best = INFINITY, dth = INFINITY;
+    for (int k = 0; k < nref; k++) {
+      double dth_k = fabs(wrap(ref[k].theta - fp[i].theta));
+      if (dth_k > 1e-6) continue; /* the other branch */
+      double ds = fabs(ref[k].s - fp[i].s);
+      if (ds < best) { best = ds; dth = dth_k; }
+    }
+    check_le(T, best / smax, 1e-12, "%s: point %zu s = scanned root (relative to s_max)", tag, i);
+    /* the scan's theta = (1/2) acos(1/B) resolves theta only to ~sqrt(eps)
+     * where B - 1 is at rounding level (theta ~ 0) */
+    double th_tol = fp[i].B - 1.0 > 1e-6 ? 1e-10 : 3e-8;
+    check_le(T, dth, th_tol, "%s: point %zu theta = scanned root", tag, i);
+  }
+  for (size_t i = 0; i + 1 < n && i + 1 < VF_FP_MAX_POINTS; i++)
+    check_true(T, fabs(fp[i].s - fp[i + 1].s) > 1e-9 * smax ||
+                      fabs(wrap(fp[i].theta - fp[i + 1].theta)) > 1e-9,
+               "%s: points %zu, %zu distinct in (s, theta)", tag, i, i + 1);
+}
+
+static void check_edges(check_tally *T, vf_fp_workspace *w, vf_shape_table *t78,
+                        vf_shape_table *t90) {
+  int st;
+  vf_params p;
+  vf_params_default(&p);
+  p.vstar = 0.78;
+  vf_model *m = vf_model_alloc(t78, &p, &st);
+  const double shears[7] = {1e-12, 1e-9, 1e-6, 1e-5, 2.385e-4, 1e6, 1e8};
+  for (int k = 0; k < 7; k++) check_edge_set(T, w, m, 1.0, 0.0, shears[k]);
+  check_edge_set(T, w, m, 1.0, 10.0, 1e-12);
+  check_edge_set(T, w, m, 1.0, 10.0, 1e-6);
+  check_edge_set(T, w, m, 1.0, 10.0, 10.0);
+  vf_model_free(m);
+  p.vstar = 0.90;
+  m = vf_model_alloc(t90, &p, &st);
+  check_edge_set(T, w, m, 6.0, 0.0, 3.7e-9);
+  check_edge_set(T, w, m, 6.0, 0.0, 1.7e7);
+  vf_model_free(m);
+}
+
 int main(void) {
   check_tally T = {0, 0};
   int st;
@@ -447,6 +601,7 @@ int main(void) {
   check_fixed_shape(&T, w, 0.85, 4.535);
   check_fixed_shape(&T, w, 0.90, 5.269);
   check_bad_input(&T, w, t78);
+  check_edges(&T, w, t78, t90);
   check_sweep(&T);
   vf_shape_table_free(t78);
   vf_shape_table_free(t85);

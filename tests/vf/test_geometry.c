@@ -1,5 +1,5 @@
 /* test_geometry.c -- ellipsoid geometry and the fixed-V* family
- * (model.md sections 1-2). */
+ * (docs/model.md sections 1-2). */
 #include <math.h>
 #include <stdio.h>
 
@@ -51,8 +51,8 @@ static void ellipsoids(check_tally *t) {
   vf_ellipsoid_eval(0.917, 2.385, 2.385, &g);
   check_close(t, g.area, oblate_area(2.385, 0.917), 1e-14, 0, "oblate spheroid area vs closed form");
   vf_ellipsoid_eval(3, 2, 1, &g);
-  check_close(t, g.area, 48.882146, 0, 5e-7, "3:2:1 area (model.md 3)");
-  check_close(t, g.vstar, 0.7820610, 0, 5e-8, "3:2:1 V* (model.md 3)");
+  check_close(t, g.area, 48.882146, 0, 5e-7, "3:2:1 area (docs/model.md 3)");
+  check_close(t, g.vstar, 0.7820610, 0, 5e-8, "3:2:1 V* (docs/model.md 3)");
   check_close(t, g.volume, 8 * PI, 1e-15, 0, "3:2:1 volume");
   check_close(t, g.delta_s, 4 * PI * (pow(g.vstar, -2.0 / 3.0) - 1.0), 1e-13, 0,
               "Delta_S = 4 pi (V*^-2/3 - 1)");
@@ -78,7 +78,7 @@ static void log_grad(check_tally *t) {
 }
 
 static void family(check_tally *t) {
-  /* model.md section 2 table: V*, alpha_max, p_min, prolate alpha_D */
+  /* docs/model.md section 2 table: V*, alpha_max, p_min, prolate alpha_D */
   const double ref[3][4] = {{0.78, 0.531402, 0.305993, 0.497853},
                             {0.85, 0.437340, 0.391460, 0.403940},
                             {0.90, 0.356040, 0.474883, 0.324821}};

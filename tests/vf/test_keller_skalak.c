@@ -1,4 +1,4 @@
-/* test_keller_skalak.c -- f0..f3 and B (model.md section 4). */
+/* test_keller_skalak.c -- f0..f3 and B (docs/model.md section 4). */
 #include <math.h>
 #include <stdio.h>
 
@@ -28,7 +28,7 @@ int main(void) {
   check_tally t = {0, 0};
   int st;
   vf_surface_quad *w = vf_surface_quad_alloc(64, 64, &st);
-  /* the table of model.md section 4, 5 digits */
+  /* the table of docs/model.md section 4, 5 digits */
   const double ax[4][3] = {{1, 1, 1}, {2, 1, 1}, {3, 1, 1}, {2, 1, 2}};
   const double ref[4][5] = {{1, 0, 0.40000, 1.20000, 1.40000},
                             {0.80000, 0.75000, 0.39942, 1.58086, 1.71761},
@@ -40,7 +40,7 @@ int main(void) {
     vf_ks_coeffs_eval(w, ax[i][0], ax[i][1], ax[i][2], &c);
     double got[5] = {c.f0, c.f1, c.f2, c.f3dev, c.f3full};
     for (int k = 0; k < 5; k++)
-      check_close(&t, got[k], ref[i][k], 0, 5e-6, "%g:%g:%g %s (model.md 4)", ax[i][0],
+      check_close(&t, got[k], ref[i][k], 0, 5e-6, "%g:%g:%g %s (docs/model.md 4)", ax[i][0],
                   ax[i][1], ax[i][2], name[k]);
   }
   /* exact sphere limits */

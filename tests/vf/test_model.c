@@ -1,6 +1,6 @@
 /* test_model.c -- the vector field in (s, theta): analytic Jacobian and
  * parameter derivatives vs central differences, chain rule to (alpha,
- * theta), fixed-point relations and the fixed-shape threshold (model.md 5). */
+ * theta), fixed-point relations and the fixed-shape threshold (docs/model.md 5). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -171,9 +171,9 @@ static void fixed_points(check_tally *t, const vf_shape_table *tab, const case_t
   vf_shape_point pt;
   vf_shape_table_eval(tab, y[0], &pt);
   double B = vf_model_B(m, pt.alpha);
-  check_close(t, cos(2 * y[1]), 1 / B, 1e-12, 0, "V* %.2f: cos 2theta = 1/B (model.md 5)", c->vstar);
+  check_close(t, cos(2 * y[1]), 1 / B, 1e-12, 0, "V* %.2f: cos 2theta = 1/B (docs/model.md 5)", c->vstar);
   check_close(t, sin(2 * y[1]), 3 * pt.dF_dalpha / (16 * PI * c->vstar * c->shear), 1e-10, 1e-12,
-              "V* %.2f: sin 2theta = 3 F'/(16 pi V* shear) (model.md 5)", c->vstar);
+              "V* %.2f: sin 2theta = 3 F'/(16 pi V* shear) (docs/model.md 5)", c->vstar);
   check_true(t, y[1] > 0 && y[1] < PI / 4, "V* %.2f: 0 < theta < pi/4 on the usual branch", c->vstar);
   vf_model_free(m);
 }
@@ -191,7 +191,7 @@ static void threshold(check_tally *t, double vstar, double ref) {
     if (vf_model_B(m, ap) > 1) lo = mid; else hi = mid;
   }
   double eta_c = 0.5 * (lo + hi);
-  check_close(t, eta_c, ref, 0, 5e-4, "V* %.2f: fixed-shape threshold eta_in^c (model.md 6)", vstar);
+  check_close(t, eta_c, ref, 0, 5e-4, "V* %.2f: fixed-shape threshold eta_in^c (docs/model.md 6)", vstar);
   /* closed-form inversion with f2 from the direct formula (no table) */
   double p = (1 - ap) / (1 + ap), f2, a2 = ap * ap;
   vf_ks_f2(1.0, p, p, &f2);

@@ -185,7 +185,17 @@ int main(void) {
              "member i has seed base + i (reproduced alone)");
   np.t_transient = 10.0;
   np.stagger_period = P;
-  check_true(&T, fa[0] != fa[1], "different seeds give different members");
+  /* Each member is a count over a finite window, so two members may coincide;
+   * seeds that were ignored would make them (nearly) all alike. */
+  int distinct = 0;
+  for (size_t i = 0; i < N; i++) {
+    int seen = 0;
+    for (size_t j = 0; j < i; j++) seen |= fa[j] == fa[i];
+    distinct += !seen;
+  }
+  check_true(&T, distinct >= 2,
+             "different seeds give different members (%d distinct of %d)",
+             distinct, (int)N);
 
   /* bad input */
   np.n_runs = 1;

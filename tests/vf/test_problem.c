@@ -118,6 +118,91 @@ static void check_BC(check_tally *T, vf_problem *pr, const double x[2], const do
   cont_eval_free(E);
 }
 
+/* per_shear: f, J, B, C are the unscaled callbacks divided by the shear g,
+ * and df/dp_k matches central differences of the scaled f (also for k =
+ * shear, where the division is chain-ruled), in linear and log shear. */
+static void check_per_shear(check_tally *T, const vf_shape_table *tab, const vf_params *par,
+                            int log_shear) {
+  vf_problem_params pp;
+  vf_problem_params_default(&pp);
+  vf_problem *raw = vf_problem_alloc(tab, par, &pp, NULL);
+  pp.per_shear = 1;
+  vf_problem *sc = vf_problem_alloc(tab, par, &pp, NULL);
+  vf_problem_set_log(raw, VF_PAR_SHEAR, log_shear);
+  vf_problem_set_log(sc, VF_PAR_SHEAR, log_shear);
+  const cont_problem *a = vf_problem_cont(raw), *b = vf_problem_cont(sc);
+  const double x[2] = {0.213, -0.377}, q1[2] = {0.613, -0.291}, q2[2] = {-0.174, 0.838};
+  const double gs[3] = {0.0137, 2.385, 7.3e5};
+  for (int i = 0; i < 3; i++) {
+    double p[3] = {log_shear ? log(gs[i]) : gs[i], 1.9, 0.37};
+    double g = log_shear ? exp(p[0]) : gs[i]; /* the value the adapter sees */
+    double fa[2], fb[2], Ja[4], Jb[4], Ba[2], Bb[2], Ca[2], Cb[2];
+    a->f(x, p, fa, a->user);
+    b->f(x, p, fb, b->user);
+    a->jac(x, p, Ja, a->user);
+    b->jac(x, p, Jb, b->user);
+    a->B(x, p, q1, q2, Ba, a->user);
+    b->B(x, p, q1, q2, Bb, b->user);
+    a->C(x, p, q1, q2, q1, Ca, a->user);
+    b->C(x, p, q1, q2, q1, Cb, b->user);
+    /* relative to the size of each vector; B and C are difference quotients
+     * of J whose rounding (~1e-11 and ~1e-8 relative, header) depends on
+     * where the factor 1/g enters */
+    double e = 0.0, eB = 0.0, eC = 0.0, sf = maxabs2(fa) / g, sJ = 0.0;
+    for (int j = 0; j < 4; j++) sJ = fmax(sJ, fabs(Ja[j]) / g);
+    for (int j = 0; j < 2; j++) {
+      e = fmax(e, fabs(fb[j] - fa[j] / g) / sf);
+      eB = fmax(eB, fabs(Bb[j] - Ba[j] / g) / (maxabs2(Ba) / g));
+      eC = fmax(eC, fabs(Cb[j] - Ca[j] / g) / (maxabs2(Ca) / g));
+    }
+    for (int j = 0; j < 4; j++) e = fmax(e, fabs(Jb[j] - Ja[j] / g) / sJ);
+    check_le(T, e, 1e-15, "per_shear (log %d), shear %g: f, J = unscaled / shear", log_shear, g);
+    check_le(T, eB, 1e-9, "per_shear (log %d), shear %g: B = unscaled / shear", log_shear, g);
+    check_le(T, eC, 1e-6, "per_shear (log %d), shear %g: C = unscaled / shear", log_shear, g);
+    for (int k = 0; k < 3; k++) {
+      double fp[2], pp1[3] = {p[0], p[1], p[2]}, pm1[3] = {p[0], p[1], p[2]}, u[2], v[2];
+      double h = 1e-6 * fmax(1.0, fabs(p[k]));
+      b->fp(x, p, k, fp, b->user);
+      pp1[k] += h;
+      pm1[k] -= h;
+      b->f(x, pp1, u, b->user);
+      b->f(x, pm1, v, b->user);
+      double d = fmax(fabs((u[0] - v[0]) / (2 * h) - fp[0]), fabs((u[1] - v[1]) / (2 * h) - fp[1]));
+      check_le(T, d, 1e-7 * fmax(1.0, maxabs2(fp)),
+               "per_shear (log %d), shear %g: d(f/shear)/dp_%d vs central differences",
+               log_shear, g, k);
+    }
+  }
+  vf_problem_free(raw);
+  vf_problem_free(sc);
+}
+
+/* physical_only: every callback refuses s < 0 (recoverable), accepts s = 0
+ * and s > 0 with the same values as without the option. */
+static void check_physical_only(check_tally *T, const vf_shape_table *tab, const vf_params *par) {
+  vf_problem_params pp;
+  vf_problem_params_default(&pp);
+  pp.physical_only = 1;
+  vf_problem *pr = vf_problem_alloc(tab, par, &pp, NULL);
+  vf_problem *open = vf_problem_alloc(tab, par, NULL, NULL);
+  const cont_problem *cp = vf_problem_cont(pr), *co = vf_problem_cont(open);
+  double p[3], f[2], J[4], q[2] = {0.3, 0.7}, out[2], fo[2];
+  vf_problem_param_vector(pr, p);
+  const double xneg[2] = {-0.0137, 0.2}, xzero[2] = {0.0, 0.2}, xpos[2] = {0.0137, 0.2};
+  check_true(T, cp->f(xneg, p, f, cp->user) > 0 && cp->jac(xneg, p, J, cp->user) > 0 &&
+                    cp->fp(xneg, p, 1, f, cp->user) > 0 &&
+                    cp->B(xneg, p, q, q, out, cp->user) > 0 &&
+                    cp->C(xneg, p, q, q, q, out, cp->user) > 0,
+             "physical_only: f, J, f_p, B, C at s = -0.0137 recoverable (> 0)");
+  check_true(T, co->f(xneg, p, fo, co->user) == 0, "default: s = -0.0137 evaluates");
+  check_true(T, cp->f(xzero, p, f, cp->user) == 0 && co->f(xzero, p, fo, co->user) == 0 &&
+                    f[0] == fo[0] && f[1] == fo[1], "physical_only: s = 0 evaluates, same f");
+  check_true(T, cp->f(xpos, p, f, cp->user) == 0 && co->f(xpos, p, fo, co->user) == 0 &&
+                    f[0] == fo[0] && f[1] == fo[1], "physical_only: s = 0.0137 evaluates, same f");
+  vf_problem_free(pr);
+  vf_problem_free(open);
+}
+
 int main(void) {
   check_tally T = {0, 0};
   int st;
@@ -159,6 +244,14 @@ int main(void) {
   vf_problem_physical(pr, (double[2]){0.31, 0.27}, &alpha, &theta);
   check_close(&T, alpha, vf_shape_table_alpha_max(tab) - 0.31 * 0.31, 1e-15, 0, "alpha_D = alpha_max - s^2");
   check_true(&T, theta == 0.27, "theta passed through");
+  check_per_shear(&T, tab, &par, 0);
+  check_per_shear(&T, tab, &par, 1);
+  check_physical_only(&T, tab, &par);
+  vf_problem_params bad_pp;
+  vf_problem_params_default(&bad_pp);
+  bad_pp.per_shear = 2;
+  check_true(&T, vf_problem_alloc(tab, &par, &bad_pp, &st) == NULL && st == VF_EINVAL,
+             "per_shear = 2 refused: VF_EINVAL");
   vf_params badp = par;
   badp.vstar = 0.85;
   check_true(&T, vf_problem_alloc(tab, &badp, NULL, &st) == NULL && st == VF_EINVAL,

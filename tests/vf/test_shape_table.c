@@ -1,5 +1,5 @@
 /* test_shape_table.c -- the Chebyshev shape table against direct
- * computation (model.md sections 2-4).
+ * computation (docs/model.md sections 2-4).
  *
  * The reference for F' = dF/dalpha is independent of the table: the
  * partial derivatives of F(1, p, q) are taken by complex-step
@@ -25,7 +25,7 @@
 
 typedef struct { double x[NU], w[NU]; } gl_rule;
 
-/* F / kappa at complex axes (1, p, q): model.md section 3 integrand. */
+/* F / kappa at complex axes (1, p, q): docs/model.md section 3 integrand. */
 static double complex F_complex(const gl_rule *gl, double complex p, double complex q) {
   double complex a1 = 1, q1 = 1, q2 = p * p, q3 = q * q, sumsq = q1 + q2 + q3;
   double complex abc3 = cpow(a1 * p * q, 3);
@@ -58,7 +58,7 @@ static double dF_dalpha_reference(const gl_rule *gl, double p, double q) {
 }
 
 static void reference_values(check_tally *t) {
-  /* model.md section 2: V*, alpha_max, p_min, prolate alpha, F/8pi at
+  /* docs/model.md section 2: V*, alpha_max, p_min, prolate alpha, F/8pi at
    * prolate, oblate, alpha_max */
   const double ref[3][7] = {{0.78, 0.531402, 0.305993, 0.497853, 1.574800, 1.728938, 1.618830},
                             {0.85, 0.437340, 0.391460, 0.403940, 1.349799, 1.424866, 1.373996},

@@ -110,7 +110,9 @@ int cont_hopf_polish(cont_codim1 *w, int k, double *x, double *p, int *iters);
 
 /* omega and l1 at a Hopf point (dense).  omega_hint > 0 selects the
  * eigenvalue nearest i omega_hint, else the complex pair with the smallest
- * |Re lambda|.  CONT_EFAILED if there is no complex pair. */
+ * |Re lambda|.  CONT_EFAILED if there is no complex pair.  omega is set as
+ * soon as the pair is found: when a later stage fails (an evaluation of B
+ * or C, a singular solve, l1 not finite) omega stays valid and l1 = NAN. */
 int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
                  double omega_hint, double *omega, double *l1);
 

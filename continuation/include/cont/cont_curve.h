@@ -16,7 +16,24 @@
  *               convergence; a step that fails (no convergence, callback
  *               recoverable failure, angle between tangents too large) is
  *               halved and retried from the last accepted point, down to
- *               hmin (then CONT_ESTEP with the residual history kept).
+ *               hmin (then CONT_ESTEP with the residual history kept);
+ *               the next step is also capped by the curvature: h
+ *               angle_target / alpha, alpha the angle between the last two
+ *               tangents.
+ *   step control near special points: an accepted trial step is refined
+ *               (shrunk and retried) when the test functions (those the
+ *               monitor wants at either end of the step) show that it
+ *               may have crossed zeros that a sign test at its ends cannot
+ *               see: (a) two or more test functions change sign within it
+ *               (e.g. a fold and a Hopf test: each is then located in a
+ *               step of its own), or (b) for a test function with the same
+ *               sign at both ends, the parabola through its values at the
+ *               last two accepted points and the trial point has its
+ *               extremum inside the step with the opposite sign (an even
+ *               number of zeros, e.g. a fold pair narrower than the step).
+ *               Down to refine_hmin; a pair of zeros that coincide (a fold
+ *               test and a branch-point test at a pitchfork) is accepted
+ *               there.
  *
  * Test functions: a user monitor, called at every accepted point and at each
  * location iterate, writes ntf test-function values.  When tf[i] changes sign
@@ -76,7 +93,9 @@ typedef int (*cont_curve_DHsp_fn)(const double *y, cont_csc *A, double *b,
 typedef int (*cont_curve_monitor_fn)(const cont_curve_point *pt, double *tf,
                                      int *want, void *user);
 /* Event: the zero of tf[which] was located at pt (status = CONT_SUCCESS),
- * or location failed (status != 0, pt = the accepted end of the step).
+ * or location failed (status != 0; pt = the corrected location iterate with
+ * the smallest |tf[which]| if there was one, else the accepted end of the
+ * step: a start point for polishing on an augmented system).
  * tf = all test functions at pt.  Return 0 or <0 (fatal, stops the run). */
 typedef int (*cont_curve_event_fn)(const cont_curve_point *pt, int which,
                                    int status, const double *tf, void *user);
@@ -98,13 +117,17 @@ typedef struct {
 typedef struct {
   double h0;          /* initial step, arclength [1e-2] */
   double hmin;        /* minimum step [1e-9] */
-  double hmax;        /* maximum step [0.1] */
+  double hmax;        /* maximum step [0.1]; with hmax_rel_index = k the
+                         cap is hmax * max(1, |y_k|) */
   double grow;        /* step factor after a fast corrector [1.5] */
   double shrink;      /* step factor after a slow / failed corrector [0.5] */
   int nit_fast;       /* corrector iterations <= this: grow [3] */
   int nit_slow;       /* corrector iterations >= this: shrink [6] */
   int newton_maxit;   /* corrector iteration limit [10] */
-  double tol_res;     /* |H(y)|_inf <= tol_res ... [1e-10] */
+  double tol_res;     /* |H_i(y)| <= tol_res (1 + r_i) for all i, r_i =
+                         sum_j |DH_ij| |y_j| the size of the terms of H_i
+                         (DH from the latest corrector iterate; r = 0 before
+                         any DH is known), ... [1e-10] */
   double tol_step;    /* ... and |dy|_inf <= tol_step (1 + |y|_inf) [1e-10] */
   double max_angle;   /* max angle between consecutive tangents, rad [0.35] */
   int max_points;     /* stop after this many accepted points [2000] */
@@ -113,8 +136,13 @@ typedef struct {
   double loc_tol;     /* location: bracket width <= loc_tol * step [1e-13] */
   int loc_maxit;      /* location iteration limit [60] */
   double closed_frac; /* closed curve: the start point lies within
-                         closed_frac * (last step) of the last segment, after
-                         the curve went at least 3 steps away [0.5] */
+                         closed_frac * len * max(alpha, 0.02) of the last
+                         segment (len its length, alpha the angle between
+                         its end tangents: the chord of such an arc is at
+                         most len alpha / 8 from it, whatever the step
+                         size), the curve passes it in the direction it
+                         left it (tangents . start tangent > 0), and went
+                         at least 3 len away before [0.5] */
   int sparse_band_max; /* sparse path: band LU + block elimination for a
                          DH whose N x N block has bandwidth <= this
                          (cont_splu_params.band_max, cont_sparse.h) [32];
@@ -128,9 +156,30 @@ typedef struct {
                          run starting on an edge and heading out stops at
                          once.  0: stop at the first accepted point outside
                          [0] */
+  /* Step control against stepping over special points (see "Step
+   * control" above).  A trial step is refined (step times shrink, retried
+   * from the last point) while it is suspect and h * shrink >= refine_hmin,
+   * at most refine_max times per step; then it is accepted as it is. */
+  int hmax_rel_index; /* k >= 0: the maximum step grows with component k,
+                         hmax * max(1, |y_k|), so that a branch over many
+                         decades of y_k (a parameter from 1e-3 to 1e9) is
+                         traced in a few hundred steps; CONT_CURVE_REL_LAST
+                         (-2): k = N, the last component (the parameter of
+                         an equilibrium branch: the equilibrium tracer's
+                         default, cont_equilibrium.h); -1: hmax absolute
+                         [-1] */
+  int refine;         /* 1: refine suspect steps, 0: never [1] */
+  double refine_hmin; /* no refinement below this step [1e-4] */
+  int refine_max;     /* refinements per step [24] */
+  double angle_target; /* the next step is at most h * angle_target / alpha,
+                          alpha the angle between the last two tangents
+                          (curvature control of the predictor); 0 = off
+                          [0.5 * max_angle = 0.175] */
 } cont_curve_params;
 
 void cont_curve_params_default(cont_curve_params *par);
+
+enum { CONT_CURVE_REL_LAST = -2 }; /* hmax_rel_index: the last component */
 
 /* Why a run stopped (cont_curve_stop_reason). */
 enum {
@@ -156,6 +205,15 @@ typedef struct cont_curve cont_curve;
 /* fns and par are copied (par may be NULL: defaults).  NULL on bad input. */
 cont_curve *cont_curve_alloc(const cont_curve_fns *fns,
                              const cont_curve_params *par);
+/* The same, saying why it refused: *status (may be NULL) = CONT_SUCCESS,
+ * CONT_EINVAL (bad fns or par) or CONT_ENOMEM; *why (may be NULL) = a
+ * static text naming the offending field, "" on success. */
+cont_curve *cont_curve_alloc_status(const cont_curve_fns *fns,
+                                    const cont_curve_params *par, int *status,
+                                    const char **why);
+/* NULL if par is acceptable, else a static text naming the field that is
+ * not (e.g. "hmax (maximum step) is below h0 (initial step)"). */
+const char *cont_curve_params_check(const cont_curve_params *par);
 void cont_curve_free(cont_curve *c);
 
 /* Restrict component k of y to [lo, hi]; the run stops (CONT_CURVE_BOX) at
@@ -168,6 +226,12 @@ int cont_curve_set_box(cont_curve *c, int k, double lo, double hi);
  * the tangent is computed and oriented so that t . dir > 0, the step is
  * reset to h0 and the monitor is called at the start point. */
 int cont_curve_set(cont_curve *c, const double *y0, const double *dir);
+
+/* Forget the current curve: _iterate and _test return CONT_EINVAL (and
+ * npoints is 0) until the next successful cont_curve_set.  A failed
+ * cont_curve_set does this itself, so a failed start never continues the
+ * previous curve. */
+void cont_curve_reset(cont_curve *c);
 
 /* Compute one accepted point (with step retries), then call the monitor,
  * locate sign changes and call the event callback.  Returns CONT_SUCCESS,
@@ -191,6 +255,10 @@ int cont_curve_npoints(const cont_curve *c);       /* accepted, incl. start */
 double cont_curve_step(const cont_curve *c);
 void cont_curve_set_step(cont_curve *c, double h);
 int cont_curve_stop_reason(const cont_curve *c);
+/* Text for a CONT_CURVE_* stop reason ("maximum number of points", ...);
+ * "unknown" for any other value, so curve types that add their own reasons
+ * name those first and fall back to this one. Static storage. */
+const char *cont_curve_stop_name(int reason);
 const cont_curve_failure_info *cont_curve_failure(const cont_curve *c);
 
 /* Events located during the last iterate (in order of arclength). */

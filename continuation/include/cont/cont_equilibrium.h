@@ -26,8 +26,11 @@
  * l1 and no branch switching (all need dense eigenvectors or an SVD);
  * stability counts only the nev eigenvalues ARPACK returns nearest sigma;
  * branch points are located (bordered determinant) but not polished.
- * Arclength is the plain Euclidean norm in (x, p_k): for large n scale
- * the step limits (curve.h0, hmax) with |x|. */
+ * Arclength is the plain Euclidean norm in (x, p_k); the maximum step is
+ * relative to the parameter, curve.hmax * max(1, |p_k|) (curve.hmax_rel_index
+ * = n by default here; -1 = absolute), so a branch over many decades of p_k
+ * is traced in a few hundred steps; residuals are tested relative to the size of the terms of
+ * f (cont_curve.h tol_res). */
 #ifndef CONT_EQUILIBRIUM_H
 #define CONT_EQUILIBRIUM_H
 
@@ -50,9 +53,10 @@ enum {
   CONT_SP_BP = 2,     /* "BP" */
   CONT_SP_HOPF = 3,   /* "HB" */
   CONT_SP_START = 4,  /* "EP" first point */
-  CONT_SP_END = 5     /* "EP" last point (after the run ended) */
+  CONT_SP_END = 5,    /* "EP" last point (after the run ended) */
+  CONT_SP_USER = 6    /* "UZ" zero of a user test function */
 };
-/* Two-letter label of a type ("", "LP", "BP", "HB", "EP"). */
+/* Two-letter label of a type ("", "LP", "BP", "HB", "EP", "UZ"). */
 const char *cont_sp_label(int type);
 
 enum { CONT_EQ_NTF = 3 }; /* number of test functions per row */
@@ -71,7 +75,9 @@ typedef struct {
 
 void cont_eq_params_default(cont_eq_params *par);
 
-/* One row of the branch table (pointers owned by the branch). */
+/* One row of the branch table (pointers owned by the branch, valid until
+ * the next cont_eq_iterate / _set / _set_along / _free: the row storage
+ * grows by reallocation). */
 typedef struct {
   const double *x;   /* n */
   const double *p;   /* np */
@@ -81,7 +87,10 @@ typedef struct {
   int special;       /* index into the special points, -1 if none */
 } cont_eq_row;
 
-/* One special point. */
+/* One special point.  x, p, t, ev_re, ev_im are owned by the branch and
+ * stay valid until the next cont_eq_set / cont_eq_set_along /
+ * cont_eq_set_user_functions / cont_eq_free (each special point has its own
+ * storage; later iterates do not move it). */
 typedef struct {
   int type;          /* CONT_SP_FOLD / BP / HOPF */
   int status;        /* CONT_SUCCESS, or the status of the first stage that
@@ -98,6 +107,7 @@ typedef struct {
   double l1;         /* HB: first Lyapunov coefficient; else NAN */
   double a;          /* LP: fold coefficient; else NAN */
   int polish_iters;  /* -1 if not polished */
+  int user_index;    /* UZ: which user test function (0-based); else -1 */
 } cont_eq_special;
 
 typedef struct cont_eq cont_eq;
@@ -106,10 +116,30 @@ typedef struct cont_eq cont_eq;
  * defaults; on the sparse path eig.nev is reduced to n - 2 if larger, and
  * n >= 3 is needed).  NULL on bad input. */
 cont_eq *cont_eq_alloc(cont_eval *E, int k, const cont_eq_params *par);
+/* The same, saying why it refused: *status (may be NULL) = CONT_SUCCESS,
+ * CONT_EINVAL or CONT_ENOMEM; *why (may be NULL) = a static text naming
+ * the offending argument or field (e.g. "hmax (maximum step) is below h0
+ * (initial step)"), "" on success. */
+cont_eq *cont_eq_alloc_status(cont_eval *E, int k, const cont_eq_params *par,
+                              int *status, const char **why);
 void cont_eq_free(cont_eq *b);
 
 /* Stop when p_k leaves [lo, hi]. */
 int cont_eq_set_pbox(cont_eq *b, double lo, double hi);
+
+/* User test functions (like AUTO's user functions / UZ points): g(x, p)
+ * writes nuser values g[0..nuser-1]; return 0, > 0 (recoverable: the step
+ * is retried shorter) or < 0 (fatal).  A sign change of g[i] between two
+ * accepted points is located on the branch (regula falsi, as the built-in
+ * test functions) and reported as a special point of type CONT_SP_USER
+ * ("UZ") with user_index = i, status 0 when located (no polish: the point
+ * is the located one, to the tracer's loc_tol).  Rebuilds the tracer (the
+ * box and parameters are kept), so it clears the branch; nuser = 0 removes
+ * the functions.  The values are not stored in the rows. */
+typedef int (*cont_eq_user_fn)(const double *x, const double *p, double *g,
+                               void *data);
+int cont_eq_set_user_functions(cont_eq *b, int nuser, cont_eq_user_fn fn,
+                               void *data);
 
 /* Start: damped Newton (cont_newton.h) at fixed p0 from the guess x0, then
  * travel so that p_k increases (dir = +1) or decreases (dir = -1); the

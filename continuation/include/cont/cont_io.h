@@ -51,6 +51,14 @@ int cont_eq_write_branch(FILE *fp, const cont_eq *b, const char *const *xnames,
 int cont_eq_write_special(FILE *fp, const cont_eq *b,
                           const char *const *xnames, const char *const *pnames,
                           int max_ev);
+/* Restart from a saved table: read row `row` (the row column) of a branch
+ * table written by cont_eq_write_branch into x (n) and p (np), reading fp
+ * from its current position; then e.g. cont_eq_set(b, x, p, dir) starts a
+ * branch there (its Newton polishes the printed %.15g values).
+ * CONT_EINVAL if the table's n / np differ or the row is missing or has a
+ * "-" in a parameter or state column, CONT_EIO on a read error. */
+int cont_eq_read_row(FILE *fp, int row, int n, int np, double *x,
+                     double *p);
 
 #ifdef __cplusplus
 }

@@ -18,7 +18,10 @@ extern "C" {
 #endif
 
 typedef struct {
-  double tol_res;   /* converged when |f|_inf <= tol_res ... [1e-10] */
+  double tol_res;   /* converged when |f_i| <= tol_res (1 + r_i) for all
+                       i, r_i = sum_j |J_ij| |x_j| the size of the terms of
+                       f_i (J from the latest iteration; r = 0 before the
+                       first), ... [1e-10] */
   double tol_step;  /* ... and |dx|_inf <= tol_step (1 + |x|_inf) [1e-10] */
   int maxit;        /* iteration limit of cont_newton_solve [50] */
   double min_damp;  /* smallest lambda tried before CONT_EMAXITER [1e-4] */

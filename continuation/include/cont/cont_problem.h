@@ -72,7 +72,7 @@ typedef struct {
 
 /* Finite-difference steps.  A step for direction/coordinate v at point z is
  * h = step * max(1, |z|_inf) (for the Jacobian, per coordinate:
- * h_j = step * max(1, |x_j|)); directions are normalised to unit length
+ * h_j = step * max(1, |x_j|); 1 replaced by x_typ / p_typ if given); directions are normalised to unit length
  * before differencing and the result is rescaled (multilinearity). */
 typedef struct {
   double jac_step;   /* Jacobian columns; default 6.0e-6 ~ eps^(1/3) */
@@ -92,6 +92,29 @@ typedef struct {
                         Richardson (step C_step): far less rounding than
                         differences of f when f has large linear terms (e.g.
                         1/h^2 of a discretised Laplacian).  0: always from f. */
+  /* Typical sizes (NULL = all 1): the scale of a step is max(|x_j|,
+   * x_typ[j]) for Jacobian column j, max(|p_k|, p_typ[k]) for df/dp_k and
+   * max(|x|_inf, max_j x_typ[j]) for B and C, instead of max(1, .).  Give
+   * them for variables whose features are far below 1 (a fold of width
+   * 1e-5 near x = 0): a step of 6e-6 would not resolve it.  Entries > 0;
+   * not copied (must outlive the workspace). */
+  const double *x_typ;  /* n entries */
+  const double *p_typ;  /* np entries */
+  /* Step control (default 1; applies when x_typ is NULL, to the central
+   * Jacobian columns and to B, the stencils of Jacobians and fold
+   * coefficients): the stencil D is evaluated at 2h and h (h the step
+   * above); truncation ~ h^2, so |D(2h) - D(h)| estimates it.  If it
+   * exceeds 1e-6 |D(h)|_inf + the rounding estimate (~eps max|f| / h, and
+   * / h^2 for B from f), h shrinks by 0.5 sqrt(tolerance / estimate),
+   * clamped to [1e-3, 0.5], at most 6 times, to no less than 1e-6 of the
+   * first h, and only while the estimate falls (else rounding dominates and
+   * the best pair is kept); the result is D(h) of the accepted pair, so a
+   * stencil accepted at the first h gives the fixed-step value.  The steps thus adapt to features far below the typical size
+   * 1 (a fold of curvature scale 1e-5 is located to 1e-6 relative and its
+   * fold coefficient to 1e-5 with defaults) at 2x (J) and 2x (B) the f calls of
+   * the fixed stencil, more where steps shrink.  0: fixed steps as above.  C and df/dp keep fixed
+   * steps. */
+  int step_control;
 } cont_fd_params;
 
 void cont_fd_params_default(cont_fd_params *fd);
@@ -121,7 +144,8 @@ void cont_eval_free(cont_eval *E);
 const cont_problem *cont_eval_problem(const cont_eval *E);
 
 /* Each returns CONT_SUCCESS, CONT_ERECOVER (callback > 0), CONT_ECALLBACK
- * (callback < 0) or CONT_EFAILED (non-finite value produced). */
+ * (callback < 0) or CONT_ENAN (a callback returned 0 with a NaN or Inf in
+ * its output). */
 int cont_eval_f(cont_eval *E, const double *x, const double *p, double *f);
 /* Dense n x n Jacobian (column-major). */
 int cont_eval_jac(cont_eval *E, const double *x, const double *p, double *J);

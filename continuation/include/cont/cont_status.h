@@ -25,7 +25,9 @@ enum {
   CONT_ESPARSE = 10,   /* sparse factorisation failed */
   CONT_EIO = 11,       /* output could not be written */
   CONT_EDONE = 12,     /* a stop condition was met (not an error) */
-  CONT_EFAILED = 13    /* generic numerical failure */
+  CONT_EFAILED = 13,   /* generic numerical failure */
+  CONT_ENAN = 14       /* a callback returned 0 (success) but its output
+                          holds NaN or Inf */
 };
 
 /* Human-readable text for a status code; never NULL. */

@@ -1,0 +1,18 @@
+# written by vesflow; `cd` here and run `gnuplot <this file>` to redraw
+set encoding utf8
+set terminal pngcairo enhanced size 1000,650 font 'Sans,13'
+if (!exists('outfile')) outfile = 'continue_V0.78_eta-in4.2_special.png'
+if (outfile eq '-') { set output } else { set output outfile }
+set datafile commentschars '#'
+set datafile separator '\t'
+set title 'special points: V* = 0.78, η_{in}* = 4.2, η_{mb}* = 0'
+set xlabel 'γ̇*'
+set ylabel 'α_D'
+set logscale x
+set grid
+set key outside bottom center horizontal box
+spec(s) = s ne '-' && s ne '' && s ne 'EP' && strstrt('|', '|'.s.'|') == 0
+set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05
+plot 'continue_V0.78_eta-in4.2_special.tsv' using 5:(spec(strcol(3)) ? $6 : NaN) with points pt 7 ps 1.3 lc rgb '#000000' notitle, \
+     'continue_V0.78_eta-in4.2_special.tsv' using 5:(spec(strcol(3)) ? $6 : NaN):(strcol(3)) with labels offset char 1.3,0.9 font ',12' notitle
+set output

@@ -1,0 +1,950 @@
+/* src/cli/cmd_plot.c -- `vesflow plot FILE.tsv [-o FILE.png]`: draws any
+ * table the toolkit writes, deciding what it is from the table's own header
+ * (the "# vesflow <version> <command>" line and "# columns:" list, or the
+ * engine's "# cont-branch 1" / "# cont-special 1" / "# cont-curve2 1" /
+ * "# cont-special2 1" format lines and column-header line).
+ *
+ * Conventions of the drawings (those of AUTO-07p and MATCONT): equilibrium
+ * branches solid where stable (n_unstable = 0) and dashed where unstable,
+ * special points (LP, HB, BP; BT, CP, GH on two-parameter curves) marked and
+ * labelled; boundary curves solid where they bound the tank-treading region;
+ * sweep maps as one coloured cell per grid point and state; trajectories as
+ * alpha_D(t), theta(t) and the (alpha_D, theta) plane.
+ *
+ * The script (<stem>.gp next to the image) refers to the table by name, so
+ * it redraws the figure by hand; the gnuplot round trip is cli_plot.h's. */
+#define _XOPEN_SOURCE 700 /* realpath */
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+#include "cli_output.h"
+#include "cli_plot.h"
+#include "vesflow/boundary.h"
+#include "vesflow/classify.h"
+
+#define PLOT_MAXCOLS 64
+#define PLOT_MAXPARAMS 64
+#define PLOT_MAXSERIES 4096
+
+typedef enum {
+  PK_UNKNOWN = 0, PK_RUN, PK_BRANCH, PK_SPECIAL, PK_BD_CURVES, PK_BD_SPECIAL,
+  PK_SWEEP, PK_PHASE, PK_FIXED, PK_SHAPE, PK_FIG2, PK_FIG3, PK_INSET, PK_KS,
+  PK_TSLINE, PK_ENG_PO, PK_ENG_POSPECIAL, PK_ENG_BRANCH, PK_ENG_SPECIAL, PK_ENG_CURVE2, PK_ENG_SPECIAL2
+} plot_kind;
+
+/* What the header says, and the few facts of the rows a drawing needs. */
+typedef struct {
+  char source[64];             /* vesflow command or engine format name */
+  char *col[PLOT_MAXCOLS];
+  int ncols;
+  char *pname[PLOT_MAXPARAMS], *pval[PLOT_MAXPARAMS];
+  int nparams;
+  int eng_np, eng_k, eng_k2;   /* engine: parameters, free index (indices) */
+  int eng_hopf;                /* engine curve2: a Hopf curve */
+  long nrows, max_group;       /* data rows; largest branch / curve / series */
+  double xs[2], ys[2];         /* sweep: grid spacing in x and in ln shear */
+  double series_vstar[PLOT_MAXSERIES];
+  int series_line[PLOT_MAXSERIES];
+} plot_table;
+
+typedef struct {
+  const char *data;            /* table as seen from the image's directory */
+  const char *sibling;         /* boundary: the special-point table, or NULL */
+  char sib_x[16], sib_y[16], sib_lab[48]; /* its visc, shear, type columns */
+  const char *png;
+  plot_kind kind;
+  const plot_table *t;
+} plot_job;
+
+/* ---- reading the header -------------------------------------------------- */
+
+static char *dupn(const char *s, size_t n) {
+  char *d = malloc(n + 1);
+  if (d) {
+    memcpy(d, s, n);
+    d[n] = '\0';
+  }
+  return d;
+}
+
+static void split_columns(plot_table *t, const char *s) {
+  while (*s && t->ncols < PLOT_MAXCOLS) {
+    size_t n = strcspn(s, "\t\r\n");
+    if (n) t->col[t->ncols++] = dupn(s, n);
+    s += n;
+    s += strspn(s, "\t\r\n");
+  }
+}
+
+/* "# name = value" */
+static void header_param(plot_table *t, const char *line) {
+  const char *eq = strstr(line, " = ");
+  if (!eq || t->nparams >= PLOT_MAXPARAMS) return;
+  size_t n = (size_t)(eq - line - 2);
+  if (n == 0 || n > 40 || strcspn(line + 2, " ") != n) return;
+  t->pname[t->nparams] = dupn(line + 2, n);
+  t->pval[t->nparams++] = dupn(eq + 3, strcspn(eq + 3, "\r\n"));
+}
+
+static void header_line(plot_table *t, const char *line, int first) {
+  int a = -1, b = -1;
+  char ver[32];
+  if (first && sscanf(line, "# vesflow %31s %63s", ver, t->source) == 2) return;
+  if (first && strncmp(line, "# cont-", 7) == 0) {
+    sscanf(line + 2, "%63s", t->source);
+    return;
+  }
+  if (strncmp(line, "# columns:\t", 11) == 0) split_columns(t, line + 11);
+  else if (sscanf(line, "# n=%*d np=%d free_parameter_index=%d", &a, &b) == 2)
+    t->eng_np = a, t->eng_k = b;
+  else if (sscanf(line, "# %*s curve, n=%*d np=%d free_parameter_indices=%d,%d",
+                  &t->eng_np, &a, &b) == 3)
+    t->eng_k = a, t->eng_k2 = b, t->eng_hopf = strncmp(line, "# Hopf", 6) == 0 ||
+                                               strncmp(line, "# hopf", 6) == 0;
+  else header_param(t, line);
+}
+
+static const char *plot_param(const plot_table *t, const char *name) {
+  for (int i = 0; i < t->nparams; i++)
+    if (strcmp(t->pname[i], name) == 0) return t->pval[i];
+  return NULL;
+}
+
+/* 1-based column of name, 0 if absent. */
+static int col(const plot_table *t, const char *name) {
+  for (int i = 0; i < t->ncols; i++)
+    if (name && strcmp(t->col[i], name) == 0) return i + 1;
+  return 0;
+}
+
+static void plot_table_free(plot_table *t) {
+  for (int i = 0; i < t->ncols; i++) free(t->col[i]);
+  for (int i = 0; i < t->nparams; i++) free(t->pname[i]), free(t->pval[i]);
+}
+
+/* ---- what the table is ----------------------------------------------------- */
+
+static int has(const plot_table *t, const char *a, const char *b) {
+  return col(t, a) && (!b || col(t, b));
+}
+
+static plot_kind engine_kind(const plot_table *t) {
+  if (strcmp(t->source, "cont-branch") == 0) return PK_ENG_BRANCH;
+  if (strcmp(t->source, "cont-special") == 0) return PK_ENG_SPECIAL;
+  if (strcmp(t->source, "cont-curve2") == 0) return PK_ENG_CURVE2;
+  if (strcmp(t->source, "cont-special2") == 0) return PK_ENG_SPECIAL2;
+  if (strcmp(t->source, "cont-po-branch") == 0) return PK_ENG_PO;
+  if (strcmp(t->source, "cont-po-special") == 0) return PK_ENG_POSPECIAL;
+  return PK_UNKNOWN;
+}
+
+static plot_kind table_kind(const plot_table *t) {
+  const char *s = t->source;
+  if (strncmp(s, "cont-", 5) == 0) return t->ncols >= 3 ? engine_kind(t) : PK_UNKNOWN;
+  if (has(t, "t", "alpha_D") && has(t, "theta", NULL)) return PK_RUN;
+  if (strcmp(s, "continue") == 0)
+    return has(t, "n_unstable", "label") ? PK_BRANCH : has(t, "label", NULL) ? PK_SPECIAL
+                                                                              : PK_UNKNOWN;
+  if (strcmp(s, "boundary") == 0)
+    return has(t, "kind", "visc") ? PK_BD_CURVES : has(t, "type", "visc") ? PK_BD_SPECIAL
+                                                                          : PK_UNKNOWN;
+  if (strcmp(s, "sweep") == 0 && has(t, "x", "shear") && has(t, "state", NULL)) return PK_SWEEP;
+  if (has(t, "series", "line") && has(t, "visc", "shear")) return PK_PHASE;
+  if (strcmp(s, "fixed-points") == 0 && has(t, "alpha_D", "stable")) return PK_FIXED;
+  if (strcmp(s, "shape") == 0 && has(t, "alpha_D", "F_8pi")) return PK_SHAPE;
+  if (strcmp(s, "tsline") == 0 && has(t, "half", "visc") && has(t, "shear", NULL))
+    return PK_TSLINE;
+  if (has(t, "ratio_exact", "shear")) return PK_FIG2;
+  if (has(t, "alpha_amp", "theta_amp")) return PK_FIG3;
+  if (has(t, "F_8pi", "alpha_rel")) return PK_INSET;
+  if (has(t, "eta_in", "eta_mb") && has(t, "state", "shear")) return PK_KS;
+  return PK_UNKNOWN;
+}
+
+/* ---- the rows: group counts, grid spacing, phase-diagram series ----------- */
+
+static double field(const char *line, int k) { /* column k (1-based) */
+  for (int i = 1; i < k && line; i++) {
+    line = strchr(line, '\t');
+    if (line) line++;
+  }
+  if (!line) return NAN;
+  char *end;
+  double v = strtod(line, &end);
+  return end == line ? NAN : v;
+}
+
+static void note_grid(double *vals, long *n, double v) {
+  for (long i = 0; i < *n; i++)
+    if (vals[i] == v) return;
+  if (*n < 4096) vals[(*n)++] = v;
+}
+
+static int cmp_double(const void *a, const void *b) {
+  double x = *(const double *)a, y = *(const double *)b;
+  return (x > y) - (x < y);
+}
+
+/* Smallest gap between sorted distinct values (0 if fewer than two). */
+static double min_gap(double *v, long n, int logscale) {
+  qsort(v, (size_t)n, sizeof *v, cmp_double);
+  double gap = 0;
+  for (long i = 1; i < n; i++) {
+    double d = logscale ? log(v[i] / v[i - 1]) : v[i] - v[i - 1];
+    if (d > 0 && (gap == 0 || d < gap)) gap = d;
+  }
+  return gap;
+}
+
+typedef struct {
+  double xv[4096], yv[4096];
+  long nx, ny;
+} grid_scan;
+
+static void scan_row(plot_table *t, plot_kind k, const char *line, grid_scan *g) {
+  int gc = k == PK_BRANCH ? col(t, "branch") : k == PK_BD_CURVES ? col(t, "curve")
+           : k == PK_PHASE ? col(t, "series") : 0;
+  double gv = gc ? field(line, gc) : NAN;
+  if (isfinite(gv) && gv >= 0 && gv < PLOT_MAXSERIES && gv > t->max_group) t->max_group = (long)gv;
+  if (k == PK_PHASE && isfinite(gv) && gv >= 0 && gv < PLOT_MAXSERIES) {
+    t->series_vstar[(int)gv] = field(line, col(t, "vstar"));
+    t->series_line[(int)gv] = (int)field(line, col(t, "line"));
+  }
+  if (k == PK_SWEEP) {
+    double x = field(line, col(t, "x")), y = field(line, col(t, "shear"));
+    if (isfinite(x)) note_grid(g->xv, &g->nx, x);
+    if (isfinite(y) && y > 0) note_grid(g->yv, &g->ny, y);
+  }
+}
+
+/* Reads the header, then the rows (for the facts above).  0, or -1 with
+ * errno set (the file could not be read). */
+static int read_table(const char *path, plot_table *t, plot_kind *kind) {
+  FILE *fp = fopen(path, "r");
+  if (!fp) return -1;
+  char *line = NULL;
+  size_t cap = 0;
+  int first = 1;
+  grid_scan *g = calloc(1, sizeof *g);
+  *kind = PK_UNKNOWN;
+  while (g && getline(&line, &cap, fp) > 0) {
+    if (line[0] == '#') {
+      header_line(t, line, first);
+    } else if (strncmp(t->source, "cont-", 5) == 0 && t->ncols == 0) {
+      split_columns(t, line);          /* the engine's column-header line */
+    } else {
+      if (*kind == PK_UNKNOWN) *kind = table_kind(t);
+      if (*kind == PK_UNKNOWN) break;
+      t->nrows++;
+      scan_row(t, *kind, line, g);
+    }
+    first = 0;
+  }
+  if (*kind == PK_UNKNOWN) *kind = table_kind(t);
+  if (g && *kind == PK_SWEEP) {
+    t->xs[0] = min_gap(g->xv, g->nx, 0);
+    t->ys[0] = min_gap(g->yv, g->ny, 1);
+    t->ys[1] = min_gap(g->yv, g->ny, 0);
+  }
+  int bad = ferror(fp) || !g;
+  free(g);
+  free(line);
+  fclose(fp);
+  return bad ? -1 : 0;
+}
+
+/* ---- script pieces ---------------------------------------------------------- */
+
+static const char *const plot_colors[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
+                                          "#e69f00", "#56b4e9", "#000000", "#f0e442"};
+#define NCOLORS (sizeof plot_colors / sizeof plot_colors[0])
+
+/* keep(c, g): the row is drawn when c holds on it, or held on the previous
+ * row of the same group g, so that a line changing style (stable to
+ * unstable, boundary to not) stays connected. */
+static void gp_keep_function(FILE *fp) {
+  fprintf(fp, "keep(c, g) = (k_ = (c || (k_prev && g == g_prev)), k_prev = c, "
+              "g_prev = g, k_)\nk_prev = 0; g_prev = -1\n");
+}
+
+/* Names equal up to '-' versus '_' ("eta-in", "eta_in"). */
+static int same_name(const char *a, const char *b) {
+  if (!a || !b) return 0;
+  for (; *a && *b; a++, b++)
+    if (*a != *b && !(strchr("-_", *a) && strchr("-_", *b))) return 0;
+  return *a == *b;
+}
+
+static void gp_data(FILE *fp, const plot_job *j) { cli_plot_gp_string(fp, j->data); }
+
+/* The title: what the table is and the header's parameters, e.g.
+ * "continue: V* = 0.78, η_{mb}* = 0" (the varied ones left out). */
+static void title_text(const plot_job *j, const char *what, char *buf, size_t len) {
+  static const char *const keys[] = {"vstar", "eta_in", "eta_mb", "shear", "plane"};
+  static const char *const shown[] = {"V*", "η_{in}*", "η_{mb}*", "γ̇*", "plane"};
+  const char *vary = plot_param(j->t, "vary"), *xaxis = plot_param(j->t, "x");
+  size_t n = (size_t)snprintf(buf, len, "%s", what);
+  int first = 1;
+  for (size_t i = 0; i < sizeof keys / sizeof keys[0] && n < len; i++) {
+    const char *v = plot_param(j->t, keys[i]);
+    if (!v || same_name(vary, keys[i]) || same_name(xaxis, keys[i])) continue;
+    if ((j->kind == PK_SWEEP || j->kind == PK_BD_CURVES) && strcmp(keys[i], "shear") == 0)
+      continue;
+    n += (size_t)snprintf(buf + n, len - n, "%s%s = %s", first ? ": " : ", ", shown[i], v);
+    first = 0;
+  }
+}
+
+static void gp_title(FILE *fp, const plot_job *j, const char *what) {
+  char buf[512];
+  title_text(j, what, buf, sizeof buf);
+  fprintf(fp, "set title ");
+  cli_plot_gp_string(fp, buf);
+  fputc('\n', fp);
+}
+
+static const char *key_below = "outside bottom center horizontal box";
+
+static void gp_axes_key(FILE *fp, const char *xl, const char *yl, int logx, int logy,
+                        const char *key) {
+  cli_plot_labels(fp, NULL, xl, yl);
+  if (logx) fprintf(fp, "set logscale x\n");
+  if (logy) fprintf(fp, "set logscale y\n");
+  fprintf(fp, "set grid\nset key %s\n", key);
+}
+
+static void gp_axes(FILE *fp, const char *xl, const char *yl, int logx, int logy) {
+  gp_axes_key(fp, xl, yl, logx, logy, key_below); /* below: never hides data */
+}
+
+/* The label of a column: the model's symbols, else the name with '_'
+ * escaped for gnuplot's enhanced text (buf holds it). */
+static const char *axis_label_buf(const char *name, char *buf, size_t len) {
+  static const char *const names[][2] = {
+      {"eta_in", "η_{in}*"}, {"eta-in", "η_{in}*"}, {"eta_mb", "η_{mb}*"},
+      {"eta-mb", "η_{mb}*"}, {"shear", "γ̇*"}, {"alpha_D", "α_D"}, {"theta", "θ"}};
+  for (size_t i = 0; name && i < sizeof names / sizeof names[0]; i++)
+    if (strcmp(names[i][0], name) == 0) return names[i][1];
+  size_t k = 0;
+  for (; name && *name && k + 3 < len; name++) {
+    if (*name == '_' || *name == '^') buf[k++] = '\\';
+    buf[k++] = *name;
+  }
+  buf[k] = '\0';
+  return buf;
+}
+#define axis_label(name) axis_label_buf((name), (char[128]){0}, 128)
+
+/* spec(s): a label worth marking (not "-", "EP" or one of skip, a string
+ * like "|LP|H|"); defined before `plot`, used by gp_label_series. */
+static void gp_label_function(FILE *fp, const char *skip) {
+  fprintf(fp, "spec(s) = s ne '-' && s ne '' && s ne 'EP' && strstrt('%s', '|'.s.'|') == 0\n",
+          skip);
+}
+
+/* Points and labels of the rows whose column lc is a special label. */
+static void gp_label_series(FILE *fp, const char *data, const char *x, const char *y,
+                            const char *lab) {
+  cli_plot_gp_string(fp, data);
+  fprintf(fp, " using %s:(spec(%s) ? %s : NaN) with points pt 7 ps 1.3 lc rgb "
+              "'#000000' notitle, \\\n     ", x, lab, y);
+  cli_plot_gp_string(fp, data);
+  fprintf(fp, " using %s:(spec(%s) ? %s : NaN):(%s) with labels offset char 1.3,0.9 "
+              "font ',12' notitle", x, lab, y, lab);
+}
+
+static void gp_colors(FILE *fp) {
+  fprintf(fp, "cl = '");
+  for (size_t i = 0; i < NCOLORS; i++) fprintf(fp, "%s%s", i ? " " : "", plot_colors[i]);
+  fprintf(fp, "'\n");
+}
+
+static int is_yes(const char *v) { return v && strcmp(v, "yes") == 0; }
+
+/* ---- equilibrium branches and special points -------------------------------- */
+
+static void draw_branch(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  int po = j->kind == PK_ENG_PO, eng = j->kind == PK_ENG_BRANCH || po;
+  int xc = eng ? 2 + t->eng_k : col(t, plot_param(t, "vary"));
+  /* periodic orbits: the maximum of the first coordinate over the orbit */
+  int yc = po ? 4 + t->eng_np : eng ? 2 + t->eng_np : col(t, "alpha_D");
+  int nu = col(t, "n_unstable");
+  int bc = eng ? 0 : col(t, "branch");
+  char g[32], x[16], y[16], lab[32];
+  snprintf(g, sizeof g, "column(%d)", bc);
+  if (!bc) snprintf(g, sizeof g, "0");
+  snprintf(x, sizeof x, "%d", xc);
+  snprintf(y, sizeof y, "$%d", yc);
+  snprintf(lab, sizeof lab, "strcol(%d)", col(t, "label"));
+  gp_title(fp, j, po ? "periodic orbits" : eng ? "equilibrium branch" : "continue");
+  gp_axes(fp, axis_label(t->col[xc - 1]), axis_label(t->col[yc - 1]),
+          is_yes(plot_param(t, "log")), 0);
+  gp_keep_function(fp);
+  gp_label_function(fp, "|");
+  gp_colors(fp);
+  static const char *const part[2][2] = {{"== 0", "lw 2.5"}, {"> 0", "lw 1.5 dt 2"}};
+  fprintf(fp, "plot ");
+  for (int u = 0; u < 2; u++) {
+    fprintf(fp, "for [b=0:%ld] ", t->max_group);
+    gp_data(fp, j);
+    fprintf(fp, " using %d:(keep(%s == b && column(%d) %s, %s) ? $%d : NaN) with lines %s "
+                "lc rgb word(cl, b %% %zu + 1) notitle, \\\n     ",
+            xc, g, nu, part[u][0], g, yc, part[u][1], NCOLORS);
+  }
+  fprintf(fp, "NaN with lines lw 2.5 lc rgb '#555555' title 'stable', \\\n     "
+              "NaN with lines lw 1.5 dt 2 lc rgb '#555555' title 'unstable', \\\n     ");
+  gp_label_series(fp, j->data, x, y, lab);
+  fputc('\n', fp);
+}
+
+/* Special-point tables alone: the points, labelled. */
+static void draw_special(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  int xc, yc, lc;
+  if (j->kind == PK_ENG_SPECIAL) xc = 4 + t->eng_k, yc = 4 + t->eng_np, lc = 1;
+  else if (j->kind == PK_ENG_SPECIAL2) xc = 5, yc = 6, lc = 1;
+  else if (j->kind == PK_ENG_POSPECIAL) xc = 5 + t->eng_k, yc = 5 + t->eng_np, lc = 1;
+  else xc = col(t, plot_param(t, "vary")), yc = col(t, "alpha_D"), lc = col(t, "label");
+  char x[16], y[16], lab[32];
+  snprintf(x, sizeof x, "%d", xc);
+  snprintf(y, sizeof y, "$%d", yc);
+  snprintf(lab, sizeof lab, "strcol(%d)", lc);
+  gp_title(fp, j, "special points");
+  gp_axes(fp, axis_label(t->col[xc - 1]), axis_label(t->col[yc - 1]),
+          is_yes(plot_param(t, "log")), 0);
+  gp_label_function(fp, "|");
+  fprintf(fp, "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot ");
+  gp_label_series(fp, j->data, x, y, lab);
+  fputc('\n', fp);
+}
+
+/* The engine's two-parameter curve: solid; a Hopf curve's neutral-saddle
+ * part (label NS) dashed; BT, CP, GH labelled. */
+static void draw_curve2(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  int lc = col(t, "label");
+  char lab[32];
+  snprintf(lab, sizeof lab, "strcol(%d)", lc);
+  gp_title(fp, j, t->eng_hopf ? "Hopf curve" : "fold curve");
+  gp_axes(fp, axis_label(t->col[1]), axis_label(t->col[2]), 0, 0);
+  gp_keep_function(fp);
+  gp_label_function(fp, "|LP|H|NS|TURN1|TURN2|");
+  fprintf(fp, "plot ");
+  gp_data(fp, j);
+  fprintf(fp, " using 2:(keep(strcol(%d) ne 'NS', 0) ? $3 : NaN) with lines lw 2.5 lc rgb "
+              "'%s' title '%s', \\\n     ", lc, plot_colors[t->eng_hopf ? 1 : 0],
+          t->eng_hopf ? "Hopf" : "fold");
+  if (t->eng_hopf) {
+    gp_data(fp, j);
+    fprintf(fp, " using 2:(keep(strcol(%d) eq 'NS', 0) ? $3 : NaN) with lines lw 1.5 dt 2 "
+                "lc rgb '%s' title 'neutral saddle', \\\n     ", lc, plot_colors[1]);
+  }
+  gp_label_series(fp, j->data, "2", "$3", lab);
+  fputc('\n', fp);
+}
+
+/* ---- boundary curves ------------------------------------------------------- */
+
+/* sptype(s): the special-point name of a type code (or the name itself). */
+static void gp_sp_function(FILE *fp) {
+  fprintf(fp, "sptype(s) = ");
+  for (int k = VF_BD_SP_BT; k <= VF_BD_SP_TS; k++)
+    if (k != VF_BD_SP_END) fprintf(fp, "s eq '%d' ? '%s' : ", k, vf_bd_sp_name(k));
+  fprintf(fp, "s eq '%d' || s eq '%s' ? '-' : s\n", VF_BD_SP_END, vf_bd_sp_name(VF_BD_SP_END));
+}
+
+static void boundary_labels(FILE *fp, const plot_table *t) {
+  const char *plane = plot_param(t, "plane");
+  gp_axes_key(fp, plane && strncmp(plane, "eta-mb", 6) == 0 ? "η_{mb}*" : "η_{in}*",
+              "γ̇*", 0, 1, key_below);
+}
+
+/* The special points of a boundary: one symbol per type, in the legend
+ * (they cluster near BT and cusp, where text labels would overlap). */
+static void gp_bd_special_series(FILE *fp, const plot_job *j, const char *data) {
+  static const int sym[] = {0, 5, 9, 7, 3, 0, 13};
+  const char *what[] = {"", "Bogdanov-Takens", "cusp", "generalised Hopf", "crossing",
+                        "", "tumbling/swinging switch"};
+  for (int k = VF_BD_SP_BT; k <= VF_BD_SP_TS; k++) {
+    if (k == VF_BD_SP_END) continue;
+    char title[64];
+    snprintf(title, sizeof title, "%s (%s)", vf_bd_sp_name(k), what[k]);
+    fprintf(fp, ", \\\n     ");
+    cli_plot_gp_string(fp, data);
+    fprintf(fp, " using %s:(%s eq '%s' ? %s : NaN) with points pt %d ps 1.8 lw 2 lc rgb "
+                "'#000000' title '%s'", j->sib_x, j->sib_lab, vf_bd_sp_name(k), j->sib_y,
+            sym[k], title);
+  }
+}
+
+static void draw_boundary(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  int cc = col(t, "curve"), kc = col(t, "kind"), bc = col(t, "boundary");
+  int ec = col(t, "bistable_edge"), vc = col(t, "visc"), sc = col(t, "shear");
+  gp_title(fp, j, "tank-treading boundary");
+  boundary_labels(fp, t);
+  gp_keep_function(fp);
+  gp_label_function(fp, "|-|");
+  gp_sp_function(fp);
+  static const char *const kinds[2][2] = {{"1", "fold"}, {"2", "hopf"}};
+  fprintf(fp, "plot ");
+  for (int k = 0; k < 2; k++)
+    for (int on = 1; on >= 0; on--) {
+      fprintf(fp, "for [c=0:%ld] ", t->max_group);
+      gp_data(fp, j);
+      fprintf(fp, " using %d:(keep(column(%d) == c && (strcol(%d) eq '%s' || strcol(%d) eq "
+                  "'%s') && column(%d) == %d, column(%d)) ? $%d : NaN) with lines %s lc rgb "
+                  "'%s' notitle, \\\n     ", vc, cc, kc, kinds[k][0], kc, kinds[k][1], bc,
+              on, cc, sc, on ? "lw 3" : "lw 1.2 dt 2", plot_colors[k]);
+    }
+  if (ec) {
+    fprintf(fp, "for [c=0:%ld] ", t->max_group);
+    gp_data(fp, j);
+    fprintf(fp, " using %d:(keep(column(%d) == c && column(%d) == 1, column(%d)) ? $%d : NaN) "
+                "with lines lw 2 dt 3 lc rgb '%s' notitle, \\\n     ", vc, cc, ec, cc, sc,
+            plot_colors[2]);
+    fprintf(fp, "NaN with lines lw 2 dt 3 lc rgb '%s' title 'edge of the bistable window', "
+                "\\\n     ", plot_colors[2]);
+  }
+  fprintf(fp, "NaN with lines lw 3 lc rgb '%s' title 'fold (boundary)', \\\n     NaN with lines "
+              "lw 3 lc rgb '%s' title 'Hopf (boundary)', \\\n     NaN with lines lw 1.2 dt 2 lc "
+              "rgb '#555555' title 'fold / Hopf inside'", plot_colors[0], plot_colors[1]);
+  if (j->sibling) gp_bd_special_series(fp, j, j->sibling);
+  fputc('\n', fp);
+}
+
+/* A boundary special-point table without its curves. */
+static void draw_bd_special(FILE *fp, const plot_job *j) {
+  gp_title(fp, j, "boundary special points");
+  boundary_labels(fp, j->t);
+  gp_label_function(fp, "|-|");
+  gp_sp_function(fp);
+  fprintf(fp, "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot NaN notitle");
+  gp_bd_special_series(fp, j, j->data);
+  fputc('\n', fp);
+}
+
+/* ---- sweep maps and phase diagrams -------------------------------------------- */
+
+static void draw_sweep(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  static const char *const color[] = {"#bbbbbb", "#009e73", "#0072b2", "#e69f00", "#d55e00"};
+  int xc = col(t, "x"), yc = col(t, "shear"), sc = col(t, "state"), bc = col(t, "bistable");
+  int logy = !same_name(plot_param(t, "shear_spacing"), "linear");
+  double hx = t->xs[0] > 0 ? t->xs[0] / 2 : 0.5, hy = t->ys[logy ? 0 : 1];
+  hy = hy > 0 ? hy / 2 : (logy ? 0.1 : 0.5);
+  gp_title(fp, j, "sweep");
+  gp_axes_key(fp, axis_label(plot_param(t, "x")), "γ̇*", 0, logy, key_below);
+  fprintf(fp, "set style fill solid 1.0 noborder\n");
+  const char *lo = logy ? "$%d*exp(-%.17g)" : "$%d-%.17g", *hi = logy ? "$%d*exp(%.17g)"
+                                                                     : "$%d+%.17g";
+  fprintf(fp, "plot ");
+  for (int k = VF_ATTR_UNDECIDED; k <= VF_ATTR_SWINGING_SMOOTH; k++) {
+    gp_data(fp, j);
+    fprintf(fp, " using %d:(strcol(%d) eq '%d' || strcol(%d) eq '%s' ? $%d : NaN):($%d-%.17g):"
+                "($%d+%.17g):(", xc, sc, k, sc, vf_attractor_name(k), yc, xc, hx, xc, hx);
+    fprintf(fp, lo, yc, hy);
+    fprintf(fp, "):(");
+    fprintf(fp, hi, yc, hy);
+    fprintf(fp, ") with boxxyerror lc rgb '%s' title '%s', \\\n     ", color[k],
+            vf_attractor_name(k));
+  }
+  gp_data(fp, j);
+  fprintf(fp, " using %d:(column(%d) == 1 ? $%d : NaN) with points pt 2 ps 1.2 lc rgb '#000000' "
+              "title 'bistable'\n", xc, bc, yc);
+}
+
+static void draw_phase(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  int vc = col(t, "visc"), sc = col(t, "shear"), ser = col(t, "series");
+  double vstars[NCOLORS];
+  int nv = 0, titled[NCOLORS][3] = {{0}};
+  gp_title(fp, j, "phase diagram");
+  boundary_labels(fp, t);
+  fprintf(fp, "plot ");
+  for (long s = 0; s <= t->max_group && s < PLOT_MAXSERIES; s++) {
+    double v = t->series_vstar[s];
+    int line = t->series_line[s], vi = 0;
+    while (vi < nv && vstars[vi] != v) vi++;
+    if (vi == nv && nv < (int)NCOLORS) vstars[nv++] = v;
+    if (vi >= (int)NCOLORS) vi = NCOLORS - 1;
+    int li = line == 1 ? 0 : line == 2 ? 1 : 2;
+    gp_data(fp, j);
+    fprintf(fp, " using %d:($%d == %ld ? $%d : NaN) with %s lc rgb '%s' ", vc, ser, s, sc,
+            li == 0 ? "lines lw 2 dt 2" : li == 1 ? "lines lw 2" : "points pt 7 ps 1",
+            plot_colors[vi]);
+    if (titled[vi][li]++) fprintf(fp, "notitle");
+    else fprintf(fp, "title 'V* = %g, %s'", v, li == 0 ? "tank-treading boundary"
+                                           : li == 1 ? "tumbling → swinging" : "points");
+    fprintf(fp, "%s", s < t->max_group ? ", \\\n     " : "\n");
+  }
+}
+
+/* ---- trajectories and the other tables -------------------------------------------- */
+
+static void draw_run(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  int tc = col(t, "t"), ac = col(t, "alpha_D"), thc = col(t, "theta");
+  char title[512];
+  title_text(j, "run", title, sizeof title);
+  fprintf(fp, "set grid\nset multiplot layout 1,3 margins 0.06,0.98,0.14,0.88 spacing 0.08,0 title ");
+  cli_plot_gp_string(fp, title);
+  fprintf(fp, "\nset xlabel 't (τ = η_0 R_S^3/κ)'\nset ylabel 'α_D'\nplot ");
+  gp_data(fp, j);
+  fprintf(fp, " using %d:%d with lines lw 1.5 lc rgb '%s' notitle\n", tc, ac, plot_colors[0]);
+  fprintf(fp, "set ylabel 'θ / π (unwrapped)'\nplot ");
+  gp_data(fp, j);
+  fprintf(fp, " using %d:($%d/pi) with lines lw 1.5 lc rgb '%s' notitle\n", tc, thc,
+          plot_colors[1]);
+  fprintf(fp, "set xlabel 'α_D'\nset ylabel 'θ / π  (mod 1, in [-1/2, 1/2))'\nplot ");
+  gp_data(fp, j);
+  fprintf(fp, " using %d:(w_ = $%d/pi, w_ - floor(w_ + 0.5)) with points pt 7 ps 0.35 lc rgb "
+              "'%s' notitle\nunset multiplot\n", ac, thc, plot_colors[2]);
+}
+
+/* One curve of a plain x-y drawing: gnuplot `using` and `with`, legend. */
+typedef struct {
+  const char *using, *with, *title;
+} xy_series;
+
+static void draw_xy(FILE *fp, const plot_job *j, const char *what, const char *xl,
+                    const char *yl, int logx, const xy_series *s, size_t n) {
+  int logy = j->kind == PK_TSLINE;
+  gp_title(fp, j, what);
+  gp_axes(fp, xl, yl, logx, logy);
+  /* brk(g): NaN on the first row of a new group g, so lines do not join groups */
+  fprintf(fp, "brk(g, v) = (b_ = (g != g_last), g_last = g, b_ ? NaN : v)\ng_last = NaN\n");
+  fprintf(fp, "plot ");
+  for (size_t i = 0; i < n; i++) {
+    gp_data(fp, j);
+    fprintf(fp, " using %s with %s ", s[i].using, s[i].with);
+    if (s[i].title) {
+      fprintf(fp, "title ");
+      cli_plot_gp_string(fp, s[i].title);
+    } else {
+      fprintf(fp, "notitle");
+    }
+    fprintf(fp, "%s", i + 1 < n ? ", \\\n     " : "\n");
+  }
+}
+
+/* "A:B" with columns looked up by name (%c placeholders filled in order). */
+static const char *using_of(char *buf, size_t len, const plot_table *t, const char *fmt,
+                            const char *c1, const char *c2, const char *c3) {
+  snprintf(buf, len, fmt, col(t, c1), col(t, c2), col(t, c3));
+  return buf;
+}
+
+/* The paper's observation points, labelled by their state. */
+static void draw_ks(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  char u[2][128];
+  xy_series s[] = {
+      {using_of(u[0], 128, t, "%d:%d", "eta_in", "shear", NULL), "points pt 7 ps 2", "observations"},
+      {using_of(u[1], 128, t, "%d:%d:(' '.stname(strcol(%d)))", "eta_in", "shear", "state"),
+       "labels left offset char 1,0", NULL}};
+  fprintf(fp, "stname(s) = ");
+  for (int k = VF_ATTR_UNDECIDED; k <= VF_ATTR_SWINGING_SMOOTH; k++)
+    fprintf(fp, "s eq '%d' ? '%s' : ", k, vf_attractor_name(k));
+  fprintf(fp, "s\nset offsets graph 0.1, graph 0.3, graph 0.1, graph 0.1\n");
+  draw_xy(fp, j, "observation points", "η_{in}*", "γ̇*", 0, s, 2);
+}
+
+static void draw_tsline(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  char u[2][128];
+  const char *plane = plot_param(t, "plane");
+  xy_series s[] = {
+      {using_of(u[0], 128, t, "%d:(brk($%d, $%d))", "visc", "half", "shear"), "lines lw 2.5",
+       "tumbling → swinging (exact-flow connection)"},
+      {using_of(u[1], 128, t, "%d:($%d == 1 ? $%d : NaN)", "visc", "turning", "shear"),
+       "points pt 7 ps 1.5 lc rgb '#000000'", "turning point"}};
+  draw_xy(fp, j, "tumbling-to-swinging line",
+          plane && strncmp(plane, "eta-mb", 6) == 0 ? "η_{mb}*" : "η_{in}*", "γ̇*", 0, s, 2);
+}
+
+static void draw_other(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  char u[4][128];
+  switch (j->kind) {
+  case PK_FIXED: {
+    xy_series s[] = {
+        {using_of(u[0], 128, t, "%d:($%d == 1 ? $%d : NaN)", "alpha_D", "stable", "theta"),
+         "points pt 7 ps 2 lc rgb '#0072b2'", "stable"},
+        {using_of(u[1], 128, t, "%d:($%d == 0 ? $%d : NaN)", "alpha_D", "stable", "theta"),
+         "points pt 6 ps 2 lw 2 lc rgb '#d55e00'", "unstable"}};
+    draw_xy(fp, j, "fixed points", "α_D", "θ (rad)", 0, s, 2);
+    break;
+  }
+  case PK_SHAPE: {
+    xy_series s[] = {{using_of(u[0], 128, t, "%d:%d", "alpha_D", "F_8pi", NULL),
+                      "lines lw 2", "F / 8πκ"}};
+    draw_xy(fp, j, "shape family", "α_D", "F / 8πκ", 0, s, 1);
+    break;
+  }
+  case PK_FIG2: {
+    xy_series s[] = {
+        {using_of(u[0], 128, t, "%d:%d", "shear", "ratio_exact", NULL), "linespoints lw 2 pt 7",
+         "exact flow"},
+        {using_of(u[1], 128, t, "%d:%d", "shear", "ratio_rk4", NULL), "points pt 4 ps 1.5",
+         "RK4 with the reset rule"},
+        {using_of(u[2], 128, t, "%d:%d:%d", "shear", "ratio_noise", "ratio_noise_se"),
+         "yerrorbars pt 9 ps 1.2", "thermal noise (± s.e.)"}};
+    draw_xy(fp, j, "tumbling frequency / Keller-Skalak", "γ̇*", "f_{tum} / f_{KS}", 1, s, 3);
+    break;
+  }
+  case PK_FIG3: {
+    xy_series s[] = {
+        {using_of(u[0], 128, t, "%d:%d", "shear", "alpha_amp", NULL), "points pt 7", "α_D amplitude"},
+        {using_of(u[1], 128, t, "%d:%d", "shear", "theta_amp", NULL), "points pt 5", "θ amplitude (rad)"}};
+    draw_xy(fp, j, "oscillation amplitudes", "γ̇*", "amplitude", 1, s, 2);
+    break;
+  }
+  case PK_INSET: {
+    xy_series s[] = {{using_of(u[0], 128, t, "%d:(brk($%d, $%d))", "alpha_rel", "vstar", "F_8pi"),
+                      "lines lw 2", "F / 8πκ (one line per V*)"}};
+    draw_xy(fp, j, "bending energy", "α_D / α_D^{max}", "F / 8πκ", 0, s, 1);
+    break;
+  }
+  case PK_TSLINE: draw_tsline(fp, j); break;
+  default: draw_ks(fp, j); break;
+  }
+}
+
+static void write_plot_script(FILE *fp, size_t dlen, int cairo, const void *ctx) {
+  const plot_job *j = ctx;
+  int wide = j->kind == PK_RUN;
+  cli_plot_preamble(fp, j->png, dlen, cairo, wide ? 1500 : 1000, wide ? 520 : 650);
+  switch (j->kind) {
+  case PK_RUN: draw_run(fp, j); break;
+  case PK_BRANCH: case PK_ENG_BRANCH: case PK_ENG_PO: draw_branch(fp, j); break;
+  case PK_SPECIAL: case PK_ENG_SPECIAL: case PK_ENG_SPECIAL2: case PK_ENG_POSPECIAL:
+    draw_special(fp, j);
+    break;
+  case PK_ENG_CURVE2: draw_curve2(fp, j); break;
+  case PK_BD_CURVES: draw_boundary(fp, j); break;
+  case PK_BD_SPECIAL: draw_bd_special(fp, j); break;
+  case PK_SWEEP: draw_sweep(fp, j); break;
+  case PK_PHASE: draw_phase(fp, j); break;
+  default: draw_other(fp, j); break;
+  }
+  fprintf(fp, "set output\n");
+}
+
+/* FILE.tsv -> FILE.png (newly allocated). */
+static char *default_png(const char *data) {
+  size_t n = strlen(data);
+  if (n > 4 && strcmp(data + n - 4, ".tsv") == 0) n -= 4;
+  char *p = malloc(n + 5);
+  if (p) memcpy(p, data, n), memcpy(p + n, ".png", 5);
+  return p;
+}
+
+/* path as the script in the image's directory can name it (newly allocated). */
+static char *seen_from(const char *path, const char *png) {
+  size_t dlen = cli_plot_dir_len(png);
+  const char *s = cli_plot_seen_from(path, png, dlen);
+  if (s) return strdup(s);
+  /* both relative, the image's directory going down only: "../" per level,
+   * so that the folder can be moved with its script */
+  int up = 0, down_only = path[0] != '/' && png[0] != '/';
+  for (size_t i = 0; down_only && i < dlen; i++) {
+    if (png[i] == '/' && i > 0 && png[i - 1] != '/') up++;
+    if (png[i] == '.' && (i == 0 || png[i - 1] == '/') && (png[i + 1] == '.' || png[i + 1] == '/'))
+      down_only = 0;
+  }
+  if (!down_only) return realpath(path, NULL);
+  char *rel = malloc(3 * (size_t)up + strlen(path) + 1);
+  if (!rel) return NULL;
+  rel[0] = '\0';
+  for (int i = 0; i < up; i++) strcat(rel, "../");
+  return strcat(rel, path);
+}
+
+/* The boundary table beside path: X_curves.tsv <-> X_special.tsv. */
+static char *boundary_sibling(const char *path, int want_special) {
+  const char *from = want_special ? "_curves.tsv" : "_special.tsv";
+  const char *to = want_special ? "_special.tsv" : "_curves.tsv";
+  size_t n = strlen(path), nf = strlen(from);
+  if (n < nf || strcmp(path + n - nf, from) != 0) return NULL;
+  char *s = malloc(n - nf + strlen(to) + 1);
+  if (!s) return NULL;
+  memcpy(s, path, n - nf);
+  strcpy(s + n - nf, to);
+  if (access(s, R_OK) != 0) {
+    free(s);
+    return NULL;
+  }
+  return s;
+}
+
+/* Column numbers of the special table's visc, shear and type for labels. */
+static void sibling_columns(plot_job *j, const char *special_path) {
+  plot_table st = {.eng_k = 0};
+  plot_kind k;
+  if (read_table(special_path, &st, &k) == 0 && k == PK_BD_SPECIAL) {
+    snprintf(j->sib_x, sizeof j->sib_x, "%d", col(&st, "visc"));
+    snprintf(j->sib_y, sizeof j->sib_y, "$%d", col(&st, "shear"));
+    snprintf(j->sib_lab, sizeof j->sib_lab, "sptype(strcol(%d))", col(&st, "type"));
+  } else {
+    j->sibling = NULL;
+  }
+  plot_table_free(&st);
+}
+
+/* The columns a drawing reads exist (a header that names the command but
+ * lacks them is refused as unknown). */
+static int columns_ok(const plot_table *t, plot_kind k) {
+  switch (k) {
+  case PK_BRANCH: case PK_SPECIAL: return col(t, plot_param(t, "vary")) > 0;
+  case PK_ENG_BRANCH: return t->eng_np > 0 && t->eng_k >= 0 && t->ncols >= 3 + t->eng_np &&
+                             col(t, "n_unstable") && col(t, "label");
+  case PK_ENG_PO: return t->eng_np > 0 && t->eng_k >= 0 && t->ncols >= 5 + t->eng_np &&
+                         col(t, "n_unstable") && col(t, "label");
+  case PK_ENG_SPECIAL: return t->eng_np > 0 && t->eng_k >= 0 && t->ncols >= 5 + t->eng_np;
+  case PK_ENG_CURVE2: return t->ncols >= 4 && col(t, "label");
+  case PK_ENG_SPECIAL2: return t->ncols >= 6;
+  case PK_ENG_POSPECIAL: return t->eng_np > 0 && t->eng_k >= 0 && t->ncols >= 6 + t->eng_np;
+  case PK_BD_CURVES: return has(t, "curve", "boundary") && has(t, "shear", NULL);
+  case PK_BD_SPECIAL: return has(t, "shear", NULL);
+  case PK_SWEEP: return has(t, "bistable", NULL);
+  case PK_PHASE: return has(t, "vstar", NULL);
+  default: return k != PK_UNKNOWN;
+  }
+}
+
+/* argv without the one positional argument (the table), which goes to *data.
+ * Returns the new argc, -1 if there are two positional arguments. */
+static int split_positional(int argc, char **argv, char **rest, const char **data) {
+  int n = 0;
+  *data = NULL;
+  for (int i = 0; i < argc; i++) {
+    const char *a = argv[i];
+    int takes_value = strcmp(a, "-o") == 0 || strcmp(a, "--output") == 0;
+    if (i == 0 || a[0] == '-') {
+      rest[n++] = argv[i];
+      if (takes_value && i + 1 < argc) rest[n++] = argv[++i];
+    } else if (*data) {
+      return -1;
+    } else {
+      *data = a;
+    }
+  }
+  rest[n] = NULL;
+  return n;
+}
+
+typedef struct {
+  const char *data, *png;
+} plot_args;
+
+static int parse_plot(const cli_command *cmd, int argc, char **argv, plot_args *a) {
+  cli_option opts[] = {
+      {"output", 'o', CLI_OPT_STRING, "FILE", "the image (PNG; its gnuplot script goes "
+       "next to it as .gp); default: the table's name with .png", 0, 0, 0, NULL, &a->png, 0, 0,
+       "", 0, NULL}};
+  char **rest = calloc((size_t)argc + 1, sizeof *rest);
+  if (!rest) return CLI_PARSE_ERROR;
+  int n = split_positional(argc, argv, rest, &a->data);
+  int r = n < 0 ? CLI_PARSE_ERROR : cli_parse(cmd, opts, 1, n, rest);
+  free(rest);
+  if (n < 0) cli_error(cmd, "one table at a time: usage vesflow plot FILE.tsv [-o FILE.png]");
+  else if (r == CLI_PARSE_OK && !a->data)
+    cli_error(cmd, "FILE.tsv: missing (usage vesflow plot FILE.tsv [-o FILE.png])");
+  return r == CLI_PARSE_OK && !a->data ? CLI_PARSE_ERROR : r;
+}
+
+/* Refuse what cannot be drawn or written, before any work: exit 2. */
+static int check_inputs(const cli_command *cmd, const plot_args *a, const char *png,
+                        plot_table *t, plot_kind *kind) {
+  char err[512];
+  if (read_table(a->data, t, kind) != 0) {
+    cli_error(cmd, "FILE.tsv: cannot read '%s': %s", a->data, strerror(errno));
+    return CLI_EXIT_USAGE;
+  }
+  if (*kind == PK_UNKNOWN || !columns_ok(t, *kind) || t->nrows == 0) {
+    cli_error(cmd, "FILE.tsv: '%s' is not a table vesflow writes (%s)", a->data,
+              t->nrows == 0 && *kind != PK_UNKNOWN ? "no data rows"
+              : "needs a '# vesflow <version> <command>' or '# cont-...' header naming its columns");
+    return CLI_EXIT_USAGE;
+  }
+  if (cli_output_same_file(png, a->data)) {
+    cli_error(cmd, "-o: '%s' is the table itself", png);
+    return CLI_EXIT_USAGE;
+  }
+  if (cli_output_probe(png, err, sizeof err) != 0) {
+    cli_error(cmd, "-o: %s", err);
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
+}
+
+/* Boundary tables come in pairs: the curves are drawn with the special
+ * points of the other table when it is there, whichever of the two is
+ * named.  *table becomes the curves table if the special one was named
+ * (t and *kind re-read), *special the special-point table or NULL. */
+static void boundary_pair(const char *named, plot_table *t, plot_kind *kind, char **table,
+                          char **special) {
+  *table = strdup(named);
+  *special = NULL;
+  if (*kind == PK_BD_CURVES) {
+    *special = boundary_sibling(named, 1);
+  } else if (*kind == PK_BD_SPECIAL) {
+    char *curves = boundary_sibling(named, 0);
+    plot_table ct = {.eng_k = -1};
+    plot_kind ck;
+    if (curves && read_table(curves, &ct, &ck) == 0 && ck == PK_BD_CURVES && ct.nrows > 0) {
+      plot_table_free(t);
+      *t = ct;
+      *kind = ck;
+      *special = *table;
+      *table = curves;
+      return;
+    }
+    plot_table_free(&ct);
+    free(curves);
+  }
+}
+
+static int render(const cli_command *cmd, const char *named, const char *png, plot_table *t,
+                  plot_kind kind) {
+  char *table = NULL, *special = NULL, err[512];
+  boundary_pair(named, t, &kind, &table, &special);
+  plot_job j = {.png = png, .kind = kind, .t = t};
+  char *data = table ? seen_from(table, png) : NULL;
+  char *sib = special ? seen_from(special, png) : NULL;
+  j.data = data;
+  j.sibling = sib;
+  if (sib || kind == PK_BD_SPECIAL) sibling_columns(&j, sib ? special : table);
+  int rc = CLI_EXIT_OK;
+  if (!data) rc = CLI_EXIT_NUMERIC, snprintf(err, sizeof err, "cannot resolve '%s'", named);
+  else if (cli_plot_render(png, write_plot_script, &j, err, sizeof err) != 0)
+    rc = CLI_EXIT_NUMERIC;
+  if (rc != CLI_EXIT_OK) cli_error(cmd, "%s", err);
+  free(data);
+  free(sib);
+  free(table);
+  free(special);
+  return rc;
+}
+
+int cli_cmd_plot(const cli_command *self, int argc, char **argv) {
+  plot_args a = {NULL, NULL};
+  int r = parse_plot(self, argc, argv, &a);
+  if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
+  char *png = a.png ? strdup(a.png) : default_png(a.data);
+  plot_table t = {.eng_k = -1};
+  plot_kind kind = PK_UNKNOWN;
+  int rc = png ? check_inputs(self, &a, png, &t, &kind) : CLI_EXIT_NUMERIC;
+  if (rc == CLI_EXIT_OK) rc = render(self, a.data, png, &t, kind);
+  free(png);
+  plot_table_free(&t);
+  return rc;
+}
