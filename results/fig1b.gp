@@ -2,7 +2,7 @@
 set encoding utf8
 set terminal pngcairo enhanced size 900,600 font 'Sans,13'
 if (!exists('outfile')) outfile = 'fig1b.png'
-set output outfile
+if (outfile eq '-') { set output } else { set output outfile }
 set datafile commentschars '#'
 set datafile separator '\t'
 set title 'Fig. 1b: V* = 0.78, η_{in}* = 1, η_{mb}* = 2.9, no noise (adaptive)'

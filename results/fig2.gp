@@ -2,7 +2,7 @@
 set encoding utf8
 set terminal pngcairo enhanced size 900,650 font 'Sans,13'
 if (!exists('outfile')) outfile = 'fig2.png'
-set output outfile
+if (outfile eq '-') { set output } else { set output outfile }
 set datafile commentschars '#'
 set datafile separator '\t'
 set title 'Fig. 2: V* = 0.78, η_{in}* = 1, γ̇ η_0 R_S^3/k_BT = 36.8'

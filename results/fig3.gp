@@ -2,7 +2,7 @@
 set encoding utf8
 set terminal pngcairo enhanced size 900,600 font 'Sans,13'
 if (!exists('outfile')) outfile = 'fig3.png'
-set output outfile
+if (outfile eq '-') { set output } else { set output outfile }
 set datafile commentschars '#'
 set datafile separator '\t'
 set title 'Fig. 3: V* = 0.9, η_{in}* = 6, η_{mb}* = 0, no noise'

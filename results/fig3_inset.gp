@@ -2,7 +2,7 @@
 set encoding utf8
 set terminal pngcairo enhanced size 700,500 font 'Sans,13'
 if (!exists('outfile')) outfile = 'fig3_inset.png'
-set output outfile
+if (outfile eq '-') { set output } else { set output outfile }
 set datafile commentschars '#'
 set datafile separator '\t'
 set title 'Fig. 3 inset: bending energy of the ellipsoid'

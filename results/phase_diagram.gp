@@ -2,7 +2,7 @@
 set encoding utf8
 set terminal pngcairo enhanced size 1200,650 font 'Sans,13'
 if (!exists('outfile')) outfile = 'phase_diagram.png'
-set output outfile
+if (outfile eq '-') { set output } else { set output outfile }
 set datafile commentschars '#'
 set datafile separator '\t'
 set title 'Dynamic phase diagram (Fig. 4b), η_{mb}* = 0'
