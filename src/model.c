@@ -14,11 +14,11 @@
 #include "vesflow/model.h"
 
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 
 #include "vesflow/status.h"
+#include "status_internal.h"
 
 #define VF_PI_M 3.14159265358979323846
 
@@ -38,30 +38,21 @@ void vf_params_default(vf_params *p) {
   p->f3 = VF_F3_DEVIATORIC;
 }
 
-static int bad(char *msg, size_t len, const char *fmt, ...) {
-  if (msg && len) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, len, fmt, ap);
-    va_end(ap);
-  }
-  return VF_EINVAL;
-}
 
 int vf_params_check(const vf_params *p, char *msg, size_t msglen) {
-  if (!p) return bad(msg, msglen, "parameters: NULL pointer");
+  if (!p) return vf__invalid(msg, msglen, "parameters: NULL pointer");
   if (!isfinite(p->vstar) || p->vstar < VF_VSTAR_MIN || p->vstar > VF_VSTAR_MAX)
-    return bad(msg, msglen, "vstar must lie in [%g, %g]", VF_VSTAR_MIN, VF_VSTAR_MAX);
+    return vf__invalid(msg, msglen, "vstar must lie in [%g, %g]", VF_VSTAR_MIN, VF_VSTAR_MAX);
   if (!isfinite(p->eta_in) || p->eta_in < 0 || p->eta_in > VF_ETA_MAX)
-    return bad(msg, msglen, "eta_in must lie in [0, %g]", VF_ETA_MAX);
+    return vf__invalid(msg, msglen, "eta_in must lie in [0, %g]", VF_ETA_MAX);
   if (!isfinite(p->eta_mb) || p->eta_mb < 0 || p->eta_mb > VF_ETA_MAX)
-    return bad(msg, msglen, "eta_mb must lie in [0, %g]", VF_ETA_MAX);
+    return vf__invalid(msg, msglen, "eta_mb must lie in [0, %g]", VF_ETA_MAX);
   if (!isfinite(p->shear) || p->shear < 0 || p->shear > VF_SHEAR_MAX)
-    return bad(msg, msglen, "shear must lie in [0, %g]", VF_SHEAR_MAX);
+    return vf__invalid(msg, msglen, "shear must lie in [0, %g]", VF_SHEAR_MAX);
   if (!isfinite(p->kT) || p->kT < 0 || p->kT > VF_KT_MAX)
-    return bad(msg, msglen, "kT must lie in [0, %g]", VF_KT_MAX);
+    return vf__invalid(msg, msglen, "kT must lie in [0, %g]", VF_KT_MAX);
   if (p->f3 != VF_F3_DEVIATORIC && p->f3 != VF_F3_FULL)
-    return bad(msg, msglen, "f3 must be deviatoric or full");
+    return vf__invalid(msg, msglen, "f3 must be deviatoric or full");
   return VF_SUCCESS;
 }
 

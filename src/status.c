@@ -1,6 +1,11 @@
 /* status.c -- text for vf_ status codes. */
 #include "vesflow/status.h"
 
+#include <stdarg.h>
+#include <stdio.h>
+
+#include "status_internal.h"
+
 const char *vf_strerror(int status) {
   switch (status) {
   case VF_SUCCESS: return "success";
@@ -17,4 +22,14 @@ const char *vf_strerror(int status) {
   case VF_EWORK: return "work limit reached (more integration steps than max_steps allows)";
   default: return "unknown status";
   }
+}
+
+int vf__invalid(char *msg, size_t len, const char *fmt, ...) {
+  if (msg && len) {
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(msg, len, fmt, ap);
+    va_end(ap);
+  }
+  return VF_EINVAL;
 }

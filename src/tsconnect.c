@@ -5,7 +5,6 @@
 
 #include <float.h>
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +14,7 @@
 #include "geometry_internal.h"
 #include "vesflow/ode.h"
 #include "vesflow/status.h"
+#include "status_internal.h"
 
 struct vf_tsc_workspace {
   vf_model *model;
@@ -40,32 +40,23 @@ void vf_tsc_params_default(vf_tsc_params *p) {
   p->expansion_order = 2;
 }
 
-static int bad(char *msg, size_t len, const char *fmt, ...) {
-  if (msg && len) {
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(msg, len, fmt, ap);
-    va_end(ap);
-  }
-  return VF_EINVAL;
-}
 
 int vf_tsc_params_check(const vf_tsc_params *p, char *msg, size_t msglen) {
-  if (!p) return bad(msg, msglen, "tsconnect parameters: NULL pointer");
+  if (!p) return vf__invalid(msg, msglen, "tsconnect parameters: NULL pointer");
   if (!(p->alpha_start >= 1e-14 && p->alpha_start <= 1e-2))
-    return bad(msg, msglen, "alpha_start must lie in [1e-14, 1e-2]");
+    return vf__invalid(msg, msglen, "alpha_start must lie in [1e-14, 1e-2]");
   if (!(p->alpha_sec > 0 && p->alpha_sec <= 0.5))
-    return bad(msg, msglen, "alpha_sec must lie in (0, 0.5]");
+    return vf__invalid(msg, msglen, "alpha_sec must lie in (0, 0.5]");
   if (!(p->alpha_switch > p->alpha_sec && p->alpha_switch <= 0.9))
-    return bad(msg, msglen, "alpha_switch must lie in (alpha_sec, 0.9]");
+    return vf__invalid(msg, msglen, "alpha_switch must lie in (alpha_sec, 0.9]");
   if (!(p->rtol >= 1e-15 && p->rtol <= 1e-3) || !(p->atol >= 0 && p->atol <= 1e-3))
-    return bad(msg, msglen, "rtol must lie in [1e-15, 1e-3], atol in [0, 1e-3]");
+    return vf__invalid(msg, msglen, "rtol must lie in [1e-15, 1e-3], atol in [0, 1e-3]");
   if (!(p->cap_strain >= 10 && p->cap_strain <= 1e7))
-    return bad(msg, msglen, "cap_strain must lie in [10, 1e7]");
+    return vf__invalid(msg, msglen, "cap_strain must lie in [10, 1e7]");
   if (!(p->shear_rtol >= 1e-15 && p->shear_rtol <= 1e-2) || p->max_iter < 1)
-    return bad(msg, msglen, "shear_rtol must lie in [1e-15, 1e-2], max_iter >= 1");
+    return vf__invalid(msg, msglen, "shear_rtol must lie in [1e-15, 1e-2], max_iter >= 1");
   if (p->expansion_order != 1 && p->expansion_order != 2)
-    return bad(msg, msglen, "expansion_order must be 1 or 2");
+    return vf__invalid(msg, msglen, "expansion_order must be 1 or 2");
   return VF_SUCCESS;
 }
 
@@ -389,7 +380,7 @@ int vf_tsc_locate(vf_tsc_workspace *w, double shear_lo, double shear_hi,
                   size_t msglen) {
   if (!w || !out || !(shear_lo > 0) || !(shear_hi > shear_lo) ||
       !(alpha_reset >= 0 && alpha_reset < 1))
-    return bad(msg, msglen, "locate: need 0 < shear_lo < shear_hi, "
+    return vf__invalid(msg, msglen, "locate: need 0 < shear_lo < shear_hi, "
                             "alpha_reset in [0, 1)");
   memset(out, 0, sizeof *out);
   double shear0 = vf_model_params(w->model)->shear;
@@ -398,7 +389,7 @@ int vf_tsc_locate(vf_tsc_workspace *w, double shear_lo, double shear_hi,
   if (!st) st = g_of_shear(shear_hi, &c, &out->G_hi);
   if (!st && (out->G_lo > 0) == (out->G_hi > 0)) {
     vf_model_set_param(w->model, VF_PAR_SHEAR, shear0);
-    return bad(msg, msglen, "locate: no sign change on [%g, %g] (G %g, %g)",
+    return vf__invalid(msg, msglen, "locate: no sign change on [%g, %g] (G %g, %g)",
                shear_lo, shear_hi, out->G_lo, out->G_hi);
   }
   if (!st)
@@ -417,7 +408,7 @@ int vf_tsc_find(vf_tsc_workspace *w, double shear_min, double shear_max,
                 int n_scan, double alpha_reset, vf_tsc_locate_result *out,
                 char *msg, size_t msglen) {
   if (!w || !out || n_scan < 2 || !(shear_min > 0) || !(shear_max > shear_min))
-    return bad(msg, msglen, "find: need n_scan >= 2, 0 < shear_min < shear_max");
+    return vf__invalid(msg, msglen, "find: need n_scan >= 2, 0 < shear_min < shear_max");
   double shear0 = vf_model_params(w->model)->shear, g_prev = 0, x_prev = 0;
   root_ctx c = {w, alpha_reset, 0};
   for (int i = 0; i < n_scan; i++) {
