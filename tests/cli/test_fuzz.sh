@@ -69,33 +69,37 @@ option_table() {
 declare -A table
 for c in "${commands[@]}"; do table[$c]=$(option_table "$c"); done
 
-pick() { local a=("$@"); echo "${a[RANDOM % ${#a[@]}]}"; }
+# bash reseeds RANDOM in every subshell, so a function run inside $(...)
+# first reseeds from sub_seed, which the caller draws from the parent's
+# (seeded) sequence: the cases are the same on every run.
+pick() { RANDOM=$sub_seed; local a=("$@"); echo "${a[RANDOM % ${#a[@]}]}"; }
 
 # a value for option $2 (kind $3, range $4..$5) of command $1 and its class
 value_for() {
+  RANDOM=$sub_seed
   local name=$2 kind=$3 lo=$4 hi=$5 r=$((RANDOM % 10))
   if [ "$kind" = choice ]; then
     case $name in
-      method) pick adaptive rk4 heun euler "" ;;
-      f3) pick deviatoric full partial ;;
-      reset-rule) pick nearest paper upward ;;
-      vary) pick shear eta-in eta-mb alpha ;;
-      x) pick eta-in eta-mb shear ;;
-      y) pick shear eta-in ;;
-      plane) pick eta-in:shear eta-mb:shear shear:shear ;;
-      *) pick a b ;;
+      method) sub_seed=$RANDOM; pick adaptive rk4 heun euler "" ;;
+      f3) sub_seed=$RANDOM; pick deviatoric full partial ;;
+      reset-rule) sub_seed=$RANDOM; pick nearest paper upward ;;
+      vary) sub_seed=$RANDOM; pick shear eta-in eta-mb alpha ;;
+      x) sub_seed=$RANDOM; pick eta-in eta-mb shear ;;
+      y) sub_seed=$RANDOM; pick shear eta-in ;;
+      plane) sub_seed=$RANDOM; pick eta-in:shear eta-mb:shear shear:shear ;;
+      *) sub_seed=$RANDOM; pick a b ;;
     esac
     return
   fi
-  if [ "$r" -lt 2 ]; then pick "${malformed[@]}"; return; fi
-  if [ -n "${cheap[$name]:-}" ] && [ "$r" -lt 6 ]; then pick ${cheap[$name]}; return; fi
+  if [ "$r" -lt 2 ]; then sub_seed=$RANDOM; pick "${malformed[@]}"; return; fi
+  if [ -n "${cheap[$name]:-}" ] && [ "$r" -lt 6 ]; then sub_seed=$RANDOM; pick ${cheap[$name]}; return; fi
   if [ "$lo" = - ] || [ "$hi" = - ]; then
-    if [ -n "${cheap[$name]:-}" ]; then pick ${cheap[$name]}; else pick 0 1 2.385 -1 1e-300; fi
+    if [ -n "${cheap[$name]:-}" ]; then sub_seed=$RANDOM; pick ${cheap[$name]}; else sub_seed=$RANDOM; pick 0 1 2.385 -1 1e-300; fi
     return
   fi
   # the ends of the range and just outside, or a value inside
-  local v
-  v=$(awk -v lo="$lo" -v hi="$hi" -v r="$r" -v u=$((RANDOM % 1000)) 'BEGIN {
+  local v u=$((RANDOM % 1000))
+  v=$(awk -v lo="$lo" -v hi="$hi" -v r="$r" -v u="$u" 'BEGIN {
         if (hi == "inf") hi = (lo > 0 ? lo * 10 : 10)
         d = (hi - lo) * 1e-3; if (d == 0) d = 1e-3
         if (r == 6) v = lo; else if (r == 7) v = hi
@@ -121,7 +125,7 @@ value_for() {
 declare -A count=([0]=0 [1]=0 [2]=0)
 crashes=0 hangs=0 nanfiles=0 contract=0 other=0
 for ((k = 0; k < ncases; k++)); do
-  cmd=$(pick "${commands[@]}")
+  sub_seed=$RANDOM; cmd=$(pick "${commands[@]}")
   dir="$work/c$k"; mkdir -p "$dir"
   # the base options, then 1..3 drawn ones replacing or adding to them (one
   # case in 20 repeats an option instead: refused as given twice)
@@ -138,7 +142,7 @@ for ((k = 0; k < ncases; k++)); do
     read -r name kind lo hi <<<"${opts[RANDOM % ${#opts[@]}]}"
     if [ "$kind" = flag ]; then flag[--$name]=1; continue; fi
     if [ $((RANDOM % 20)) -eq 0 ]; then missing=$name; continue; fi
-    v=$(value_for "$cmd" "$name" "$kind" "$lo" "$hi")
+    sub_seed=$RANDOM; v=$(value_for "$cmd" "$name" "$kind" "$lo" "$hi")
     if [ $((RANDOM % 20)) -eq 0 ]; then repeat=("--$name" "$v"); continue; fi
     [ -n "${val[--$name]+x}" ] || order+=("--$name")
     val[--$name]=$v
