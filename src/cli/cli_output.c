@@ -183,6 +183,18 @@ static char *resolve_links(const char *path) {
   return NULL;
 }
 
+/* What to open for path.  A device, FIFO or socket at the end of the links
+ * is opened through path itself: the kernel follows links that have no
+ * textual target (/dev/stdout -> /proc/self/fd/1 -> "pipe:[...]").  Anything
+ * else is resolved by resolve_links, so a regular file at the end of a link
+ * is replaced there and the link stays.  Newly allocated, NULL with errno. */
+static char *resolve_target(const char *path) {
+  struct stat st;
+  if (stat(path, &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode))
+    return dup_n(path, strlen(path));
+  return resolve_links(path);
+}
+
 /* FNV-1a, 32 bits: tells shortened temporary names of long targets apart. */
 static uint32_t fnv1a(const char *s) {
   uint32_t h = 2166136261u;
@@ -345,7 +357,7 @@ cli_output *cli_output_open(const char *path, char *err, size_t errlen) {
     return out;
   }
   struct stat st;
-  char *resolved = resolve_links(path);
+  char *resolved = resolve_target(path);
   int kind = resolved ? classify(path, resolved, &st, err, errlen)
                       : set_err(err, errlen, "cannot write '%s': %s", path,
                                 strerror(errno));
@@ -370,7 +382,7 @@ cli_output *cli_output_open(const char *path, char *err, size_t errlen) {
 int cli_output_probe(const char *path, char *err, size_t errlen) {
   if (!path || strcmp(path, "-") == 0) return 0;
   struct stat st;
-  char *resolved = resolve_links(path);
+  char *resolved = resolve_target(path);
   int kind = resolved ? classify(path, resolved, &st, err, errlen)
                       : set_err(err, errlen, "cannot write '%s': %s", path,
                                 strerror(errno));

@@ -69,6 +69,20 @@ check "link to a FIFO: exit $rc (0), link and FIFO kept" test "$rc" -eq 0 -a -L 
 check "link to a FIFO: the reader got the table" test "$(rows fifo/got2)" = 5
 check "FIFO: nothing else created" test "$(ls -A fifo | sort | tr '\n' ' ')" = "err f got1 got2 lf "
 
+# --- a link with no textual target, like /dev/stdout -> /proc/self/fd/1 ------
+# (a link made here, never the real /dev/stdout): written through the link
+# into whatever fd 1 is, the link kept
+mkdir self && ln -s /proc/self/fd/1 self/out
+n=$("$bin" shape --vstar 0.78 --points 5 -o self/out 2>self/err | rows /dev/stdin); rc=${PIPESTATUS[0]}
+check "link to /proc/self/fd/1, stdout a pipe: exit $rc (0), the pipe got the table ($n rows)" \
+  test "$rc" -eq 0 -a "$n" = 5
+"$bin" shape --vstar 0.78 --points 5 -o self/out >self/got 2>>self/err; rc=$?
+check "link to /proc/self/fd/1, stdout a file: exit $rc (0), the file holds the table" \
+  test "$rc" -eq 0 -a "$(rows self/got)" = 5
+check "link to /proc/self/fd/1: still that link" \
+  test -L self/out -a "$(readlink self/out)" = /proc/self/fd/1
+check "link to /proc/self/fd/1: no temporary left" no_temps self
+
 # --- character device: a node made in this folder (mknod), else skipped ----
 mkdir chr
 if mknod chr/null c 1 3 2>/dev/null; then
