@@ -49,7 +49,7 @@ static bench_result run_once(const vf_shape_table *table, const vf_params *p,
   double t0 = now();
   st = vf_bd_set(w);
   double t1 = now();
-  while (st == VF_SUCCESS && vf_bd_test(w) == VF_SUCCESS) st = vf_bd_iterate(w);
+  while (st == VF_SUCCESS && vf_bd_test(w) == VF_CONTINUE) st = vf_bd_iterate(w);
   double t2 = now();
   if (st == VF_SUCCESS) st = vf_bd_finish(w);
   double t3 = now();

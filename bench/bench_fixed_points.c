@@ -88,7 +88,7 @@ int main(void) {
     for (size_t i = 0; i < n; i++) {
       double x0[2] = {fp[i].s, fp[i].theta}, d[3] = {0, 0, 1};
       st = cont_eq_set_along(b, x0, p0, d, 0.0);
-      while (st == CONT_SUCCESS && cont_eq_test(b) == CONT_SUCCESS) st = cont_eq_iterate(b);
+      while (st == CONT_SUCCESS && cont_eq_test(b) == CONT_CONTINUE) st = cont_eq_iterate(b);
       points += cont_eq_nrows(b);
       special += cont_eq_nspecial(b);
     }

@@ -382,8 +382,8 @@ int vf_bd_set(vf_bd_workspace *w) {
 int vf_bd_test(const vf_bd_workspace *w) {
   if (!w) return VF_EINVAL;
   for (size_t i = w->next_seed; i < w->nseeds; i++)
-    if (!w->seeds[i].traced) return VF_SUCCESS;
-  return -1;
+    if (!w->seeds[i].traced) return VF_CONTINUE;
+  return VF_SUCCESS;
 }
 
 /* ---- tracing ----------------------------------------------------------- */
@@ -600,7 +600,7 @@ static void trace_dir(vf_bd_workspace *w, const bd_seed *sd, int d, int sgn,
     return;
   }
   if (d == 0 && sd->line >= 0) add_hit(w, sd->kind, sd->line, sd->y);
-  while (cont_curve2_test(W) == CONT_SUCCESS)
+  while (cont_curve2_test(W) == CONT_CONTINUE)
     if ((run = cont_curve2_iterate(W))) break;
   int reason = cont_curve2_stop_reason(W);
   char fail[96] = "";
@@ -727,7 +727,7 @@ int vf_bd_iterate(vf_bd_workspace *w) {
 int vf_bd_run(vf_bd_workspace *w) {
   int st = vf_bd_set(w);
   if (st) return st;
-  while (vf_bd_test(w) == VF_SUCCESS)
+  while (vf_bd_test(w) == VF_CONTINUE)
     if ((st = vf_bd_iterate(w))) return st;
   return vf_bd_finish(w);
 }

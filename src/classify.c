@@ -712,7 +712,7 @@ int vf_classify_test(const vf_classify_workspace *w) {
   if (!w || !w->started) return VF_EINVAL;
   if (w->decided) return VF_SUCCESS;
   if (w->capped) return VF_EUNDECIDED;
-  return VF_CLASSIFY_CONTINUE;
+  return VF_CONTINUE;
 }
 
 const vf_attractor *vf_classify_result(const vf_classify_workspace *w) {
@@ -723,7 +723,7 @@ int vf_classify(vf_classify_workspace *w, double alpha0, double theta0,
                 vf_attractor *out) {
   int st = vf_classify_set(w, alpha0, theta0);
   if (st != VF_SUCCESS) return st;
-  while ((st = vf_classify_test(w)) == VF_CLASSIFY_CONTINUE) {
+  while ((st = vf_classify_test(w)) == VF_CONTINUE) {
     st = vf_classify_iterate(w);
     if (st != VF_SUCCESS) break;
   }

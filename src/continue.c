@@ -225,9 +225,9 @@ int vf_continue_set(vf_continue *w) {
 }
 
 int vf_continue_test(const vf_continue *w) {
-  if (!w || !w->is_set) return VF_SUCCESS;
+  if (!w || !w->is_set) return VF_EINVAL;
   for (size_t k = w->next; k < w->nstart; k++)
-    if (w->start_branch[k] < 0) return VF_CONT_CONTINUE;
+    if (w->start_branch[k] < 0) return VF_CONTINUE;
   return VF_SUCCESS;
 }
 
@@ -362,7 +362,7 @@ static int trace(vf_continue *w, size_t k) {
   double up = (w->to > w->from) == (e == 0) ? 1.0 : -1.0;
   double dir[3] = {0.0, 0.0, up};
   int st = cont_eq_set_along(w->eq, x0, w->pend[e], dir, 0.0);
-  while (st == CONT_SUCCESS && cont_eq_test(w->eq) == CONT_SUCCESS) st = cont_eq_iterate(w->eq);
+  while (st == CONT_SUCCESS && cont_eq_test(w->eq) == CONT_CONTINUE) st = cont_eq_iterate(w->eq);
   return st;
 }
 
@@ -387,7 +387,7 @@ int vf_continue_iterate(vf_continue *w) {
 
 int vf_continue_run(vf_continue *w) {
   int st = vf_continue_set(w);
-  while (st == VF_SUCCESS && vf_continue_test(w) == VF_CONT_CONTINUE) st = vf_continue_iterate(w);
+  while (st == VF_SUCCESS && vf_continue_test(w) == VF_CONTINUE) st = vf_continue_iterate(w);
   return st;
 }
 

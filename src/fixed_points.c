@@ -507,7 +507,7 @@ int vf_fp_newton_iterate(vf_fp_workspace *w) {
 }
 
 int vf_fp_newton_test(const vf_fp_workspace *w, double tol) {
-  return w->step <= tol ? VF_SUCCESS : VF_EMAXITER;
+  return w->step <= tol ? VF_SUCCESS : VF_CONTINUE;
 }
 
 void vf_fp_newton_state(const vf_fp_workspace *w, double y[2], double *residual) {

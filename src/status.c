@@ -8,6 +8,7 @@
 
 const char *vf_strerror(int status) {
   switch (status) {
+  case VF_CONTINUE: return "not done: iterate again";
   case VF_SUCCESS: return "success";
   case VF_EINVAL: return "invalid argument";
   case VF_ENOMEM: return "out of memory";

@@ -706,7 +706,7 @@ int vf_tsc_curve_iterate(vf_tsc_curve *c) {
   if (out) {
     c->stop = VF_TSC_STOP_BOX;
     restore_model(c);
-  } else if (cont_curve_test(c->tracer) == CONT_EDONE) {
+  } else if (cont_curve_test(c->tracer) == CONT_SUCCESS) {
     int why = cont_curve_stop_reason(c->tracer);
     c->stop = why == CONT_CURVE_BOX ? VF_TSC_STOP_BOX : VF_TSC_STOP_MAXPOINTS;
     restore_model(c);
@@ -715,7 +715,8 @@ int vf_tsc_curve_iterate(vf_tsc_curve *c) {
 }
 
 int vf_tsc_curve_test(const vf_tsc_curve *c) {
-  return c->stop == VF_TSC_STOP_RUNNING ? VF_TSC_CONTINUE : VF_SUCCESS;
+  if (!c) return VF_EINVAL;
+  return c->stop == VF_TSC_STOP_RUNNING ? VF_CONTINUE : VF_SUCCESS;
 }
 int vf_tsc_curve_stop(const vf_tsc_curve *c) { return c->stop; }
 size_t vf_tsc_curve_npoints(const vf_tsc_curve *c) { return c->npts; }
@@ -723,7 +724,7 @@ const vf_tsc_point *vf_tsc_curve_points(const vf_tsc_curve *c) { return c->pts; 
 
 int vf_tsc_curve_run(vf_tsc_curve *c, double visc, double shear, int dir) {
   int st = vf_tsc_curve_set(c, visc, shear, dir);
-  while (st == VF_SUCCESS && vf_tsc_curve_test(c) == VF_TSC_CONTINUE)
+  while (st == VF_SUCCESS && vf_tsc_curve_test(c) == VF_CONTINUE)
     st = vf_tsc_curve_iterate(c);
   return st;
 }

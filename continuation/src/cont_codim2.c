@@ -443,7 +443,7 @@ int cont_curve2_iterate(cont_curve2 *W) {
 
 int cont_curve2_test(cont_curve2 *W) {
   if (!W) return CONT_EINVAL;
-  if (W->stop_bt || W->full) return CONT_EDONE;
+  if (W->stop_bt || W->full) return CONT_SUCCESS;
   return cont_curve_test(W->tr);
 }
 
@@ -451,7 +451,7 @@ int cont_curve2_run(cont_curve2 *W, const double *x, const double *p,
                     const double *vec, int direction) {
   int st = cont_curve2_set(W, x, p, vec, direction);
   if (st) return st;
-  while (cont_curve2_test(W) == CONT_SUCCESS)
+  while (cont_curve2_test(W) == CONT_CONTINUE)
     if ((st = cont_curve2_iterate(W))) return st;
   return CONT_SUCCESS;
 }

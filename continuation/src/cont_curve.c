@@ -912,29 +912,29 @@ static int closed_here(const cont_curve *c) {
 
 int cont_curve_test(cont_curve *c) {
   if (!c || !c->is_set) return CONT_EINVAL;
-  if (c->stop_reason == CONT_CURVE_FAILED) return CONT_EDONE;
+  if (c->stop_reason == CONT_CURVE_FAILED) return CONT_SUCCESS;
   if (c->npoints >= c->par.max_points) {
     c->stop_reason = CONT_CURVE_MAXPOINTS;
-    return CONT_EDONE;
+    return CONT_SUCCESS;
   }
   for (int j = 0; j < c->M; j++)
     if (c->y[j] < c->lo[j] || c->y[j] > c->hi[j] || c->on_edge ||
         (c->par.box_on_edge && ((c->y[j] == c->lo[j] && c->t[j] < 0) ||
                                 (c->y[j] == c->hi[j] && c->t[j] > 0)))) {
       c->stop_reason = CONT_CURVE_BOX;
-      return CONT_EDONE;
+      return CONT_SUCCESS;
     }
   if (c->npoints > 3 && closed_here(c)) {
     c->stop_reason = CONT_CURVE_CLOSED;
-    return CONT_EDONE;
+    return CONT_SUCCESS;
   }
-  return CONT_SUCCESS;
+  return CONT_CONTINUE;
 }
 
 int cont_curve_run(cont_curve *c, const double *y0, const double *dir) {
   int st = cont_curve_set(c, y0, dir);
   if (st) return st;
-  while (cont_curve_test(c) == CONT_SUCCESS)
+  while (cont_curve_test(c) == CONT_CONTINUE)
     if ((st = cont_curve_iterate(c))) return st;
   return CONT_SUCCESS;
 }

@@ -101,7 +101,7 @@ static int new_curve(cont_curve2_chain *C, int kind, int parent, int dir,
 
 /* set + iterate while test (cont_curve2_run without the set). */
 static int run_set_curve(cont_curve2 *W, int st) {
-  while (st == CONT_SUCCESS && cont_curve2_test(W) == CONT_SUCCESS)
+  while (st == CONT_SUCCESS && cont_curve2_test(W) == CONT_CONTINUE)
     st = cont_curve2_iterate(W);
   return st;
 }

@@ -615,14 +615,14 @@ int cont_eq_iterate(cont_eq *b) {
 int cont_eq_test(cont_eq *b) {
   if (!b) return CONT_EINVAL;
   int st = cont_curve_test(b->c);
-  if (st == CONT_EDONE) mark_end(b);
+  if (st == CONT_SUCCESS) mark_end(b);
   return st;
 }
 
 int cont_eq_run(cont_eq *b, const double *x0, const double *p0, double dir) {
   int st = cont_eq_set(b, x0, p0, dir);
   if (st) return st;
-  while (cont_eq_test(b) == CONT_SUCCESS)
+  while (cont_eq_test(b) == CONT_CONTINUE)
     if ((st = cont_eq_iterate(b))) return st;
   return CONT_SUCCESS;
 }

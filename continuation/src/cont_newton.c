@@ -154,8 +154,10 @@ int cont_newton_iterate(cont_newton *s) {
 }
 
 int cont_newton_test(const cont_newton *s) {
-  return s && s->set && cont_res_scaled(s->n, s->f, s->rscale) <= s->par.tol_res &&
-         s->dxnorm <= s->par.tol_step * (1 + cont_norm_inf(s->n, s->x));
+  if (!s || !s->set) return CONT_EINVAL;
+  int converged = cont_res_scaled(s->n, s->f, s->rscale) <= s->par.tol_res &&
+                  s->dxnorm <= s->par.tol_step * (1 + cont_norm_inf(s->n, s->x));
+  return converged ? CONT_SUCCESS : CONT_CONTINUE;
 }
 
 const double *cont_newton_x(const cont_newton *s) { return s->x; }
@@ -167,7 +169,7 @@ int cont_newton_solve(cont_eval *E, double *x, const double *p,
   cont_newton *s = cont_newton_alloc(E, par);
   if (!s) return E ? CONT_EINVAL : CONT_EINVAL;
   int st = cont_newton_set(s, x, p);
-  while (st == CONT_SUCCESS && !cont_newton_test(s)) {
+  while (st == CONT_SUCCESS && cont_newton_test(s) == CONT_CONTINUE) {
     if (s->iters >= s->par.maxit) {
       st = CONT_EMAXITER;
       break;

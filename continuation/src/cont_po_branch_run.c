@@ -181,23 +181,23 @@ static int end_run(cont_po_branch *b, int reason) {
   } else if (b->r_type[r] == CONT_PO_SP_NONE) {
     b->r_type[r] = CONT_PO_SP_END;
   }
-  return CONT_EDONE;
+  return CONT_SUCCESS;
 }
 
 int cont_po_branch_test(cont_po_branch *b) {
   if (!b) return CONT_EINVAL;
-  if (b->stop_reason != CONT_CURVE_RUNNING) return CONT_EDONE;
+  if (b->stop_reason != CONT_CURVE_RUNNING) return CONT_SUCCESS;
   if (b->nrows > 0 && b->r_T[b->nrows - 1] > b->par.tmax)
     return end_run(b, CONT_PO_STOP_PERIOD);
-  if (cont_curve_test(b->c) == CONT_EDONE) return end_run(b, cont_curve_stop_reason(b->c));
+  if (cont_curve_test(b->c) == CONT_SUCCESS) return end_run(b, cont_curve_stop_reason(b->c));
   if (b->nrows >= b->par.curve.max_points) return end_run(b, CONT_CURVE_MAXPOINTS);
-  return CONT_SUCCESS;
+  return CONT_CONTINUE;
 }
 
 int cont_po_branch_run(cont_po_branch *b) {
   if (!b) return CONT_EINVAL;
   int st;
-  while ((st = cont_po_branch_test(b)) == CONT_SUCCESS)
+  while ((st = cont_po_branch_test(b)) == CONT_CONTINUE)
     if ((st = cont_po_branch_iterate(b))) return st;
   return CONT_SUCCESS;
 }

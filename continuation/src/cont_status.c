@@ -15,7 +15,7 @@ const char *cont_strerror(int status) {
   case CONT_EARPACK: return "ARPACK error or no convergence";
   case CONT_ESPARSE: return "sparse factorisation failed";
   case CONT_EIO: return "output error";
-  case CONT_EDONE: return "stop condition reached";
+  case CONT_CONTINUE: return "not done: iterate again";
   case CONT_EFAILED: return "numerical failure";
   case CONT_ENAN: return "callback returned NaN or Inf with status 0";
   default: return "unknown status";

@@ -90,7 +90,7 @@ int main(int argc, char **argv) {
     cont_eq_switch_direction(b0, s, d);
     for (int i = 0; side && i < 3; i++) d[i] = -d[i];
     st = cont_eq_set_along(b1, bp.x, bp.p, d, 1e-2);
-    while (st == CONT_SUCCESS && cont_eq_test(b1) == CONT_SUCCESS) st = cont_eq_iterate(b1);
+    while (st == CONT_SUCCESS && cont_eq_test(b1) == CONT_CONTINUE) st = cont_eq_iterate(b1);
     save(side ? "switched_minus" : "switched_plus", b1);
     printf("switched branch %d: %s, %d rows\n", side, cont_strerror(st), cont_eq_nrows(b1));
     if (side == 0 && find(b1, CONT_SP_FOLD, &lp) >= 0)   /* b1 is reused: copy */

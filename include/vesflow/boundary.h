@@ -300,7 +300,8 @@ void vf_bd_free(vf_bd_workspace *w);
 
 /* set / iterate / test.  vf_bd_set clears previous results and finds the
  * seeds; vf_bd_iterate traces the next untraced seed (both directions);
- * vf_bd_test returns VF_SUCCESS while seeds remain, else -1 (done).
+ * vf_bd_test returns VF_CONTINUE while seeds remain, VF_SUCCESS when
+ * every seed is traced.
  * vf_bd_finish locates crossings and classifies the segments.
  * Each returns VF_SUCCESS or a status (VF_ENOMEM if a capacity was hit:
  * VF_EFAILED with the message in vf_bd_message).  A failing curve is not an

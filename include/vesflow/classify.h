@@ -218,9 +218,7 @@ int vf_classify_set(vf_classify_workspace *w, double alpha0, double theta0);
 int vf_classify_iterate(vf_classify_workspace *w);
 
 /* VF_SUCCESS when decided, VF_EUNDECIDED when the cap has been reached
- * without a decision, VF_CLASSIFY_CONTINUE otherwise (not an error: it
- * plays the role of GSL_CONTINUE). */
-#define VF_CLASSIFY_CONTINUE (-2)
+ * without a decision, VF_CONTINUE otherwise. */
 int vf_classify_test(const vf_classify_workspace *w);
 
 /* The current result (kind VF_ATTR_UNDECIDED until decided). */

@@ -44,8 +44,8 @@
  * and clears earlier results; vf_continue_iterate traces the next start
  * fixed point's branch (a failure of that branch is recorded in its stop
  * reason, not returned); vf_continue_test returns VF_SUCCESS when every
- * start fixed point is on a traced branch, VF_CONT_CONTINUE while one is
- * left.  vf_continue_run does all three.
+ * start fixed point is on a traced branch, VF_CONTINUE while one is left,
+ * VF_EINVAL before a successful set.  vf_continue_run does all three.
  *
  * Ownership and threads.  The workspace borrows the shape table (which
  * must outlive it) and owns its problem, finder and engine workspaces; the
@@ -64,9 +64,6 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* vf_continue_test: more start fixed points to trace. */
-#define VF_CONT_CONTINUE (-1)
 
 /* Row labels and special-point types. */
 typedef enum {
@@ -186,7 +183,7 @@ void vf_continue_free(vf_continue *w);
 int vf_continue_set(vf_continue *w);
 int vf_continue_iterate(vf_continue *w);
 int vf_continue_test(const vf_continue *w);
-/* Driver: set, iterate while test says VF_CONT_CONTINUE. */
+/* Driver: set, iterate while test says VF_CONTINUE. */
 int vf_continue_run(vf_continue *w);
 
 /* Results (valid until the next vf_continue_set).  Start fixed points:

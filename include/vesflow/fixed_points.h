@@ -223,8 +223,8 @@ int vf_fp_newton_set(vf_fp_workspace *w, const vf_model *m, const double y0[2]);
  * a poor start). */
 int vf_fp_newton_iterate(vf_fp_workspace *w);
 /* VF_SUCCESS when the last step taken was below tol (size in the regular
- * coordinate: |ds|/|s| and |dtheta|/max(1, |theta|)), else VF_EMAXITER
- * (continue iterating; also before the first step). */
+ * coordinate: |ds|/|s| and |dtheta|/max(1, |theta|)), else VF_CONTINUE
+ * (also before the first step). */
 int vf_fp_newton_test(const vf_fp_workspace *w, double tol);
 /* Current iterate and residual. */
 void vf_fp_newton_state(const vf_fp_workspace *w, double y[2], double *residual);

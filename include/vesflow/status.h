@@ -11,6 +11,8 @@ extern "C" {
 #endif
 
 enum {
+  VF_CONTINUE = -2, /* returned by a *_test function: not done, iterate
+                       again (as GSL_CONTINUE); never an error */
   VF_SUCCESS = 0,
   VF_EINVAL = 1,    /* argument out of its documented range */
   VF_ENOMEM = 2,    /* allocation failed */

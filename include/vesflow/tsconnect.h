@@ -223,9 +223,8 @@ void vf_tsc_curve_free(vf_tsc_curve *c);
  * run stops. */
 int vf_tsc_curve_set(vf_tsc_curve *c, double visc, double shear, int dir);
 int vf_tsc_curve_iterate(vf_tsc_curve *c);
-/* VF_SUCCESS when stopped (reason in vf_tsc_curve_stop), VF_TSC_CONTINUE
- * to go on. */
-#define VF_TSC_CONTINUE (-2)
+/* VF_SUCCESS when stopped (reason in vf_tsc_curve_stop), VF_CONTINUE
+ * to go on, VF_EINVAL for NULL. */
 int vf_tsc_curve_test(const vf_tsc_curve *c);
 int vf_tsc_curve_stop(const vf_tsc_curve *c);
 /* Driver: set + iterate/test.  VF_SUCCESS when a stop condition ended the

@@ -278,7 +278,7 @@ static int continue_all(cont_run *R) {
                     "from only", param_column[R->o->vary], R->o->to, vf_strerror(st_to));
     R->code = CLI_EXIT_NUMERIC;
   }
-  while (st == VF_SUCCESS && vf_continue_test(R->w) == VF_CONT_CONTINUE)
+  while (st == VF_SUCCESS && vf_continue_test(R->w) == VF_CONTINUE)
     st = vf_continue_iterate(R->w);
   int bad = write_results(R);
   if (st != VF_SUCCESS) {

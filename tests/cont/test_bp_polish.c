@@ -152,7 +152,7 @@ static void along_branch(check_tally *T, int kind, double dir) {
   cont_eq_set_pbox(b2, M0 - 0.6, M0 + 0.6);
   st = cont_eq_set_along(b2, sp.x, sp.p, dv, 0.03);
   for (int k = 0; k < 25 && st == CONT_SUCCESS &&
-                  cont_eq_test(b2) == CONT_SUCCESS; k++)
+                  cont_eq_test(b2) == CONT_CONTINUE; k++)
     st = cont_eq_iterate(b2);
   cont_eq_row last;
   cont_eq_get_row(b2, cont_eq_nrows(b2) - 1, &last);

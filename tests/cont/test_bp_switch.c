@@ -107,7 +107,7 @@ static void trivial_and_switch(check_tally *T, int kind, int exact,
   cont_eq_set_pbox(b2, PB - 0.5, PB + 0.5);
   st = cont_eq_set_along(b2, sp.x, sp.p, dv, 0.02);
   for (int k = 0; k < 30 && st == CONT_SUCCESS &&
-                  cont_eq_test(b2) == CONT_SUCCESS; k++)
+                  cont_eq_test(b2) == CONT_CONTINUE; k++)
     st = cont_eq_iterate(b2);
   cont_eq_row last;
   cont_eq_get_row(b2, cont_eq_nrows(b2) - 1, &last);

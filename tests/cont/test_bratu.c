@@ -93,7 +93,7 @@ static int fold_of(check_tally *T, int N, int sparse, double *lam,
   cont_eq *b = cont_eq_alloc(E, 0, &par);
   double *u0 = calloc(N, sizeof(double)), p0[1] = {0.5};
   int st = cont_eq_set(b, u0, p0, 1.0), after = -1;
-  while (st == CONT_SUCCESS && cont_eq_test(b) == CONT_SUCCESS) {
+  while (st == CONT_SUCCESS && cont_eq_test(b) == CONT_CONTINUE) {
     st = cont_eq_iterate(b);
     if (after < 0 && count_special(b, CONT_SP_FOLD) > 0) after = 0;
     if (after >= 0 && ++after > 3) break;

@@ -219,7 +219,7 @@ static void hopf_curves(check_tally *T, int exact) {
   st = cont_curve2_handover(F, W, +1);
   check_true(T, st == CONT_SUCCESS, "[%s] hand-over to fold curve (%s)", tag,
              cont_strerror(st));
-  while (cont_curve2_test(F) == CONT_SUCCESS && !st) st = cont_curve2_iterate(F);
+  while (cont_curve2_test(F) == CONT_CONTINUE && !st) st = cont_curve2_iterate(F);
   check_true(T, st == CONT_SUCCESS, "[%s] fold curve from BT runs", tag);
   err = closed_form_error(F, CONT_CURVE2_FOLD, &nh);
   check_le(T, err, 1e-8, "[%s] fold curve from BT on the closed form", tag);

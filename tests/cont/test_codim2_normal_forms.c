@@ -175,7 +175,7 @@ static void bt_tests(check_tally *T, double s) {
     st = cont_curve2_handover(F, H, dir);
     check_true(T, st == CONT_SUCCESS, "BT s=%+g dir %+d: hand-over (%s)", s,
                dir, cont_strerror(st));
-    while (!st && cont_curve2_test(F) == CONT_SUCCESS)
+    while (!st && cont_curve2_test(F) == CONT_CONTINUE)
       st = cont_curve2_iterate(F);
     check_true(T, st == CONT_SUCCESS, "BT s=%+g dir %+d: fold curve runs", s,
                dir);

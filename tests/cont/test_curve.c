@@ -147,7 +147,7 @@ static void manual(check_tally *T) {
   cont_curve *c = cont_curve_alloc(&F, &par);
   double y0[2] = {0.0, -R}, dir[2] = {1.0, 0.0};
   int st = cont_curve_set(c, y0, dir), nev = 0, ok = 1;
-  while (st == CONT_SUCCESS && cont_curve_test(c) == CONT_SUCCESS) {
+  while (st == CONT_SUCCESS && cont_curve_test(c) == CONT_CONTINUE) {
     st = cont_curve_iterate(c);
     for (int k = 0; k < cont_curve_nevents(c); k++) {
       int which, status;

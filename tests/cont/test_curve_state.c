@@ -40,7 +40,7 @@ static void ellipse(check_tally *T, double hmax) {
   double dir[2] = {1.0, 0.0}, prev[2], arc = 0.0;
   int st = cont_curve_set(c, y0, dir);
   memcpy(prev, cont_curve_y(c), sizeof prev);
-  while (st == CONT_SUCCESS && cont_curve_test(c) == CONT_SUCCESS) {
+  while (st == CONT_SUCCESS && cont_curve_test(c) == CONT_CONTINUE) {
     st = cont_curve_iterate(c);
     const double *y = cont_curve_y(c);
     arc += hypot(y[0] - prev[0], y[1] - prev[1]);
@@ -89,7 +89,7 @@ static void stale_eq(check_tally *T) {
   check_true(T, it != CONT_SUCCESS && cont_eq_nrows(b) == 0,
              "iterate after the failed set fails (%s) and adds no row (%d)",
              cont_strerror(it), cont_eq_nrows(b));
-  check_true(T, cont_eq_test(b) != CONT_SUCCESS,
+  check_true(T, cont_eq_test(b) != CONT_CONTINUE,
              "test after the failed set does not say go on");
   cont_eq_free(b);
   cont_eval_free(E);

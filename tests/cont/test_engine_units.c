@@ -148,8 +148,8 @@ static void newton(check_tally *T) {
   double x0[2] = {1.2, 1.9};
   cont_newton_set(s, x0, p);
   int k = 0;
-  while (!cont_newton_test(s) && k < 50 && cont_newton_iterate(s) == 0) k++;
-  check_true(T, cont_newton_test(s), "Newton set/iterate/test converges (%d)", k);
+  while (cont_newton_test(s) == CONT_CONTINUE && k < 50 && cont_newton_iterate(s) == 0) k++;
+  check_true(T, cont_newton_test(s) == CONT_SUCCESS, "Newton set/iterate/test converges (%d)", k);
   check_le(T, cont_newton_residual(s), 1e-10, "Newton residual after test");
   cont_newton_free(s);
   cont_eval_free(E);

@@ -187,7 +187,7 @@ static void branching(check_tally *T, int cubic, double dir) {
   for (int side = -1; side <= 1; side += 2) {
     double dd[3] = {side * d[0], side * d[1], side * d[2]};
     st = cont_eq_set_along(b2, sp.x, sp.p, dd, 0.05);
-    while (st == CONT_SUCCESS && cont_eq_test(b2) == CONT_SUCCESS)
+    while (st == CONT_SUCCESS && cont_eq_test(b2) == CONT_CONTINUE)
       st = cont_eq_iterate(b2);
     check_true(T, st == CONT_SUCCESS && cont_eq_nrows(b2) > 5,
                "%s: switched branch side %+d traced (%d rows)", name, side,

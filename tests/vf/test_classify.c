@@ -246,7 +246,7 @@ static void test_fig1b(check_tally *T) {
   vf_classify_set_params(w, &cp);
   st = vf_classify_set(w, a0, th0);
   int iters = 0;
-  while (st == VF_SUCCESS && vf_classify_test(w) == VF_CLASSIFY_CONTINUE) {
+  while (st == VF_SUCCESS && vf_classify_test(w) == VF_CONTINUE) {
     st = vf_classify_iterate(w);
     iters++;
   }

@@ -71,7 +71,7 @@ static int trace(ctx *c, const double x0[2], double dir, double lo, double hi) {
   vf_problem_param_vector(c->pr, p0);
   cont_eq_set_pbox(c->b, lo, hi);
   int st = cont_eq_set_along(c->b, x0, p0, d, 0.0);
-  while (st == CONT_SUCCESS && cont_eq_test(c->b) == CONT_SUCCESS) st = cont_eq_iterate(c->b);
+  while (st == CONT_SUCCESS && cont_eq_test(c->b) == CONT_CONTINUE) st = cont_eq_iterate(c->b);
   return st;
 }
 

@@ -282,9 +282,9 @@ static void check_api(check_tally *T) {
   check_true(T, !w && st == VF_EINVAL && strstr(msg, "box_on_edge"), "box_on_edge = 0 refused (%s)",
              msg);
   check_true(T, vf_continue_nbranches(NULL) == 0 && vf_continue_get_branch(NULL, 0) == NULL &&
-                    vf_continue_get_row(NULL, 0, 0) == NULL && vf_continue_test(NULL) == VF_SUCCESS &&
+                    vf_continue_get_row(NULL, 0, 0) == NULL && vf_continue_test(NULL) == VF_EINVAL &&
                     vf_continue_iterate(NULL) == VF_EINVAL,
-             "NULL workspace: accessors return 0 / NULL, iterate VF_EINVAL");
+             "NULL workspace: accessors return 0 / NULL, test and iterate VF_EINVAL");
   w = vf_continue_alloc(c.tab, &c.base, VF_PAR_ETA_IN, 1.0, 2.0, 0, NULL, &st, msg, sizeof msg);
   check_true(T, w && vf_continue_iterate(w) == VF_EINVAL, "iterate before set: VF_EINVAL");
   check_true(T, vf_continue_run(w) == VF_SUCCESS && vf_continue_test(w) == VF_SUCCESS &&

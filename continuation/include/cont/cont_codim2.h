@@ -165,7 +165,7 @@ int cont_curve2_handover(cont_curve2 *fold, const cont_curve2 *hopf,
 
 /* One accepted point (with the located special points before it). */
 int cont_curve2_iterate(cont_curve2 *W);
-/* CONT_SUCCESS to go on, CONT_EDONE when a stop condition holds. */
+/* CONT_CONTINUE to go on, CONT_SUCCESS when a stop condition holds. */
 int cont_curve2_test(cont_curve2 *W);
 /* set + iterate while test; returns CONT_SUCCESS when a stop condition
  * ended the run, else the error (points computed so far are kept). */

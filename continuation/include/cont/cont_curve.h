@@ -239,8 +239,9 @@ void cont_curve_reset(cont_curve *c);
  * point in place. */
 int cont_curve_iterate(cont_curve *c);
 
-/* CONT_SUCCESS to go on, CONT_EDONE if a stop condition holds
- * (max points, box, closed curve; reason in cont_curve_stop_reason). */
+/* CONT_CONTINUE to go on, CONT_SUCCESS when a stop condition holds
+ * (max points, box, closed curve, failure; reason in
+ * cont_curve_stop_reason), CONT_EINVAL before a successful set. */
 int cont_curve_test(cont_curve *c);
 
 /* Driver: set, then iterate while test says go on.  Returns CONT_SUCCESS

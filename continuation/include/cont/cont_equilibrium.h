@@ -156,7 +156,7 @@ int cont_eq_set_along(cont_eq *b, const double *x0, const double *p0,
 int cont_eq_switch_direction(cont_eq *b, int s, double *d);
 
 int cont_eq_iterate(cont_eq *b);
-int cont_eq_test(cont_eq *b);    /* CONT_SUCCESS go on, CONT_EDONE stop */
+int cont_eq_test(cont_eq *b);    /* CONT_CONTINUE go on, CONT_SUCCESS stop */
 /* Driver: set + iterate until a stop condition or an error. */
 int cont_eq_run(cont_eq *b, const double *x0, const double *p0, double dir);
 

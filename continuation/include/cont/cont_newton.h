@@ -43,7 +43,8 @@ int cont_newton_set(cont_newton *s, const double *x0, const double *p);
 /* One damped Newton step.  CONT_SUCCESS, CONT_ESING (singular Jacobian),
  * CONT_EMAXITER (no decrease even at min_damp), or an evaluation status. */
 int cont_newton_iterate(cont_newton *s);
-/* 1 if converged (both tolerances), else 0. */
+/* CONT_SUCCESS if converged (both tolerances), CONT_CONTINUE if not,
+ * CONT_EINVAL before a successful set. */
 int cont_newton_test(const cont_newton *s);
 
 const double *cont_newton_x(const cont_newton *s);   /* current iterate */

@@ -163,7 +163,7 @@ int cont_po_branch_set_hopf(cont_po_branch *b, const double *x,
 int cont_po_branch_set_orbit(cont_po_branch *b, double dir);
 
 int cont_po_branch_iterate(cont_po_branch *b);
-int cont_po_branch_test(cont_po_branch *b); /* CONT_SUCCESS go on, CONT_EDONE */
+int cont_po_branch_test(cont_po_branch *b); /* CONT_CONTINUE go on, CONT_SUCCESS stop */
 /* set must have been called; iterate until test says stop or an error. */
 int cont_po_branch_run(cont_po_branch *b);
 

@@ -12,6 +12,8 @@ extern "C" {
 #endif
 
 enum {
+  CONT_CONTINUE = -2,  /* returned by a *_test function: not done, iterate
+                          again (as GSL_CONTINUE); never an error */
   CONT_SUCCESS = 0,
   CONT_EINVAL = 1,     /* argument out of its documented range */
   CONT_ENOMEM = 2,     /* allocation failed */
@@ -24,7 +26,6 @@ enum {
   CONT_EARPACK = 9,    /* ARPACK reported an error or did not converge */
   CONT_ESPARSE = 10,   /* sparse factorisation failed */
   CONT_EIO = 11,       /* output could not be written */
-  CONT_EDONE = 12,     /* a stop condition was met (not an error) */
   CONT_EFAILED = 13,   /* generic numerical failure */
   CONT_ENAN = 14       /* a callback returned 0 (success) but its output
                           holds NaN or Inf */
