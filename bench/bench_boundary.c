@@ -3,7 +3,7 @@
  *
  * For each V* (0.78, 0.85, 0.9, 0.95) and plane (eta-in:shear at eta_mb* =
  * 0, eta-mb:shear at eta_in* = 1) with the default parameters of
- * vf_bd_params_default (the ones `vesflow boundary` uses), prints the wall
+ * vf_bd_params_plane_default (the ones `vesflow boundary` uses), prints the wall
  * time of vf_bd_run split into seed search (vf_bd_set: all-fixed-points
  * finder on the seed lines), continuation (vf_bd_iterate) and
  * classification (vf_bd_finish), the number of curves, curve points and
@@ -38,8 +38,7 @@ static bench_result run_once(const vf_shape_table *table, const vf_params *p,
   bench_result r;
   memset(&r, 0, sizeof r);
   vf_bd_params bp;
-  vf_bd_params_default(&bp);
-  if (plane == VF_BD_PLANE_ETA_IN) bp.visc_lo = 1.0; /* as the command */
+  vf_bd_params_plane_default(&bp, plane); /* as the command */
   int st;
   vf_bd_workspace *w = vf_bd_alloc(table, p, plane, &bp, &st, NULL, 0);
   if (!w) {

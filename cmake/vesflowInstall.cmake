@@ -13,6 +13,8 @@ install(TARGETS vesflow_shared vesflow_lib EXPORT vesflowModelTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 if(TARGET vesflow)
   install(TARGETS vesflow RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  # published observations (data/README.md); found by the command relative to its binary
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/vesflow/data)
 endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/continuation/include/cont
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")

@@ -1,5 +1,5 @@
 /* boundary_problem.c -- the model as the engine problem the boundary curves
- * are traced on (vesflow/boundary.h "Defining systems"): the adapter of
+ * are traced on (vesflow/boundary.h "Curves"; layer 1, boundary_internal.h): the adapter of
  * vesflow/problem.h (ln shear as the engine's shear parameter) with
  *   (a) the vector field divided by the shear, f/g: the curves (f = 0 and
  *       J singular / tr J = 0) are unchanged, but residuals, J, B, C are
@@ -16,7 +16,7 @@
 
 #include "boundary_internal.h"
 
-/* The wrapped problem's user data is the workspace. */
+/* The wrapped problem's user data is the inner problem (vesflow/problem.h). */
 
 /* One evaluation of kind `op` (0 f, 1 J, 2 B, 3 C, 4 df/dp_k) of the
  * model's problem at engine parameters p. */
@@ -27,9 +27,9 @@ typedef struct {
   const double *q1, *q2, *q3;
 } bd_op;
 
-static int inner_eval(const vf_bd_workspace *w, const bd_op *o,
+static int inner_eval(const vf_problem *prob, const bd_op *o,
                       const double *x, const double *p, double *out) {
-  const cont_problem *P = vf_problem_cont(w->prob);
+  const cont_problem *P = vf_problem_cont(prob);
   switch (o->op) {
   case OP_F:
     return P->f(x, p, out, P->user);
@@ -96,17 +96,18 @@ static int w_fp(const double *x, const double *p, int k, double *fp,
   return 0;
 }
 
-void vf_bdi_wrap_problem(vf_bd_workspace *w, cont_problem *P) {
-  *P = *vf_problem_cont(w->prob);
+void bd_problem_wrap(vf_problem *prob, vf_param_id vid,
+                     double p_lo[VF_PROBLEM_NP], cont_problem *P) {
+  *P = *vf_problem_cont(prob);
   P->f = w_f;
   P->jac = w_jac;
   P->fp = w_fp;
   P->B = w_B;
   P->C = w_C;
-  P->user = w;
+  P->user = prob;
   /* (b): the viscosity is >= 0 (docs/model.md), the other parameters unbounded */
-  for (int k = 0; k < VF_PROBLEM_NP; k++) w->p_lo[k] = -INFINITY;
-  w->p_lo[w->vid] = 0.0;
-  P->p_lo = w->p_lo;
+  for (int k = 0; k < VF_PROBLEM_NP; k++) p_lo[k] = -INFINITY;
+  p_lo[vid] = 0.0;
+  P->p_lo = p_lo;
   P->p_hi = NULL;
 }

@@ -9,6 +9,7 @@
 
 #include "vesflow/ode.h"
 #include "vesflow/status.h"
+#include "status_internal.h"
 
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
@@ -73,6 +74,7 @@ const char *vf_attractor_name(int kind) {
   case VF_ATTR_TUMBLING: return "tumbling";
   case VF_ATTR_SWINGING_RESET: return "swinging-reset";
   case VF_ATTR_SWINGING_SMOOTH: return "swinging-smooth";
+  case VF_ATTR_NOT_LIMIT_CYCLE: return "not-a-limit-cycle";
   default: return "unknown";
   }
 }
@@ -100,35 +102,30 @@ void vf_classify_params_default(vf_classify_params *p) {
   p->max_steps = VF_CLASSIFY_MAX_STEPS_DEFAULT;
 }
 
-static int bad(char *msg, size_t len, const char *what) {
-  if (msg && len) snprintf(msg, len, "classify: %s", what);
-  return VF_EINVAL;
-}
-
 int vf_classify_params_check(const vf_classify_params *p, char *msg,
                              size_t len) {
-  if (!p) return bad(msg, len, "params is NULL");
-  if (!(p->int_rtol > 0 && p->int_rtol < 1)) return bad(msg, len, "int_rtol must be in (0,1)");
-  if (!(p->int_atol > 0 && p->int_atol < 1)) return bad(msg, len, "int_atol must be in (0,1)");
-  if (!(p->sample_strain > 0 && p->sample_strain <= 1)) return bad(msg, len, "sample_strain must be in (0,1]");
+  if (!p) return vf__invalid(msg, len, "classify: params is NULL");
+  if (!(p->int_rtol > 0 && p->int_rtol < 1)) return vf__invalid(msg, len, "classify: int_rtol must be in (0,1)");
+  if (!(p->int_atol > 0 && p->int_atol < 1)) return vf__invalid(msg, len, "classify: int_atol must be in (0,1)");
+  if (!(p->sample_strain > 0 && p->sample_strain <= 1)) return vf__invalid(msg, len, "classify: sample_strain must be in (0,1]");
   if (!(p->check_strain >= p->sample_strain && p->check_strain <= 1e3))
-    return bad(msg, len, "check_strain must be in [sample_strain, 1e3]");
-  if (!(p->period_rtol > 0 && p->period_rtol < 1)) return bad(msg, len, "period_rtol must be in (0,1)");
-  if (!(p->section_atol > 0 && p->section_atol < 1)) return bad(msg, len, "section_atol must be in (0,1)");
+    return vf__invalid(msg, len, "classify: check_strain must be in [sample_strain, 1e3]");
+  if (!(p->period_rtol > 0 && p->period_rtol < 1)) return vf__invalid(msg, len, "classify: period_rtol must be in (0,1)");
+  if (!(p->section_atol > 0 && p->section_atol < 1)) return vf__invalid(msg, len, "classify: section_atol must be in (0,1)");
   if (p->n_confirm < 1 || p->max_period_returns < 1 ||
       p->max_period_returns > 4 ||
       p->n_confirm + 2 * p->max_period_returns + 1 > HIST)
-    return bad(msg, len, "need n_confirm >= 1, 1 <= max_period_returns <= 4, n_confirm + 2*max_period_returns <= 15");
-  if (!(p->amp_min >= 0 && p->amp_min < 1)) return bad(msg, len, "amp_min must be in [0,1)");
-  if (!(p->fp_capture > 0 && p->fp_capture < 1)) return bad(msg, len, "fp_capture must be in (0,1)");
-  if (!(p->newton_tol > 0 && p->newton_tol < 1e-3)) return bad(msg, len, "newton_tol must be in (0,1e-3)");
-  if (p->newton_maxiter < 1) return bad(msg, len, "newton_maxiter must be >= 1");
-  if (!(p->cap_strain > 0 && isfinite(p->cap_strain))) return bad(msg, len, "cap_strain must be > 0");
-  if (!(p->cap_bending > 0 && isfinite(p->cap_bending))) return bad(msg, len, "cap_bending must be > 0");
-  if (p->fixed_shape != 0 && p->fixed_shape != 1) return bad(msg, len, "fixed_shape must be 0 or 1");
-  if (!(p->alpha_reset >= 1e-10 && p->alpha_reset <= 1e-6)) return bad(msg, len, "alpha_reset must be in [1e-10, 1e-6]");
-  if (p->reset_rule != VF_RESET_PAPER && p->reset_rule != VF_RESET_NEAREST) return bad(msg, len, "reset_rule must be VF_RESET_PAPER or VF_RESET_NEAREST");
-  if (p->max_steps < 1000) return bad(msg, len, "max_steps must be >= 1000");
+    return vf__invalid(msg, len, "classify: need n_confirm >= 1, 1 <= max_period_returns <= 4, n_confirm + 2*max_period_returns <= 15");
+  if (!(p->amp_min >= 0 && p->amp_min < 1)) return vf__invalid(msg, len, "classify: amp_min must be in [0,1)");
+  if (!(p->fp_capture > 0 && p->fp_capture < 1)) return vf__invalid(msg, len, "classify: fp_capture must be in (0,1)");
+  if (!(p->newton_tol > 0 && p->newton_tol < 1e-3)) return vf__invalid(msg, len, "classify: newton_tol must be in (0,1e-3)");
+  if (p->newton_maxiter < 1) return vf__invalid(msg, len, "classify: newton_maxiter must be >= 1");
+  if (!(p->cap_strain > 0 && isfinite(p->cap_strain))) return vf__invalid(msg, len, "classify: cap_strain must be > 0");
+  if (!(p->cap_bending > 0 && isfinite(p->cap_bending))) return vf__invalid(msg, len, "classify: cap_bending must be > 0");
+  if (p->fixed_shape != 0 && p->fixed_shape != 1) return vf__invalid(msg, len, "classify: fixed_shape must be 0 or 1");
+  if (!(p->alpha_reset >= 1e-10 && p->alpha_reset <= 1e-6)) return vf__invalid(msg, len, "classify: alpha_reset must be in [1e-10, 1e-6]");
+  if (p->reset_rule != VF_RESET_PAPER && p->reset_rule != VF_RESET_NEAREST) return vf__invalid(msg, len, "classify: reset_rule must be VF_RESET_PAPER or VF_RESET_NEAREST");
+  if (p->max_steps < 1000) return vf__invalid(msg, len, "classify: max_steps must be >= 1000");
   return VF_SUCCESS;
 }
 
@@ -266,6 +263,12 @@ static void result_from_section(vf_classify_workspace *w, const section *sec,
   if (r->rotations != 0) r->kind = VF_ATTR_TUMBLING;
   else if (r->resets_per_period > 0) r->kind = VF_ATTR_SWINGING_RESET;
   else r->kind = VF_ATTR_SWINGING_SMOOTH;
+  /* a level with a first integral (qs-harmonic, model.h) has a continuum of
+   * closed orbits, each neutral: the orbit found is not a limit cycle */
+  double first_integral;
+  if (vf_model_first_integral(w->model, 0.5 * vf_model_alpha_max(w->model), 0.0,
+                              &first_integral) == VF_SUCCESS)
+    r->kind = VF_ATTR_NOT_LIMIT_CYCLE;
 }
 
 /* ------------------------------------------------- samples and events */

@@ -17,6 +17,7 @@
 
 typedef struct {
   vf_continue_branch pub;
+  vf_failure fail; /* the engine's failure record, last good point */
   size_t first_row, first_sp;
 } branch_store;
 
@@ -77,6 +78,11 @@ void vf_continue_params_default(vf_continue_params *p) {
   vf_fp_params_default(&p->fp);
   p->s_hi_frac = 1.0 - 1e-6;
   p->join_tol = 1e-7;
+}
+
+void vf_continue_params_set_step_max(vf_continue_params *p, double hmax) {
+  p->eq.curve.hmax = hmax;
+  if (p->eq.curve.h0 > hmax) p->eq.curve.h0 = hmax;
 }
 
 int vf_continue_params_check(const vf_continue_params *p, char *msg, size_t msglen) {
@@ -164,7 +170,7 @@ vf_continue *vf_continue_alloc(const vf_shape_table *table, const vf_params *bas
   w->vary = vary;
   w->from = from;
   w->to = to;
-  w->s_max = vf_shape_table_s_max(table);
+  w->s_max = vf_model_level_s_max(table, base); /* the model level's circle */
   vf_params p0 = *base;
   if (vary == VF_PAR_SHEAR) p0.shear = from;
   else if (vary == VF_PAR_ETA_IN) p0.eta_in = from;
@@ -287,8 +293,9 @@ static int convert_special(vf_continue *w, const cont_eq_special *e, vf_continue
   o->alpha = fp.alpha;
   o->theta = fp.theta;
   o->s = fp.s;
-  o->omega = e->type == CONT_SP_HOPF ? (isfinite(e->omega) ? fabs(fp.eig_im[0]) : NAN) : 0.0;
-  o->coef = e->type == CONT_SP_HOPF ? e->l1 : e->type == CONT_SP_FOLD ? e->a * g : 0.0;
+  /* NAN: not defined at this kind of point (continue.h) */
+  o->omega = e->type == CONT_SP_HOPF && isfinite(e->omega) ? fabs(fp.eig_im[0]) : NAN;
+  o->coef = e->type == CONT_SP_HOPF ? e->l1 : e->type == CONT_SP_FOLD ? e->a * g : NAN;
   for (int j = 0; j < 2; j++) {
     o->ev_re[j] = fp.eig_re[j];
     o->ev_im[j] = fp.eig_im[j];
@@ -329,8 +336,10 @@ static int joined_start(const vf_continue *w, const double *x, int e) {
 static void classify_stop(vf_continue *w, branch_store *b, int st) {
   vf_continue_branch *p = &b->pub;
   p->joined = -1;
+  vf_failure_clear(&b->fail);
   if (st != CONT_SUCCESS) {
     const cont_curve_failure_info *fi = cont_eq_failure(w->eq);
+    vf_failure_from_cont(&b->fail, st, cont_eq_stop_reason(w->eq), fi);
     p->stop = VF_CONT_STOP_FAILED;
     p->status = st;
     snprintf(p->message, sizeof p->message, "%s%s%s", cont_strerror(st),
@@ -382,6 +391,11 @@ int vf_continue_iterate(vf_continue *w) {
   classify_stop(w, b, st);
   if (b->pub.joined >= 0) w->start_branch[b->pub.joined] = (int)(w->nbr - 1);
   if ((st = copy_rows(w, b)) != VF_SUCCESS) return st;
+  if (b->fail.status != VF_SUCCESS && b->pub.nrows > 0) {
+    const vf_continue_row *r = &w->rows[w->nrows - 1];
+    vf_failure_set_point(&b->fail, r->param, NAN, r->fp.alpha, r->fp.theta,
+                         r->fp.s);
+  }
   return copy_specials(w, b);
 }
 
@@ -412,6 +426,10 @@ size_t vf_continue_nbranches(const vf_continue *w) { return w ? w->nbr : 0; }
 
 const vf_continue_branch *vf_continue_get_branch(const vf_continue *w, size_t b) {
   return w && b < w->nbr ? &w->br[b].pub : NULL;
+}
+
+const vf_failure *vf_continue_branch_failure(const vf_continue *w, size_t b) {
+  return w && b < w->nbr ? &w->br[b].fail : NULL;
 }
 
 const vf_continue_row *vf_continue_get_row(const vf_continue *w, size_t b, size_t i) {

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 
 #include "vesflow/status.h"
+#include "status_internal.h"
 
 #define VF_DYN_PI 3.14159265358979323846
 
@@ -51,22 +52,17 @@ double vf_reset_theta(int rule, double theta) {
   return 0.25 * VF_DYN_PI + k * VF_DYN_PI;
 }
 
-static int bad(char *msg, size_t n, const char *text) {
-  if (msg && n) snprintf(msg, n, "%s", text);
-  return VF_EINVAL;
-}
-
 int vf_dyn_params_check(const vf_dyn_params *p, char *msg, size_t n) {
-  if (!p) return bad(msg, n, "dynamics params: NULL");
+  if (!p) return vf__invalid(msg, n, "dynamics params: NULL");
   if (p->method != VF_ODE_RK4 && p->method != VF_ODE_ADAPTIVE && p->method != VF_ODE_HEUN)
-    return bad(msg, n, "method must be rk4, adaptive or heun");
-  if (!isfinite(p->t_end) || !(p->t_end > 0)) return bad(msg, n, "t_end must be finite and > 0");
-  if (!isfinite(p->dt_out) || !(p->dt_out > 0)) return bad(msg, n, "dt_out must be finite and > 0");
+    return vf__invalid(msg, n, "method must be rk4, adaptive or heun");
+  if (!isfinite(p->t_end) || !(p->t_end > 0)) return vf__invalid(msg, n, "t_end must be finite and > 0");
+  if (!isfinite(p->dt_out) || !(p->dt_out > 0)) return vf__invalid(msg, n, "dt_out must be finite and > 0");
   if (!(p->reset_alpha >= 1e-14 && p->reset_alpha <= 1e-4))
-    return bad(msg, n, "reset_alpha must lie in [1e-14, 1e-4]");
-  if (p->fixed_shape != 0 && p->fixed_shape != 1) return bad(msg, n, "fixed_shape must be 0 or 1");
+    return vf__invalid(msg, n, "reset_alpha must lie in [1e-14, 1e-4]");
+  if (p->fixed_shape != 0 && p->fixed_shape != 1) return vf__invalid(msg, n, "fixed_shape must be 0 or 1");
   if (p->reset_rule != VF_RESET_PAPER && p->reset_rule != VF_RESET_NEAREST)
-    return bad(msg, n, "reset_rule must be VF_RESET_PAPER or VF_RESET_NEAREST");
+    return vf__invalid(msg, n, "reset_rule must be VF_RESET_PAPER or VF_RESET_NEAREST");
   return vf_ode_params_check(&p->ode, msg, n);
 }
 

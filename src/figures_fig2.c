@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vesflow/cycles.h"
 #include "vesflow/dynamics.h"
 #include "vesflow/noise.h" /* vf_noise_ensemble, vf_ks_frequency */
 #include "vesflow/status.h"
@@ -37,6 +38,7 @@ void vf_fig2_params_default(vf_fig2_params *p) {
   p->with_noise = 1;
   p->reset_rule = VF_RESET_NEAREST;
   p->n_threads = 0;
+  p->noise_split = NULL;
 }
 
 int vf_fig2_params_check(const vf_fig2_params *p, char *msg, size_t len) {
@@ -77,7 +79,7 @@ static const char *const fig2_names[] = {
     "shear",   "B_rest",     "f_KS",      "state_exact",   "f_exact",
     "ratio_exact", "f_rk4",  "ratio_rk4", "resets_rk4",    "kT",
     "n_runs",  "seed_first", "f_noise",   "f_noise_se",    "ratio_noise",
-    "ratio_noise_se", "resets_noise"};
+    "ratio_noise_se", "resets_noise", "f_cycle", "ratio_cycle", "cycle"};
 enum { FIG2_NCOL = sizeof fig2_names / sizeof fig2_names[0] };
 
 /* One Fig. 2 row under construction. */
@@ -87,6 +89,8 @@ typedef struct {
   double f_exact, f_rk4, resets_rk4;
   double kT, f_noise, f_noise_se, resets_noise;
   unsigned long seed_first;
+  double f_cycle; /* 1 / period of the tumbling cycle branch at this shear */
+  int cycle;      /* 1 if that branch reaches this shear */
   int status;
   char msg[160];
 } fig2_point;
@@ -234,6 +238,7 @@ static int fig2_point_noise(const vf_shape_table *table,
   np.theta0 = M_PI / 4;
   np.reset_rule = p->reset_rule;
   np.n_threads = p->n_threads;
+  np.split = p->noise_split;
   vf_noise_result r;
   int st = vf_noise_ensemble(table, &mp, &np, NULL, &r);
   if (st == VF_SUCCESS) {
@@ -245,6 +250,34 @@ static int fig2_point_noise(const vf_shape_table *table,
              pt->shear, vf_strerror(st));
   }
   return st;
+}
+
+/* The noise-free line from the tumbling cycle branch (cycles.h), started
+ * at shear_lo and continued to shear_hi with a row located on every grid
+ * shear; a grid shear the branch does not reach (past its end at
+ * alpha_D -> 0, or no tumbling at shear_lo) keeps cycle = 0, f_cycle = 0.
+ * f_exact (integration) stays in the table as the check. */
+static void fig2_cycles(const vf_shape_table *table, const vf_fig2_params *p,
+                        fig2_point *pts) {
+  if (p->n_shear < 2 || !(p->shear_hi > p->shear_lo)) return;
+  double *grid = malloc(p->n_shear * sizeof *grid);
+  if (!grid) return;
+  for (size_t j = 0; j < p->n_shear; j++) grid[j] = pts[j].shear;
+  vf_params mp;
+  vf__fig_point_params(p->vstar, p->eta_in, p->eta_mb, p->shear_lo, &mp);
+  vf_cycles_params cp;
+  vf_cycles_params_default(&cp);
+  cp.at_values = grid, cp.n_at_values = p->n_shear;
+  int st;
+  vf_cycles *w = vf_cycles_alloc(table, &mp, VF_PAR_SHEAR, p->shear_lo, p->shear_hi,
+                                 VF_CYC_TUMBLING, &cp, &st, NULL, 0);
+  if (w && vf_cycles_run(w) == VF_SUCCESS && vf_cycles_nbranches(w) > 0)
+    for (size_t j = 0; j < p->n_shear; j++) {
+      const vf_cycles_row *r = vf_cycles_row_at(w, 0, j);
+      if (r) pts[j].f_cycle = 1.0 / r->period, pts[j].cycle = 1;
+    }
+  vf_cycles_free(w);
+  free(grid);
 }
 
 static int fig2_append(vf_fig_table *t, const vf_fig2_params *p,
@@ -259,7 +292,8 @@ static int fig2_append(vf_fig_table *t, const vf_fig2_params *p,
       (double)pt->seed_first,
       pt->f_noise,       pt->f_noise_se,
       pt->f_noise / pt->f_ks, pt->f_noise_se / pt->f_ks,
-      pt->resets_noise};
+      pt->resets_noise,  pt->f_cycle,
+      pt->f_cycle / pt->f_ks, (double)pt->cycle};
   return vf_fig_table_append(t, row);
 }
 
@@ -281,6 +315,7 @@ int vf_fig2_compute(const vf_shape_table *table, const vf_fig2_params *p,
 #pragma omp parallel for schedule(dynamic, 1) num_threads(vf__thread_count(p->n_threads))
   for (j = 0; j < (long)p->n_shear; j++)
     pts[j].status = fig2_point_det(table, p, &pts[j]);
+  fig2_cycles(table, p, pts);
   /* the ensembles are parallel over their members (noise.h) */
   for (size_t k = 0; k < p->n_shear && p->with_noise; k++)
     if (pts[k].status == VF_SUCCESS)

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "vesflow/cycles.h"
 #include "vesflow/status.h"
 
 #include "figures_internal.h"
@@ -42,7 +43,8 @@ int vf_fig3_params_check(const vf_fig3_params *p, char *msg, size_t len) {
 static const char *const fig3_names[] = {
     "shear",     "state",     "ic",        "n_distinct",
     "alpha_min", "alpha_max", "alpha_amp", "theta_min",
-    "theta_max", "theta_amp", "frequency", "resets_per_period"};
+    "theta_max", "theta_amp", "frequency", "resets_per_period",
+    "alpha_amp_cycle", "theta_amp_cycle", "frequency_cycle", "cycle"};
 enum { FIG3_NCOL = sizeof fig3_names / sizeof fig3_names[0] };
 
 static int fig3_point(const vf_shape_table *table, const vf_fig3_params *p,
@@ -82,8 +84,46 @@ static int fig3_seen_before(const vf_coexist_result *r, int i) {
   return 0;
 }
 
+/* The cycle branches of both kinds over [shear_lo, shear_hi] (cycles.h)
+ * with a row located on every grid shear; cyc[kind] NULL where none was
+ * computed (no Hopf point, no tumbling at shear_lo, or a failure). */
+static void fig3_cycles(const vf_shape_table *table, const vf_fig3_params *p,
+                        const double *grid, vf_cycles *cyc[2]) {
+  vf_params mp;
+  vf__fig_point_params(p->vstar, p->eta_in, p->eta_mb, p->shear_lo, &mp);
+  vf_cycles_params cp;
+  vf_cycles_params_default(&cp);
+  cp.at_values = grid, cp.n_at_values = p->n_shear;
+  for (int kind = 0; kind < 2; kind++) {
+    int st;
+    cyc[kind] = p->n_shear < 2 || !(p->shear_hi > p->shear_lo) ? NULL
+                : vf_cycles_alloc(table, &mp, VF_PAR_SHEAR, p->shear_lo, p->shear_hi,
+                                  kind, &cp, &st, NULL, 0);
+    if (cyc[kind] && vf_cycles_run(cyc[kind]) != VF_SUCCESS) {
+      vf_cycles_free(cyc[kind]);
+      cyc[kind] = NULL;
+    }
+  }
+}
+
+/* The cycle on a branch of the attractor's kind at grid shear k whose
+ * period is nearest the attractor's; NULL if none. */
+static const vf_cycles_row *fig3_match(vf_cycles *const cyc[2], const vf_attractor *a,
+                                       size_t k) {
+  int kind = a->kind == VF_ATTR_TUMBLING ? VF_CYC_TUMBLING
+             : a->kind == VF_ATTR_SWINGING_SMOOTH ? VF_CYC_SWINGING : -1;
+  if (kind < 0 || !cyc[kind]) return NULL;
+  const vf_cycles_row *best = NULL;
+  for (size_t b = 0; b < vf_cycles_nbranches(cyc[kind]); b++) {
+    const vf_cycles_row *r = vf_cycles_row_at(cyc[kind], b, k);
+    if (r && (!best || fabs(r->period - a->period) < fabs(best->period - a->period)))
+      best = r;
+  }
+  return best;
+}
+
 static int fig3_append(vf_fig_table *t, double shear,
-                       const vf_coexist_result *r, int i) {
+                       const vf_coexist_result *r, int i, const vf_cycles_row *c) {
   const vf_attractor *a = &r->attr[i];
   double row[FIG3_NCOL] = {shear,
                            (double)a->kind,
@@ -96,7 +136,11 @@ static int fig3_append(vf_fig_table *t, double shear,
                            a->theta_max,
                            0.5 * (a->theta_max - a->theta_min),
                            a->frequency,
-                           (double)a->resets_per_period};
+                           (double)a->resets_per_period,
+                           c ? 0.5 * (c->alpha_max - c->alpha_min) : 0.0,
+                           c ? 0.5 * (c->theta_max - c->theta_min) : 0.0,
+                           c ? 1.0 / c->period : 0.0,
+                           c ? 1.0 : 0.0};
   return vf_fig_table_append(t, row);
 }
 
@@ -121,8 +165,13 @@ int vf_fig3_compute(const vf_shape_table *table, const vf_fig3_params *p,
     status[j] = fig3_point(table, p, vf_fig_log_grid(p->shear_lo, p->shear_hi,
                                                      (size_t)j, p->n_shear),
                            &res[j]);
+  double *grid = malloc(p->n_shear * sizeof *grid);
+  vf_cycles *cyc[2] = {NULL, NULL};
+  for (size_t k = 0; grid && k < p->n_shear; k++)
+    grid[k] = vf_fig_log_grid(p->shear_lo, p->shear_hi, k, p->n_shear);
+  if (grid) fig3_cycles(table, p, grid, cyc);
   vf_fig_table *t = vf_fig_table_alloc(FIG3_NCOL, fig3_names);
-  st = t ? VF_SUCCESS : VF_ENOMEM;
+  st = t && grid ? VF_SUCCESS : VF_ENOMEM;
   for (size_t k = 0; k < p->n_shear && st == VF_SUCCESS; k++) {
     double shear = vf_fig_log_grid(p->shear_lo, p->shear_hi, k, p->n_shear);
     if (status[k] != VF_SUCCESS && status[k] != VF_EUNDECIDED) {
@@ -133,8 +182,11 @@ int vf_fig3_compute(const vf_shape_table *table, const vf_fig3_params *p,
     if (n_undecided) *n_undecided += (size_t)res[k].n_undecided;
     for (int i = 0; i < res[k].n_used && st == VF_SUCCESS; i++)
       if (res[k].status[i] == VF_SUCCESS && !fig3_seen_before(&res[k], i))
-        st = fig3_append(t, shear, &res[k], i);
+        st = fig3_append(t, shear, &res[k], i, fig3_match(cyc, &res[k].attr[i], k));
   }
+  vf_cycles_free(cyc[0]);
+  vf_cycles_free(cyc[1]);
+  free(grid);
   free(res);
   free(status);
   if (st != VF_SUCCESS) { vf_fig_table_free(t); return st; }

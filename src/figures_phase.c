@@ -1,7 +1,9 @@
-/* figures_phase.c -- the dynamic phase diagram of the paper's Fig. 4: the
- * tank-treading boundary and the tumbling-to-swinging line, bisected in
- * shear at fixed viscosity and in viscosity at fixed shear (figures.h;
- * docs/model.md section 6). */
+/* figures_phase.c -- the dynamic phase diagram of the paper's Fig. 4
+ * (figures.h vf_pd_compute; docs/model.md section 6): the tank-treading
+ * boundary of boundary.h, the tumbling-to-swinging line of the exact flow
+ * continued as the connection of tsconnect.h, its reset-level reading,
+ * the bistable windows (figures_phase_window.c) and the bisection check
+ * (figures_phase_bisect.c). */
 #include "vesflow/figures.h"
 
 #include <math.h>
@@ -12,9 +14,6 @@
 #include "vesflow/status.h"
 
 #include "figures_internal.h"
-#include "parallel_internal.h"
-
-/* ========================================================= Fig. 4 */
 
 void vf_pd_params_default(vf_pd_params *p) {
   p->plane = VF_BD_PLANE_ETA_IN;
@@ -29,6 +28,36 @@ void vf_pd_params_default(vf_pd_params *p) {
   p->refine_dln = 0.35;
   vf_tsline_params_default(&p->ts);
   p->n_threads = 0;
+  p->f3 = VF_F3_DEVIATORIC;
+  vf_tsc_curve_params_default(&p->tsc);
+  p->tsc_seed_visc = 41; /* as `vesflow tsline` */
+  p->tsc_seed_scan = 40;
+  p->alpha_reset = 1e-7;
+  p->reading_dln = 1e-3;
+  p->window_shears = 41;
+  p->window_tol = 1e-10;
+  p->with_bisection = 0;
+}
+
+static int check_lines(const vf_pd_params *p, char *msg, size_t len) {
+  if (p->f3 != VF_F3_DEVIATORIC && p->f3 != VF_F3_FULL)
+    return vf__fig_fail(msg, len, VF_EINVAL, "phase diagram: unknown f3 reading");
+  if (p->tsc_seed_visc < 2 || p->tsc_seed_visc > 10000 || p->tsc_seed_scan < 2 ||
+      p->tsc_seed_scan > 10000)
+    return vf__fig_fail(msg, len, VF_EINVAL,
+                "phase diagram: tsc_seed_visc and tsc_seed_scan in [2, 1e4]");
+  if (!(p->alpha_reset >= 0 && p->alpha_reset <= 1e-2) ||
+      (p->alpha_reset > 0 && p->alpha_reset < 1e-300))
+    return vf__fig_fail(msg, len, VF_EINVAL,
+                "phase diagram: alpha_reset must be 0 or in [1e-300, 1e-2]");
+  if (!(p->reading_dln > 0 && isfinite(p->reading_dln)))
+    return vf__fig_fail(msg, len, VF_EINVAL, "phase diagram: reading_dln > 0");
+  if (p->window_shears < 2 || p->window_shears > 10000 ||
+      !(p->window_tol >= 1e-15 && p->window_tol <= 1e-2))
+    return vf__fig_fail(msg, len, VF_EINVAL,
+                "phase diagram: window_shears in [2, 1e4], window_tol in "
+                "[1e-15, 1e-2]");
+  return VF_SUCCESS;
 }
 
 int vf_pd_params_check(const vf_pd_params *p, char *msg, size_t len) {
@@ -52,444 +81,219 @@ int vf_pd_params_check(const vf_pd_params *p, char *msg, size_t len) {
       !(p->refine_dln > 0 && isfinite(p->refine_dln)))
     return vf__fig_fail(msg, len, VF_EINVAL,
                 "phase diagram: refine_rounds in [0, 20], refine_dln > 0");
-  return vf__fig_check_threads(p->n_threads, msg, len);
+  int st = check_lines(p, msg, len);
+  return st != VF_SUCCESS ? st : vf__fig_check_threads(p->n_threads, msg, len);
 }
 
-static const char *const pd_names[] = {"vstar", "line", "series", "visc",
-                                       "shear", "label", "flag"};
-enum { PD_NCOL = sizeof pd_names / sizeof pd_names[0] };
+static const char *const pd_names[VF__PD_NCOL] = {
+    "vstar", "line", "series", "visc", "shear", "label", "flag", "ref_shear"};
 
-/* One viscosity sample of the tumbling-to-swinging line. */
-typedef struct {
-  double visc;
-  int has_point;     /* 1 if the line has a point at this viscosity */
-  double shear;      /* the point */
-  int kind_hi, verified;
-  int status;        /* VF_SUCCESS, or why the bisection failed */
-  char msg[160];
-} ts_sample;
-
-static int is_swinging(int kind) {
-  return kind == VF_ATTR_SWINGING_RESET || kind == VF_ATTR_SWINGING_SMOOTH;
+static int append_row(vf_fig_table *t, double vstar, int line, int series,
+                      double visc, double shear, double label, double flag,
+                      double ref) {
+  double row[VF__PD_NCOL] = {vstar, line, series, visc, shear, label, flag, ref};
+  return vf_fig_table_append(t, row);
 }
 
-/* Classify from initial condition ic at one shear. */
-static int kind_at(vf_classify_workspace *w, vf_model *m, int ic,
-                   double shear, int *kind) {
-  double a0, th0;
-  vf_attractor a = {0};
-  int st = vf_model_set_param(m, VF_PAR_SHEAR, shear);
-  if (st != VF_SUCCESS) return st;
-  vf_coexist_initial(m, ic, &a0, &th0);
-  st = vf_classify(w, a0, th0, &a);
-  *kind = a.kind;
-  return st;
-}
-
-static void ts_sample_compute(vf_classify_workspace *w, vf_model *m,
-                              const vf_pd_params *p, ts_sample *s) {
-  vf_param_id visc_id = vf_bd_visc_param(p->plane);
-  double lo = 0, hi = 0;
-  int found = 0;
-  s->has_point = 0;
-  s->status = vf_model_set_param(m, visc_id, s->visc);
-  if (s->status == VF_SUCCESS)
-    s->status = vf_tsline_bracket(w, p->shear_lo, p->shear_hi,
-                                  (int)p->scan_shear, p->ts.ic, &lo, &hi,
-                                  &found, NULL);
-  if (s->status != VF_SUCCESS) {
-    snprintf(s->msg, sizeof s->msg, "scan at visc %g: %s", s->visc,
-             vf_strerror(s->status));
-    return;
-  }
-  if (!found) return;
-  vf_tsline_result r;
-  s->status = vf_tsline(w, lo, hi, &p->ts, &r, s->msg, sizeof s->msg);
-  if (s->status != VF_SUCCESS) return;
-  s->has_point = 1;
-  s->shear = r.shear;
-  s->kind_hi = r.kind_hi;
-  s->verified = r.verified;
-}
-
-/* Run sample_fn on samples [from, to) of an array of elements of `size`
- * bytes, in parallel: each thread owns a model at base and its classify
- * workspace; a sample whose thread could not allocate them is handed over
- * with w = m = NULL (sample_fn marks it VF_ENOMEM). */
-typedef void pd_sample_fn(vf_classify_workspace *w, vf_model *m,
-                          const vf_pd_params *p, void *sample);
-
-static int pd_parallel(const vf_shape_table *table, const vf_params *base,
-                       const vf_pd_params *p, void *samples, size_t size,
-                       size_t from, size_t to, pd_sample_fn *sample_fn) {
-  int alloc_failed = 0;
-#pragma omp parallel num_threads(vf__thread_count(p->n_threads))
-  {
-    int st;
-    vf_model *m = vf_model_alloc(table, base, &st);
-    vf_classify_workspace *w = m ? vf_classify_alloc(m, NULL, &st) : NULL;
-    long i;
-    if (!w) {
-#pragma omp atomic write
-      alloc_failed = 1;
-    }
-#pragma omp for schedule(dynamic, 1)
-    for (i = (long)from; i < (long)to; i++)
-      sample_fn(w, w ? m : NULL, p, (char *)samples + (size_t)i * size);
-    vf_classify_free(w);
-    vf_model_free(m);
-  }
-  return alloc_failed ? VF_ENOMEM : VF_SUCCESS;
-}
-
-static void ts_sample_run(vf_classify_workspace *w, vf_model *m,
-                          const vf_pd_params *p, void *sample) {
-  ts_sample *s = sample;
-  if (w) ts_sample_compute(w, m, p, s);
-  else s->status = VF_ENOMEM;
-}
-
-/* Compute samples [from, to) in parallel. */
-static int ts_compute_range(const vf_shape_table *table, const vf_params *base,
-                            const vf_pd_params *p, ts_sample *s, size_t from,
-                            size_t to) {
-  return pd_parallel(table, base, p, s, sizeof *s, from, to, ts_sample_run);
-}
-
-static int ts_cmp(const void *a, const void *b) {
-  double x = ((const ts_sample *)a)->visc, y = ((const ts_sample *)b)->visc;
-  return (x > y) - (x < y);
-}
-
-/* Midpoints of the neighbour pairs that need refinement, appended at
- * s[n..]; returns how many. */
-static size_t ts_refine_points(const vf_pd_params *p, ts_sample *s, size_t n,
-                               size_t cap) {
-  size_t added = 0;
-  for (size_t i = 0; i + 1 < n && n + added < cap; i++) {
-    const ts_sample *a = &s[i], *b = &s[i + 1];
-    int need = a->has_point != b->has_point;
-    if (a->has_point && b->has_point)
-      need = fabs(log(b->shear / a->shear)) > p->refine_dln;
-    if (!need) continue;
-    memset(&s[n + added], 0, sizeof s[0]);
-    s[n + added].visc = 0.5 * (a->visc + b->visc);
-    added++;
-  }
-  return added;
-}
-
-/* All samples of the tumbling-to-swinging line, sorted by viscosity;
- * *ns receives their number.  The caller frees *out. */
-static int ts_line(const vf_shape_table *table, const vf_params *base,
-                   const vf_pd_params *p, ts_sample **out, size_t *ns) {
-  size_t cap = p->n_visc << (p->refine_rounds > 12 ? 12 : p->refine_rounds);
-  if (cap < p->n_visc) cap = p->n_visc;
-  ts_sample *s = calloc(cap, sizeof *s);
-  if (!s) return VF_ENOMEM;
-  for (size_t i = 0; i < p->n_visc; i++)
-    s[i].visc = p->visc_lo +
-                (p->visc_hi - p->visc_lo) * (double)i / (double)(p->n_visc - 1);
-  size_t n = p->n_visc;
-  int st = ts_compute_range(table, base, p, s, 0, n);
-  for (int round = 0; round < p->refine_rounds && st == VF_SUCCESS; round++) {
-    size_t added = ts_refine_points(p, s, n, cap);
-    if (added == 0) break;
-    st = ts_compute_range(table, base, p, s, n, n + added);
-    n += added;
-    qsort(s, n, sizeof *s, ts_cmp);
-  }
-  *out = s;
-  *ns = n;
-  return st;
-}
-
-
-/* ------------------------------------------------------------------
- * The same line parametrised by shear: at a fixed shear the viscosity
- * where the attractor passes from swinging (smaller viscosity, next to the
- * tank-treading region) to tumbling.  Independent of vf_tsline (it
- * bisects in the other parameter), so the two agree only if the line is
- * right; where the line is steep in (visc, ln shear) this direction
- * resolves it. */
-
-/* The largest viscosity of the tank-treading boundary at ln(shear) = u:
- * crossings of the polylines of line 1 (rows [first, t->nrow)). */
-static int boundary_visc_at(const vf_fig_table *t, size_t first, double u,
-                            double *visc) {
-  int found = 0;
-  for (size_t i = first; i + 1 < vf_fig_table_nrow(t); i++) {
-    const double *a = vf_fig_table_row(t, i), *b = vf_fig_table_row(t, i + 1);
-    if (a[1] != 1.0 || b[1] != 1.0 || a[2] != b[2]) continue;
-    double ua = log(a[4]), ub = log(b[4]);
-    if ((u - ua) * (u - ub) > 0 || ua == ub) continue;
-    double v = a[3] + (b[3] - a[3]) * (u - ua) / (ub - ua);
-    if (!found || v > *visc) *visc = v;
-    found = 1;
-  }
-  return found;
-}
-
-typedef struct {
-  double shear;
-  double visc_start;  /* the boundary's viscosity (search starts right) */
-  int has_point;
-  double visc;        /* the point */
-  int kind_lo, verified;
-  int status;
-  char msg[160];
-} vs_sample;
-
-static int kind_at_visc(vf_classify_workspace *w, vf_model *m,
-                        const vf_pd_params *p, double visc, int *kind) {
-  int st = vf_model_set_param(m, vf_bd_visc_param(p->plane), visc);
-  if (st != VF_SUCCESS) return st;
-  return kind_at(w, m, p->ts.ic, vf_model_params(m)->shear, kind);
-}
-
-/* Offsets (fractions of the viscosity range) right of the tank-treading
- * boundary at which the search may start, in the order tried: just beyond
- * a Hopf curve the swinging cycle is born with zero amplitude and its
- * transients decay slowly (classification may hit its cap), so a moderate
- * offset comes first; a narrow swinging strip needs the small one. */
-static const double vs_start_offsets[] = {0.02, 0.005, 0.05};
-enum { VS_NSTART = sizeof vs_start_offsets / sizeof vs_start_offsets[0] };
-
-/* Bracket [lo, hi]: swinging at lo, tumbling at hi, stepping right from
- * the first start that swings, with doubling steps.  *found = 0 if no
- * start swings or no tumbling is met before visc_hi. */
-static int vs_bracket(vf_classify_workspace *w, vf_model *m,
-                      const vf_pd_params *p, vs_sample *s, double *lo,
-                      double *hi, int *found) {
-  double range = p->visc_hi - p->visc_lo, step = 1e-2 * range;
-  int kind = VF_ATTR_UNDECIDED, st = VF_SUCCESS;
-  *found = 0;
-  for (int k = 0; k < VS_NSTART; k++) {
-    *lo = s->visc_start + vs_start_offsets[k] * range;
-    st = kind_at_visc(w, m, p, *lo, &kind);
-    if (st != VF_SUCCESS && st != VF_EUNDECIDED) return st;
-    if (st == VF_SUCCESS && is_swinging(kind)) break;
-  }
-  if (!is_swinging(kind)) return VF_SUCCESS;
-  s->kind_lo = kind;
-  for (double v = *lo + step; v <= p->visc_hi; v = *lo + step) {
-    st = kind_at_visc(w, m, p, v, &kind);
-    if (st != VF_SUCCESS) return st;
-    if (kind == VF_ATTR_TUMBLING) { *hi = v; *found = 1; return st; }
-    if (!is_swinging(kind)) return st; /* tank-treading again: no line */
-    *lo = v;
-    step *= 2;
-  }
-  return st;
-}
-
-/* Bisection; a midpoint whose classification hits its cap is replaced by
- * the points at 0.3 and 0.7 of the bracket (any interior point keeps the
- * bracket valid). */
-static int vs_bisect(vf_classify_workspace *w, vf_model *m,
-                     const vf_pd_params *p, double *lo, double *hi) {
-  static const double tries[] = {0.5, 0.3, 0.7};
-  for (int it = 0; it < p->ts.max_bisect && *hi - *lo > p->ts.rel_tol * *hi;
-       it++) {
-    int kind = VF_ATTR_UNDECIDED, st = VF_EUNDECIDED;
-    double x = 0.5 * (*lo + *hi);
-    for (int k = 0; k < 3 && st == VF_EUNDECIDED; k++) {
-      x = *lo + tries[k] * (*hi - *lo);
-      st = kind_at_visc(w, m, p, x, &kind);
-    }
-    if (st != VF_SUCCESS) return st;
-    if (kind == VF_ATTR_TUMBLING) *hi = x;
-    else if (is_swinging(kind)) *lo = x;
-    else return VF_EFAILED;
-  }
-  return *hi - *lo <= p->ts.rel_tol * *hi ? VF_SUCCESS : VF_EMAXITER;
-}
-
-/* Re-classify the final bracket with the integrator tolerances times
- * ts.tight_factor (as vf_tsline's convergence check). */
-static int vs_verify(vf_classify_workspace *w, vf_model *m,
-                     const vf_pd_params *p, double lo, double hi,
-                     int *verified) {
-  vf_classify_params saved = *vf_classify_get_params(w), tight = saved;
-  tight.int_rtol *= p->ts.tight_factor;
-  tight.int_atol *= p->ts.tight_factor;
-  int klo = VF_ATTR_UNDECIDED, khi = VF_ATTR_UNDECIDED;
-  int st = vf_classify_set_params(w, &tight);
-  if (st == VF_SUCCESS) st = kind_at_visc(w, m, p, lo, &klo);
-  if (st == VF_SUCCESS) st = kind_at_visc(w, m, p, hi, &khi);
-  int st2 = vf_classify_set_params(w, &saved);
-  *verified = is_swinging(klo) && khi == VF_ATTR_TUMBLING;
-  return st != VF_SUCCESS ? st : st2;
-}
-
-static void vs_sample_compute(vf_classify_workspace *w, vf_model *m,
-                              const vf_pd_params *p, vs_sample *s) {
-  double lo = 0, hi = 0;
-  int found = 0;
-  s->has_point = 0;
-  s->status = vf_model_set_param(m, VF_PAR_SHEAR, s->shear);
-  if (s->status == VF_SUCCESS)
-    s->status = vs_bracket(w, m, p, s, &lo, &hi, &found);
-  if (s->status == VF_SUCCESS && found)
-    s->status = vs_bisect(w, m, p, &lo, &hi);
-  if (s->status == VF_SUCCESS && found)
-    s->status = vs_verify(w, m, p, lo, hi, &s->verified);
-  if (s->status != VF_SUCCESS) {
-    snprintf(s->msg, sizeof s->msg, "viscosity bisection at shear %g: %s",
-             s->shear, vf_strerror(s->status));
-    return;
-  }
-  if (found && !s->verified) {
-    s->status = VF_EFAILED;
-    snprintf(s->msg, sizeof s->msg,
-             "viscosity bisection at shear %g: the bracket changes class "
-             "under tighter tolerances", s->shear);
-    return;
-  }
-  s->has_point = found;
-  s->visc = 0.5 * (lo + hi);
-}
-
-static void vs_sample_run(vf_classify_workspace *w, vf_model *m,
-                          const vf_pd_params *p, void *sample) {
-  vs_sample *s = sample;
-  if (w) vs_sample_compute(w, m, p, s);
-  else s->status = VF_ENOMEM;
-}
-
-static int vs_compute(const vf_shape_table *table, const vf_params *base,
-                      const vf_pd_params *p, vs_sample *s, size_t n) {
-  return pd_parallel(table, base, p, s, sizeof *s, 0, n, vs_sample_run);
-}
-
-static int vs_cmp(const void *a, const void *b) {
-  double x = ((const vs_sample *)a)->shear, y = ((const vs_sample *)b)->shear;
-  return (x > y) - (x < y);
-}
-
-static void vs_init(vs_sample *s, double shear, const vf_pd_params *p,
-                    const vf_fig_table *t, size_t first) {
-  memset(s, 0, sizeof *s);
-  s->shear = shear;
-  s->visc_start = p->visc_lo;
-  boundary_visc_at(t, first, log(shear), &s->visc_start);
-}
-
-/* Shear samples: scan_shear log-spaced points; then, in up to
- * refine_rounds rounds, the log-midpoint of every neighbouring pair of
- * which only one has a point (the line's low end, where it meets the
- * tank-treading boundary).  The search at each starts just right of the
- * tank-treading boundary (rows from `first` of t). */
-static int vs_line(const vf_shape_table *table, const vf_params *base,
-                   const vf_pd_params *p, const vf_fig_table *t, size_t first,
-                   vs_sample **out, size_t *ns) {
-  size_t n = p->scan_shear, cap = n + 2 * (size_t)p->refine_rounds + 2;
-  vs_sample *s = calloc(cap, sizeof *s);
-  if (!s) return VF_ENOMEM;
-  for (size_t j = 0; j < n; j++)
-    vs_init(&s[j], vf_fig_log_grid(p->shear_lo, p->shear_hi, j, n), p, t,
-            first);
-  int st = vs_compute(table, base, p, s, n);
-  for (int round = 0; round < p->refine_rounds && st == VF_SUCCESS; round++) {
-    size_t added = 0;
-    for (size_t j = 0; j + 1 < n && n + added + 2 <= cap; j++)
-      if (s[j].has_point != s[j + 1].has_point)
-        vs_init(&s[n + added++], sqrt(s[j].shear * s[j + 1].shear), p, t,
-                first);
-    if (added == 0) break;
-    st = vs_compute(table, base, p, s + n, added);
-    n += added;
-    qsort(s, n, sizeof *s, vs_cmp);
-  }
-  *out = s;
-  *ns = n;
-  return st;
-}
-
-/* Line 1: the runs of boundary points of every curve. */
-static int pd_boundary_rows(const vf_shape_table *table, const vf_params *base,
-                            const vf_pd_params *p, vf_fig_table *t,
-                            int *series, char *msg, size_t len) {
-  vf_bd_params bp;
-  vf_bd_params_default(&bp);
-  bp.shear_lo = p->shear_lo;
-  bp.shear_hi = p->shear_hi;
-  bp.visc_lo = p->visc_lo;
-  bp.visc_hi = p->visc_hi;
-  int st;
-  vf_bd_workspace *w = vf_bd_alloc(table, base, p->plane, &bp, &st, msg, len);
-  if (!w) return st;
-  st = vf_bd_run(w);
-  if (st != VF_SUCCESS)
-    vf__fig_fail(msg, len, st, "boundary: %s", vf_bd_message(w));
-  for (size_t c = 0; c < vf_bd_ncurves(w) && st == VF_SUCCESS; c++) {
-    const vf_bd_curve *cv = vf_bd_get_curve(w, c);
+/* Line 1: the runs of boundary points of every curve of the traced
+ * workspace bd. */
+static int pd_boundary_rows(const vf_bd_workspace *bd, double vstar,
+                            vf_fig_table *t, int *series) {
+  int st = VF_SUCCESS;
+  for (size_t c = 0; c < vf_bd_ncurves(bd) && st == VF_SUCCESS; c++) {
+    const vf_bd_curve *cv = vf_bd_get_curve(bd, c);
     int open = 0;
+    if (cv->kind != VF_BD_FOLD && cv->kind != VF_BD_HOPF) continue;
     for (size_t i = 0; i < cv->npoints && st == VF_SUCCESS; i++) {
-      const vf_bd_point *pt = vf_bd_get_point(w, c, i);
+      const vf_bd_point *pt = vf_bd_get_point(bd, c, i);
       if (!pt->boundary) {
         if (open) (*series)++;
         open = 0;
         continue;
       }
       open = 1;
-      double row[PD_NCOL] = {base->vstar, 1.0, (double)*series, pt->visc, pt->shear,
-                             (double)pt->label, (double)c};
-      st = vf_fig_table_append(t, row);
+      st = append_row(t, vstar, 1, *series, pt->visc, pt->shear, pt->label,
+                      (double)c, 0);
     }
     if (open) (*series)++;
   }
-  vf_bd_free(w);
   return st;
 }
 
-/* A point of line 2 from either parametrisation. */
+/* The boundary tracer over the diagram's box, run. */
+static vf_bd_workspace *pd_boundary(const vf_shape_table *table,
+                                    const vf_params *base,
+                                    const vf_pd_params *p, int *st, char *msg,
+                                    size_t len) {
+  vf_bd_params bp;
+  vf_bd_params_default(&bp);
+  bp.shear_lo = p->shear_lo;
+  bp.shear_hi = p->shear_hi;
+  bp.visc_lo = p->visc_lo;
+  bp.visc_hi = p->visc_hi;
+  vf_bd_workspace *w = vf_bd_alloc(table, base, p->plane, &bp, st, msg, len);
+  if (!w) return NULL;
+  *st = vf_bd_run(w);
+  if (*st != VF_SUCCESS)
+    vf__fig_fail(msg, len, *st, "boundary: %s", vf_bd_message(w));
+  return w;
+}
+
+/* ------------------------------------------------ lines 2 and 3 */
+
+/* A continued line: its points by increasing viscosity and the stop
+ * reasons at the low- and high-viscosity ends. */
 typedef struct {
-  double visc, shear;
-  int kind, method; /* method 1: vf_tsline (in shear), 2: in viscosity */
-} ts_point;
+  vf_tsc_point *pts;
+  size_t n;
+  int stop_lo, stop_hi;
+} pd_tsc_line;
 
-static int ts_point_cmp(const void *a, const void *b) {
-  const ts_point *x = a, *y = b;
-  if (x->visc != y->visc) return (x->visc > y->visc) - (x->visc < y->visc);
-  return (x->shear > y->shear) - (x->shear < y->shear);
+/* Append the run's points (half 0 reversed, half 1 from its second). */
+static int tsc_take(pd_tsc_line *L, const vf_tsc_curve *c, int half) {
+  size_t n = vf_tsc_curve_npoints(c), from = half ? 1 : 0;
+  const vf_tsc_point *q = vf_tsc_curve_points(c);
+  if (n <= from) return VF_SUCCESS;
+  vf_tsc_point *grown = realloc(L->pts, (L->n + n - from) * sizeof *grown);
+  if (!grown) return VF_ENOMEM;
+  L->pts = grown;
+  for (size_t i = from; i < n; i++)
+    L->pts[L->n++] = q[half ? i : n - 1 - i];
+  if (half) L->stop_hi = vf_tsc_curve_stop(c);
+  else L->stop_lo = vf_tsc_curve_stop(c);
+  return VF_SUCCESS;
 }
 
-/* Line 2: the verified points of both parametrisations, sorted by
- * viscosity then shear, as one series (the line is monotone: gamma_os
- * increases with the viscosity, the paper's statement and what both
- * searches find). */
-static int pd_ts_rows(const vf_params *base, const ts_sample *s, size_t n,
-                      const vs_sample *v, size_t nv, vf_fig_table *t,
-                      int *series) {
-  ts_point *pts = malloc((n + nv + 1) * sizeof *pts);
-  if (!pts) return VF_ENOMEM;
-  size_t np = 0;
-  for (size_t i = 0; i < n; i++)
-    if (s[i].has_point)
-      pts[np++] = (ts_point){s[i].visc, s[i].shear, s[i].kind_hi, 1};
-  for (size_t i = 0; i < nv; i++)
-    if (v[i].has_point)
-      pts[np++] = (ts_point){v[i].visc, v[i].shear, v[i].kind_lo, 2};
-  qsort(pts, np, sizeof *pts, ts_point_cmp);
-  int st = VF_SUCCESS;
-  for (size_t i = 0; i < np && st == VF_SUCCESS; i++) {
-    double row[PD_NCOL] = {base->vstar, 2.0, (double)*series, pts[i].visc,
-                           pts[i].shear, (double)pts[i].kind,
-                           (double)pts[i].method};
-    st = vf_fig_table_append(t, row);
+/* The line G = 0 (alpha_reset = 0) or G_reset = 0 in the box, seeded and
+ * continued both ways as `vesflow tsline` does.  No line in the box: n = 0
+ * and VF_SUCCESS. */
+static int tsc_line(vf_tsc_workspace *tw, const vf_pd_params *p,
+                    double alpha_reset, pd_tsc_line *L, char *msg, size_t len) {
+  vf_tsc_curve_params cp = p->tsc;
+  cp.which = vf_bd_visc_param(p->plane);
+  cp.visc_lo = p->visc_lo;
+  cp.visc_hi = p->visc_hi;
+  cp.shear_lo = p->shear_lo;
+  cp.shear_hi = p->shear_hi;
+  cp.alpha_reset = alpha_reset;
+  memset(L, 0, sizeof *L);
+  double v0 = 0, g0 = 0;
+  int st = vf_tsc_seed(tw, cp.which, cp.visc_lo, cp.visc_hi, cp.shear_lo,
+                       cp.shear_hi, p->tsc_seed_visc, p->tsc_seed_scan,
+                       alpha_reset, &v0, &g0);
+  if (st == VF_EFAILED) return VF_SUCCESS;
+  if (st != VF_SUCCESS)
+    return vf__fig_fail(msg, len, st, "tumbling-to-swinging line: seed: %s",
+                        vf_strerror(st));
+  vf_tsc_curve *c = vf_tsc_curve_alloc(tw, &cp, &st);
+  for (int half = 0; half < 2 && c && st == VF_SUCCESS; half++) {
+    st = vf_tsc_curve_run(c, v0, g0, half ? 1 : -1);
+    int st2 = tsc_take(L, c, half);
+    if (st != VF_SUCCESS)
+      vf__fig_fail(msg, len, st, "tumbling-to-swinging line%s: continuation "
+                   "from (%.10g, %.10g): %s", alpha_reset > 0 ? " (reading)" : "",
+                   v0, g0, vf_strerror(st));
+    if (st == VF_SUCCESS) st = st2;
   }
-  if (np > 0) (*series)++;
-  free(pts);
+  vf_tsc_curve_free(c);
   return st;
 }
 
-static void count_failures(int status, const char *what, size_t *n_failed,
-                           char *msg, size_t len) {
-  if (status == VF_SUCCESS || !n_failed) return;
-  if ((*n_failed)++ == 0)
-    vf__fig_fail(msg, len, status, "tumbling-to-swinging line: %s", what);
+/* The exact line's shear at viscosity v: vf_tsc_locate bracketed around
+ * line L's interpolated (visc, ln shear) value, widened up to e^4.  0 when
+ * L does not reach v or no bracket is found. */
+static double tsc_ref_shear(vf_tsc_workspace *tw, const vf_pd_params *p,
+                            const pd_tsc_line *L, double v) {
+  size_t i = 0;
+  while (i + 1 < L->n && !(L->pts[i].visc <= v && v <= L->pts[i + 1].visc)) i++;
+  if (i + 1 >= L->n) return 0;
+  const vf_tsc_point *a = &L->pts[i], *b = &L->pts[i + 1];
+  double f = b->visc > a->visc ? (v - a->visc) / (b->visc - a->visc) : 0;
+  double u = log(a->shear) + f * (log(b->shear) - log(a->shear));
+  vf_model *m = vf_tsc_model(tw);
+  vf_param_id id = vf_bd_visc_param(p->plane);
+  double v_saved = id == VF_PAR_ETA_IN ? vf_model_params(m)->eta_in
+                                       : vf_model_params(m)->eta_mb;
+  double ref = 0;
+  if (vf_model_set_param(m, id, v) != VF_SUCCESS) return 0;
+  for (double w = 0.0625; w <= 4.0 && ref == 0; w *= 4) {
+    double lo = fmax(exp(u - w), p->shear_lo), hi = fmin(exp(u + w), p->shear_hi);
+    vf_tsc_locate_result r;
+    if (vf_tsc_locate(tw, lo, hi, 0.0, &r, NULL, 0) == VF_SUCCESS) ref = r.shear;
+  }
+  vf_model_set_param(m, id, v_saved);
+  return ref;
 }
+
+/* Line 2 (exact = NULL) or 3 rows of a continued line; for line 3 the
+ * reference from the exact line `exact` (0 where it has no point: near
+ * the tank-treading boundary the two lines end at slightly different
+ * viscosities). */
+static int tsc_rows(vf_tsc_workspace *tw, const vf_pd_params *p, double vstar,
+                    const pd_tsc_line *L, const pd_tsc_line *exact,
+                    vf_fig_table *t, int *series) {
+  int st = VF_SUCCESS, line = exact ? 3 : 2;
+  for (size_t i = 0; i < L->n && st == VF_SUCCESS; i++) {
+    double label = i == 0 ? L->stop_lo : i + 1 == L->n ? L->stop_hi : 0;
+    double ref = 0, flag = 3;
+    if (exact) {
+      ref = tsc_ref_shear(tw, p, exact, L->pts[i].visc);
+      flag = ref > 0 && fabs(log(L->pts[i].shear / ref)) > p->reading_dln;
+    }
+    st = append_row(t, vstar, line, *series, L->pts[i].visc, L->pts[i].shear,
+                    label, flag, ref);
+  }
+  if (L->n > 0) (*series)++;
+  return st;
+}
+
+/* Line 5 rows: the bisection check, each with the exact line's shear. */
+static int bisect_rows(const vf_shape_table *table, const vf_params *base,
+                       const vf_pd_params *p, vf_tsc_workspace *tw,
+                       const pd_tsc_line *exact, vf_fig_table *t, size_t first,
+                       int *series, size_t *n_failed, char *msg, size_t len) {
+  vf__pd_bpoint *b = NULL;
+  size_t nb = 0;
+  int st = vf__pd_bisect_points(table, base, p, t, first, &b, &nb, n_failed,
+                                msg, len);
+  for (size_t i = 0; i < nb && st == VF_SUCCESS; i++)
+    st = append_row(t, base->vstar, 5, *series, b[i].visc, b[i].shear,
+                    b[i].kind, b[i].method,
+                    tsc_ref_shear(tw, p, exact, b[i].visc));
+  if (nb > 0) (*series)++;
+  free(b);
+  return st;
+}
+
+/* Lines 2, 3 and 5 at the model point base. */
+static int pd_ts_lines(const vf_shape_table *table, const vf_params *base,
+                       const vf_pd_params *p, vf_fig_table *t, size_t first,
+                       int *series, size_t *n_failed, char *msg, size_t len) {
+  int st;
+  vf_model *m = vf_model_alloc(table, base, &st);
+  vf_tsc_workspace *tw = m ? vf_tsc_alloc(m, NULL, &st) : NULL;
+  pd_tsc_line exact = {0}, reading = {0};
+  if (tw) st = tsc_line(tw, p, 0.0, &exact, msg, len);
+  if (tw && exact.n > 0) {
+    int st2 = tsc_rows(tw, p, base->vstar, &exact, NULL, t, series);
+    if (st == VF_SUCCESS) st = st2;
+  }
+  if (st == VF_SUCCESS && p->alpha_reset > 0) {
+    st = tsc_line(tw, p, p->alpha_reset, &reading, msg, len);
+    int st2 = tsc_rows(tw, p, base->vstar, &reading, &exact, t, series);
+    if (st == VF_SUCCESS) st = st2;
+  }
+  if (st == VF_SUCCESS && p->with_bisection)
+    st = bisect_rows(table, base, p, tw, &exact, t, first, series, n_failed,
+                     msg, len);
+  free(exact.pts);
+  free(reading.pts);
+  vf_tsc_free(tw);
+  vf_model_free(m);
+  return st;
+}
+
+/* ------------------------------------------------------- driver */
 
 int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
                   int series_base, int *series_next, vf_fig_table **out,
@@ -506,26 +310,20 @@ int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
   base.eta_in = p->plane == VF_BD_PLANE_ETA_MB ? p->fixed_visc : p->visc_lo;
   base.eta_mb = p->plane == VF_BD_PLANE_ETA_IN ? p->fixed_visc : p->visc_lo;
   base.shear = p->shear_lo;
-  if (!*out) *out = vf_fig_table_alloc(PD_NCOL, pd_names);
+  base.f3 = p->f3;
+  if (!*out) *out = vf_fig_table_alloc(VF__PD_NCOL, pd_names);
   if (!*out) return VF_ENOMEM;
-  if (vf_fig_table_ncol(*out) != PD_NCOL)
+  if (vf_fig_table_ncol(*out) != VF__PD_NCOL)
     return vf__fig_fail(msg, len, VF_EINVAL, "phase diagram: table of other columns");
   int series = series_base;
   size_t first = vf_fig_table_nrow(*out);
-  st = pd_boundary_rows(table, &base, p, *out, &series, msg, len);
-  if (st != VF_SUCCESS) { *series_next = series; return st; }
-  ts_sample *s = NULL;
-  vs_sample *v = NULL;
-  size_t n = 0, nv = 0;
-  st = ts_line(table, &base, p, &s, &n);
-  if (st == VF_SUCCESS) st = vs_line(table, &base, p, *out, first, &v, &nv);
-  for (size_t i = 0; i < n; i++)
-    count_failures(s[i].status, s[i].msg, n_failed, msg, len);
-  for (size_t i = 0; i < nv; i++)
-    count_failures(v[i].status, v[i].msg, n_failed, msg, len);
-  if (st == VF_SUCCESS) st = pd_ts_rows(&base, s, n, v, nv, *out, &series);
-  free(s);
-  free(v);
+  vf_bd_workspace *bd = pd_boundary(table, &base, p, &st, msg, len);
+  if (st == VF_SUCCESS) st = pd_boundary_rows(bd, base.vstar, *out, &series);
+  if (st == VF_SUCCESS)
+    st = pd_ts_lines(table, &base, p, *out, first, &series, n_failed, msg, len);
+  if (st == VF_SUCCESS)
+    st = vf__pd_window_rows(table, &base, p, bd, *out, &series, msg, len);
+  vf_bd_free(bd);
   *series_next = series;
   return st;
 }

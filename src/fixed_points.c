@@ -160,10 +160,8 @@ static double inverse_B(const vf_model *m, double alpha) {
  * Both are smooth on [0, s_max]; h = u^2 + v^2 - s^2. */
 static void scaled_conditions(const vf_model *m, double s, double *u,
                               double *v) {
-  const vf_shape_table *t = vf_model_table(m);
-  double val[3];
-  vf_shape_table_eval_fast(t, s, 0, val, NULL);
-  *u = -0.5 * sin_coefficient(m) * val[0];
+  /* the level's dF/ds (model.h: every level has the form of section 5) */
+  *u = -0.5 * sin_coefficient(m) * vf_model_bending_ds(m, s);
   *v = s * inverse_B(m, vf_model_alpha_of_s(m, s));
 }
 
@@ -582,11 +580,22 @@ static int cmp_alpha(const void *a, const void *b) {
   return (x > y) - (x < y);
 }
 
+/* The fixed-shape level (model.h): s relaxes to the frozen s0 whatever theta,
+ * so s0 is the only candidate; theta then polishes onto cos 2theta = 1/B. */
+static int fixed_shape_candidate(vf_fp_workspace *w, const vf_model *m, size_t *ncand) {
+  w->cand[0] = vf_model_s_of_alpha(m, vf_model_alpha_rest(m));
+  w->cand_bracketed[0] = 0;
+  *ncand = 1;
+  return VF_SUCCESS;
+}
+
 /* Initial theta from the two conditions: theta = atan2(u, v) / 2, and its
  * mirror atan2(-u, v) / 2 (the other root of cos 2theta = 1/B). */
 static void thetas_of_root(const vf_model *m, double s, double theta[2]) {
   double u, v;
   scaled_conditions(m, s, &u, &v);
+  if (vf_model_level_of(m) == VF_MODEL_FIXED_SHAPE) /* u is not the shape's */
+    u = sqrt(fmax(0.0, s * s - v * v));
   theta[0] = 0.5 * atan2(u, v);
   theta[1] = 0.5 * atan2(-u, v);
 }
@@ -618,7 +627,9 @@ int vf_fp_find(vf_fp_workspace *w, const vf_model *m, vf_fixed_point *out,
   const vf_params *p = vf_model_params(m);
   if (!(p->shear > 0.0) || !isfinite(p->shear)) return VF_EINVAL;
   size_t ncand = 0;
-  int st = scalar_roots(w, m, &ncand);
+  int st = vf_model_level_of(m) == VF_MODEL_FIXED_SHAPE
+               ? fixed_shape_candidate(w, m, &ncand) /* no shear forcing of s */
+               : scalar_roots(w, m, &ncand);
   if (st != VF_SUCCESS) return st;
   double smax = vf_model_s_max(m);
   size_t npts = 0;

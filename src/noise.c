@@ -12,6 +12,7 @@
 
 #include "vesflow/dynamics.h"
 #include "vesflow/status.h"
+#include "status_internal.h"
 
 #include "parallel_internal.h"
 
@@ -30,32 +31,31 @@ void vf_noise_params_default(vf_noise_params *p) {
   p->theta0 = M_PI / 4;
   p->reset_rule = VF_RESET_NEAREST;
   p->n_threads = 0;
-}
-
-static int bad(char *msg, size_t len, const char *what) {
-  if (msg && len) snprintf(msg, len, "noise: %s", what);
-  return VF_EINVAL;
+  p->split = NULL;
 }
 
 int vf_noise_params_check(const vf_noise_params *p, char *msg, size_t len) {
-  if (!p) return bad(msg, len, "params is NULL");
+  if (!p) return vf__invalid(msg, len, "noise: params is NULL");
   if (p->n_runs < 2 || p->n_runs > 100000000)
-    return bad(msg, len, "n_runs must be in [2, 1e8]");
-  if (!(p->dt > 0 && p->dt <= 0.1)) return bad(msg, len, "dt must be in (0, 0.1]");
+    return vf__invalid(msg, len, "noise: n_runs must be in [2, 1e8]");
+  if (!(p->dt > 0 && p->dt <= 0.1)) return vf__invalid(msg, len, "noise: dt must be in (0, 0.1]");
   if (!(p->t_transient >= 0 && isfinite(p->t_transient)))
-    return bad(msg, len, "t_transient must be finite and >= 0");
+    return vf__invalid(msg, len, "noise: t_transient must be finite and >= 0");
   if (!(p->t_measure > 0 && isfinite(p->t_measure)))
-    return bad(msg, len, "t_measure must be finite and > 0");
+    return vf__invalid(msg, len, "noise: t_measure must be finite and > 0");
   if (!(p->stagger_period >= 0 && isfinite(p->stagger_period)))
-    return bad(msg, len, "stagger_period must be finite and >= 0");
+    return vf__invalid(msg, len, "noise: stagger_period must be finite and >= 0");
   if (p->reset_rule != VF_RESET_NEAREST && p->reset_rule != VF_RESET_PAPER)
-    return bad(msg, len, "unknown reset_rule");
+    return vf__invalid(msg, len, "noise: unknown reset_rule");
   if ((p->t_transient + p->stagger_period + p->t_measure) / p->dt > 1e10)
-    return bad(msg, len, "more than 1e10 steps per member");
+    return vf__invalid(msg, len, "noise: more than 1e10 steps per member");
   if (!isfinite(p->alpha0) || !isfinite(p->theta0))
-    return bad(msg, len, "alpha0 and theta0 must be finite");
+    return vf__invalid(msg, len, "noise: alpha0 and theta0 must be finite");
   if (p->n_threads < 0 || p->n_threads > 1024)
-    return bad(msg, len, "n_threads must be in [0, 1024]");
+    return vf__invalid(msg, len, "noise: n_threads must be in [0, 1024]");
+  if (p->split && (!p->split->gather || p->split->nparts < 1 ||
+                   p->split->part >= p->split->nparts))
+    return vf__invalid(msg, len, "noise: split needs gather and part < nparts >= 1");
   return VF_SUCCESS;
 }
 
@@ -132,18 +132,27 @@ int vf_ks_frequency(const vf_model *m, double *f) {
   return VF_SUCCESS;
 }
 
-/* Ensemble statistics in member order (deterministic). */
-static void reduce(const double *freq, const double *resets, size_t n,
-                   vf_noise_result *out) {
+/* Ensemble statistics in member order (deterministic); data as
+ * vf_noise_split's: frequency, resets, status per member. */
+static void reduce(const double *data, size_t n, vf_noise_result *out) {
+  const size_t m = VF_NOISE_MEMBER_DATA;
   double sum = 0.0, sr = 0.0, ss = 0.0;
-  for (size_t i = 0; i < n; i++) { sum += freq[i]; sr += resets[i]; }
+  for (size_t i = 0; i < n; i++) { sum += data[m * i]; sr += data[m * i + 1]; }
   double mean = sum / (double)n;
-  for (size_t i = 0; i < n; i++) ss += (freq[i] - mean) * (freq[i] - mean);
+  for (size_t i = 0; i < n; i++) ss += (data[m * i] - mean) * (data[m * i] - mean);
   out->n = n;
   out->mean = mean;
   out->std = sqrt(ss / (double)(n - 1));
   out->stderr_mean = out->std / sqrt((double)n);
   out->mean_resets = sr / (double)n;
+}
+
+void vf_noise_block(size_t n, size_t nparts, size_t part, size_t *first,
+                    size_t *count) {
+  size_t q = nparts ? n / nparts : 0, r = nparts ? n % nparts : 0;
+  if (part >= nparts) { *first = n; *count = 0; return; }
+  *count = q + (part < r ? 1 : 0);
+  *first = part * q + (part < r ? part : r);
 }
 
 /* The period over which the window phases are spread (noise.h):
@@ -163,6 +172,41 @@ static int stagger_period(const vf_shape_table *table, const vf_params *p,
   return VF_SUCCESS;
 }
 
+/* Members [first, first + count) into data (vf_noise_split's layout),
+ * over the threads: member i has seed base_seed + i and its window starts
+ * at phase i/n of one period (noise.h). */
+static void run_members(const vf_shape_table *table, const vf_params *p,
+                        const vf_noise_params *np, double alpha0, double period,
+                        size_t first, size_t count, double *data) {
+  const size_t n = np->n_runs, m = VF_NOISE_MEMBER_DATA;
+#pragma omp parallel num_threads(vf__thread_count(np->n_threads))
+  {
+    int st = VF_SUCCESS;
+    vf_dyn_params dp;
+    vf_dyn_params_default(&dp);
+    dp.method = VF_ODE_HEUN;
+    dp.ode.h = np->dt;
+    dp.reset_rule = np->reset_rule;
+    vf_model *mod = vf_model_alloc(table, p, &st);
+    long k;
+#pragma omp for schedule(dynamic, 1)
+    for (k = 0; k < (long)count; k++) {
+      size_t i = first + (size_t)k;
+      /* the seed is fixed when the trajectory workspace is made, one per
+       * member (not per step) */
+      dp.seed = np->base_seed + (unsigned long)i;
+      double t_start = np->t_transient + period * (double)i / (double)n;
+      dp.t_end = t_start + np->t_measure;
+      vf_dyn *d = mod ? vf_dyn_alloc(mod, &dp, &st) : NULL;
+      int mst = d ? run_member(d, np, alpha0, t_start, &data[m * i], &data[m * i + 1])
+                  : (st != VF_SUCCESS ? st : VF_ENOMEM);
+      data[m * i + 2] = (double)mst;
+      vf_dyn_free(d);
+    }
+    vf_model_free(mod);
+  }
+}
+
 int vf_noise_ensemble(const vf_shape_table *table, const vf_params *p,
                       const vf_noise_params *np, double *freq,
                       vf_noise_result *out) {
@@ -175,47 +219,21 @@ int vf_noise_ensemble(const vf_shape_table *table, const vf_params *p,
   double period;
   int pst = stagger_period(table, p, np, &period);
   if (pst != VF_SUCCESS) return pst;
-  const size_t n = np->n_runs;
-  double *f = malloc(2 * n * sizeof *f);
-  int *status = malloc(n * sizeof *status);
-  if (!f || !status) { free(f); free(status); return VF_ENOMEM; }
-  double *resets = f + n;
-  int nthreads = vf__thread_count(np->n_threads);
-  (void)nthreads;
-#pragma omp parallel num_threads(nthreads)
-  {
-    int st = VF_SUCCESS;
-    vf_dyn_params dp;
-    vf_dyn_params_default(&dp);
-    dp.method = VF_ODE_HEUN;
-    dp.ode.h = np->dt;
-    dp.reset_rule = np->reset_rule;
-    vf_model *m = vf_model_alloc(table, p, &st);
-    long i;
-#pragma omp for schedule(dynamic, 1)
-    for (i = 0; i < (long)n; i++) {
-      /* member i has seed base_seed + i (noise.h); the seed is fixed when
-       * the trajectory workspace is made, one per member (not per step) */
-      dp.seed = np->base_seed + (unsigned long)i;
-      /* stratified window phase i/n of one period (noise.h) */
-      double t_start = np->t_transient + period * (double)i / (double)n;
-      dp.t_end = t_start + np->t_measure;
-      vf_dyn *d = m ? vf_dyn_alloc(m, &dp, &st) : NULL;
-      status[i] = d ? run_member(d, np, alpha0, t_start, &f[i], &resets[i])
-                    : (st != VF_SUCCESS ? st : VF_ENOMEM);
-      vf_dyn_free(d);
-    }
-    vf_model_free(m);
-  }
+  const size_t n = np->n_runs, m = VF_NOISE_MEMBER_DATA;
+  size_t first = 0, count = n;
+  if (np->split) vf_noise_block(n, np->split->nparts, np->split->part, &first, &count);
+  double *data = calloc(m * n, sizeof *data);
+  if (!data) return VF_ENOMEM;
+  run_members(table, p, np, alpha0, period, first, count, data);
   int result = VF_SUCCESS;
-  for (size_t i = 0; i < n && result == VF_SUCCESS; i++) result = status[i];
+  if (np->split && np->split->gather(data, n, np->split->params) != 0) result = VF_EFAILED;
+  for (size_t i = 0; i < n && result == VF_SUCCESS; i++) result = (int)data[m * i + 2];
   if (result == VF_SUCCESS) {
-    reduce(f, resets, n, out);
+    reduce(data, n, out);
     out->base_seed = np->base_seed;
     if (freq)
-      for (size_t i = 0; i < n; i++) freq[i] = f[i];
+      for (size_t i = 0; i < n; i++) freq[i] = data[m * i];
   }
-  free(f);
-  free(status);
+  free(data);
   return result;
 }

@@ -13,6 +13,7 @@
 #include <gsl/gsl_rng.h>
 
 #include "vesflow/status.h"
+#include "status_internal.h"
 
 /* Relative slack (in units of h) below which an output time is taken to
  * coincide with a grid point of the fixed-step methods: output times are
@@ -79,24 +80,19 @@ void vf_ode_params_default(vf_ode_params *p) {
   p->max_steps = 1000000000UL;
 }
 
-static int bad(char *msg, size_t n, const char *text) {
-  if (msg && n) snprintf(msg, n, "%s", text);
-  return VF_EINVAL;
-}
-
 int vf_ode_params_check(const vf_ode_params *p, char *msg, size_t n) {
-  if (!p) return bad(msg, n, "ode params: NULL");
-  if (!(p->h > 0) || !isfinite(p->h)) return bad(msg, n, "ode h must be finite and > 0");
+  if (!p) return vf__invalid(msg, n, "ode params: NULL");
+  if (!(p->h > 0) || !isfinite(p->h)) return vf__invalid(msg, n, "ode h must be finite and > 0");
   if (!(p->rtol >= 0) || !(p->atol >= 0) || !(p->rtol + p->atol > 0) ||
       !isfinite(p->rtol) || !isfinite(p->atol))
-    return bad(msg, n, "ode rtol, atol must be >= 0, finite, not both 0");
-  if (!(p->h_max >= 0) || !isfinite(p->h_max)) return bad(msg, n, "ode h_max must be >= 0 (0 = unlimited)");
-  if (p->max_halvings < 0 || p->max_halvings > 60) return bad(msg, n, "ode max_halvings must be in [0, 60]");
-  if (!(p->event_ttol > 0) || !isfinite(p->event_ttol)) return bad(msg, n, "ode event_ttol must be > 0");
-  if (p->event_maxiter < 1) return bad(msg, n, "ode event_maxiter must be >= 1");
+    return vf__invalid(msg, n, "ode rtol, atol must be >= 0, finite, not both 0");
+  if (!(p->h_max >= 0) || !isfinite(p->h_max)) return vf__invalid(msg, n, "ode h_max must be >= 0 (0 = unlimited)");
+  if (p->max_halvings < 0 || p->max_halvings > 60) return vf__invalid(msg, n, "ode max_halvings must be in [0, 60]");
+  if (!(p->event_ttol > 0) || !isfinite(p->event_ttol)) return vf__invalid(msg, n, "ode event_ttol must be > 0");
+  if (p->event_maxiter < 1) return vf__invalid(msg, n, "ode event_maxiter must be >= 1");
   if (p->max_events_per_step < 1 || p->max_events_per_step > 1000)
-    return bad(msg, n, "ode max_events_per_step must be in [1, 1000]");
-  if (p->max_steps < 1) return bad(msg, n, "ode max_steps must be >= 1");
+    return vf__invalid(msg, n, "ode max_events_per_step must be in [1, 1000]");
+  if (p->max_steps < 1) return vf__invalid(msg, n, "ode max_steps must be >= 1");
   return VF_SUCCESS;
 }
 

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "cont/cont_status.h"
 #include "vesflow/status.h"
 
 struct vf_problem {
@@ -14,6 +15,7 @@ struct vf_problem {
   double pbase[VF_PROBLEM_NP]; /* physical base values */
   int is_log[VF_PROBLEM_NP];
   cont_problem cp;
+  cont_eval *stencil; /* B and C from the analytic Jacobian */
 };
 
 void vf_problem_params_default(vf_problem_params *pp) {
@@ -117,67 +119,53 @@ static int cb_fp(const double *x, const double *p, int k, double *fp,
   return callback_status(st);
 }
 
-static double norm2(const double v[2]) { return hypot(v[0], v[1]); }
-
-static double scale_of(const double *x) {
-  double a = fmax(fabs(x[0]), fabs(x[1]));
-  return a > 1.0 ? a : 1.0;
+/* The Jacobian for the stencils of B and C: as cb_jac, but also at s < 0
+ * (a stencil centred on the physical family may reach past s = 0, where
+ * the field is smooth; see problem.h). */
+static int cb_jac_stencil(const double *x, const double *p, double *J,
+                          void *user) {
+  vf_problem *pr = user;
+  int st = set_params(pr, p);
+  if (st == VF_SUCCESS) st = jac_colmajor(pr, x, J);
+  if (st == VF_SUCCESS) scale_by(J, 4, time_factor(pr));
+  return callback_status(st);
 }
 
-/* out += c * J(x + d) q, J evaluated analytically. */
-static int add_jac_times(vf_problem *pr, const double *x, const double d[2],
-                         const double *q, double c, double out[2]) {
-  double xt[2] = {x[0] + d[0], x[1] + d[1]}, J[4];
-  int st = vf_model_jac(pr->model, xt, J);
-  if (st != VF_SUCCESS) return st;
-  out[0] += c * (J[0] * q[0] + J[1] * q[1]);
-  out[1] += c * (J[2] * q[0] + J[3] * q[1]);
-  return VF_SUCCESS;
+/* A cont_ status of the stencil workspace as a callback status. */
+static int engine_status(int cont_status) {
+  if (cont_status == CONT_SUCCESS) return 0;
+  return cont_status == CONT_ERECOVER ? 1 : -1;
 }
 
-/* B(q1, q2) = D^2 f(x)[q1, q2] = |q2| [J(x + h u) - J(x - h u)] q1 / (2h),
- * u = q2 / |q2|: the directional derivative of the analytic Jacobian. */
+/* B(q1, q2) = D^2 f(x)[q1, q2] and C(q1, q2, q3) = D^3 f(x)[q1, q2, q3]:
+ * the engine's differences of the analytic Jacobian (cont_problem.h,
+ * BC_from_jac) at the fixed steps B_step, C_step of vf_problem_params. */
 static int cb_B(const double *x, const double *p, const double *q1,
                 const double *q2, double *out, void *user) {
   vf_problem *pr = user;
-  out[0] = out[1] = 0.0;
-  int st = enter(pr, x, p);
-  if (st != VF_SUCCESS) return callback_status(st);
-  double n2 = norm2(q2);
-  if (n2 == 0.0) return 0;
-  double h = pr->pp.B_step * scale_of(x);
-  double d[2] = {h * q2[0] / n2, h * q2[1] / n2};
-  double md[2] = {-d[0], -d[1]};
-  double c = n2 / (2.0 * h) * time_factor(pr);
-  if ((st = add_jac_times(pr, x, d, q1, c, out)) != VF_SUCCESS ||
-      (st = add_jac_times(pr, x, md, q1, -c, out)) != VF_SUCCESS)
-    return callback_status(st);
-  return 0;
+  if (outside_family(pr, x)) return callback_status(VF_EDOM);
+  return engine_status(cont_eval_B(pr->stencil, x, p, q1, q2, out));
 }
 
-/* C(q1, q2, q3) = D^3 f(x)[q1, q2, q3] = |q2||q3| / (4h^2) *
- *   [J(x+h(u+v)) - J(x+h(u-v)) - J(x-h(u-v)) + J(x-h(u+v))] q1,
- * u = q2/|q2|, v = q3/|q3| (the mixed second difference of J). */
 static int cb_C(const double *x, const double *p, const double *q1,
                 const double *q2, const double *q3, double *out, void *user) {
   vf_problem *pr = user;
-  out[0] = out[1] = 0.0;
-  int st = enter(pr, x, p);
-  if (st != VF_SUCCESS) return callback_status(st);
-  double n2 = norm2(q2), n3 = norm2(q3);
-  if (n2 == 0.0 || n3 == 0.0) return 0;
-  double h = pr->pp.C_step * scale_of(x);
-  double u[2] = {q2[0] / n2, q2[1] / n2}, v[2] = {q3[0] / n3, q3[1] / n3};
-  double c = n2 * n3 / (4.0 * h * h) * time_factor(pr);
-  const double sgn[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
-  /* rows: (sign of u, sign of v, weight) */
-  for (int k = 0; k < 4; k++) {
-    double d[2] = {h * (sgn[k][0] * u[0] + sgn[k][1] * v[0]),
-                   h * (sgn[k][0] * u[1] + sgn[k][1] * v[1])};
-    st = add_jac_times(pr, x, d, q1, sgn[k][2] * c, out);
-    if (st != VF_SUCCESS) return callback_status(st);
-  }
-  return 0;
+  if (outside_family(pr, x)) return callback_status(VF_EDOM);
+  return engine_status(cont_eval_C(pr->stencil, x, p, q1, q2, q3, out));
+}
+
+/* The workspace of the B and C stencils: the problem's f and Jacobian,
+ * no B, C callbacks (so the engine differences J), fixed steps. */
+static cont_eval *stencil_alloc(vf_problem *pr) {
+  cont_problem sp = {.n = 2, .np = VF_PROBLEM_NP, .f = cb_f,
+                     .jac = cb_jac_stencil, .user = pr};
+  cont_fd_params fd;
+  cont_fd_params_default(&fd);
+  fd.B_step = pr->pp.B_step;
+  fd.C_step = pr->pp.C_step;
+  fd.BC_from_jac = 1;
+  fd.step_control = 0;
+  return cont_eval_alloc(&sp, &fd);
 }
 
 vf_problem *vf_problem_alloc(const vf_shape_table *table, const vf_params *p,
@@ -221,12 +209,19 @@ vf_problem *vf_problem_alloc(const vf_shape_table *table, const vf_params *p,
   pr->cp.B = cb_B;
   pr->cp.C = cb_C;
   pr->cp.user = pr;
+  pr->stencil = stencil_alloc(pr);
+  if (!pr->stencil) {
+    vf_problem_free(pr);
+    *st = VF_ENOMEM;
+    return NULL;
+  }
   *st = VF_SUCCESS;
   return pr;
 }
 
 void vf_problem_free(vf_problem *pr) {
   if (!pr) return;
+  cont_eval_free(pr->stencil);
   vf_model_free(pr->model);
   free(pr);
 }

@@ -10,6 +10,7 @@
 #endif
 
 #include "vesflow/status.h"
+#include "status_internal.h"
 
 #include "parallel_internal.h"
 
@@ -26,27 +27,22 @@ void vf_sweep_grid_default(vf_sweep_grid *g) {
   g->n_ic = VF_COEXIST_NIC;
 }
 
-static int bad(char *msg, size_t len, const char *what) {
-  if (msg && len) snprintf(msg, len, "sweep: %s", what);
-  return VF_EINVAL;
-}
-
 int vf_sweep_grid_check(const vf_sweep_grid *g, char *msg, size_t len) {
-  if (!g) return bad(msg, len, "grid is NULL");
+  if (!g) return vf__invalid(msg, len, "sweep: grid is NULL");
   if (g->x_param != VF_PAR_ETA_IN && g->x_param != VF_PAR_ETA_MB)
-    return bad(msg, len, "x must be eta_in or eta_mb");
+    return vf__invalid(msg, len, "sweep: x must be eta_in or eta_mb");
   if (!(isfinite(g->x_min) && isfinite(g->x_max) && g->x_min >= 0 &&
         g->x_max >= g->x_min))
-    return bad(msg, len, "need 0 <= x_min <= x_max, finite");
+    return vf__invalid(msg, len, "sweep: need 0 <= x_min <= x_max, finite");
   if (!(isfinite(g->y_min) && isfinite(g->y_max) && g->y_min > 0 &&
         g->y_max >= g->y_min))
-    return bad(msg, len, "need 0 < shear_min <= shear_max, finite");
+    return vf__invalid(msg, len, "sweep: need 0 < shear_min <= shear_max, finite");
   if (g->nx < 1 || g->ny < 1 || g->nx > 100000 || g->ny > 100000)
-    return bad(msg, len, "nx and ny must be in [1, 100000]");
+    return vf__invalid(msg, len, "sweep: nx and ny must be in [1, 100000]");
   if (g->n_threads < 0 || g->n_threads > 1024)
-    return bad(msg, len, "n_threads must be in [0, 1024]");
+    return vf__invalid(msg, len, "sweep: n_threads must be in [0, 1024]");
   if (g->n_ic < 1 || g->n_ic > VF_COEXIST_NIC)
-    return bad(msg, len, "n_ic must be in [1, 4]");
+    return vf__invalid(msg, len, "sweep: n_ic must be in [1, 4]");
   return VF_SUCCESS;
 }
 

@@ -39,4 +39,9 @@ if(VESFLOW_HAVE_MPI)
            ${CMAKE_BINARY_DIR}/vesflow ${MPIEXEC_EXECUTABLE})
   set_tests_properties(mpi/sweep_ranks PROPERTIES TIMEOUT 600 LABELS mpi
                        ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # the noise ensembles of `vesflow paper` (Fig. 2) over 1, 2 and 3 ranks
+  add_test(NAME mpi/paper_ranks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/paper_ranks.sh
+           ${CMAKE_BINARY_DIR}/vesflow ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(mpi/paper_ranks PROPERTIES TIMEOUT 600 LABELS mpi
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endif()

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "cont/cont_eig.h"
+#include "cont/cont_normal_form.h"
 #include "cont/cont_status.h"
 #include "cont_dense.h"
 
@@ -24,9 +25,8 @@ struct cont_codim1 {
   int *ipm;
   cont_eig *eigLR, *eigN;
   double *re, *im;
-  double *R2;                          /* (2n)^2 */
-  double *l1buf;                       /* 16 n */
-  int *ip2;
+  double *l1buf;                       /* 4 n: q, p of l1 */
+  cont_nf *nf;                         /* normal-form coefficients */
   double *DHs, *U, *S, *VT, *superb;   /* SVD of DH */
   double *yw, *y2;                     /* n+1 */
   /* branch-point polish: Newton on the (2n+2)-system of cont_bp_polish */
@@ -62,8 +62,7 @@ void cont_codim1_free(cont_codim1 *w) {
   cont_eig_free(w->eigLR);
   cont_eig_free(w->eigN);
   free(w->re);
-  free(w->R2);
-  free(w->ip2);
+  cont_nf_free(w->nf);
   free(w->DHs);
   free(w->l1buf);
   free(w->bpA);
@@ -84,15 +83,14 @@ static int alloc_dense(cont_codim1 *w) {
   w->eigLR = cont_eig_alloc(w->n, CONT_EIG_RIGHT | CONT_EIG_LEFT);
   w->eigN = cont_eig_alloc(w->n, 0);
   w->re = malloc(2 * n * sizeof(double));
-  w->R2 = malloc(4 * n * n * sizeof(double));
-  w->ip2 = malloc(2 * n * sizeof(int));
+  w->nf = cont_nf_alloc(w->n);
   w->DHs = malloc((n * n1 + n * n + n + n1 * n1 + n) * sizeof(double));
-  w->l1buf = malloc(16 * n * sizeof(double));
+  w->l1buf = malloc(4 * n * sizeof(double));
   size_t m2 = 2 * n + 2;
   w->bpA = malloc((m2 * m2 + 2 * m2 + 3 * n1 + n * n1) * sizeof(double));
   w->bpip = malloc(m2 * sizeof(int));
   if (!w->J || !w->J2 || !w->Mb || !w->ipb || !w->eigLR || !w->eigN ||
-      !w->re || !w->R2 || !w->ip2 || !w->DHs || !w->l1buf || !w->bpA ||
+      !w->re || !w->nf || !w->DHs || !w->l1buf || !w->bpA ||
       !w->bpip)
     return CONT_ENOMEM;
   w->bpz = w->bpA + m2 * m2;
@@ -461,28 +459,12 @@ int cont_hopf_polish(cont_codim1 *w, int k, double *x, double *p, int *iters) {
 
 /* ---- first Lyapunov coefficient ---------------------------------------- */
 
-/* <u, v> = u^H v for u = ur + i ui, v = vr + i vi. */
-static void cdot(int n, const double *ur, const double *ui, const double *vr,
-                 const double *vi, double *re, double *im) {
-  double a = 0, b = 0;
-  for (int k = 0; k < n; k++) {
-    a += ur[k] * vr[k] + ui[k] * vi[k];
-    b += ur[k] * vi[k] - ui[k] * vr[k];
-  }
-  *re = a;
-  *im = b;
-}
-
-int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
-                 double omega_hint, double *omega, double *l1) {
-  if (!w || w->sparse || w->n < 2 || !x || !p || !omega || !l1)
-    return CONT_EINVAL;
-  int n = w->n, st;
-  if ((st = cont_eval_jac(w->E, x, p, w->J))) return st;
-  if ((st = cont_eig_dense(w->eigLR, w->J, w->re, w->im))) return st;
-  double jn = fmax(1.0, cont_norm_inf(n * n, w->J));
-  int jsel = -1;
-  double best = INFINITY;
+/* The critical pair: the eigenvalue with Im > omega_min max(1, |J|_inf)
+ * nearest i omega_hint (hint > 0) or with the smallest |Re| (hint <= 0).
+ * Returns its index in re/im, -1 if there is none. */
+static int hopf_pair(const cont_codim1 *w, double omega_hint) {
+  int n = w->n, jsel = -1;
+  double jn = fmax(1.0, cont_norm_inf(n * n, w->J)), best = INFINITY;
   for (int j = 0; j < n; j++) {
     if (!(w->im[j] > w->par.omega_min * jn)) continue;
     double d = omega_hint > 0 ? hypot(w->re[j], w->im[j] - omega_hint)
@@ -492,86 +474,31 @@ int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
       jsel = j;
     }
   }
-  if (jsel < 0 || jsel + 1 >= n) return CONT_EFAILED;
-  double om = w->im[jsel];
-  *omega = om; /* kept when a later stage of l1 fails */
+  return jsel + 1 < n ? jsel : -1;
+}
+
+int cont_hopf_l1(cont_codim1 *w, const double *x, const double *p,
+                 double omega_hint, double *omega, double *l1) {
+  if (!w || w->sparse || w->n < 2 || !x || !p || !omega || !l1)
+    return CONT_EINVAL;
+  int n = w->n, st;
   *l1 = NAN;
+  if ((st = cont_eval_jac(w->E, x, p, w->J))) return st;
+  if ((st = cont_eig_dense(w->eigLR, w->J, w->re, w->im))) return st;
+  int jsel = hopf_pair(w, omega_hint);
+  if (jsel < 0) return CONT_EFAILED;
+  *omega = w->im[jsel]; /* kept when a later stage of l1 fails */
+  /* dgeev: columns jsel, jsel+1 hold the real and imaginary parts of the
+   * right and left eigenvectors of lambda = i w; the left one u has
+   * u^H J = lambda u^H, i.e. J^T u = -i w u: p = u, scaled to <p, q> = 1 */
   const double *VR = cont_eig_right(w->eigLR), *VL = cont_eig_left(w->eigLR);
-  double *buf = w->l1buf;
-  double *qr = buf, *qi = qr + n, *pr = qi + n, *pi = pr + n, *ar = pi + n,
-         *ai = ar + n, *br = ai + n, *bi = br + n, *cr = bi + n, *ci = cr + n,
-         *mqi = ci + n, *r1 = mqi + n, *r2 = r1 + n, *zero = r2 + 2 * n,
-         *dr = zero + n;
-  double *di = w->tmp2;
-  memset(zero, 0, sizeof(double) * n);
+  double *qr = w->l1buf, *qi = qr + n, *pr = qi + n, *pi = pr + n;
   memcpy(qr, &VR[(size_t)jsel * n], sizeof(double) * n);
   memcpy(qi, &VR[(size_t)(jsel + 1) * n], sizeof(double) * n);
-  double nq = sqrt(cont_dot(n, qr, qr) + cont_dot(n, qi, qi));
-  for (int i = 0; i < n; i++) {
-    qr[i] /= nq;
-    qi[i] /= nq;
-    mqi[i] = -qi[i];
-  }
-  /* p = u / conj(u^H q) so that <p, q> = 1 */
-  const double *ur = &VL[(size_t)jsel * n], *ui = &VL[(size_t)(jsel + 1) * n];
-  double sr, si;
-  cdot(n, ur, ui, qr, qi, &sr, &si);
-  double s2 = sr * sr + si * si;
-  if (!(s2 > 0)) return CONT_ESING;
-  for (int i = 0; i < n; i++) {
-    /* u / conj(s) = u s / |s|^2 */
-    pr[i] = (ur[i] * sr - ui[i] * si) / s2;
-    pi[i] = (ur[i] * si + ui[i] * sr) / s2;
-  }
-  double c1r = 0, c1i = 0, tr, ti;
-  /* 1/2 <p, C(q, q, qbar)> */
-  st = cont_eval_C_complex(w->E, x, p, qr, qi, qr, qi, qr, mqi, ar, ai);
-  if (st) goto done;
-  cdot(n, pr, pi, ar, ai, &tr, &ti);
-  c1r += 0.5 * tr;
-  c1i += 0.5 * ti;
-  /* - <p, B(q, J^{-1} B(q, qbar))>;  B(q, qbar) is real */
-  if ((st = cont_eval_B_complex(w->E, x, p, qr, qi, qr, mqi, br, bi))) goto done;
-  memcpy(w->J2, w->J, sizeof(double) * n * n);
-  if ((st = cont_dense_lu(n, w->J2, w->ipb))) goto done;
-  memcpy(r1, br, sizeof(double) * n);
-  if ((st = cont_dense_lu_solve(n, w->J2, w->ipb, 0, 1, r1))) goto done;
-  if ((st = cont_eval_B_complex(w->E, x, p, qr, qi, r1, zero, cr, ci))) goto done;
-  cdot(n, pr, pi, cr, ci, &tr, &ti);
-  c1r -= tr;
-  c1i -= ti;
-  /* + 1/2 <p, B(qbar, (2 i w - J)^{-1} B(q, q))>: real 2n system
-   * [-J, -2w I; 2w I, -J] [zr; zi] = [br; bi] */
-  if ((st = cont_eval_B_complex(w->E, x, p, qr, qi, qr, qi, br, bi))) goto done;
-  {
-    int n2 = 2 * n;
-    memset(w->R2, 0, sizeof(double) * n2 * n2);
-    for (int j = 0; j < n; j++)
-      for (int i = 0; i < n; i++) {
-        double a = -w->J[i + (size_t)j * n];
-        w->R2[i + (size_t)j * n2] = a;
-        w->R2[(i + n) + (size_t)(j + n) * n2] = a;
-      }
-    for (int i = 0; i < n; i++) {
-      w->R2[i + (size_t)(i + n) * n2] = -2 * om;
-      w->R2[(i + n) + (size_t)i * n2] = 2 * om;
-    }
-    memcpy(r2, br, sizeof(double) * n);
-    memcpy(r2 + n, bi, sizeof(double) * n);
-    st = cont_dense_lu(n2, w->R2, w->ip2);
-    if (!st) st = cont_dense_lu_solve(n2, w->R2, w->ip2, 0, 1, r2);
-    if (st) goto done;
-  }
-  if ((st = cont_eval_B_complex(w->E, x, p, qr, mqi, r2, r2 + n, dr, di)))
-    goto done;
-  cdot(n, pr, pi, dr, di, &tr, &ti);
-  c1r += 0.5 * tr;
-  c1i += 0.5 * ti;
-  *omega = om;
-  *l1 = c1r / om;
-  st = isfinite(*l1) ? CONT_SUCCESS : CONT_EFAILED;
-done:
-  return st;
+  memcpy(pr, &VL[(size_t)jsel * n], sizeof(double) * n);
+  memcpy(pi, &VL[(size_t)(jsel + 1) * n], sizeof(double) * n);
+  if ((st = cont_nf_hopf_normalise(n, qr, qi, pr, pi))) return st;
+  return cont_nf_hopf_l1(w->nf, w->E, x, p, w->J, *omega, qr, qi, pr, pi, l1);
 }
 
 /* ---- fold coefficient ---------------------------------------------------- */
@@ -618,19 +545,15 @@ int cont_fold_coefficient(cont_codim1 *w, const double *x, const double *p,
     if ((st = refresh_borders(w))) return st;
   }
   double nv = cont_norm2(n, w->v);
-  int imax = 0;
-  for (int i = 1; i < n; i++)
-    if (fabs(w->v[i]) > fabs(w->v[imax])) imax = i;
-  if (w->v[imax] < 0) nv = -nv;
-  for (int i = 0; i < n; i++) w->v[i] /= nv; /* q, |q| = 1, oriented */
-  double wq = cont_dot(n, w->w, w->v);
-  if (wq == 0.0) return CONT_ESING;
-  for (int i = 0; i < n; i++) w->w[i] /= wq; /* <p, q> = 1 */
-  if ((st = cont_eval_B(w->E, x, p, w->v, w->v, w->tmp))) return st;
-  *a = 0.5 * cont_dot(n, w->w, w->tmp);
+  for (int i = 0; i < n; i++) w->v[i] /= nv; /* q, |q| = 1 */
+  cont_nf_orient(n, w->v);
+  if ((st = cont_nf_fold_a(w->E, x, p, w->v, w->w, w->tmp, a))) return st;
   if (q) memcpy(q, w->v, sizeof(double) * n);
-  if (pv) memcpy(pv, w->w, sizeof(double) * n);
-  return isfinite(*a) ? CONT_SUCCESS : CONT_EFAILED;
+  if (pv) { /* <p, q> = 1 */
+    double wq = cont_dot(n, w->w, w->v);
+    for (int i = 0; i < n; i++) pv[i] = w->w[i] / wq;
+  }
+  return CONT_SUCCESS;
 }
 
 /* ---- branching direction ------------------------------------------------ */

@@ -11,6 +11,7 @@
 #include "cont_codim2_impl.h"
 #include "cont_dense.h"
 #include "cont_tsv.h"
+#include "cont_refuse.h"
 
 /* Per stored point: y (n+2) and these values. */
 enum { V_TF0, V_TF1, V_TF2, V_TF3, V_KAPPA, V_OMEGA, V_L1, V_A, V_NF1, V_NF2,
@@ -224,25 +225,56 @@ static int cb_event(const cont_curve_point *pt, int which, int status,
 
 /* ---- workspace ------------------------------------------------------------ */
 
+/* NULL if the arguments of cont_curve2_alloc are acceptable, else a
+ * static text naming the first that is not. */
+const char *cont_curve2_params_check(const cont_problem *P, int ip1, int ip2,
+                                     const cont_curve2_params *par) {
+  const char *bad = cont_problem_why(P);
+  if (bad) return bad;
+  if (!par) return "parameters: NULL";
+  if ((bad = cont_fd_params_check(&par->fd, P))) return bad;
+  if (ip1 < 0 || ip2 < 0 || ip1 >= P->np || ip2 >= P->np || ip1 == ip2)
+    return "ip1 and ip2 must be two different parameter indices in [0, np)";
+  if (!(par->jp_step > 0)) return "jp_step must be > 0";
+  if (!(par->zero_tol >= 0)) return "zero_tol must be >= 0";
+  if (par->max_special < 1) return "max_special must be >= 1";
+  return cont_curve_params_check(&par->curve);
+}
+
+static const char *curve2_why(const cont_problem *P, int kind, int ip1,
+                              int ip2, const cont_curve2_params *par) {
+  if (kind != CONT_CURVE2_FOLD && kind != CONT_CURVE2_HOPF)
+    return "kind must be CONT_CURVE2_FOLD or CONT_CURVE2_HOPF";
+  if (kind == CONT_CURVE2_HOPF && P && P->n < 2)
+    return "a Hopf curve needs n >= 2";
+  return cont_curve2_params_check(P, ip1, ip2, par);
+}
+
 cont_curve2 *cont_curve2_alloc(const cont_problem *P, int kind, int ip1,
                                int ip2, const cont_curve2_params *par) {
-  if (cont_problem_check(P) != CONT_SUCCESS) return NULL;
-  if (kind != CONT_CURVE2_FOLD && kind != CONT_CURVE2_HOPF) return NULL;
-  if (ip1 < 0 || ip2 < 0 || ip1 >= P->np || ip2 >= P->np || ip1 == ip2)
-    return NULL;
-  if (kind == CONT_CURVE2_HOPF && P->n < 2) return NULL;
-  cont_curve2 *W = calloc(1, sizeof *W);
-  if (!W) return NULL;
-  if (par) W->par = *par; else cont_curve2_params_default(&W->par);
-  if (!(W->par.jp_step > 0) || !(W->par.zero_tol >= 0) ||
-      W->par.max_special < 1) {
-    free(W);
+  return cont_curve2_alloc_status(P, kind, ip1, ip2, par, NULL, NULL);
+}
+
+cont_curve2 *cont_curve2_alloc_status(const cont_problem *P, int kind,
+                                      int ip1, int ip2,
+                                      const cont_curve2_params *par,
+                                      int *status, const char **why) {
+  cont_curve2_params pd;
+  if (par) pd = *par; else cont_curve2_params_default(&pd);
+  const char *bad = curve2_why(P, kind, ip1, ip2, &pd);
+  if (bad) {
+    cont_report_status(status, why, CONT_EINVAL, bad);
     return NULL;
   }
+  cont_report_status(status, why, CONT_ENOMEM, "out of memory");
+  cont_curve2 *W = calloc(1, sizeof *W);
+  if (!W) return NULL;
+  W->par = pd;
   W->kind = kind;
   W->n = P->n;
   W->M = P->n + 2;
-  if (cont_cd2_sys_init(&W->S, P, &W->par.fd, kind, ip1, ip2, W->par.jp_step)) {
+  if (cont_cd2_sys_init(&W->S, P, &W->par.fd, kind, ip1, ip2,
+                        W->par.jp_step)) {
     cont_curve2_free(W);
     return NULL;
   }
@@ -283,6 +315,7 @@ cont_curve2 *cont_curve2_alloc(const cont_problem *P, int kind, int ip1,
     cont_curve2_free(W);
     return NULL;
   }
+  cont_report_status(status, why, CONT_SUCCESS, "");
   return W;
 }
 
@@ -468,6 +501,15 @@ const cont_curve_failure_info *cont_curve2_failure(const cont_curve2 *W) {
   return cont_curve_failure(W->tr);
 }
 
+int cont_curve2_get_stats(const cont_curve2 *W, cont_curve_stats *curve,
+                          cont_eval_stats *eval) {
+  if (!W || (!curve && !eval)) return CONT_EINVAL;
+  int st = CONT_SUCCESS;
+  if (curve) st = cont_curve_get_stats(W->tr, curve);
+  if (!st && eval) st = cont_eval_get_stats(W->S.E, eval);
+  return st;
+}
+
 /* ---- accessors ------------------------------------------------------------ */
 
 static void fill_point(const cont_curve2 *W, const double *y, const double *val,
@@ -507,13 +549,6 @@ int cont_curve2_special(const cont_curve2 *W, int i, cont_curve2_record *pt) {
 
 /* ---- TSV (same conventions as cont_io.h) ---------------------------------- */
 
-/* Numeric cell (cont_tsv.h policy: "-" = not applicable or failed). */
-static void put_cell_named(cont_tsv *t, double v, int applies,
-                           const char *const *names, const char *stem, int k) {
-  if (names && names[k]) cont_tsv_num(t, v, applies, names[k], -1);
-  else cont_tsv_num(t, v, applies, stem, k);
-}
-
 /* Which values apply at a point with this label (cont_codim2.h):
  * omega, l1 only at Hopf points (kappa > 0), not at BT where omega -> 0;
  * the fold coefficient a diverges at BT; nf1 at BT and CP, nf2 at BT. */
@@ -521,17 +556,11 @@ static int hopf_values_apply(const double *v, int label) {
   return v[V_KAPPA] > 0 && label != CONT_CD2_BT;
 }
 
-static void put_name(FILE *fp, const char *const *names, const char *stem,
-                     int k) {
-  if (names && names[k]) fprintf(fp, "\t%s", names[k]);
-  else fprintf(fp, "\t%s%d", stem, k);
-}
-
 static const char *kind_name(int kind) {
   return kind == CONT_CURVE2_FOLD ? "fold" : "hopf";
 }
 
-static const char *stop_text(int reason) {
+const char *cont_curve2_stop_name(int reason) {
   switch (reason) {
   case CONT_CURVE2_STOP_BT: return "Bogdanov-Takens point: hand over to the "
                                    "fold curve";
@@ -542,10 +571,12 @@ static const char *stop_text(int reason) {
 
 static void describe(FILE *fp, const cont_curve2 *W, const char *fmt,
                      const char *const *pnames) {
-  fprintf(fp, "# %s 1\n", fmt);
-  fprintf(fp, "# %s curve, n=%d np=%d free_parameter_indices=%d,%d", 
-          kind_name(W->kind), W->n, W->S.np, W->S.ip1, W->S.ip2);
-  fputs(" fixed parameters:", fp);
+  cont_tsv_format(fp, fmt);
+  fprintf(fp, "# curve: %s\n", kind_name(W->kind));
+  cont_tsv_key_int(fp, "n", W->n);
+  cont_tsv_key_int(fp, "np", W->S.np);
+  fprintf(fp, "# free_parameter_indices: %d,%d\n", W->S.ip1, W->S.ip2);
+  fputs(W->S.np > 2 ? "# fixed_parameters:" : "# fixed_parameters: none", fp);
   for (int k = 0; k < W->S.np; k++)
     if (k != W->S.ip1 && k != W->S.ip2) {
       if (pnames && pnames[k]) fprintf(fp, " %s=%.15g", pnames[k], W->S.p[k]);
@@ -556,15 +587,8 @@ static void describe(FILE *fp, const cont_curve2 *W, const char *fmt,
 
 static void put_stop(FILE *fp, const cont_curve2 *W) {
   int reason = cont_curve2_stop_reason(W);
-  fprintf(fp, "# stopped: %s\n", stop_text(reason));
-  if (reason == CONT_CURVE_FAILED) {
-    const cont_curve_failure_info *fi = cont_curve2_failure(W);
-    fprintf(fp, "# failure: %s (%s); last step tried %.6g\n",
-            cont_strerror(fi->status), fi->what, fi->h_last);
-    fputs("# corrector residuals |H|_inf of the last attempt:", fp);
-    for (int i = 0; i < fi->nres; i++) fprintf(fp, " %.3e", fi->res[i]);
-    fputc('\n', fp);
-  }
+  cont_tsv_footer(fp, cont_curve2_stop_name(reason),
+                  reason == CONT_CURVE_FAILED ? cont_curve2_failure(W) : NULL);
 }
 
 int cont_curve2_write_tsv(FILE *fp, const cont_curve2 *W,
@@ -573,7 +597,7 @@ int cont_curve2_write_tsv(FILE *fp, const cont_curve2 *W,
   if (!W || !fp) return CONT_EINVAL;
   int n = W->n, fold = W->kind == CONT_CURVE2_FOLD;
   describe(fp, W, "cont-curve2", pnames);
-  fprintf(fp, "# columns: row, the two free parameters, state, %s, "
+  fprintf(fp, "# legend: row, the two free parameters, state, %s, "
           "t_p1 t_p2 (tangent components of the free parameters), label "
           "(%s; special: BT, CP, GH, TURN1, TURN2); '-' = not applicable "
           "(%s) or a numerical failure (then named in a '# warning:' line "
@@ -585,10 +609,11 @@ int cont_curve2_write_tsv(FILE *fp, const cont_curve2 *W,
           fold ? "LP" : "H, NS = neutral saddle",
           fold ? "a at BT, where it diverges"
                : "omega, l1 where kappa <= 0 and at BT");
-  fputs("row", fp);
-  put_name(fp, pnames, "p", W->S.ip1);
-  put_name(fp, pnames, "p", W->S.ip2);
-  for (int i = 0; i < n; i++) put_name(fp, xnames, "x", i);
+  cont_tsv_columns(fp);
+  fputs("\trow", fp);
+  cont_tsv_colname(fp, pnames, "p", W->S.ip1, "");
+  cont_tsv_colname(fp, pnames, "p", W->S.ip2, "");
+  for (int i = 0; i < n; i++) cont_tsv_colname(fp, xnames, "x", i, "");
   fputs(fold ? "\tbt_test\tcusp_test\ta" : "\tkappa\tomega\tl1", fp);
   fputs("\tt_p1\tt_p2\tlabel\n", fp);
   cont_tsv t = {fp, 0, 0, 0};
@@ -599,9 +624,9 @@ int cont_curve2_write_tsv(FILE *fp, const cont_curve2 *W,
       int lab = W->pt_label[k], hv = hopf_values_apply(v, lab);
       t.row = k;
       cont_tsv_int(&t, k, 1);
-      put_cell_named(&t, y[n], 1, pnames, "p", W->S.ip1);
-      put_cell_named(&t, y[n + 1], 1, pnames, "p", W->S.ip2);
-      for (int i = 0; i < n; i++) put_cell_named(&t, y[i], 1, xnames, "x", i);
+      cont_tsv_num_named(&t, y[n], 1, pnames, "p", W->S.ip1);
+      cont_tsv_num_named(&t, y[n + 1], 1, pnames, "p", W->S.ip2);
+      for (int i = 0; i < n; i++) cont_tsv_num_named(&t, y[i], 1, xnames, "x", i);
       if (fold) {
         cont_tsv_num(&t, v[V_TF0], 1, "bt_test", -1);
         cont_tsv_num(&t, v[V_TF1], 1, "cusp_test", -1);
@@ -626,7 +651,7 @@ int cont_curve2_write_special_tsv(FILE *fp, const cont_curve2 *W,
   if (!W || !fp) return CONT_EINVAL;
   int n = W->n;
   describe(fp, W, "cont-special2", pnames);
-  fputs("# columns: type (BT, CP, GH, TURN1, TURN2), curve (fold, hopf), row "
+  fputs("# legend: type (BT, CP, GH, TURN1, TURN2), curve (fold, hopf), row "
         "in the curve table, status (0 = located), the two free parameters, "
         "state, kappa, omega, l1 (Hopf curve), a (fold curve), nf1 nf2 "
         "(BT: normal-form a, b with |q0| = 1; CP: nf1 = cubic coefficient c); "
@@ -634,10 +659,11 @@ int cont_curve2_write_special_tsv(FILE *fp, const cont_curve2 *W,
         "kappa <= 0 or at BT; a on a Hopf curve or at BT; nf1, nf2 off BT/CP) "
         "or a numerical failure (then named in a '# warning:' line after the "
         "rows)\n", fp);
-  fputs("type\tcurve\trow\tstatus", fp);
-  put_name(fp, pnames, "p", W->S.ip1);
-  put_name(fp, pnames, "p", W->S.ip2);
-  for (int i = 0; i < n; i++) put_name(fp, xnames, "x", i);
+  cont_tsv_columns(fp);
+  fputs("\ttype\tcurve\trow\tstatus", fp);
+  cont_tsv_colname(fp, pnames, "p", W->S.ip1, "");
+  cont_tsv_colname(fp, pnames, "p", W->S.ip2, "");
+  for (int i = 0; i < n; i++) cont_tsv_colname(fp, xnames, "x", i, "");
   fputs("\tkappa\tomega\tl1\ta\tnf1\tnf2\n", fp);
   int fold = W->kind == CONT_CURVE2_FOLD;
   cont_tsv t = {fp, 0, 0, 0};
@@ -650,9 +676,9 @@ int cont_curve2_write_special_tsv(FILE *fp, const cont_curve2 *W,
       if (!t.warn_pass)
         fprintf(fp, "%s\t%s\t%d\t%d", cont_curve2_label_name(lab),
                 kind_name(W->kind), W->sp_row[k], W->sp_status[k]);
-      put_cell_named(&t, y[n], 1, pnames, "p", W->S.ip1);
-      put_cell_named(&t, y[n + 1], 1, pnames, "p", W->S.ip2);
-      for (int i = 0; i < n; i++) put_cell_named(&t, y[i], 1, xnames, "x", i);
+      cont_tsv_num_named(&t, y[n], 1, pnames, "p", W->S.ip1);
+      cont_tsv_num_named(&t, y[n + 1], 1, pnames, "p", W->S.ip2);
+      for (int i = 0; i < n; i++) cont_tsv_num_named(&t, y[i], 1, xnames, "x", i);
       cont_tsv_num(&t, v[V_KAPPA], !fold, "kappa", -1);
       cont_tsv_num(&t, v[V_OMEGA], hv, "omega", -1);
       cont_tsv_num(&t, v[V_L1], hv, "l1", -1);

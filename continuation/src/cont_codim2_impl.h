@@ -22,6 +22,7 @@
 #define CONT_CODIM2_IMPL_H
 
 #include "cont/cont_codim2.h"
+#include "cont/cont_normal_form.h"
 #include "cont/cont_problem.h"
 
 typedef struct {
@@ -40,7 +41,7 @@ typedef struct {
   double *v, *w;     /* m+1: right / left solutions; v[m] = w[m] = g */
   double *Vm, *Wm;   /* n x n antisymmetric images of v, w (Hopf) */
   double *s1, *s2, *s3, *s4, *s5, *s6; /* n scratch vectors */
-  double *big;       /* (2n)^2 scratch: LU of [-J -2wI; 2wI -J] */
+  double *big;       /* (2n)^2 scratch */
   int *ipiv2;        /* 2n */
   double *rhs2;      /* 2n */
   /* SVD scratch for initial borders and start tangents: sizes up to
@@ -48,6 +49,7 @@ typedef struct {
   int q;
   double *sv_a, *sv_u, *sv_vt, *sv_s, *sv_work;
   int sv_lwork;
+  cont_nf *nf;       /* normal-form coefficients (cont_normal_form.h) */
 } cont_cd2_sys;
 
 int cont_cd2_sys_init(cont_cd2_sys *S, const cont_problem *P, const cont_fd_params *fd,
@@ -80,8 +82,7 @@ int cont_cd2_jz_apply(cont_cd2_sys *S, int z, int ncol, const double *U, double 
 
 /* ---- fold quantities (after cont_cd2_factor(S, y, 1) with kind FOLD) ---- */
 /* Test functions: bt = <w,v>/(|w||v|), cusp = w^T B(v,v)/(|w||v|^2), and
- * the normal-form coefficient a = <p, B(q,q)>/2 (|q| = 1, <p,q> = 1; NaN
- * when <p,q> ~ 0). */
+ * the fold coefficient a of cont_normal_form.h (NaN when <p,q> ~ 0). */
 int cont_cd2_fold_tests(cont_cd2_sys *S, double *bt, double *cusp, double *a);
 /* Cusp coefficient c = <p, C(q,q,q) + 3 B(q,h2)>/6 (Kuznetsov sec. 8.2). */
 int cont_cd2_cusp_coef(cont_cd2_sys *S, double *c);
@@ -92,8 +93,8 @@ int cont_cd2_cusp_coef(cont_cd2_sys *S, double *c);
  * neutral saddle).  Q (n x 2) receives an orthonormal basis of the plane
  * and R (2 x 2) = Q^T J Q. */
 int cont_cd2_hopf_kappa(cont_cd2_sys *S, double *kappa, double *Q, double *R);
-/* omega = sqrt(kappa) and l1 (Kuznetsov normalisation) at a Hopf point
- * (kappa > 0).  Returns CONT_ESING where J is singular (BT). */
+/* omega = sqrt(kappa) and l1 (cont_normal_form.h) at a Hopf point
+ * (kappa > 0).  CONT_ESING where J is singular or <p, q> ~ 0 (BT). */
 int cont_cd2_hopf_l1(cont_cd2_sys *S, double kappa, const double *Q, const double *R,
                 double *omega, double *l1);
 

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cont/cont_codim1.h"
+#include "cont/cont_normal_form.h"
 #include "cont/cont_status.h"
 #include "cont_dense.h"
 
@@ -50,7 +52,8 @@ int cont_cd2_sys_init(cont_cd2_sys *S, const cont_problem *P, const cont_fd_para
   S->sv_u = calloc((size_t)q * q, sizeof(double));
   S->sv_vt = calloc((size_t)q * q, sizeof(double));
   S->sv_s = calloc(q, sizeof(double));
-  if (!S->E || !S->x || !S->p || !S->J || !S->Jz || !S->L || !S->LU ||
+  S->nf = cont_nf_alloc(n);
+  if (!S->nf || !S->E || !S->x || !S->p || !S->J || !S->Jz || !S->L || !S->LU ||
       !S->ipiv || !S->b || !S->c || !S->v || !S->w || !S->Vm || !S->Wm ||
       !S->s1 || !S->big || !S->ipiv2 || !S->rhs2 || !S->sv_a || !S->sv_u ||
       !S->sv_vt || !S->sv_s)
@@ -79,6 +82,7 @@ void cont_cd2_sys_free(cont_cd2_sys *S) {
   free(S->Vm); free(S->Wm); free(S->s1); free(S->big); free(S->ipiv2);
   free(S->rhs2); free(S->sv_a); free(S->sv_u); free(S->sv_vt); free(S->sv_s);
   free(S->sv_work);
+  cont_nf_free(S->nf);
   memset(S, 0, sizeof *S);
 }
 
@@ -91,27 +95,6 @@ void cont_cd2_load(cont_cd2_sys *S, const double *y) {
 /* Index of the pair (r, s), r > s, in the bialternate basis: pairs ordered
  * (1,0), (2,0), (2,1), (3,0), ... */
 static int pair_index(int r, int s) { return r * (r - 1) / 2 + s; }
-
-/* L = 2 A (.) I: the matrix of X -> A X + X A^T on antisymmetric X in the
- * basis E_rs = e_r e_s^T - e_s e_r^T (r > s), entry ((p,q),(r,s)) =
- * A_pr d_qs - A_ps d_qr + d_pr A_qs - d_ps A_qr  (Govaerts 2000, sec. 4.4.4;
- * Kuznetsov sec. 10.2.2). */
-static void bialternate(int n, const double *A, double *L, int m) {
-  memset(L, 0, sizeof(double) * (size_t)m * m);
-  for (int p = 1; p < n; p++)
-    for (int q = 0; q < p; q++) {
-      int row = pair_index(p, q);
-      for (int r = 1; r < n; r++)
-        for (int s = 0; s < r; s++) {
-          double e = 0.0;
-          if (q == s) e += A[p + (size_t)r * n];
-          if (q == r) e -= A[p + (size_t)s * n];
-          if (p == r) e += A[q + (size_t)s * n];
-          if (p == s) e -= A[q + (size_t)r * n];
-          L[row + (size_t)pair_index(r, s) * m] = e;
-        }
-    }
-}
 
 /* Antisymmetric n x n matrix of the bialternate vector u. */
 static void antisym(int n, const double *u, double *U) {
@@ -128,7 +111,7 @@ static void build_L(cont_cd2_sys *S) {
   if (S->kind == CONT_CURVE2_FOLD)
     memcpy(S->L, S->J, sizeof(double) * (size_t)S->n * S->n);
   else
-    bialternate(S->n, S->J, S->L, S->m);
+    cont_bialternate(S->n, S->J, S->L); /* L = 2 J (.) I (cont_codim1.h) */
 }
 
 int cont_cd2_factor(cont_cd2_sys *S, const double *y, int want_w) {

@@ -7,6 +7,7 @@
 
 #include "cont/cont_status.h"
 #include "cont_dense.h"
+#include "cont_refuse.h"
 
 /* Internal status: the angle between consecutive tangents was too large. */
 #define CURVE_EANGLE (-1000)
@@ -55,6 +56,10 @@ struct cont_curve {
   double *rscale;           /* N: size of the terms of H (weighted residual) */
   double *t0;               /* M: tangent at the start (closed-curve test) */
   int dh_valid;             /* DH holds a Jacobian (rscale can be formed) */
+  /* arclength weights (cont_curve_set_weights): w[j] > 0, or NULL = all 1;
+   * wv: M scratch for a weighted constraint row W v */
+  double *w, *wv, *wbuf;
+  long n_newton, n_corr_fail, n_reject, n_steps; /* cont_curve_get_* */
 };
 
 void cont_curve_params_default(cont_curve_params *par) {
@@ -130,12 +135,6 @@ static int c_par_index_bad(const cont_curve_params *p, int N) {
   return p->hmax_rel_index > N;
 }
 
-static void set_status(int *status, const char **why, int st,
-                       const char *text) {
-  if (status) *status = st;
-  if (why) *why = text;
-}
-
 void cont_curve_free(cont_curve *c) {
   if (!c) return;
   free(c->block);
@@ -144,6 +143,8 @@ void cont_curve_free(cont_curve *c) {
   free(c->want);
   free(c->ev_which);
   free(c->ev_status);
+  free(c->wv);
+  free(c->wbuf);
   if (c->A) cont_csc_free(c->A);
   if (c->Mb) cont_csc_free(c->Mb);
   if (c->lu) cont_splu_free(c->lu);
@@ -198,14 +199,14 @@ cont_curve *cont_curve_alloc_status(const cont_curve_fns *fns,
   cont_curve_params_default(&pd);
   if (!bad) bad = cont_curve_params_check(par ? par : &pd);
   if (bad) {
-    set_status(status, why, CONT_EINVAL, bad);
+    cont_report_status(status, why, CONT_EINVAL, bad);
     return NULL;
   }
-  set_status(status, why, CONT_ENOMEM, "out of memory");
+  cont_report_status(status, why, CONT_ENOMEM, "out of memory");
   cont_curve *c = calloc(1, sizeof *c);
   if (!c) return NULL;
   if (c_par_index_bad(par ? par : &pd, fns->N)) {
-    set_status(status, why, CONT_EINVAL, "hmax_rel_index must be < N + 1");
+    cont_report_status(status, why, CONT_EINVAL, "hmax_rel_index must be < N + 1");
     return NULL;
   }
   c->F = *fns;
@@ -222,7 +223,9 @@ cont_curve *cont_curve_alloc_status(const cont_curve_fns *fns,
   c->ev_which = calloc(T + 1, sizeof(int));
   c->ev_status = calloc(T + 1, sizeof(int));
   c->yb = calloc(3 * M + T + N + 1, sizeof(double));
-  if (!b || !c->ipiv || !c->want || !c->ev_which || !c->ev_status || !c->yb) {
+  c->wv = calloc(2 * M, sizeof(double));
+  if (!b || !c->ipiv || !c->want || !c->ev_which || !c->ev_status || !c->yb ||
+      !c->wv) {
     cont_curve_free(c);
     return NULL;
   }
@@ -245,7 +248,7 @@ cont_curve *cont_curve_alloc_status(const cont_curve_fns *fns,
   c->fail.res = c->reshist;
   c->fail.what = "";
   c->clamp_k = -1;
-  set_status(status, why, CONT_SUCCESS, "");
+  cont_report_status(status, why, CONT_SUCCESS, "");
   return c;
 }
 
@@ -259,6 +262,35 @@ int cont_curve_set_box(cont_curve *c, int k, double lo, double hi) {
 static int cb_status(int rc) {
   if (rc == 0) return CONT_SUCCESS;
   return rc > 0 ? CONT_ERECOVER : CONT_ECALLBACK;
+}
+
+/* The arclength inner product <a, b>_W = sum_j w_j a_j b_j (plain dot
+ * product without weights, bit for bit) and its norm. */
+static double wdot(const cont_curve *c, const double *a, const double *b) {
+  if (!c->w) return cont_dot(c->M, a, b);
+  double s = 0.0;
+  for (int j = 0; j < c->M; j++) s += c->w[j] * a[j] * b[j];
+  return s;
+}
+
+static double wnorm(const cont_curve *c, const double *a) {
+  return sqrt(wdot(c, a, a));
+}
+
+/* |a - b|_W */
+static double wdist(const cont_curve *c, const double *a, const double *b) {
+  double d = 0.0;
+  for (int j = 0; j < c->M; j++)
+    d += (c->w ? c->w[j] : 1.0) * (a[j] - b[j]) * (a[j] - b[j]);
+  return sqrt(d);
+}
+
+/* The constraint row W v of the pseudo-arclength equation
+ * <v, y - y_k>_W = s (v itself without weights). */
+static const double *wrow(cont_curve *c, const double *v, double *out) {
+  if (!c->w) return v;
+  for (int j = 0; j < c->M; j++) out[j] = c->w[j] * v[j];
+  return out;
 }
 
 static int eval_H(cont_curve *c, const double *y, double *h) {
@@ -348,8 +380,18 @@ static int solve_bordered(cont_curve *c, const double *v) {
 
 /* Newton on H(y) = 0, v.(y - anchor) = s.  y in/out.  Residual norms go to
  * reshist / fail.nres. */
+static int corrector_run(cont_curve *c, double *y, const double *anchor,
+                         const double *v, double s, int *iters);
+
 static int corrector(cont_curve *c, double *y, const double *anchor,
                      const double *v, double s, int *iters) {
+  int st = corrector_run(c, y, anchor, v, s, iters);
+  if (st) c->n_corr_fail++;
+  return st;
+}
+
+static int corrector_run(cont_curve *c, double *y, const double *anchor,
+                         const double *v, double s, int *iters) {
   int N = c->N, M = c->M, st;
   double dn = INFINITY, dn_prev = INFINITY;
   c->fail.nres = 0;
@@ -380,6 +422,7 @@ static int corrector(cont_curve *c, double *y, const double *anchor,
     if ((st = eval_DH(c, y))) return st;
     for (int i = 0; i < N; i++) c->rhs[i] = -c->hres[i];
     c->rhs[N] = gap;
+    c->n_newton++;
     if ((st = solve_bordered(c, v))) {
       /* exactly singular bordered matrix (a branch point hit exactly) at a
        * point that already satisfies both equations: accept it */
@@ -406,8 +449,9 @@ static int tangent(cont_curve *c, const double *y, const double *vref,
   if ((st = eval_DH(c, y))) return st;
   memset(c->rhs, 0, sizeof(double) * M);
   c->rhs[N] = 1.0;
-  if ((st = solve_bordered(c, vref))) return st;
-  double nr = cont_norm2(M, c->sol);
+  /* row W vref: <vref, tau>_W = 1 > 0 orients tau along vref */
+  if ((st = solve_bordered(c, wrow(c, vref, c->wv + M)))) return st;
+  double nr = wnorm(c, c->sol);
   if (!(nr > 0) || !isfinite(nr)) return CONT_ESING;
   for (int j = 0; j < M; j++) t[j] = c->sol[j] / nr;
   /* tau = cof / det_M, so det [DH; t^T] = cof . t = det_M |tau| */
@@ -510,9 +554,10 @@ int cont_curve_set(cont_curve *c, const double *y0, const double *dir) {
 static int try_step(cont_curve *c, double h) {
   int M = c->M, st;
   for (int j = 0; j < M; j++) c->yw[j] = c->y[j] + h * c->t[j];
-  if ((st = corrector(c, c->yw, c->y, c->t, h, &c->nit))) return st;
+  if ((st = corrector(c, c->yw, c->y, wrow(c, c->t, c->wv), h, &c->nit)))
+    return st;
   if ((st = tangent(c, c->yw, c->t, c->tw))) return st;
-  if (cont_dot(M, c->tw, c->t) < cos(c->par.max_angle)) return CURVE_EANGLE;
+  if (wdot(c, c->tw, c->t) < cos(c->par.max_angle)) return CURVE_EANGLE;
   return call_monitor(c, c->yw, c->tw, c->npoints, h, c->tfw);
 }
 
@@ -555,8 +600,8 @@ static int try_edge_step(cont_curve *c, int k, double s, double edge) {
   c->clamp_k = -1;
   if (st) return st;
   if ((st = tangent(c, c->yw, c->t, c->tw))) return st;
-  if (cont_dot(M, c->tw, c->t) < cos(c->par.max_angle)) return CURVE_EANGLE;
-  double arc = cont_dot(M, c->t, c->yw) - cont_dot(M, c->t, c->y);
+  if (wdot(c, c->tw, c->t) < cos(c->par.max_angle)) return CURVE_EANGLE;
+  double arc = wdot(c, c->t, c->yw) - wdot(c, c->t, c->y);
   return call_monitor(c, c->yw, c->tw, c->npoints, arc, c->tfw);
 }
 
@@ -577,7 +622,8 @@ static int point_at(cont_curve *c, double s, double s1) {
   int M = c->M, st;
   for (int j = 0; j < M; j++)
     c->yw[j] = c->yp[j] + (s / s1) * (c->y[j] - c->yp[j]);
-  if ((st = corrector(c, c->yw, c->yp, c->tp, s, &c->nit))) return st;
+  if ((st = corrector(c, c->yw, c->yp, wrow(c, c->tp, c->wv), s, &c->nit)))
+    return st;
   if ((st = tangent(c, c->yw, c->tp, c->tw)) == CONT_ESING) {
     /* exactly singular [DH; t^T]: we sit on a branch point; the previous
      * tangent stands in and the determinant is reported as exactly 0 */
@@ -586,14 +632,14 @@ static int point_at(cont_curve *c, double s, double s1) {
     c->log_abs_det = -INFINITY;
   } else if (st) {
     return st;
-  } else if (cont_dot(M, c->tw, c->tp) < cos(2 * c->par.max_angle)) {
+  } else if (wdot(c, c->tw, c->tp) < cos(2 * c->par.max_angle)) {
     /* next to a branch point [DH; t^T] is nearly singular and the computed
      * tangent is any vector of the two-dimensional null space of DH; inside
      * an accepted step the tangent turns by less than max_angle, so the
      * interpolated tangent of the step stands in */
     for (int j = 0; j < M; j++)
       c->tw[j] = c->tp[j] + (s / s1) * (c->t[j] - c->tp[j]);
-    double nt = cont_norm2(M, c->tw);
+    double nt = wnorm(c, c->tw);
     for (int j = 0; j < M; j++) c->tw[j] /= nt;
   }
   return call_monitor(c, c->yw, c->tw, -1, s, c->tfw);
@@ -612,7 +658,7 @@ static void keep_best(cont_curve *c, double s, double *s_best) {
  * together) *have_best says whether yw/tw/tfw hold the best corrected
  * iterate (smallest |tf[i]|), the approximation handed to the event. */
 static int locate(cont_curve *c, int i, double *s_out, int *have_best) {
-  double s1 = cont_dot(c->M, c->tp, c->y) - cont_dot(c->M, c->tp, c->yp);
+  double s1 = wdot(c, c->tp, c->y) - wdot(c, c->tp, c->yp);
   double sa = 0.0, fa = c->tfp[i], sb = s1, fb = c->tf[i];
   double sc = sb, sprev = NAN, fbest = INFINITY, sbest = sb;
   int side = 0, st = CONT_EMAXITER;
@@ -705,8 +751,8 @@ static int handle_events(cont_curve *c) {
       continue;
     double s = 0.0;
     if (c->tf[i] == 0.0) {
-      store_event(c, i, CONT_SUCCESS, cont_dot(M, c->tp, c->y) -
-                  cont_dot(M, c->tp, c->yp), c->y, c->t, c->tf);
+      store_event(c, i, CONT_SUCCESS, wdot(c, c->tp, c->y) -
+                  wdot(c, c->tp, c->yp), c->y, c->t, c->tf);
       continue;
     }
     int have_best = 0;
@@ -791,7 +837,7 @@ static double hmax_at(const cont_curve *c) {
  * angle_target at most (alpha / hused = curvature of the last step). */
 static void curvature_cap(cont_curve *c, double hused) {
   if (!(c->par.angle_target > 0)) return;
-  double ct = cont_dot(c->M, c->t, c->tp);
+  double ct = wdot(c, c->t, c->tp);
   double alpha = acos(fmin(1.0, fmax(-1.0, ct)));
   if (!(alpha > 0)) return;
   double hc = hused * c->par.angle_target / alpha;
@@ -807,6 +853,27 @@ static int refine_again(cont_curve *c, int *nref) {
   (*nref)++;
   c->h *= c->par.shrink;
   return 1;
+}
+
+/* The trial point becomes the accepted one; the next step from the
+ * corrector's effort and the curvature. */
+static void accept_step(cont_curve *c) {
+  swap_ptr(&c->yp, &c->y);
+  swap_ptr(&c->y, &c->yw);
+  swap_ptr(&c->tp, &c->t);
+  swap_ptr(&c->t, &c->tw);
+  swap_ptr(&c->tfp, &c->tf);
+  swap_ptr(&c->tf, &c->tfw);
+  c->npoints++;
+  c->n_steps++;
+  double d0 = wdist(c, c->y, c->y0);
+  if (d0 > c->maxdist0) c->maxdist0 = d0;
+  double hused = c->h;
+  c->s_last = hused;
+  if (c->nit <= c->par.nit_fast) c->h = fmin(c->h * c->par.grow, hmax_at(c));
+  else if (c->nit >= c->par.nit_slow) c->h = fmax(c->h * c->par.shrink, c->par.hmin);
+  curvature_cap(c, hused);
+  c->fail.h_last = hused;
 }
 
 int cont_curve_iterate(cont_curve *c) {
@@ -828,11 +895,13 @@ int cont_curve_iterate(cont_curve *c) {
         return st;
       }
       /* retry with a step short of the edge */
+      c->n_reject++;
       if (c->h > s_edge) c->h = s_edge;
     } else {
       st = try_step(c, c->h);
       if (st == CONT_SUCCESS) {
         if (!refine_again(c, &nref)) break;
+        c->n_reject++; /* refined: retried shorter */
         continue;
       }
     }
@@ -841,6 +910,7 @@ int cont_curve_iterate(cont_curve *c) {
                   "failure" : "fatal error in the corrector");
       return st;
     }
+    c->n_reject++;
     c->h *= c->par.shrink;
     if (c->h < c->par.hmin) {
       c->h /= c->par.shrink;  /* report the last step actually tried */
@@ -853,22 +923,7 @@ int cont_curve_iterate(cont_curve *c) {
       return CONT_ESTEP;
     }
   }
-  swap_ptr(&c->yp, &c->y);
-  swap_ptr(&c->y, &c->yw);
-  swap_ptr(&c->tp, &c->t);
-  swap_ptr(&c->t, &c->tw);
-  swap_ptr(&c->tfp, &c->tf);
-  swap_ptr(&c->tf, &c->tfw);
-  c->npoints++;
-  double d0 = 0.0;
-  for (int j = 0; j < c->M; j++) d0 += (c->y[j] - c->y0[j]) * (c->y[j] - c->y0[j]);
-  if (sqrt(d0) > c->maxdist0) c->maxdist0 = sqrt(d0);
-  double hused = c->h;
-  c->s_last = hused;
-  if (c->nit <= c->par.nit_fast) c->h = fmin(c->h * c->par.grow, hmax_at(c));
-  else if (c->nit >= c->par.nit_slow) c->h = fmax(c->h * c->par.shrink, c->par.hmin);
-  curvature_cap(c, hused);
-  c->fail.h_last = hused;
+  accept_step(c);
   if (c->F.ntf > 0 && (st = handle_events(c))) {
     set_failure(c, st, "event location or event callback failed");
     return st;
@@ -876,18 +931,19 @@ int cont_curve_iterate(cont_curve *c) {
   return CONT_SUCCESS;
 }
 
-/* Distance from point q to the segment [a, b]. */
-static double dist_to_segment(int M, const double *q, const double *a,
-                              const double *b) {
+/* Distance from point q to the segment [a, b] in the arclength norm. */
+static double dist_to_segment(const cont_curve *c, const double *q,
+                              const double *a, const double *b) {
   double ab2 = 0, t = 0, d = 0;
-  for (int j = 0; j < M; j++) {
-    ab2 += (b[j] - a[j]) * (b[j] - a[j]);
-    t += (q[j] - a[j]) * (b[j] - a[j]);
+  for (int j = 0; j < c->M; j++) {
+    double wj = c->w ? c->w[j] : 1.0;
+    ab2 += wj * (b[j] - a[j]) * (b[j] - a[j]);
+    t += wj * (q[j] - a[j]) * (b[j] - a[j]);
   }
   t = ab2 > 0 ? fmin(fmax(t / ab2, 0.0), 1.0) : 0.0;
-  for (int j = 0; j < M; j++) {
+  for (int j = 0; j < c->M; j++) {
     double e = q[j] - (a[j] + t * (b[j] - a[j]));
-    d += e * e;
+    d += (c->w ? c->w[j] : 1.0) * e * e;
   }
   return sqrt(d);
 }
@@ -898,15 +954,11 @@ static double dist_to_segment(int M, const double *q, const double *a,
  * travelling the way the curve left it (t . t0 > 0, t0.t > 0 at both
  * ends), after it went more than 3 len away. */
 static int closed_here(const cont_curve *c) {
-  int M = c->M;
-  double len = 0;
-  for (int j = 0; j < M; j++) len += (c->y[j] - c->yp[j]) * (c->y[j] - c->yp[j]);
-  len = sqrt(len);
+  double len = wdist(c, c->y, c->yp);
   if (!(c->maxdist0 > 3 * len)) return 0;
-  if (cont_dot(M, c->t, c->t0) <= 0 || cont_dot(M, c->tp, c->t0) <= 0)
-    return 0;
-  double alpha = acos(fmin(1.0, fmax(-1.0, cont_dot(M, c->t, c->tp))));
-  double seg = dist_to_segment(M, c->y0, c->yp, c->y);
+  if (wdot(c, c->t, c->t0) <= 0 || wdot(c, c->tp, c->t0) <= 0) return 0;
+  double alpha = acos(fmin(1.0, fmax(-1.0, wdot(c, c->t, c->tp))));
+  double seg = dist_to_segment(c, c->y0, c->yp, c->y);
   return seg <= c->par.closed_frac * len * fmax(alpha, 0.02);
 }
 
@@ -974,5 +1026,58 @@ int cont_curve_event(const cont_curve *c, int k, int *which, int *status,
   if (y) *y = &c->ev_y[(size_t)k * c->M];
   if (t) *t = &c->ev_t[(size_t)k * c->M];
   if (tf) *tf = &c->ev_tf[(size_t)k * c->F.ntf];
+  return CONT_SUCCESS;
+}
+
+int cont_curve_set_weights(cont_curve *c, const double *w) {
+  if (!c) return CONT_EINVAL;
+  if (!w) {
+    c->w = NULL;
+    return CONT_SUCCESS;
+  }
+  for (int j = 0; j < c->M; j++)
+    if (!(w[j] > 0) || !isfinite(w[j])) return CONT_EINVAL;
+  /* copied: the caller's array need not outlive the call */
+  if (!c->wbuf) c->wbuf = malloc(sizeof(double) * (size_t)c->M);
+  if (!c->wbuf) return CONT_ENOMEM;
+  memcpy(c->wbuf, w, sizeof(double) * (size_t)c->M);
+  c->w = c->wbuf;
+  return CONT_SUCCESS;
+}
+
+const double *cont_curve_weights(const cont_curve *c) {
+  return c ? c->w : NULL;
+}
+
+int cont_curve_get_num_newton_iters(const cont_curve *c, long *n) {
+  if (!c || !n) return CONT_EINVAL;
+  *n = c->n_newton;
+  return CONT_SUCCESS;
+}
+
+int cont_curve_get_num_corrector_fails(const cont_curve *c, long *n) {
+  if (!c || !n) return CONT_EINVAL;
+  *n = c->n_corr_fail;
+  return CONT_SUCCESS;
+}
+
+int cont_curve_get_num_step_rejections(const cont_curve *c, long *n) {
+  if (!c || !n) return CONT_EINVAL;
+  *n = c->n_reject;
+  return CONT_SUCCESS;
+}
+
+int cont_curve_get_num_steps(const cont_curve *c, long *n) {
+  if (!c || !n) return CONT_EINVAL;
+  *n = c->n_steps;
+  return CONT_SUCCESS;
+}
+
+int cont_curve_get_stats(const cont_curve *c, cont_curve_stats *st) {
+  if (!c || !st) return CONT_EINVAL;
+  st->newton_iters = c->n_newton;
+  st->corrector_fails = c->n_corr_fail;
+  st->step_rejections = c->n_reject;
+  st->steps = c->n_steps;
   return CONT_SUCCESS;
 }

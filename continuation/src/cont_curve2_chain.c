@@ -6,6 +6,7 @@
 
 #include "cont/cont_codim2.h"
 #include "cont/cont_status.h"
+#include "cont_refuse.h"
 
 struct cont_curve2_chain {
   cont_problem P;
@@ -20,13 +21,27 @@ cont_curve2_chain *cont_curve2_chain_alloc(const cont_problem *P, int ip1,
                                            int ip2,
                                            const cont_curve2_params *par,
                                            int max_curves) {
-  if (cont_problem_check(P) != CONT_SUCCESS || max_curves < 1) return NULL;
-  if (ip1 < 0 || ip2 < 0 || ip1 >= P->np || ip2 >= P->np || ip1 == ip2)
+  return cont_curve2_chain_alloc_status(P, ip1, ip2, par, max_curves, NULL,
+                                        NULL);
+}
+
+cont_curve2_chain *cont_curve2_chain_alloc_status(
+    const cont_problem *P, int ip1, int ip2, const cont_curve2_params *par,
+    int max_curves, int *status, const char **why) {
+  cont_curve2_params pd;
+  if (par) pd = *par; else cont_curve2_params_default(&pd);
+  const char *bad = cont_curve2_params_check(P, ip1, ip2, &pd);
+  if (!bad && max_curves < 1) bad = "max_curves must be >= 1";
+  if (!bad && !(pd.bt_same_tol >= 0)) bad = "bt_same_tol must be >= 0";
+  if (bad) {
+    cont_report_status(status, why, CONT_EINVAL, bad);
     return NULL;
+  }
+  cont_report_status(status, why, CONT_ENOMEM, "out of memory");
   cont_curve2_chain *C = calloc(1, sizeof *C);
   if (!C) return NULL;
   C->P = *P;
-  if (par) C->par = *par; else cont_curve2_params_default(&C->par);
+  C->par = pd;
   C->ip1 = ip1;
   C->ip2 = ip2;
   C->max_curves = max_curves;
@@ -34,7 +49,7 @@ cont_curve2_chain *cont_curve2_chain_alloc(const cont_problem *P, int ip1,
   C->curve = calloc(m, sizeof *C->curve);
   C->kind = calloc(4 * m, sizeof(int));
   C->lo = malloc(2 * M * sizeof(double));
-  if (!C->curve || !C->kind || !C->lo || !(C->par.bt_same_tol >= 0)) {
+  if (!C->curve || !C->kind || !C->lo) {
     cont_curve2_chain_free(C);
     return NULL;
   }
@@ -46,6 +61,7 @@ cont_curve2_chain *cont_curve2_chain_alloc(const cont_problem *P, int ip1,
     C->lo[k] = INFINITY; /* no box */
     C->hi[k] = -INFINITY;
   }
+  cont_report_status(status, why, CONT_SUCCESS, "");
   return C;
 }
 

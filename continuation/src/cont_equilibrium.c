@@ -8,6 +8,7 @@
 
 #include "cont/cont_status.h"
 #include "cont_dense.h"
+#include "cont_refuse.h"
 
 typedef struct {
   int type, status, row, neig, piters, user_index;
@@ -445,8 +446,7 @@ cont_eq *cont_eq_alloc(cont_eval *E, int k, const cont_eq_params *par) {
 
 static cont_eq *refuse(int *status, const char **why, int st,
                        const char *text) {
-  if (status) *status = st;
-  if (why) *why = text;
+  cont_report_status(status, why, st, text);
   return NULL;
 }
 
@@ -683,3 +683,16 @@ const cont_curve_failure_info *cont_eq_failure(const cont_eq *b) {
   return cont_curve_failure(b->c);
 }
 cont_curve *cont_eq_curve(cont_eq *b) { return b ? b->c : NULL; }
+
+const char *cont_eq_stop_name(int reason) {
+  return cont_curve_stop_name(reason);
+}
+
+int cont_eq_get_stats(const cont_eq *b, cont_curve_stats *curve,
+                      cont_eval_stats *eval) {
+  if (!b || (!curve && !eval)) return CONT_EINVAL;
+  int st = CONT_SUCCESS;
+  if (curve) st = cont_curve_get_stats(b->c, curve);
+  if (!st && eval) st = cont_eval_get_stats(b->E, eval);
+  return st;
+}

@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "cont/cont_normal_form.h"
 #include "cont/cont_status.h"
 #include "cont_dense.h"
 
@@ -24,26 +25,25 @@ static void unit_null_vectors(cont_cd2_sys *S) {
  *       and right null vectors of J on the curve);
  * cusp: <w, B(v, v)> = 0, the quadratic fold coefficient vanishes.
  * Both normalised by |w|, |v| so that refreshing the borders (which rescales
- * v, w by positive factors) does not change them.
- * a = <p, B(q,q)>/2 with q = v/|v|, p = w / <w, q>: the coefficient of the
- * fold normal form x' = a x^2 restricted to the centre manifold (Kuznetsov
- * sec. 3.3 / 10.2.1). */
+ * v, w by positive factors) does not change them; bt with v as it comes
+ * (its sign is continuous along the curve, the oriented q's is not).
+ * a: the fold coefficient of cont/cont_normal_form.h, NAN at a BT point. */
 int cont_cd2_fold_tests(cont_cd2_sys *S, double *bt, double *cusp, double *a) {
-  int n = S->n, st;
+  int n = S->n;
   unit_null_vectors(S);
-  const double *q = S->s1, *wh = S->s2;
-  double *Bqq = S->s3;
-  if ((st = cont_eval_B(S->E, S->x, S->p, q, q, Bqq))) return st;
-  double wq = cont_dot(n, wh, q), wB = cont_dot(n, wh, Bqq);
-  *bt = wq;
-  *cusp = wB;
-  /* a changes sign with q: orient q with its largest-magnitude entry
-   * positive (the convention of cont_fold_coefficient, cont_codim1.h) */
-  int imax = 0;
-  for (int i = 1; i < n; i++)
-    if (fabs(q[i]) > fabs(q[imax])) imax = i;
-  double sgn = q[imax] < 0 ? -1.0 : 1.0;
-  *a = fabs(wq) > 1e-12 ? sgn * 0.5 * wB / wq : NAN;
+  const double *wh = S->s2;
+  double *q = S->s4, *Bqq = S->s3;
+  *bt = cont_dot(n, wh, S->s1);
+  memcpy(q, S->s1, sizeof(double) * n);
+  cont_nf_orient(n, q);
+  int st = cont_nf_fold_a(S->E, S->x, S->p, q, wh, Bqq, a);
+  if (st == CONT_ESING) { /* <w, v> ~ 0: no fold coefficient, cusp still */
+    *a = NAN;
+    st = cont_eval_B(S->E, S->x, S->p, q, q, Bqq);
+  }
+  if (st && st != CONT_EFAILED) return st;
+  if (st) *a = NAN;
+  *cusp = cont_dot(n, wh, Bqq);
   return CONT_SUCCESS;
 }
 
@@ -106,11 +106,7 @@ int cont_cd2_bt_coefs(cont_cd2_sys *S, double *a, double *b, double *q0out) {
   int n = S->n, st;
   double *q0 = S->s1, *p1 = S->s2, *q1 = S->s3, *p0 = S->s4, *t = S->s5;
   if ((st = cont_cd2_null_vectors(S, S->J, q0, p1))) return st;
-  int imax = 0;
-  for (int i = 1; i < n; i++)
-    if (fabs(q0[i]) > fabs(q0[imax])) imax = i;
-  if (q0[imax] < 0)
-    for (int i = 0; i < n; i++) q0[i] = -q0[i];
+  cont_nf_orient(n, q0);
   /* J q1 = q0 (consistent at BT since <p1, q0> = 0) */
   if ((st = bordered_solve(S, S->J, 0, p1, q0, q0, q1))) return st;
   /* J^T p0 = p1 */

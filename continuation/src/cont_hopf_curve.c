@@ -6,6 +6,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "cont/cont_normal_form.h"
 #include "cont/cont_status.h"
 #include "cont_dense.h"
 
@@ -76,39 +77,10 @@ static void eig2(const double *R, double mu, double *rr, double *ri) {
   }
 }
 
-/* Real 2n x 2n LU of the complex matrix (i s I - A) for solving
- * (i s - A) z = r:  [-A, -s I; s I, -A] [zr; zi] = [rr; ri]. */
-static int complex_shift_lu(cont_cd2_sys *S, double s) {
-  int n = S->n, n2 = 2 * n;
-  double *M = S->big;
-  memset(M, 0, sizeof(double) * (size_t)n2 * n2);
-  for (int j = 0; j < n; j++)
-    for (int i = 0; i < n; i++) {
-      double a = -S->J[i + (size_t)j * n];
-      M[i + (size_t)j * n2] = a;
-      M[(i + n) + (size_t)(j + n) * n2] = a;
-    }
-  for (int i = 0; i < n; i++) {
-    M[i + (size_t)(i + n) * n2] = -s;
-    M[(i + n) + (size_t)i * n2] = s;
-  }
-  return cont_dense_lu(n2, M, S->ipiv2);
-}
-
-/* Re <p, X> with <p, X> = conj(p)^T X. */
-static double re_inner(int n, const double *pr, const double *pi,
-                       const double *xr, const double *xi) {
-  return cont_dot(n, pr, xr) + cont_dot(n, pi, xi);
-}
-
-/* First Lyapunov coefficient (Kuznetsov, Elements, 3rd ed., eq. (3.20) and
- * sec. 10.2; Kuznetsov 1999 "Numerical normalization techniques"):
- *   J q = i w q, J^T p = -i w p, <q,q> = 1, <p,q> = 1,
- *   h11 = -J^{-1} B(q, conj q),  h20 = (2 i w - J)^{-1} B(q, q),
- *   c1 = <p, C(q,q,conj q) + B(conj q, h20) + 2 B(q, h11)> / 2,
- *   l1 = Re c1 / w.
+/* First Lyapunov coefficient (cont/cont_normal_form.h) on the curve:
  * q from the right invariant plane (null vector of L), p from the left one
- * (null vector of L^T, read as an antisymmetric matrix). */
+ * (null vector of L^T, read as an antisymmetric matrix), each the
+ * eigenvector of the 2 x 2 restriction for +i w and -i w. */
 int cont_cd2_hopf_l1(cont_cd2_sys *S, double kappa, const double *Q, const double *R,
                 double *omega, double *l1) {
   int n = S->n, st;
@@ -123,11 +95,6 @@ int cont_cd2_hopf_l1(cont_cd2_sys *S, double kappa, const double *Q, const doubl
     qr[i] = Q[i] * rr[0] + Q[i + n] * rr[1];
     qi[i] = Q[i] * ri[0] + Q[i + n] * ri[1];
   }
-  double nq = sqrt(cont_dot(n, qr, qr) + cont_dot(n, qi, qi));
-  for (int i = 0; i < n; i++) {
-    qr[i] /= nq;
-    qi[i] /= nq;
-  }
   /* left plane: J^T P = P Rl; eigenvector of Rl for -i w */
   if ((st = plane_basis(n, S->Wm, P))) return st;
   double *Jt = S->Jz + (size_t)n * n;
@@ -139,57 +106,6 @@ int cont_cd2_hopf_l1(cont_cd2_sys *S, double kappa, const double *Q, const doubl
     pr[i] = P[i] * rr[0] + P[i + n] * rr[1];
     pi[i] = P[i] * ri[0] + P[i + n] * ri[1];
   }
-  /* scale p by 1/conj(z), z = <p, q>, so that <p, q> = 1 */
-  double zr = cont_dot(n, pr, qr) + cont_dot(n, pi, qi);
-  double zi = cont_dot(n, pr, qi) - cont_dot(n, pi, qr);
-  double z2 = zr * zr + zi * zi;
-  if (!(z2 > 1e-28)) return CONT_ESING;
-  /* 1/conj(z) = z / |z|^2 */
-  double ar = zr / z2, ai = zi / z2;
-  for (int i = 0; i < n; i++) {
-    double a = pr[i], b = pi[i];
-    pr[i] = ar * a - ai * b;
-    pi[i] = ar * b + ai * a;
-  }
-  /* h11 = -J^{-1} B(q, conj q) (real) */
-  double *t_r = S->s5, *t_i = S->s6, *h11 = S->rhs2;
-  double *cqi = S->Jz; /* -qi (P no longer needed) */
-  for (int i = 0; i < n; i++) cqi[i] = -qi[i];
-  if ((st = cont_eval_B_complex(S->E, S->x, S->p, qr, qi, qr, cqi, t_r, t_i)))
-    return st;
-  memcpy(S->big, S->J, sizeof(double) * (size_t)n * n);
-  if ((st = cont_dense_lu(n, S->big, S->ipiv2))) return st;
-  for (int i = 0; i < n; i++) h11[i] = -t_r[i];
-  if ((st = cont_dense_lu_solve(n, S->big, S->ipiv2, 0, 1, h11))) return st;
-  /* sum = C(q,q,conj q) + 2 B(q, h11) */
-  double *sr = S->Jz + n, *si = S->Jz + 2 * n; /* Jz has 2n^2 >= 3n (n >= 2) */
-  double *zero = S->Jz + 3 * n;                /* 2n^2 >= 4n for n >= 2 */
-  memset(zero, 0, sizeof(double) * n);
-  if ((st = cont_eval_C_complex(S->E, S->x, S->p, qr, qi, qr, qi, qr, cqi, sr,
-                                si)))
-    return st;
-  if ((st = cont_eval_B_complex(S->E, S->x, S->p, qr, qi, h11, zero, t_r, t_i)))
-    return st;
-  for (int i = 0; i < n; i++) {
-    sr[i] += 2.0 * t_r[i];
-    si[i] += 2.0 * t_i[i];
-  }
-  /* h20 = (2 i w - J)^{-1} B(q, q) */
-  if ((st = cont_eval_B_complex(S->E, S->x, S->p, qr, qi, qr, qi, t_r, t_i)))
-    return st;
-  if ((st = complex_shift_lu(S, 2.0 * w))) return st;
-  double *h20 = S->rhs2; /* 2n: (real; imag); h11 no longer needed */
-  memcpy(h20, t_r, sizeof(double) * n);
-  memcpy(h20 + n, t_i, sizeof(double) * n);
-  if ((st = cont_dense_lu_solve(2 * n, S->big, S->ipiv2, 0, 1, h20))) return st;
-  if ((st = cont_eval_B_complex(S->E, S->x, S->p, qr, cqi, h20, h20 + n, t_r,
-                                t_i)))
-    return st;
-  for (int i = 0; i < n; i++) {
-    sr[i] += t_r[i];
-    si[i] += t_i[i];
-  }
-  double rec1 = 0.5 * re_inner(n, pr, pi, sr, si);
-  *l1 = rec1 / w;
-  return isfinite(*l1) ? CONT_SUCCESS : CONT_ESING;
+  if ((st = cont_nf_hopf_normalise(n, qr, qi, pr, pi))) return st;
+  return cont_nf_hopf_l1(S->nf, S->E, S->x, S->p, S->J, w, qr, qi, pr, pi, l1);
 }

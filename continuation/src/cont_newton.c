@@ -7,6 +7,7 @@
 
 #include "cont/cont_status.h"
 #include "cont_dense.h"
+#include "cont_refuse.h"
 
 struct cont_newton {
   cont_eval *E;
@@ -16,6 +17,7 @@ struct cont_newton {
   double *rscale; /* n: term sizes of f from the latest J (cont_dense.h) */
   int *ipiv;
   double fnorm, dxnorm;
+  int last_status; /* status of the last cont_newton_iterate */
   cont_csc *A;
   cont_splu *lu;
 };
@@ -38,19 +40,39 @@ void cont_newton_free(cont_newton *s) {
   free(s);
 }
 
+/* NULL if par is acceptable, else a static text naming the field. */
+static const char *newton_params_why(const cont_newton_params *p) {
+  if (!(p->tol_res > 0 && p->tol_step > 0))
+    return "tol_res and tol_step must be > 0";
+  if (!(p->maxit >= 1)) return "maxit must be >= 1";
+  if (!(p->min_damp > 0 && p->min_damp <= 1))
+    return "min_damp must be in (0, 1]";
+  if (!(p->armijo >= 0 && p->armijo < 0.5))
+    return "armijo must be in [0, 0.5)";
+  if (!(p->sparse_band_max >= 0)) return "sparse_band_max must be >= 0";
+  return NULL;
+}
+
 cont_newton *cont_newton_alloc(cont_eval *E, const cont_newton_params *par) {
-  if (!E) return NULL;
+  return cont_newton_alloc_status(E, par, NULL, NULL);
+}
+
+cont_newton *cont_newton_alloc_status(cont_eval *E,
+                                      const cont_newton_params *par,
+                                      int *status, const char **why) {
+  cont_newton_params pd;
+  if (par) pd = *par; else cont_newton_params_default(&pd);
+  const char *bad = E ? newton_params_why(&pd) : "evaluation workspace: NULL";
+  if (bad) {
+    cont_report_status(status, why, CONT_EINVAL, bad);
+    return NULL;
+  }
+  cont_report_status(status, why, CONT_ENOMEM, "out of memory");
   const cont_problem *P = cont_eval_problem(E);
   cont_newton *s = calloc(1, sizeof *s);
   if (!s) return NULL;
   s->E = E;
-  if (par) s->par = *par; else cont_newton_params_default(&s->par);
-  if (!(s->par.tol_res > 0 && s->par.tol_step > 0 && s->par.maxit >= 1 &&
-        s->par.min_damp > 0 && s->par.min_damp <= 1 && s->par.armijo >= 0 &&
-        s->par.armijo < 0.5 && s->par.sparse_band_max >= 0)) {
-    free(s);
-    return NULL;
-  }
+  s->par = pd;
   size_t n = (size_t)P->n;
   s->n = P->n;
   s->np = P->np;
@@ -82,6 +104,7 @@ cont_newton *cont_newton_alloc(cont_eval *E, const cont_newton_params *par) {
     s->J = b + 5 * n + P->np;
   }
   s->rscale = b + 5 * n + P->np + (sparse ? 0 : n * n);
+  cont_report_status(status, why, CONT_SUCCESS, "");
   return s;
 }
 
@@ -96,6 +119,7 @@ int cont_newton_set(cont_newton *s, const double *x0, const double *p) {
   s->iters = 0;
   s->dxnorm = INFINITY;
   s->set = 0;
+  s->last_status = CONT_SUCCESS;
   memset(s->rscale, 0, sizeof(double) * s->n); /* absolute until J is known */
   int st = cont_eval_f(s->E, s->x, s->p, s->f);
   if (st) return st;
@@ -121,8 +145,15 @@ static int newton_direction(cont_newton *s) {
   return cont_dense_lu_solve(n, s->J, s->ipiv, 0, 1, s->dx);
 }
 
+static int newton_step(cont_newton *s);
+
 int cont_newton_iterate(cont_newton *s) {
   if (!s || !s->set) return CONT_EINVAL;
+  s->last_status = newton_step(s);
+  return s->last_status;
+}
+
+static int newton_step(cont_newton *s) {
   int n = s->n, st;
   if ((st = newton_direction(s))) return st;
   double f2 = cont_dot(n, s->f, s->f);
@@ -160,9 +191,36 @@ int cont_newton_test(const cont_newton *s) {
   return converged ? CONT_SUCCESS : CONT_CONTINUE;
 }
 
-const double *cont_newton_x(const cont_newton *s) { return s->x; }
-double cont_newton_residual(const cont_newton *s) { return s->fnorm; }
-int cont_newton_iters(const cont_newton *s) { return s->iters; }
+const double *cont_newton_x(const cont_newton *s) { return s ? s->x : NULL; }
+double cont_newton_residual(const cont_newton *s) {
+  return s ? s->fnorm : NAN;
+}
+int cont_newton_iters(const cont_newton *s) { return s ? s->iters : 0; }
+
+int cont_newton_stop_reason(const cont_newton *s) {
+  if (!s) return CONT_NEWTON_FAILED;
+  if (!s->set) return CONT_NEWTON_RUNNING;
+  switch (s->last_status) {
+  case CONT_SUCCESS: break;
+  case CONT_EMAXITER: return CONT_NEWTON_NODECREASE;
+  case CONT_ESING: return CONT_NEWTON_SINGULAR;
+  default: return CONT_NEWTON_FAILED;
+  }
+  if (cont_newton_test(s) == CONT_SUCCESS) return CONT_NEWTON_CONVERGED;
+  return s->iters >= s->par.maxit ? CONT_NEWTON_MAXITER : CONT_NEWTON_RUNNING;
+}
+
+const char *cont_newton_stop_name(int reason) {
+  switch (reason) {
+  case CONT_NEWTON_RUNNING: return "still running (not stopped)";
+  case CONT_NEWTON_CONVERGED: return "converged";
+  case CONT_NEWTON_MAXITER: return "iteration limit (maxit) reached";
+  case CONT_NEWTON_NODECREASE: return "no decrease of |f| down to min_damp";
+  case CONT_NEWTON_SINGULAR: return "singular Jacobian";
+  case CONT_NEWTON_FAILED: return "FAILED (evaluation of f or J)";
+  default: return "unknown";
+  }
+}
 
 int cont_newton_solve(cont_eval *E, double *x, const double *p,
                       const cont_newton_params *par, int *iters) {

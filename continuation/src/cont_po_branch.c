@@ -10,6 +10,7 @@
 #include "cont/cont_status.h"
 #include "cont_dense.h"
 #include "cont_po_branch_impl.h"
+#include "cont_refuse.h"
 
 const char *cont_po_sp_label(int type) {
   switch (type) {
@@ -201,24 +202,48 @@ static int po_monitor(const cont_curve_point *pt, double *tf, int *want,
   return 0;
 }
 
-static int check_branch_params(const cont_po_branch_params *p) {
-  return p->adapt_every >= 0 && p->event_fd_step > 0 && p->tmax > 0 && p->unit_tol >= 0 &&
-         (p->sparse == 0 || p->sparse == 1) && p->law_points >= 4 && p->law_points <= 64 && p->hopf_eps > 0 && p->curve.max_points >= 1;
+/* NULL if par is acceptable, else a static text naming the field. */
+static const char *branch_params_why(const cont_po_branch_params *p) {
+  if (!(p->adapt_every >= 0)) return "adapt_every must be >= 0";
+  if (!(p->event_fd_step > 0)) return "event_fd_step must be > 0";
+  if (!(p->tmax > 0)) return "tmax must be > 0";
+  if (!(p->unit_tol >= 0)) return "unit_tol must be >= 0";
+  if (p->sparse != 0 && p->sparse != 1) return "sparse must be 0 or 1";
+  if (!(p->law_points >= 4 && p->law_points <= 64))
+    return "law_points must be in [4, 64]";
+  if (!(p->hopf_eps > 0)) return "hopf_eps must be > 0";
+  return cont_curve_params_check(&p->curve);
+}
+
+/* NULL if the arguments of branch_alloc are acceptable, else why not. */
+static const char *branch_args_why(const cont_po *w, int k, int k2,
+                                   int nuser, cont_po_user_fn fn) {
+  if (!w) return "orbit workspace: NULL";
+  if (k < 0 || k >= w->np) return "k must be a parameter index in [0, np)";
+  if (nuser < 0) return "nuser must be >= 0";
+  if (nuser > 0 && !fn) return "a user function is required when nuser > 0";
+  if (k2 >= w->np || k2 == k)
+    return "k2 must be a parameter index in [0, np) other than k";
+  if (k2 >= 0 && nuser < 1) return "two-parameter mode needs nuser >= 1";
+  return NULL;
 }
 
 static cont_po_branch *branch_alloc(cont_po *w, int k, int k2, int nuser,
                                     cont_po_user_fn fn, void *user,
-                                    const cont_po_branch_params *par) {
-  if (!w || k < 0 || k >= w->np || nuser < 0 || (nuser > 0 && !fn)) return NULL;
-  if (k2 >= w->np || k2 == k || (k2 >= 0 && nuser < 1)) return NULL;
-  cont_po_branch *b = calloc(1, sizeof *b);
-  if (!b) return NULL;
-  cont_po_branch_params_default(&b->par);
-  if (par) b->par = *par;
-  if (!check_branch_params(&b->par)) {
-    free(b);
+                                    const cont_po_branch_params *par,
+                                    int *status, const char **why) {
+  cont_po_branch_params pd;
+  if (par) pd = *par; else cont_po_branch_params_default(&pd);
+  const char *bad = branch_args_why(w, k, k2, nuser, fn);
+  if (!bad) bad = branch_params_why(&pd);
+  if (bad) {
+    cont_report_status(status, why, CONT_EINVAL, bad);
     return NULL;
   }
+  cont_report_status(status, why, CONT_ENOMEM, "out of memory");
+  cont_po_branch *b = calloc(1, sizeof *b);
+  if (!b) return NULL;
+  b->par = pd;
   b->w = w, b->k = k, b->k2 = k2, b->nuser = nuser, b->fn = fn, b->user = user;
   b->n = w->n, b->np = w->np, b->ntf = CONT_PO_NTF + nuser;
   b->nfree = k2 >= 0 ? 2 : 1;
@@ -237,20 +262,39 @@ static cont_po_branch *branch_alloc(cont_po *w, int k, int k2, int nuser,
     cont_po_branch_free(b);
     return NULL;
   }
+  cont_report_status(status, why, CONT_SUCCESS, "");
   return b;
 }
 
 cont_po_branch *cont_po_branch_alloc(cont_po *w, int k, int nuser,
                                      cont_po_user_fn fn, void *user,
                                      const cont_po_branch_params *par) {
-  return branch_alloc(w, k, -1, nuser, fn, user, par);
+  return branch_alloc(w, k, -1, nuser, fn, user, par, NULL, NULL);
+}
+
+cont_po_branch *cont_po_branch_alloc_status(cont_po *w, int k, int nuser,
+                                            cont_po_user_fn fn, void *user,
+                                            const cont_po_branch_params *par,
+                                            int *status, const char **why) {
+  return branch_alloc(w, k, -1, nuser, fn, user, par, status, why);
 }
 
 cont_po_branch *cont_po_branch_alloc2(cont_po *w, int k, int k2, int nuser,
                                       cont_po_user_fn fn, void *user,
                                       const cont_po_branch_params *par) {
-  if (k2 < 0) return NULL;
-  return branch_alloc(w, k, k2, nuser, fn, user, par);
+  return cont_po_branch_alloc2_status(w, k, k2, nuser, fn, user, par, NULL,
+                                      NULL);
+}
+
+cont_po_branch *cont_po_branch_alloc2_status(
+    cont_po *w, int k, int k2, int nuser, cont_po_user_fn fn, void *user,
+    const cont_po_branch_params *par, int *status, const char **why) {
+  if (k2 < 0) {
+    cont_report_status(status, why, CONT_EINVAL, "k2 must be a parameter index in "
+               "[0, np) other than k");
+    return NULL;
+  }
+  return branch_alloc(w, k, k2, nuser, fn, user, par, status, why);
 }
 
 void cont_po_branch_free(cont_po_branch *b) {

@@ -202,18 +202,39 @@ int cont_po_branch_run(cont_po_branch *b) {
   return CONT_SUCCESS;
 }
 
-int cont_po_branch_nrows(const cont_po_branch *b) { return b->nrows; }
-int cont_po_branch_nspecial(const cont_po_branch *b) { return b->nsp; }
-const cont_po_law *cont_po_branch_law(const cont_po_branch *b) { return &b->law; }
-int cont_po_branch_stop_reason(const cont_po_branch *b) { return b->stop_reason; }
-const cont_curve_failure_info *cont_po_branch_failure(const cont_po_branch *b) {
-  return cont_curve_failure(b->c);
+int cont_po_branch_nrows(const cont_po_branch *b) { return b ? b->nrows : 0; }
+int cont_po_branch_nspecial(const cont_po_branch *b) { return b ? b->nsp : 0; }
+const cont_po_law *cont_po_branch_law(const cont_po_branch *b) {
+  return b ? &b->law : NULL;
 }
-int cont_po_branch_nuser(const cont_po_branch *b) { return b->nuser; }
-int cont_po_branch_param_index(const cont_po_branch *b) { return b->k; }
-cont_po *cont_po_branch_po(const cont_po_branch *b) { return b->w; }
+int cont_po_branch_stop_reason(const cont_po_branch *b) {
+  return b ? b->stop_reason : CONT_CURVE_FAILED;
+}
+const char *cont_po_branch_stop_name(int reason) {
+  if (reason == CONT_PO_STOP_PERIOD)
+    return "period above the bound (approach to infinite period)";
+  return cont_curve_stop_name(reason);
+}
+const cont_curve_failure_info *cont_po_branch_failure(const cont_po_branch *b) {
+  return b ? cont_curve_failure(b->c) : NULL;
+}
+int cont_po_branch_nuser(const cont_po_branch *b) { return b ? b->nuser : 0; }
+int cont_po_branch_param_index(const cont_po_branch *b) {
+  return b ? b->k : -1;
+}
+cont_po *cont_po_branch_po(const cont_po_branch *b) { return b ? b->w : NULL; }
+
+int cont_po_branch_get_stats(const cont_po_branch *b, cont_curve_stats *curve,
+                             cont_eval_stats *eval) {
+  if (!b || (!curve && !eval)) return CONT_EINVAL;
+  int st = CONT_SUCCESS;
+  if (curve) st = cont_curve_get_stats(b->c, curve);
+  if (!st && eval) st = cont_eval_get_stats(cont_po_eval_ws(b->w), eval);
+  return st;
+}
 
 int cont_po_branch_tf_defined(const cont_po_branch *b, int j) {
+  if (!b) return 0;
   if (j == 0) return b->par.detect_lpc;
   if (j == 1) return b->par.detect_pd;
   if (j == 2) return b->par.detect_ns && b->n >= 3;
@@ -239,7 +260,9 @@ int cont_po_branch_get_special(const cont_po_branch *b, int s, cont_po_special *
   return CONT_SUCCESS;
 }
 
-int cont_po_branch_param_index2(const cont_po_branch *b) { return b->k2; }
+int cont_po_branch_param_index2(const cont_po_branch *b) {
+  return b ? b->k2 : -1;
+}
 
 int cont_po_branch_special_orbit(const cont_po_branch *b, int s, cont_po *dest) {
   if (!b || !dest || s < 0 || s >= b->nsp || dest->n != b->n || dest->N != b->w->N ||

@@ -6,37 +6,33 @@
 #include "cont_po_branch_impl.h"
 #include "cont_tsv.h"
 
-static void put_name(FILE *fp, const char *const *names, const char *pre, int i,
-                     const char *post) {
-  if (names && names[i]) fprintf(fp, "\t%s%s", names[i], post);
-  else fprintf(fp, "\t%s%d%s", pre, i, post);
-}
-
 static const char *stop_text(int reason) {
-  switch (reason) {
-  case CONT_PO_STOP_PERIOD: return "period above the bound (approach to infinite period)";
-  default: return cont_curve_stop_name(reason);
-  }
+  return cont_po_branch_stop_name(reason);
 }
 
 static void describe(FILE *fp, const cont_po_branch *b, const char *fmt_name) {
   const cont_po *w = b->w;
-  fprintf(fp, "# %s 1\n", fmt_name);
-  fprintf(fp, "# n=%d np=%d free_parameter_index=%d", b->n, b->np, b->k);
-  if (b->k2 >= 0) fprintf(fp, " second_free_parameter_index=%d (event curve)", b->k2);
-  fprintf(fp, " ntst=%d ncol=%d shift=", w->N, w->m);
-  for (int r = 0; r < b->n; r++) fprintf(fp, "%s%.15g", r ? "," : "", w->shift[r]);
+  cont_tsv_format(fp, fmt_name);
+  cont_tsv_key_int(fp, "n", b->n);
+  cont_tsv_key_int(fp, "np", b->np);
+  cont_tsv_key_int(fp, "free_parameter_index", b->k);
+  if (b->k2 >= 0) cont_tsv_key_int(fp, "second_free_parameter_index", b->k2);
+  cont_tsv_key_int(fp, "ntst", w->N);
+  cont_tsv_key_int(fp, "ncol", w->m);
+  fputs("# shift:", fp);
+  for (int r = 0; r < b->n; r++) fprintf(fp, "%s%.15g", r ? "," : " ", w->shift[r]);
   fputc('\n', fp);
 }
 
 static void header_row(FILE *fp, const cont_po_branch *b, const char *const *xnames,
                        const char *const *pnames) {
-  fputs("row", fp);
-  for (int k = 0; k < b->np; k++) put_name(fp, pnames, "p", k, "");
+  cont_tsv_columns(fp);
+  fputs("\trow", fp);
+  for (int k = 0; k < b->np; k++) cont_tsv_colname(fp, pnames, "p", k, "");
   fputs("\tT", fp);
   for (int i = 0; i < b->n; i++) {
-    put_name(fp, xnames, "x", i, "_min");
-    put_name(fp, xnames, "x", i, "_max");
+    cont_tsv_colname(fp, xnames, "x", i, "_min");
+    cont_tsv_colname(fp, xnames, "x", i, "_max");
   }
   fputs("\tl2\tn_unstable\ttf_lpc\ttf_pd\ttf_ns", fp);
   for (int e = 0; e < b->nuser; e++) fprintf(fp, "\ttf_uz%d", e);
@@ -45,19 +41,15 @@ static void header_row(FILE *fp, const cont_po_branch *b, const char *const *xna
 
 static void footer(FILE *fp, const cont_po_branch *b) {
   int reason = b->stop_reason;
-  fprintf(fp, "# stopped: %s\n", stop_text(reason));
-  if (reason == CONT_CURVE_FAILED) {
-    const cont_curve_failure_info *fi = cont_curve_failure(b->c);
-    fprintf(fp, "# failure: %s (%s); last step tried %.6g\n", cont_strerror(fi->status),
-            fi->what, fi->h_last);
-  }
+  cont_tsv_footer(fp, stop_text(reason),
+                  reason == CONT_CURVE_FAILED ? cont_curve_failure(b->c) : NULL);
 }
 
 int cont_po_write_branch(FILE *fp, const cont_po_branch *b,
                          const char *const *xnames, const char *const *pnames) {
   if (!fp || !b) return CONT_EINVAL;
   describe(fp, b, "cont-po-branch");
-  fprintf(fp, "# columns: row, parameters, period T, min and max of each coordinate "
+  fprintf(fp, "# legend: row, parameters, period T, min and max of each coordinate "
               "over the orbit, l2 = sqrt(int_0^1 |x - mean|^2 ds), n_unstable "
               "(multipliers |mu| > 1, trivial excluded), test functions (lpc: "
               "tangent parameter component; pd: prod(1 + mu); ns: prod(mu_i mu_j - "
@@ -72,7 +64,7 @@ int cont_po_write_branch(FILE *fp, const cont_po_branch *b,
       cont_po_branch_get_row(b, r, &row);
       t.row = r;
       cont_tsv_int(&t, r, 1);
-      for (int k = 0; k < b->np; k++) cont_tsv_num(&t, row.p[k], 1, "p", k);
+      for (int k = 0; k < b->np; k++) cont_tsv_num_named(&t, row.p[k], 1, pnames, "p", k);
       cont_tsv_num(&t, row.T, 1, "T", -1);
       for (int i = 0; i < b->n; i++) {
         cont_tsv_num(&t, row.xmin[i], 1, "x_min", i);
@@ -112,12 +104,13 @@ int cont_po_write_special(FILE *fp, const cont_po_branch *b,
                           const char *const *pnames) {
   if (!fp || !b) return CONT_EINVAL;
   describe(fp, b, "cont-po-special");
-  fprintf(fp, "# columns: type (LPC, PD, NS, UZ, IP, TP), row in the branch table, status "
+  fprintf(fp, "# legend: type (LPC, PD, NS, UZ, IP, TP), row in the branch table, status "
               "(0 = located), event (UZ: index of the user function; else -), "
               "parameters, period T, Floquet multipliers (re, im; the trivial one "
               "first)\n");
-  fputs("type\trow\tstatus\tevent", fp);
-  for (int k = 0; k < b->np; k++) put_name(fp, pnames, "p", k, "");
+  cont_tsv_columns(fp);
+  fputs("\ttype\trow\tstatus\tevent", fp);
+  for (int k = 0; k < b->np; k++) cont_tsv_colname(fp, pnames, "p", k, "");
   fputs("\tT", fp);
   for (int i = 0; i < b->n; i++) fprintf(fp, "\tmu%d_re\tmu%d_im", i, i);
   fputc('\n', fp);
@@ -130,7 +123,7 @@ int cont_po_write_special(FILE *fp, const cont_po_branch *b,
       if (!t.warn_pass) fprintf(fp, "%s\t%d\t%d", cont_po_sp_label(sp.type), sp.row, sp.status);
       if (sp.which >= 0) cont_tsv_int(&t, sp.which, 0);
       else cont_tsv_text(&t, "-");
-      for (int k = 0; k < b->np; k++) cont_tsv_num(&t, sp.p[k], 1, "p", k);
+      for (int k = 0; k < b->np; k++) cont_tsv_num_named(&t, sp.p[k], 1, pnames, "p", k);
       cont_tsv_num(&t, sp.T, 1, "T", -1);
       for (int q = 0; q < b->n; q++) { /* trivial first, then LAPACK order */
         int i = q == 0 ? sp.itriv : (q <= sp.itriv ? q - 1 : q);

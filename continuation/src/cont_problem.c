@@ -9,6 +9,7 @@
 
 #include "cont/cont_status.h"
 #include "cont_dense.h"
+#include "cont_refuse.h"
 
 struct cont_eval {
   cont_problem P;
@@ -22,6 +23,16 @@ struct cont_eval {
   double *jv;                 /* n: J v */
   double *d1, *d2, *d3;       /* n: stencil values at h, h/2; best value */
   double fmag;                /* largest |f| (or |J v|) of the last stencil */
+  /* Accepted Jacobian steps (cont_fd_params step_control): per column j
+   * the ratio of the accepted step to the default step and the length
+   * over which the balance holds; the point where they were balanced and
+   * the Jacobians taken since. */
+  double *jac_ratio, *jac_len; /* n */
+  double *jac_err, *jac_h;     /* n: error estimate and step accepted */
+  double *jac_xref;            /* n */
+  double *jac_pref;            /* 2 np: p of the balance, reach per p_k */
+  int jac_age;                 /* -1: nothing accepted yet */
+  long n_f, n_jac, n_f_fd, n_balance; /* counters (cont_eval_get_*) */
 };
 
 void cont_fd_params_default(cont_fd_params *fd) {
@@ -44,14 +55,23 @@ static double bound_hi(const cont_problem *P, int k) {
   return P->p_hi ? P->p_hi[k] : INFINITY;
 }
 
-int cont_problem_check(const cont_problem *P) {
-  if (!P || P->n < 1 || P->np < 1 || !P->f) return CONT_EINVAL;
-  if (P->jac_sparse && P->nnz < 1) return CONT_EINVAL;
+const char *cont_problem_why(const cont_problem *P) {
+  if (!P) return "problem: NULL";
+  if (P->n < 1) return "problem: n (state dimension) must be >= 1";
+  if (P->np < 1) return "problem: np (number of parameters) must be >= 1";
+  if (!P->f) return "problem: f (the vector field) is required";
+  if (P->jac_sparse && P->nnz < 1)
+    return "problem: nnz must be >= 1 with jac_sparse";
   for (int k = 0; k < P->np && (P->p_lo || P->p_hi); k++) {
     double lo = bound_lo(P, k), hi = bound_hi(P, k);
-    if (isnan(lo) || isnan(hi) || !(lo < hi)) return CONT_EINVAL;
+    if (isnan(lo) || isnan(hi) || !(lo < hi))
+      return "problem: parameter bounds need p_lo[k] < p_hi[k], no NaN";
   }
-  return CONT_SUCCESS;
+  return NULL;
+}
+
+int cont_problem_check(const cont_problem *P) {
+  return cont_problem_why(P) ? CONT_EINVAL : CONT_SUCCESS;
 }
 
 int cont_problem_param_side(const cont_problem *P, int k, double pk,
@@ -70,11 +90,19 @@ static int typ_ok(int n, const double *typ) {
   return 1;
 }
 
-static int fd_params_ok(const cont_fd_params *fd, const cont_problem *P) {
-  return fd->jac_step > 0 && fd->fp_step > 0 && fd->B_step > 0 &&
-         fd->C_step > 0 && isfinite(fd->jac_step + fd->fp_step + fd->B_step +
-                                    fd->C_step) &&
-         typ_ok(P->n, fd->x_typ) && typ_ok(P->np, fd->p_typ);
+const char *cont_fd_params_check(const cont_fd_params *fd,
+                                 const cont_problem *P) {
+  if (!fd) return "fd: NULL";
+  if (!P) return "problem: NULL";
+  if (!(fd->jac_step > 0 && fd->fp_step > 0 && fd->B_step > 0 &&
+        fd->C_step > 0) ||
+      !isfinite(fd->jac_step + fd->fp_step + fd->B_step + fd->C_step))
+    return "fd: jac_step, fp_step, B_step and C_step must be finite and > 0";
+  if (!typ_ok(P->n, fd->x_typ)) return "fd: x_typ entries must be finite "
+                                       "and > 0";
+  if (!typ_ok(P->np, fd->p_typ)) return "fd: p_typ entries must be finite "
+                                        "and > 0";
+  return NULL;
 }
 
 static void free_own_csc(cont_csc *A) {
@@ -100,32 +128,8 @@ static cont_csc *alloc_own_csc(int n, int nnz) {
   return A;
 }
 
-cont_eval *cont_eval_alloc(const cont_problem *P, const cont_fd_params *fd) {
-  if (cont_problem_check(P) != CONT_SUCCESS) return NULL;
-  cont_eval *E = calloc(1, sizeof *E);
-  if (!E) return NULL;
-  E->P = *P;
-  if (fd) E->fd = *fd; else cont_fd_params_default(&E->fd);
-  if (!fd_params_ok(&E->fd, P)) {
-    free(E);
-    return NULL;
-  }
-  size_t n = (size_t)P->n;
-  double *block = calloc(13 * n + (size_t)P->np, sizeof(double));
-  if (!block) {
-    free(E);
-    return NULL;
-  }
-  E->jv = block + 9 * n + P->np;
-  if (P->jac) E->Jd = malloc(sizeof(double) * n * n);
-  if (P->jac_sparse) E->Jsp = alloc_own_csc(P->n, P->nnz);
-  if ((P->jac && !E->Jd) || (P->jac_sparse && !E->Jsp)) {
-    free(block);
-    free(E->Jd);
-    free_own_csc(E->Jsp);
-    free(E);
-    return NULL;
-  }
+/* The scratch arrays inside the one block (sizes counted in _alloc). */
+static void carve(cont_eval *E, double *block, size_t n, size_t np) {
   E->xt = block;
   E->f1 = block + n;
   E->f2 = block + 2 * n;
@@ -136,9 +140,53 @@ cont_eval *cont_eval_alloc(const cont_problem *P, const cont_fd_params *fd) {
   E->t1 = block + 7 * n;
   E->t2 = block + 8 * n;
   E->pt = block + 9 * n;
-  E->d1 = block + 10 * n + P->np;
-  E->d2 = block + 11 * n + P->np;
-  E->d3 = block + 12 * n + P->np;
+  E->jv = block + 9 * n + np;
+  E->d1 = block + 10 * n + np;
+  E->d2 = block + 11 * n + np;
+  E->d3 = block + 12 * n + np;
+  E->jac_ratio = block + 13 * n + np;
+  E->jac_len = block + 14 * n + np;
+  E->jac_xref = block + 15 * n + np;
+  E->jac_pref = block + 16 * n + np;
+  E->jac_err = block + 16 * n + 3 * np;
+  E->jac_h = block + 17 * n + 3 * np;
+}
+
+cont_eval *cont_eval_alloc(const cont_problem *P, const cont_fd_params *fd) {
+  return cont_eval_alloc_status(P, fd, NULL, NULL);
+}
+
+cont_eval *cont_eval_alloc_status(const cont_problem *P,
+                                  const cont_fd_params *fd, int *status,
+                                  const char **why) {
+  cont_fd_params fdd;
+  if (fd) fdd = *fd; else cont_fd_params_default(&fdd);
+  const char *bad = cont_problem_why(P);
+  if (!bad) bad = cont_fd_params_check(&fdd, P);
+  if (bad) {
+    cont_report_status(status, why, CONT_EINVAL, bad);
+    return NULL;
+  }
+  cont_report_status(status, why, CONT_ENOMEM, "out of memory");
+  cont_eval *E = calloc(1, sizeof *E);
+  if (!E) return NULL;
+  E->P = *P;
+  E->fd = fdd;
+  size_t n = (size_t)P->n, np = (size_t)P->np;
+  double *block = calloc(18 * n + 3 * np, sizeof(double));
+  if (!block) {
+    free(E);
+    return NULL;
+  }
+  carve(E, block, n, np);
+  if (P->jac) E->Jd = malloc(sizeof(double) * n * n);
+  if (P->jac_sparse) E->Jsp = alloc_own_csc(P->n, P->nnz);
+  if ((P->jac && !E->Jd) || (P->jac_sparse && !E->Jsp)) {
+    cont_eval_free(E);
+    return NULL;
+  }
+  E->jac_age = -1;
+  cont_report_status(status, why, CONT_SUCCESS, "");
   return E;
 }
 
@@ -150,7 +198,46 @@ void cont_eval_free(cont_eval *E) {
   free(E);
 }
 
-const cont_problem *cont_eval_problem(const cont_eval *E) { return &E->P; }
+const cont_problem *cont_eval_problem(const cont_eval *E) {
+  return E ? &E->P : NULL;
+}
+
+int cont_eval_get_num_f_evals(const cont_eval *E, long *n) {
+  if (!E || !n) return CONT_EINVAL;
+  *n = E->n_f;
+  return CONT_SUCCESS;
+}
+
+int cont_eval_get_num_jac_evals(const cont_eval *E, long *n) {
+  if (!E || !n) return CONT_EINVAL;
+  *n = E->n_jac;
+  return CONT_SUCCESS;
+}
+
+int cont_eval_get_num_fd_f_evals(const cont_eval *E, long *n) {
+  if (!E || !n) return CONT_EINVAL;
+  *n = E->n_f_fd;
+  return CONT_SUCCESS;
+}
+
+int cont_eval_get_num_jac_balances(const cont_eval *E, long *n) {
+  if (!E || !n) return CONT_EINVAL;
+  *n = E->n_balance;
+  return CONT_SUCCESS;
+}
+
+int cont_eval_get_stats(const cont_eval *E, cont_eval_stats *st) {
+  if (!E || !st) return CONT_EINVAL;
+  st->f_evals = E->n_f;
+  st->jac_evals = E->n_jac;
+  st->fd_f_evals = E->n_f_fd;
+  st->jac_balances = E->n_balance;
+  return CONT_SUCCESS;
+}
+
+void cont_eval_forget_steps(cont_eval *E) {
+  if (E) E->jac_age = -1;
+}
 
 /* Map a callback return to a status. */
 static int cb_status(int rc) {
@@ -164,10 +251,25 @@ static int all_finite(int n, const double *v) {
   return 1;
 }
 
-int cont_eval_f(cont_eval *E, const double *x, const double *p, double *f) {
+/* f(x, p), counted; the arguments are known to be valid. */
+static inline int eval_f(cont_eval *E, const double *x, const double *p,
+                         double *f) {
+  E->n_f++;
   int st = cb_status(E->P.f(x, p, f, E->P.user));
   if (st) return st;
   return all_finite(E->P.n, f) ? CONT_SUCCESS : CONT_ENAN;
+}
+
+int cont_eval_f(cont_eval *E, const double *x, const double *p, double *f) {
+  if (!E || !x || !p || !f) return CONT_EINVAL;
+  return eval_f(E, x, p, f);
+}
+
+/* f at a shifted point of a finite-difference formula (counted apart). */
+static inline int fd_f(cont_eval *E, const double *x, const double *p,
+                       double *f) {
+  E->n_f_fd++;
+  return eval_f(E, x, p, f);
 }
 
 /* Step scales (cont_fd_params): max(|a|, typical size), typical size 1
@@ -194,10 +296,13 @@ static int fd_controlled(const cont_eval *E) {
   return E->fd.step_control && !E->fd.x_typ;
 }
 
+static int jac_sparse_raw(cont_eval *E, const double *x, const double *p,
+                          cont_csc *J);
+
 static int jac_from_sparse(cont_eval *E, const double *x, const double *p,
                            double *J) {
   int n = E->P.n;
-  int st = cont_eval_jac_sparse(E, x, p, E->Jsp);
+  int st = jac_sparse_raw(E, x, p, E->Jsp);
   if (st) return st;
   memset(J, 0, sizeof(double) * (size_t)n * n);
   const cont_csc *A = E->Jsp;
@@ -207,16 +312,22 @@ static int jac_from_sparse(cont_eval *E, const double *x, const double *p,
   return CONT_SUCCESS;
 }
 
-/* Central difference of f in coordinate j with step h into col (n). */
+/* Central difference of f in coordinate j with step h into col (n);
+ * *size (may be NULL) = |col|_inf. */
 static int jac_column_central(cont_eval *E, const double *x, const double *p,
-                              int j, double h, double *col) {
+                              int j, double h, double *col, double *size) {
   int n = E->P.n, st;
   E->xt[j] = x[j] + h;
-  if ((st = cont_eval_f(E, E->xt, p, E->f1))) return st;
+  if ((st = fd_f(E, E->xt, p, E->f1))) return st;
   E->xt[j] = x[j] - h;
-  if ((st = cont_eval_f(E, E->xt, p, E->f2))) return st;
+  if ((st = fd_f(E, E->xt, p, E->f2))) return st;
   E->xt[j] = x[j];
-  for (int i = 0; i < n; i++) col[i] = (E->f1[i] - E->f2[i]) / (2 * h);
+  double big = 0.0;
+  for (int i = 0; i < n; i++) {
+    col[i] = (E->f1[i] - E->f2[i]) / (2 * h);
+    big = fmax(big, fabs(col[i]));
+  }
+  if (size) *size = big;
   return CONT_SUCCESS;
 }
 
@@ -267,23 +378,109 @@ static double max_abs2(int n, const double *a, const double *b) {
   return fmax(cont_norm_inf(n, a), cont_norm_inf(n, b));
 }
 
-/* Column j of J, central, with step control (d1, d2 scratch). */
-static int jac_column_controlled(cont_eval *E, const double *x,
-                                 const double *p, int j, double *col) {
+/* Column j of J, central, balanced from the default step h0 (d1, d2
+ * scratch).  *ratio = accepted step / h0; *len = the length L over which
+ * the derivative of column j changes by O(1) at the accepted pair: with
+ * D(h) = D + c h^2, c ~ |D| / (2 L^2), the estimate |D(2h) - D(h)| = 3 c h^2
+ * gives L = h sqrt(3 |D| / (2 |D(2h) - D(h)|)) (infinite for an exact
+ * stencil; an estimate at the rounding floor gives a lower bound). */
+static int jac_column_balance(cont_eval *E, const double *x, const double *p,
+                              int j, double *col) {
   int n = E->P.n, st;
   double h0 = E->fd.jac_step * scale_x(E, x, j), h = h0, best = 0.0;
+  double hbest = h0;
   for (int it = 0; it <= FD_SHRINK_MAX; it++) {
-    if ((st = jac_column_central(E, x, p, j, 2 * h, E->d1))) return st;
+    if ((st = jac_column_central(E, x, p, j, 2 * h, E->d1, NULL))) return st;
     double fmag = max_abs2(n, E->f1, E->f2);
-    if ((st = jac_column_central(E, x, p, j, h, E->d2))) return st;
+    if ((st = jac_column_central(E, x, p, j, h, E->d2, NULL))) return st;
     fmag = fmax(fmag, max_abs2(n, E->f1, E->f2));
     /* rounding of f(x+h) - f(x-h) over 2h, at 2h and h */
-    double noise = 4 * DBL_EPSILON * fmag / h;
+    double noise = 4 * DBL_EPSILON * fmag / h, prev = best;
     double hn = fd_control_step(E, noise, h, h0, it, &best);
+    if (it == 0 || best != prev) hbest = h; /* E->d3 now holds D(h) */
     if (hn == 0.0) break;
     h = hn;
   }
   memcpy(col, E->d3, sizeof(double) * n);
+  double size = cont_norm_inf(n, col);
+  E->jac_ratio[j] = hbest / h0;
+  E->jac_len[j] = best > 0 ? hbest * sqrt(1.5 * size / best) : INFINITY;
+  E->jac_err[j] = best;
+  E->jac_h[j] = hbest;
+  return CONT_SUCCESS;
+}
+
+/* Column j at the kept step ratio; balanced afresh when the error the
+ * kept step predicts here (the balance's estimate scaled by (h/h_bal)^2)
+ * exceeds this column's tolerance (the column became smaller, e.g. near
+ * a singular Jacobian, so that its relative tolerance tightened). */
+static int jac_column_kept(cont_eval *E, const double *x, const double *p,
+                           int j, double *col) {
+  int n = E->P.n, st;
+  double h = E->jac_ratio[j] * (E->fd.jac_step * scale_x(E, x, j)), size;
+  if ((st = jac_column_central(E, x, p, j, h, col, &size))) return st;
+  double q = h / E->jac_h[j], predicted = E->jac_err[j] * q * q;
+  double tol = FD_TRUNC_REL * size;
+  if (predicted <= tol) return CONT_SUCCESS;
+  /* the rounding part of the tolerance only when the rest falls short */
+  if (predicted <= tol + 4 * DBL_EPSILON * max_abs2(n, E->f1, E->f2) / h)
+    return CONT_SUCCESS;
+  return jac_column_balance(E, x, p, j, col);
+}
+
+/* Reuse of the accepted steps (cont_fd_params step_control): a balance
+ * holds while every x_i stays within FD_REUSE_FRAC of its length L_i
+ * (jac_column_balance) and every p_k within FD_REUSE_FRAC of its step
+ * scale, for at most FD_REUSE_MAX Jacobians; then the steps are balanced
+ * again. */
+#define FD_REUSE_FRAC 0.25
+#define FD_REUSE_MAX 16
+
+static int jac_balance_holds(const cont_eval *E, const double *x,
+                             const double *p) {
+  if (E->jac_age < 0 || E->jac_age >= FD_REUSE_MAX) return 0;
+  for (int i = 0; i < E->P.n; i++)
+    if (!(fabs(x[i] - E->jac_xref[i]) <= FD_REUSE_FRAC * E->jac_len[i]))
+      return 0;
+  for (int k = 0; k < E->P.np; k++)
+    if (!(fabs(p[k] - E->jac_pref[k]) <= E->jac_pref[E->P.np + k]))
+      return 0;
+  return 1;
+}
+
+/* The parameters of a balance and how far each may move. */
+static void jac_balance_keep(cont_eval *E, const double *x, const double *p) {
+  int np = E->P.np;
+  memcpy(E->jac_xref, x, sizeof(double) * E->P.n);
+  for (int k = 0; k < np; k++) {
+    double typ = E->fd.p_typ ? E->fd.p_typ[k] : 1.0;
+    E->jac_pref[k] = p[k];
+    E->jac_pref[np + k] = FD_REUSE_FRAC * scale_typ(p[k], typ);
+  }
+}
+
+/* Central Jacobian with step control: every column balanced (and the
+ * accepted steps kept), or, while the balance holds, one central stencil
+ * per column at the kept step ratio (the fixed-step value when the ratio
+ * is 1). */
+static int jac_fd_controlled(cont_eval *E, const double *x, const double *p,
+                             double *J) {
+  int n = E->P.n, st;
+  if (jac_balance_holds(E, x, p)) {
+    E->jac_age++;
+    for (int j = 0; j < n; j++)
+      if ((st = jac_column_kept(E, x, p, j, J + (size_t)j * n))) {
+        E->jac_age = -1;
+        return st;
+      }
+    return CONT_SUCCESS;
+  }
+  E->jac_age = -1; /* a failed balance leaves nothing to reuse */
+  for (int j = 0; j < n; j++)
+    if ((st = jac_column_balance(E, x, p, j, J + (size_t)j * n))) return st;
+  jac_balance_keep(E, x, p);
+  E->jac_age = 1;
+  E->n_balance++;
   return CONT_SUCCESS;
 }
 
@@ -291,21 +488,17 @@ static int jac_column_controlled(cont_eval *E, const double *x,
 static int jac_fd(cont_eval *E, const double *x, const double *p, double *J) {
   int n = E->P.n, st;
   memcpy(E->xt, x, sizeof(double) * n);
-  if (E->fd.jac_central && fd_controlled(E)) {
-    for (int j = 0; j < n; j++)
-      if ((st = jac_column_controlled(E, x, p, j, J + (size_t)j * n)))
-        return st;
-    return CONT_SUCCESS;
-  }
-  if (!E->fd.jac_central && (st = cont_eval_f(E, x, p, E->f2))) return st;
+  if (E->fd.jac_central && fd_controlled(E))
+    return jac_fd_controlled(E, x, p, J);
+  if (!E->fd.jac_central && (st = fd_f(E, x, p, E->f2))) return st;
   for (int j = 0; j < n; j++) {
     double h = E->fd.jac_step * scale_x(E, x, j);
     E->xt[j] = x[j] + h;
-    if ((st = cont_eval_f(E, E->xt, p, E->f1))) return st;
+    if ((st = fd_f(E, E->xt, p, E->f1))) return st;
     double denom = h;
     if (E->fd.jac_central) {
       E->xt[j] = x[j] - h;
-      if ((st = cont_eval_f(E, E->xt, p, E->f2))) return st;
+      if ((st = fd_f(E, E->xt, p, E->f2))) return st;
       denom = 2 * h;
     }
     E->xt[j] = x[j];
@@ -316,7 +509,9 @@ static int jac_fd(cont_eval *E, const double *x, const double *p, double *J) {
 }
 
 int cont_eval_jac(cont_eval *E, const double *x, const double *p, double *J) {
+  if (!E || !x || !p || !J) return CONT_EINVAL;
   int n = E->P.n;
+  E->n_jac++;
   if (E->P.jac) {
     int st = cb_status(E->P.jac(x, p, J, E->P.user));
     if (st) return st;
@@ -326,13 +521,21 @@ int cont_eval_jac(cont_eval *E, const double *x, const double *p, double *J) {
   return jac_fd(E, x, p, J);
 }
 
-int cont_eval_jac_sparse(cont_eval *E, const double *x, const double *p,
-                         cont_csc *J) {
-  if (!E->P.jac_sparse || !J || J->n != E->P.n || J->nnz < E->P.nnz)
-    return CONT_EINVAL;
+/* The sparse Jacobian callback (not counted: its callers count). */
+static int jac_sparse_raw(cont_eval *E, const double *x, const double *p,
+                          cont_csc *J) {
   int st = cb_status(E->P.jac_sparse(x, p, J, E->P.user));
   if (st) return st;
   return all_finite(J->colptr[J->n], J->val) ? CONT_SUCCESS : CONT_ENAN;
+}
+
+int cont_eval_jac_sparse(cont_eval *E, const double *x, const double *p,
+                         cont_csc *J) {
+  if (!E || !x || !p || !E->P.jac_sparse || !J || J->n != E->P.n ||
+      J->nnz < E->P.nnz)
+    return CONT_EINVAL;
+  E->n_jac++;
+  return jac_sparse_raw(E, x, p, J);
 }
 
 /* df/dp_k at a parameter-domain edge (cont_problem.h p_lo / p_hi):
@@ -342,11 +545,11 @@ static int fp_one_sided(cont_eval *E, const double *x, int k, double h,
                         int side, double *fp) {
   int n = E->P.n, st;
   double pk = E->pt[k], sh = side * h;
-  if ((st = cont_eval_f(E, x, E->pt, E->acc))) return st;
+  if ((st = fd_f(E, x, E->pt, E->acc))) return st;
   E->pt[k] = pk + sh;
-  if ((st = cont_eval_f(E, x, E->pt, E->f1))) return st;
+  if ((st = fd_f(E, x, E->pt, E->f1))) return st;
   E->pt[k] = pk + 2 * sh;
-  if ((st = cont_eval_f(E, x, E->pt, E->f2))) return st;
+  if ((st = fd_f(E, x, E->pt, E->f2))) return st;
   E->pt[k] = pk;
   for (int i = 0; i < n; i++)
     fp[i] = (-3 * E->acc[i] + 4 * E->f1[i] - E->f2[i]) / (2 * sh);
@@ -355,6 +558,7 @@ static int fp_one_sided(cont_eval *E, const double *x, int k, double h,
 
 int cont_eval_fp(cont_eval *E, const double *x, const double *p, int k,
                  double *fp) {
+  if (!E || !x || !p || !fp) return CONT_EINVAL;
   int n = E->P.n, np = E->P.np, st;
   if (k < 0 || k >= np) return CONT_EINVAL;
   if (E->P.fp) {
@@ -367,9 +571,9 @@ int cont_eval_fp(cont_eval *E, const double *x, const double *p, int k,
   memcpy(E->pt, p, sizeof(double) * np);
   if (side) return fp_one_sided(E, x, k, h, side, fp);
   E->pt[k] = p[k] + h;
-  if ((st = cont_eval_f(E, x, E->pt, E->f1))) return st;
+  if ((st = fd_f(E, x, E->pt, E->f1))) return st;
   E->pt[k] = p[k] - h;
-  if ((st = cont_eval_f(E, x, E->pt, E->f2))) return st;
+  if ((st = fd_f(E, x, E->pt, E->f2))) return st;
   for (int i = 0; i < n; i++) fp[i] = (E->f1[i] - E->f2[i]) / (2 * h);
   return CONT_SUCCESS;
 }
@@ -391,7 +595,7 @@ static int add_shifted(cont_eval *E, const double *x, const double *p,
     for (int k = 0; k < ndir; k++) s += h * c[k] * dir[k][i];
     E->xt[i] = s;
   }
-  int st = cont_eval_f(E, E->xt, p, E->f1);
+  int st = fd_f(E, E->xt, p, E->f1);
   if (st) return st;
   E->fmag = fmax(E->fmag, cont_norm_inf(n, E->f1));
   for (int i = 0; i < n; i++) E->acc[i] += sign * E->f1[i];
@@ -409,7 +613,8 @@ static int jac_times(cont_eval *E, const double *x, const double *p,
       for (int i = 0; i < n; i++) out[i] += E->Jd[i + (size_t)j * n] * v[j];
     return CONT_SUCCESS;
   }
-  if ((st = cont_eval_jac_sparse(E, x, p, E->Jsp))) return st;
+  E->n_jac++;
+  if ((st = jac_sparse_raw(E, x, p, E->Jsp))) return st;
   const cont_csc *A = E->Jsp;
   for (int i = 0; i < n; i++) out[i] = 0.0;
   for (int j = 0; j < n; j++)
@@ -490,6 +695,7 @@ static int B_controlled(cont_eval *E, const double *x, const double *p,
 
 int cont_eval_B(cont_eval *E, const double *x, const double *p,
                 const double *q1, const double *q2, double *out) {
+  if (!E || !x || !p || !q1 || !q2 || !out) return CONT_EINVAL;
   int n = E->P.n, st;
   if (E->P.B) {
     st = cb_status(E->P.B(x, p, q1, q2, out, E->P.user));
@@ -512,6 +718,7 @@ int cont_eval_B(cont_eval *E, const double *x, const double *p,
 int cont_eval_C(cont_eval *E, const double *x, const double *p,
                 const double *q1, const double *q2, const double *q3,
                 double *out) {
+  if (!E || !x || !p || !q1 || !q2 || !q3 || !out) return CONT_EINVAL;
   int n = E->P.n, st;
   if (E->P.C) {
     st = cb_status(E->P.C(x, p, q1, q2, q3, out, E->P.user));
@@ -571,6 +778,7 @@ int cont_eval_B_complex(cont_eval *E, const double *x, const double *p,
                         const double *q2r, const double *q2i, double *outr,
                         double *outi) {
   /* B(a+ib, c+id) = B(a,c) - B(b,d) + i (B(a,d) + B(b,c)) */
+  if (!E || !outr || !outi) return CONT_EINVAL;
   int n = E->P.n, st;
   double *t = E->t1;
   memset(outr, 0, sizeof(double) * n);
@@ -594,6 +802,7 @@ int cont_eval_C_complex(cont_eval *E, const double *x, const double *p,
                         double *outi) {
   /* Expand prod_k (r_k + i m_k): a term with m imaginary factors carries
    * i^m = 1, i, -1, -i for m = 0..3. */
+  if (!E || !outr || !outi) return CONT_EINVAL;
   int n = E->P.n, st;
   double *t = E->t2;
   memset(outr, 0, sizeof(double) * n);

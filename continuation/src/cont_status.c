@@ -1,5 +1,8 @@
-/* cont_status.c -- text for cont_ status codes. */
+/* cont_status.c -- text for cont_ status codes; the allocators' verdict
+ * (cont_refuse.h). */
 #include "cont/cont_status.h"
+
+#include "cont_refuse.h"
 
 const char *cont_strerror(int status) {
   switch (status) {
@@ -20,4 +23,10 @@ const char *cont_strerror(int status) {
   case CONT_ENAN: return "callback returned NaN or Inf with status 0";
   default: return "unknown status";
   }
+}
+
+void cont_report_status(int *status, const char **why, int st,
+                        const char *text) {
+  if (status) *status = st;
+  if (why) *why = text;
 }

@@ -97,15 +97,37 @@
  * changes between tumbling and swinging a VF_BD_SP_TS point is located by
  * bisection along the curve (in this model the saddle-node leads to
  * tumbling at small shear and to swinging above the TS point, at nearly the
- * same theta).  A special point at which the boundary flag of a curve
- * changes is marked as a boundary switch.
+ * same theta).  The TS point is recorded where its class was read: visc
+ * and shear are those of the integration (the fold's viscosity offset by
+ * outside_dvisc), alpha and theta those of the fold point it starts from
+ * (status VF_EUNDECIDED if the outside side could not be told there).  A
+ * special point at which the boundary flag of a curve changes is marked
+ * as a boundary switch.
+ *
+ * TS line.  With ts_curve the tumbling-to-swinging line of the exact flow
+ * (vesflow/tsconnect.h: the connection W^u(S+) = W^s(S-) at alpha_D = 0,
+ * no reset level) is seeded by vf_tsc_seed (41 viscosities from visc_hi
+ * down, 40 shears each, as `vesflow tsline`) and continued by
+ * vf_tsc_curve in both directions in the box (vf_tsc_curve_params
+ * defaults for the steps) after the fold and Hopf curves, and stored as
+ * one more curve: kind VF_BD_TSLINE, label VF_BD_LABEL_TSLINE, its points
+ * (visc, shear) on the line; no fixed point of the tank-treading family
+ * lies on it, so alpha = 0, s = s_max (the saddles' alpha_D = 0), theta,
+ * trace, det, the eigenvalues, boundary, bistable_edge are 0, l1 and a
+ * NAN (not defined), n_other_stable and outside -1.  Its ends are VF_BD_SP_END points (stop
+ * VF_BD_STOP_BOX on the box edge, VF_BD_STOP_UNDEFINED where it meets the
+ * tank-treading boundary); it takes no part in crossings and
+ * classification.  No line in the box: no curve.
  *
  * Failures.  A curve whose continuation fails keeps its points; its stop
- * reason is VF_BD_STOP_FAILED with the engine's status and message and the
- * last good point is the curve's last point.  Nothing non-finite is stored.
+ * reason is VF_BD_STOP_FAILED with the engine's status (mapped by
+ * vf_status_from_cont) and message, and vf_bd_curve_failure gives the
+ * engine's record (status, stop reason, residual, step) with the last good
+ * point, the curve's point at that end.  Nothing non-finite is stored.
  *
  * Ownership and threads.  The workspace borrows the shape table (which must
- * outlive it), owns its model, finder, problem adapter and tracers, and
+ * outlive it), owns its model, finder, problem adapter and tracers (with
+ * ts_curve also the TS line's workspaces, vf_tsc_alloc on its model), and
  * allocates everything in vf_bd_alloc (the engine's curve workspaces
  * allocate nothing afterwards).  One thread per workspace. */
 #ifndef VESFLOW_BOUNDARY_H
@@ -115,6 +137,7 @@
 
 #include "cont/cont_curve.h"
 #include "vesflow/model.h"
+#include "vesflow/status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -125,7 +148,11 @@ typedef enum {
   VF_BD_PLANE_ETA_MB = 1  /* (eta_mb*, shear) at fixed eta_in* */
 } vf_bd_plane;
 
-typedef enum { VF_BD_FOLD = 1, VF_BD_HOPF = 2 } vf_bd_kind;
+typedef enum {
+  VF_BD_FOLD = 1,  /* det J = 0 */
+  VF_BD_HOPF = 2,  /* tr J = 0 */
+  VF_BD_TSLINE = 3 /* the exact tumbling-to-swinging line (ts_curve) */
+} vf_bd_kind;
 
 /* How the seeds are found (see "Seeds"). */
 typedef enum {
@@ -141,11 +168,12 @@ typedef enum {
   VF_BD_LABEL_HOPF_SUPER = 4,  /* Hopf on the TT boundary, l1 < 0 */
   VF_BD_LABEL_HOPF_SUB = 5,    /* Hopf on the TT boundary, l1 > 0 */
   VF_BD_LABEL_HOPF_INNER = 6,  /* Hopf not bounding the TT region */
-  VF_BD_LABEL_NEUTRAL = 7      /* tr J = 0 with det J < 0: neutral saddle */
+  VF_BD_LABEL_NEUTRAL = 7,     /* tr J = 0 with det J < 0: neutral saddle */
+  VF_BD_LABEL_TSLINE = 8       /* a point of the tumbling-to-swinging line */
 } vf_bd_label;
 
 /* "sn-theta0", "sn-theta-neg", "sn-inner", "hopf-super", "hopf-sub",
- * "hopf-inner", "neutral-saddle"; "?" otherwise.  Never NULL. */
+ * "hopf-inner", "neutral-saddle", "ts-line"; "?" otherwise.  Never NULL. */
 const char *vf_bd_label_name(int label);
 
 typedef enum {
@@ -166,7 +194,10 @@ typedef enum {
   VF_BD_STOP_BOX = 1,    /* left the box (last point on its edge) */
   VF_BD_STOP_CLOSED = 2, /* returned to its start */
   VF_BD_STOP_MAXPTS = 3, /* max_curve_points reached */
-  VF_BD_STOP_FAILED = 4  /* continuation failed (status, message) */
+  VF_BD_STOP_FAILED = 4, /* continuation failed (status, message) */
+  VF_BD_STOP_UNDEFINED = 5 /* TS line: the connection is undefined beyond
+                              (it has met the tank-treading boundary,
+                              VF_TSC_STOP_UNDEFINED of tsconnect.h) */
 } vf_bd_stop;
 
 /* Every tolerance, count and step of the computation.  Defaults
@@ -231,6 +262,10 @@ typedef struct {
   size_t outside_stride;       /* integrate at every this-th boundary point,
                                   then bisect between differing ones [8] */
   double ts_tol;               /* TS location tolerance in ln shear [1e-3] */
+  int ts_curve;                /* 1: also continue the exact
+                                  tumbling-to-swinging line of the plane
+                                  (see "TS line") and store it as a curve of
+                                  kind VF_BD_TSLINE [0] */
   cont_curve_params curve;     /* the engine's tracer (cont_curve2_params
                                   .curve); defaults of
                                   cont_curve_params_default except h0 =
@@ -240,6 +275,11 @@ typedef struct {
 } vf_bd_params;
 
 void vf_bd_params_default(vf_bd_params *p);
+/* The defaults of a plane: vf_bd_params_default with the viscosity range
+ * of the paper's Fig. 4 in that plane, eta_in* in [1, 10] (visc_lo = 1)
+ * for VF_BD_PLANE_ETA_IN, eta_mb* in [0, 10] for VF_BD_PLANE_ETA_MB.
+ * vf_bd_alloc with p = NULL uses these. */
+void vf_bd_params_plane_default(vf_bd_params *p, vf_bd_plane plane);
 /* VF_SUCCESS or VF_EINVAL (msg names the field). */
 int vf_bd_params_check(const vf_bd_params *p, char *msg, size_t msglen);
 
@@ -251,13 +291,20 @@ typedef struct {
   int boundary;       /* 1 if this segment bounds the tank-treading region */
   int bistable_edge;  /* 1 if it bounds the region of two stable fixed pts */
   int n_other_stable; /* stable fixed points other than the bifurcating one */
-  int special;        /* index into the special points, -1 for regular */
+  int special;        /* the special point at this point (the last one
+                         listed there, crossings and ends excepted: those
+                         lie between points or are the ends), -1 for
+                         regular; filled by vf_bd_finish */
   double visc, shear; /* plane coordinates */
   double alpha, theta, s;      /* the bifurcating fixed point */
   double trace, det;           /* of J (unscaled, reduced time units) */
   double eig_re[2], eig_im[2]; /* eigenvalues (eig_im[0] >= 0) */
-  double l1;   /* Hopf (det > 0): first Lyapunov coefficient; else 0 */
-  double a;    /* fold: normal-form coefficient (normalised); else 0 */
+  double l1;   /* Hopf (det > 0): first Lyapunov coefficient (0 is a
+                  value: GH); NAN where not defined (fold points, det J
+                  <= hyperbolic_tol |J|_F^2: BT, neutral saddles) or not
+                  computable */
+  double a;    /* fold: normal-form coefficient (normalised); NAN on Hopf
+                  points and where not computable (at BT) */
   int outside; /* fold on the boundary with classify_outside: the
                   attractor just outside (vf_attractor_kind of
                   classify.h: 2 tumbling, 3 swinging with resets,
@@ -283,7 +330,9 @@ typedef struct {
   vf_bd_kind kind;
   size_t first, npoints; /* its points: vf_bd_point(w, c, 0..npoints-1) */
   int stop[2];           /* vf_bd_stop at the two ends (backward, forward) */
-  int status[2];         /* VF_SUCCESS or the failure status at each end */
+  int status[2];         /* VF_SUCCESS or the failure status at each end
+                            (the engine's, by vf_status_from_cont; the full
+                            record: vf_bd_curve_failure) */
   char message[2][96];   /* failure reason ("" if none) */
 } vf_bd_curve;
 
@@ -291,7 +340,8 @@ typedef struct vf_bd_workspace vf_bd_workspace;
 
 /* Allocate for a table (borrowed) with base parameters *base (vstar, f3 and
  * the viscosity that is fixed in the plane are used; validated with
- * vf_params_check), the plane, and params p (NULL = defaults).  NULL and
+ * vf_params_check), the plane, and params p (NULL = the plane's defaults,
+ * vf_bd_params_plane_default).  NULL and
  * *status = VF_EINVAL / VF_ENOMEM on failure (msg, if non-NULL, says why). */
 vf_bd_workspace *vf_bd_alloc(const vf_shape_table *table, const vf_params *base,
                              vf_bd_plane plane, const vf_bd_params *p,
@@ -323,6 +373,13 @@ const vf_bd_curve *vf_bd_get_curve(const vf_bd_workspace *w, size_t c);
 /* Point i of curve c (NULL if out of range). */
 const vf_bd_point *vf_bd_get_point(const vf_bd_workspace *w, size_t c,
                                    size_t i);
+/* The failure record of end `end` (0 first point, 1 last) of curve c:
+ * status VF_SUCCESS if that end did not fail; else the engine's status,
+ * stop reason, residual and step at the failure (vesflow/status.h), and
+ * the last good point (param = visc, shear; alpha, theta, s), the curve's
+ * point at that end.  NULL if out of range. */
+const vf_failure *vf_bd_curve_failure(const vf_bd_workspace *w, size_t c,
+                                      int end);
 size_t vf_bd_nspecial(const vf_bd_workspace *w);
 const vf_bd_special *vf_bd_get_special(const vf_bd_workspace *w, size_t k);
 /* Last error message ("" if none). */

@@ -81,11 +81,15 @@ typedef enum {
   VF_ATTR_TUMBLING = 2,        /* theta rotates by pi per period (alpha_D
                                   may touch 0 on the way: resets_per_period) */
   VF_ATTR_SWINGING_RESET = 3,  /* periodic, reaches alpha_D = 0 (resets) */
-  VF_ATTR_SWINGING_SMOOTH = 4  /* libration that never reaches alpha_D = 0 */
+  VF_ATTR_SWINGING_SMOOTH = 4, /* libration that never reaches alpha_D = 0 */
+  VF_ATTR_NOT_LIMIT_CYCLE = 5  /* periodic, but one of a continuum of neutral
+                                  orbits (a level with a first integral,
+                                  vf_model_first_integral: qs-harmonic) */
 } vf_attractor_kind;
 
 /* "undecided", "tank-treading", "tumbling", "swinging-reset",
- * "swinging-smooth"; "unknown" for anything else.  Never NULL. */
+ * "swinging-smooth", "not-a-limit-cycle"; "unknown" for anything else.
+ * Never NULL. */
 const char *vf_attractor_name(int kind);
 
 /* The reset rule (vf_reset_rule: VF_RESET_NEAREST / VF_RESET_PAPER) and

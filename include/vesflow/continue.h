@@ -60,6 +60,7 @@
 #include "vesflow/fixed_points.h"
 #include "vesflow/model.h"
 #include "vesflow/problem.h"
+#include "vesflow/status.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -122,6 +123,9 @@ typedef struct {
 } vf_continue_params;
 
 void vf_continue_params_default(vf_continue_params *p);
+/* The largest step eq.curve.hmax = hmax, and the first step h0 no larger
+ * (the tracer refuses h0 > hmax). */
+void vf_continue_params_set_step_max(vf_continue_params *p, double hmax);
 /* VF_SUCCESS or VF_EINVAL (msg names the field). */
 int vf_continue_params_check(const vf_continue_params *p, char *msg, size_t msglen);
 
@@ -142,8 +146,9 @@ typedef struct {
                           and the missing coefficients are NaN */
   size_t row;          /* its row in the branch */
   double param, alpha, theta, s;
-  double omega;        /* HB: |Im| of the critical pair; else 0 */
-  double coef;         /* HB: l1; LP: fold coefficient a; BP: 0 */
+  double omega;        /* HB: |Im| of the critical pair; NAN at LP, BP */
+  double coef;         /* HB: l1 (0 is a value); LP: fold coefficient a;
+                          NAN at BP (no coefficient defined) */
   double ev_re[2], ev_im[2]; /* eigenvalues of J (reduced time units) */
 } vf_continue_special;
 
@@ -201,6 +206,13 @@ const vf_fixed_point *vf_continue_get_start(const vf_continue *w, size_t k);
 int vf_continue_start_branch(const vf_continue *w, size_t k);
 size_t vf_continue_nbranches(const vf_continue *w);
 const vf_continue_branch *vf_continue_get_branch(const vf_continue *w, size_t b);
+/* The failure record of branch b (vesflow/status.h): status VF_SUCCESS
+ * unless the branch stopped with VF_CONT_STOP_FAILED; then the model
+ * status (vf_status_from_cont), the engine's status, stop reason,
+ * residual and step at the failure, and the last good point, the
+ * branch's last row (param[0] its parameter value, param[1] NaN; alpha,
+ * theta, s).  NULL if b is out of range. */
+const vf_failure *vf_continue_branch_failure(const vf_continue *w, size_t b);
 /* Row i / special point k of branch b (NULL if out of range). */
 const vf_continue_row *vf_continue_get_row(const vf_continue *w, size_t b, size_t i);
 const vf_continue_special *vf_continue_get_special(const vf_continue *w, size_t b,

@@ -26,6 +26,8 @@
 #include "vesflow/boundary.h"
 #include "vesflow/classify.h"
 #include "vesflow/model.h"
+#include "vesflow/noise.h" /* vf_noise_split */
+#include "vesflow/tsconnect.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -108,6 +110,8 @@ typedef struct {
                                    exact flow's limit); VF_RESET_PAPER = the
                                    paper's literal upward jump */
   int n_threads;                /* default 0 */
+  const vf_noise_split *noise_split; /* the ensembles' members over
+                                   processes (noise.h); default NULL */
 } vf_fig2_params;
 
 void vf_fig2_params_default(vf_fig2_params *p);
@@ -117,7 +121,12 @@ int vf_fig2_params_check(const vf_fig2_params *p, char *msg, size_t len);
 /* Columns: shear, B_rest, f_KS, state_exact (vf_attractor_kind), f_exact,
  * ratio_exact, f_rk4, ratio_rk4, resets_rk4 (resets per unit time in the
  * window), kT, n_runs, seed_first, f_noise, f_noise_se, ratio_noise,
- * ratio_noise_se, resets_noise (mean resets per member in the window).
+ * ratio_noise_se, resets_noise (mean resets per member in the window),
+ * f_cycle, ratio_cycle, cycle: the noise-free line from the tumbling cycle
+ * branch (vesflow/cycles.h) continued from shear_lo with a row located on
+ * every grid shear (f_cycle = 1/period); cycle = 0 (and f_cycle 0) where
+ * the branch does not reach (past its end at alpha_D -> 0); f_exact is
+ * the integration's check of it.
  * The ensemble members are distributed over n_threads (each independent,
  * reduced in member order: identical output for any thread count).
  * VF_EDOM when B_rest >= 1 at these viscosities (the rest shape
@@ -149,7 +158,13 @@ int vf_fig3_params_check(const vf_fig3_params *p, char *msg, size_t len);
 
 /* Columns: shear, state (vf_attractor_kind), ic (initial condition it came
  * from), n_distinct, alpha_min, alpha_max, alpha_amp, theta_min,
- * theta_max, theta_amp, frequency, resets_per_period.  Rows sorted by
+ * theta_max, theta_amp, frequency, resets_per_period, then from the cycle
+ * branches (vesflow/cycles.h: tumbling from shear_lo, swinging from every
+ * Hopf point, rows located on every grid shear) alpha_amp_cycle,
+ * theta_amp_cycle, frequency_cycle of the cycle of the row's kind with the
+ * nearest period, and cycle = 1 (0 and zeros where no branch reaches that
+ * shear or the row is not a smooth cycle); the classified values are the
+ * integration's check of them.  Rows sorted by
  * shear, then ic.  A shear at which a classification is undecided keeps
  * its decided rows and is counted in *n_undecided (may be NULL). */
 int vf_fig3_compute(const vf_shape_table *table, const vf_fig3_params *p,
@@ -165,29 +180,41 @@ int vf_fig3_inset(const double *vstar, size_t nv, size_t npts,
 
 /* ------------------------------------- Fig. 4: dynamic phase diagram */
 
-/* The dynamic phase diagram of one V* in one plane (paper Fig. 4):
+/* The dynamic phase diagram of one V* in one plane (paper Fig. 4), as
+ * rows of one table (line = what a row belongs to):
  *   line 1  the tank-treading boundary: the points of the fold and Hopf
  *           curves of boundary.h that bound the tank-treading region
- *           (boundary = 1), one series per contiguous run of such points;
- *   line 2  the tumbling-to-swinging line (classify.h vf_tsline): at each
- *           viscosity sample the shear where the attractor of initial
- *           condition 0 passes from tumbling to swinging, bisected to
- *           ts.rel_tol with the tighter-tolerance check.  Its bracket comes
- *           from a coarse scan of scan_shear log-spaced shears (classify.h
- *           vf_tsline_bracket: the first adjacent tumbling -> swinging
- *           pair); a viscosity with no such pair has no point.  Samples: n_visc equally spaced on
- *           [visc_lo, visc_hi]; then, in up to refine_rounds rounds, the
- *           midpoint of every neighbouring pair whose ln(shear) differ by
- *           more than refine_dln, or of which only one has a point, is
- *           added (the line can rise steeply towards a viscosity beyond
- *           which no swinging exists).  The same line is also bisected in
- *           viscosity at fixed shear (independent of vf_tsline; resolves
- *           the nearly vertical parts): on the scan_shear shears, from just
- *           right of the tank-treading boundary (line 1) stepping right
- *           until tumbling; refined like the viscosity samples where only
- *           one of two neighbouring shears has a point.  Both kinds of
- *           point pass the tight-tolerance check; they are merged into one
- *           series sorted by viscosity (the line is monotone).
+ *           (boundary = 1), one series per contiguous run of such points.
+ *   line 2  the tumbling-to-swinging line of the exact flow: the
+ *           heteroclinic connection of tsconnect.h continued in the plane
+ *           (vf_tsc_seed with tsc_seed_visc x tsc_seed_scan samples, then
+ *           vf_tsc_curve_run in both directions with the curve params
+ *           tsc; the defaults are those of `vesflow tsline`, so the two
+ *           give the same points).  One series ordered by increasing
+ *           viscosity; it ends on the box edge or on the tank-treading
+ *           boundary (tsconnect.h: within ~1e-4 of the fold).
+ *   line 3  the reset-level reading of the same line (tsconnect.h,
+ *           alpha_reset > 0: an orbit reaching alpha_D = alpha_reset counts
+ *           as swinging, the paper's reset rule at a finite resolution),
+ *           continued the same way; absent when alpha_reset = 0.
+ *   line 4  the bistable windows: closed polygons (first row repeated
+ *           last) of the region where two or more stable tank-treading
+ *           states coexist.  Its shear extent is that of the curve
+ *           segments of boundary.h with bistable_edge = 1; on
+ *           window_shears shears across it the viscosity line is cut at
+ *           every fold and Hopf curve it crosses, the stable fixed points
+ *           are counted (fixed_points.h) inside each piece, and each edge of
+ *           a piece with two or more is bisected on that count to
+ *           window_tol (relative), so the edges lie on the curves.
+ *   line 5  (with_bisection = 1) the bisection check of line 2 by direct
+ *           integration (classify.h): at n_visc viscosity samples (refined
+ *           in up to refine_rounds rounds where neighbours differ by more
+ *           than refine_dln in ln shear or only one has a point) vf_tsline
+ *           bisects in shear, its bracket from a scan of scan_shear
+ *           log-spaced shears (vf_tsline_bracket); on those shears a
+ *           bisection in viscosity starts just right of the tank-treading
+ *           boundary.  Both to ts.rel_tol, each point re-classified under
+ *           ts.tight_factor tighter tolerances.
  * plane, fixed viscosity and ranges as boundary.h (the paper: eta-mb
  * plane at eta_in* = 1, eta-in plane at eta_mb* = 0). */
 typedef struct {
@@ -196,12 +223,25 @@ typedef struct {
                              the eta-in plane; use 1 = eta_in* for eta-mb) */
   double visc_lo, visc_hi;/* default 1 .. 10 */
   double shear_lo, shear_hi; /* default 0.1 .. 100 */
-  size_t n_visc;          /* initial tsline samples, >= 2; default 10 */
-  size_t scan_shear;      /* coarse scan points, >= 2; default 13 */
-  int refine_rounds;      /* default 3 */
-  double refine_dln;      /* default 0.35 */
-  vf_tsline_params ts;    /* classify.h defaults */
+  size_t n_visc;          /* line 5: initial samples, >= 2; default 10 */
+  size_t scan_shear;      /* line 5: coarse scan points, >= 2; default 13 */
+  int refine_rounds;      /* line 5: default 3 */
+  double refine_dln;      /* line 5: default 0.35 */
+  vf_tsline_params ts;    /* line 5: classify.h defaults */
   int n_threads;          /* default 0 */
+  vf_f3_reading f3;       /* default VF_F3_DEVIATORIC */
+  vf_tsc_curve_params tsc;/* lines 2, 3: tsconnect.h defaults; which, the
+                             box and alpha_reset are set from the fields
+                             here */
+  int tsc_seed_visc;      /* lines 2, 3: seed samples; default 41 */
+  int tsc_seed_scan;      /* lines 2, 3: seed shear scan; default 40 */
+  double alpha_reset;     /* line 3: the reading's level, in [0, 1e-2];
+                             default 1e-7; 0 = no line 3 */
+  double reading_dln;     /* line 3: a point differs from the exact line
+                             when |ln(shear / ref_shear)| > this; 1e-3 */
+  size_t window_shears;   /* line 4: shears per window, >= 2; default 41 */
+  double window_tol;      /* line 4: edge bisection, relative; 1e-10 */
+  int with_bisection;     /* 1: compute line 5; default 0 */
 } vf_pd_params;
 
 void vf_pd_params_default(vf_pd_params *p);
@@ -210,17 +250,29 @@ int vf_pd_params_check(const vf_pd_params *p, char *msg, size_t len);
 /* Append the rows of one V* to *out (allocated on the first call when
  * *out is NULL; pass the same table for several V*, which then share the
  * columns).  series_base: the series numbers of this call start there;
- * *series_next receives the next free one.  Columns: vstar, line (1 TT
- * boundary, 2 tumbling-to-swinging), series, visc, shear, label (line 1:
- * vf_bd_label; line 2: the swinging kind next to the line), flag (line 1:
- * the boundary.h curve index; line 2: 1 = bisection in shear by
- * vf_tsline, 2 = bisection in viscosity).  Rows of one series are in curve
- * order (line 1) or increasing viscosity (line 2).  *n_failed (may be
- * NULL) counts samples (viscosity or shear) whose bisection failed, e.g.
- * where a midpoint tank-treads because the line meets the boundary (the
- * first reason goes to msg; such a sample has no point, the others are
- * still computed).  Returns VF_SUCCESS, VF_EINVAL, or the boundary
- * tracer's failure (rows of the tsline are then not computed). */
+ * *series_next receives the next free one.  Columns: vstar, line (above),
+ * series, visc, shear, label, flag, ref_shear:
+ *   line 1: label = vf_bd_label, flag = the boundary.h curve index;
+ *   line 2: flag 3 (continued); label = the tsconnect.h stop reason
+ *           (VF_TSC_STOP_*) on the two end rows, 0 between;
+ *   line 3: label as line 2; flag 1 where the reading differs from the
+ *           exact line (above), 0 where it does not or ref_shear is 0;
+ *   line 4: label = the number of stable fixed points inside, flag = the
+ *           window's index;
+ *   line 5: label = the swinging kind next to the point, flag = 1
+ *           bisection in shear (vf_tsline), 2 in viscosity;
+ *   ref_shear (lines 3 and 5): the exact line's shear at the row's
+ *           viscosity (vf_tsc_locate at that viscosity, bracketed from line
+ *           2), 0 where the exact line has no point there; 0 on lines 1, 2, 4.
+ *           For line-5 points bisected in viscosity (flag 2) it measures
+ *           their viscosity error times the line's slope, which is large
+ *           where the line is nearly vertical (eta_in plane).
+ * Rows of one series are in curve order (line 1), increasing viscosity
+ * (lines 2, 3, 5) or around the polygon (line 4).  *n_failed (may be
+ * NULL) counts samples of line 5 whose bisection failed (the first reason
+ * goes to msg; the others are still computed).  Returns VF_SUCCESS, VF_EINVAL, or the failure of the
+ * boundary tracer or of the continuation of lines 2, 3 (the rows computed
+ * before it are kept). */
 int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
                   int series_base, int *series_next, vf_fig_table **out,
                   size_t *n_failed, char *msg, size_t len);

@@ -33,6 +33,24 @@ typedef enum {
   VF_F3_FULL = 1        /* phi = 2[2 - 2(n1^2+n2^2) + 4 n1^2 n2^2] */
 } vf_f3_reading;
 
+/* Model levels (docs/model_levels.md): the same two-variable state
+ * (amplitude alpha_D, inclination theta) with the shape energy, the
+ * constraint circle and the theta equation of one level of the paper. */
+typedef enum {
+  VF_MODEL_ELLIPSOID = 0,   /* Eqs. (6)-(7): exact ellipsoid F, Keller-Skalak B (default) */
+  VF_MODEL_QS_HARMONIC = 1, /* Eqs. (2)-(5), harmonic F: d F/d r at fixed Delta_S = 0 */
+  VF_MODEL_QS_CUBIC = 2,    /* Eqs. (2)-(5), F to third order in the l = 2 amplitudes */
+  VF_MODEL_FIXED_SHAPE = 3  /* Keller-Skalak: shape frozen at alpha_fixed (rest prolate) */
+} vf_model_level;
+
+/* The shape friction of A0, A1 (docs/model_levels.md): the paper's
+ * 32 + 23 eta_in* (default) or the quasi-spherical one with membrane
+ * viscosity, 32 + 23 eta_in* + 16 eta_mb*. */
+typedef enum {
+  VF_FRICTION_KS = 0,   /* A0, A1 ~ 1/(32 + 23 eta_in*) (Eq. (6)) */
+  VF_FRICTION_QS_MB = 1 /* A0, A1 ~ 1/(32 + 23 eta_in* + 16 eta_mb*) */
+} vf_friction;
+
 /* Upper limits of vf_params_check (closed; the lower limits are 0):
  * viscosities eta_in*, eta_mb* <= VF_ETA_MAX, shear and kT <= VF_SHEAR_MAX,
  * VF_KT_MAX.  They bound the input to finite, representable scales; they
@@ -49,6 +67,10 @@ typedef struct {
   double shear;       /* gamma_dot* = gamma_dot tau, >= 0 */
   double kT;          /* k_B T / kappa, >= 0 (used by the stochastic integrator only) */
   vf_f3_reading f3;   /* f3 convention */
+  vf_model_level level; /* model level, default VF_MODEL_ELLIPSOID (0) */
+  vf_friction friction; /* default VF_FRICTION_KS (0) */
+  double alpha_fixed; /* VF_MODEL_FIXED_SHAPE: the frozen alpha_D in (0, alpha_max);
+                         0 (default) = the rest prolate of the table */
 } vf_params;
 
 /* Identifiers of the free parameters (continuation, parameter derivatives). */
@@ -58,7 +80,9 @@ typedef enum {
   VF_PAR_ETA_MB = 2
 } vf_param_id;
 
-/* V* = 0.78, eta_in* = 1, eta_mb* = 0, gamma_dot* = 1, kT = 0, deviatoric. */
+/* V* = 0.78, eta_in* = 1, eta_mb* = 0, gamma_dot* = 1, kT = 0, deviatoric,
+ * ellipsoid level, Keller-Skalak friction, alpha_fixed = 0.  Every new field
+ * defaults to 0, so a zero-initialised struct selects today's model. */
 void vf_params_default(vf_params *p);
 
 /* VF_SUCCESS or VF_EINVAL; on VF_EINVAL, msg (if non-NULL) receives a
@@ -139,8 +163,57 @@ int vf_model_noise(const vf_model *m, const double y[2], double g[2]);
  * [0, 1e6 / 1e8]. */
 
 /* Coefficients of docs/model.md section 5 for the model's eta_in:
- * A0 = 45/[8 pi (32 + 23 eta_in)], A1 = 30/(32 + 23 eta_in). */
+ * A0 = 45/[8 pi (32 + 23 eta_in)], A1 = 30/(32 + 23 eta_in)
+ * (32 + 23 eta_in + 16 eta_mb with VF_FRICTION_QS_MB). */
 void vf_model_coefficients(const vf_model *m, double *A0, double *A1);
+
+/* ---- Model levels (docs/model_levels.md) --------------------------------
+ *
+ * Every level has the form of docs/model.md section 5,
+ *   d alpha/dt = P [ -(A0/V*) F_L'(alpha) + shear A1 sin 2theta ],
+ *   d theta/dt = (shear/2) [ -1 + B_L(alpha) cos 2theta ],
+ * P = 1 - (alpha/alpha_max,L)^2, with the level's energy F_L, circle end
+ * alpha_max,L and B_L; the regular coordinate is s = sqrt(alpha_max,L - alpha)
+ * for each level (vf_model_alpha_max / _s_max return the level's).  The
+ * fixed-shape level replaces the alpha equation by a relaxation of s to the
+ * frozen shape (no shear forcing) and uses B of the frozen shape. */
+
+vf_model_level vf_model_level_of(const vf_model *m);
+/* s_max of the level of p on table t, before any model exists (the
+ * table's for the ellipsoid and fixed-shape levels, sqrt(am) of the circle
+ * for the qs levels); NaN for an invalid level. */
+double vf_model_level_s_max(const vf_shape_table *t, const vf_params *p);
+/* "ellipsoid", "qs-harmonic", "qs-cubic", "fixed-shape" (NULL if invalid). */
+const char *vf_model_level_name(vf_model_level level);
+
+/* dF_L/ds of the level at s (kappa; the ellipsoid's is the table's; 0 for
+ * qs-harmonic).  For the fixed-shape level: the ellipsoid's. */
+double vf_model_bending_ds(const vf_model *m, double s);
+
+/* The level's rest shape (bending minimum) alpha_D: the table's prolate,
+ * am sqrt(3)/2 for qs-cubic (chi = pi/6), alpha_fixed (or the prolate) for
+ * fixed-shape; NaN for qs-harmonic (no energy minimum on the circle). */
+double vf_model_alpha_rest(const vf_model *m);
+
+/* First integral of the qs-harmonic level (docs/model_levels.md):
+ *   I = (am^2 - A1 alpha cos 2theta) / sqrt(am^2 - alpha^2),
+ * constant along every trajectory.  VF_EINVAL on any other level (they have
+ * none), VF_EDOM for alpha outside (0, am). */
+int vf_model_first_integral(const vf_model *m, double alpha, double theta,
+                            double *I);
+
+/* The viscosity `which` (VF_PAR_ETA_IN or VF_PAR_ETA_MB) at which B_L at
+ * shape s equals B, the other parameters held (used to seed boundaries:
+ * the fixed-point angle fixes B = 1/cos 2theta).  VF_EDOM if no finite
+ * viscosity gives B (e.g. B_L does not depend on it). */
+int vf_model_visc_for_B(const vf_model *m, double s, double B,
+                        vf_param_id which, double *visc);
+
+/* The scaled pair of the qs-cubic level in which its bifurcation set does
+ * not depend on V* (docs/model_levels.md): Lambda = alpha_max,L / A1 and
+ * S = 0.6 k C3 Delta_S / (V* Lambda shear), k = sqrt(15/2pi)/2.  Any level
+ * (the formula uses the qs geometry); VF_EINVAL for shear = 0. */
+int vf_model_qs_scaled(const vf_model *m, double *Lambda, double *S);
 
 #ifdef __cplusplus
 }

@@ -45,7 +45,14 @@
  * Threads.  Members are distributed over n_threads OpenMP threads; each
  * member is independent (own workspace, own seed) and the reductions run
  * serially in member order afterwards, so the output is bit-identical for
- * any thread count. */
+ * any thread count.
+ *
+ * Processes.  With a vf_noise_split (params split, default NULL) the members
+ * are also divided over several processes (e.g. MPI ranks, src/cli/cli_mpi.h):
+ * this process computes the block vf_noise_block(n_runs, nparts, part) of
+ * members and the gather callback fills in the other blocks, so every
+ * process reduces the same full arrays in member order and the result is
+ * bit-identical to the single-process one. */
 #ifndef VESFLOW_NOISE_H
 #define VESFLOW_NOISE_H
 
@@ -56,6 +63,28 @@
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/* Per member, the data exchanged between processes: VF_NOISE_MEMBER_DATA
+ * doubles (frequency, resets in the window, integrator status). */
+#define VF_NOISE_MEMBER_DATA 3
+
+/* The members [*first, *first + *count) of block part (0-based) of nparts
+ * contiguous blocks of n members (sizes differ by at most one, the larger
+ * first). */
+void vf_noise_block(size_t n, size_t nparts, size_t part, size_t *first,
+                    size_t *count);
+
+/* Members split over processes (see above).  gather: called once per
+ * ensemble, by every process, after its own block of data (n_members *
+ * VF_NOISE_MEMBER_DATA doubles, member-major, own block filled) is
+ * computed; it must fill every other process's block (the same
+ * vf_noise_block partition) and return 0, or nonzero on failure (the
+ * ensemble then returns VF_EFAILED). */
+typedef struct {
+  size_t part, nparts; /* this process's block and the number of blocks */
+  int (*gather)(double *data, size_t n_members, void *params);
+  void *params;
+} vf_noise_split;
 
 typedef struct {
   size_t n_runs;           /* members, >= 2; default 32 */
@@ -72,6 +101,8 @@ typedef struct {
   int reset_rule;          /* dynamics.h vf_reset_rule of the runs;
                               default VF_RESET_NEAREST */
   int n_threads;           /* >= 0; 0 = the OpenMP default; default 0 */
+  const vf_noise_split *split; /* members over processes; NULL (default):
+                                  all members here */
 } vf_noise_params;
 
 void vf_noise_params_default(vf_noise_params *p);

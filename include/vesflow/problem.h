@@ -10,9 +10,11 @@
  *   fixed      V* (that of the shape table), the f3 reading, kT (unused).
  * Callbacks: f = vf_model_rhs, Jacobian = vf_model_jac (transposed to the
  * engine's column-major layout), df/dp_k = vf_model_dparam, and the second
- * and third directional derivatives B, C by central differences of the
- * ANALYTIC Jacobian (error O(h^2) with one derivative order less lost to
- * roundoff than the engine's f-based fallbacks: ~1e-10 for B, ~1e-8 for C).
+ * and third directional derivatives B, C by the engine's differences of the
+ * ANALYTIC Jacobian (cont_eval_B / cont_eval_C with BC_from_jac, fixed
+ * steps B_step, C_step below: B central, error O(h^2); C the mixed
+ * difference at h and 2h with Richardson; one derivative order less lost to
+ * roundoff than differences of f: ~1e-10 for B, ~1e-8 for C).
  * Callback status: 0 ok; +1 (recoverable: the engine shrinks its step) when
  * x leaves the model's domain (s outside [-s_max, s_max), or s < 0 with
  * physical_only) or a parameter is out of range (e.g. a negative

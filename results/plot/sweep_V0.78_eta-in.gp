@@ -17,5 +17,5 @@ plot 'sweep_V0.78_eta-in.tsv' using 1:(strcol(3) eq '0' || strcol(3) eq 'undecid
      'sweep_V0.78_eta-in.tsv' using 1:(strcol(3) eq '2' || strcol(3) eq 'tumbling' ? $2 : NaN):($1-0.25):($1+0.25):($2*exp(-0.19188209108283666)):($2*exp(0.19188209108283666)) with boxxyerror lc rgb '#0072b2' title 'tumbling', \
      'sweep_V0.78_eta-in.tsv' using 1:(strcol(3) eq '3' || strcol(3) eq 'swinging-reset' ? $2 : NaN):($1-0.25):($1+0.25):($2*exp(-0.19188209108283666)):($2*exp(0.19188209108283666)) with boxxyerror lc rgb '#e69f00' title 'swinging-reset', \
      'sweep_V0.78_eta-in.tsv' using 1:(strcol(3) eq '4' || strcol(3) eq 'swinging-smooth' ? $2 : NaN):($1-0.25):($1+0.25):($2*exp(-0.19188209108283666)):($2*exp(0.19188209108283666)) with boxxyerror lc rgb '#d55e00' title 'swinging-smooth', \
-     'sweep_V0.78_eta-in.tsv' using 1:(column(15) == 1 ? $2 : NaN) with points pt 2 ps 1.2 lc rgb '#000000' title 'bistable'
+     'sweep_V0.78_eta-in.tsv' using 1:(column(16) == 1 ? $2 : NaN) with points pt 2 ps 1.2 lc rgb '#000000' title 'bistable'
 set output

@@ -134,6 +134,13 @@ typedef struct {
   {"kT", 0, CLI_OPT_DOUBLE, "K", help, 0, VF_KT_MAX, CLI_LO_CLOSED | CLI_HI_CLOSED,     \
    NULL, (target), 0, 0, NULL, 0, CLI_WHY_MODEL}
 
+/* The --threads entry (target a long*, default the target's value, 0):
+ * OpenMP threads of the commands whose output does not depend on them. */
+#define CLI_OPTION_THREADS(target)                                                       \
+  {"threads", 0, CLI_OPT_LONG, "N", "OpenMP threads (0 = the OpenMP default: all "     \
+   "cores); the output does not depend on it", 0, 1024, CLI_LO_CLOSED | CLI_HI_CLOSED, \
+   NULL, (target), 0, 0, NULL, 0, NULL}
+
 /* The --f3 entry (target an int*, index into cli_f3_names of cli_model.h:
  * 0 deviatoric, 1 full, i.e. a vf_f3_reading). */
 #define CLI_OPTION_F3(target)                                                            \
@@ -188,6 +195,7 @@ cli_option *cli_find_option(cli_option *opts, size_t n, const char *name);
 /* Commands (one file each). */
 int cli_cmd_shape(const cli_command *self, int argc, char **argv);
 int cli_cmd_run(const cli_command *self, int argc, char **argv);
+int cli_cmd_compare(const cli_command *self, int argc, char **argv);
 int cli_cmd_fig1b(const cli_command *self, int argc, char **argv);
 int cli_cmd_fixed_points(const cli_command *self, int argc, char **argv);
 int cli_cmd_continue(const cli_command *self, int argc, char **argv);
@@ -197,5 +205,6 @@ int cli_cmd_phase_diagram(const cli_command *self, int argc, char **argv);
 int cli_cmd_paper(const cli_command *self, int argc, char **argv);
 int cli_cmd_plot(const cli_command *self, int argc, char **argv);
 int cli_cmd_tsline(const cli_command *self, int argc, char **argv);
+int cli_cmd_cycles(const cli_command *self, int argc, char **argv);
 
 #endif

@@ -9,7 +9,8 @@
  * `cd <dir> && gnuplot <stem>.gp`), gnuplot runs in the PNG's directory so
  * data files there are referred to by base name, script and image are
  * written through cli_output.h (no partial image or script), pngcairo when
- * available.  Text is UTF-8 in gnuplot's enhanced syntax ("η_{in}"). */
+ * available.  Text is UTF-8 in gnuplot's enhanced syntax ("η_{in}").
+ * Labels and arrows (region names, annotations): cli_figplot_png_labelled. */
 #ifndef VESFLOW_CLI_FIGPLOT_H
 #define VESFLOW_CLI_FIGPLOT_H
 
@@ -20,13 +21,28 @@ typedef struct {
   const char *data_path; /* TSV in the PNG's directory, or absolute */
   const char *using;     /* gnuplot `using` spec, e.g. "1:($2/$3)"; for
                             yerrorbars three columns x:y:dy */
-  const char *style;     /* "lines", "linespoints", "points", "yerrorbars" */
+  const char *style;     /* "lines", "linespoints", "points", "yerrorbars",
+                            "filledcurves closed" (a polygon, filled 45 %
+                            opaque without border) */
   const char *color;     /* "#rrggbb" or NULL (gnuplot's sequence) */
   int dash;              /* gnuplot dashtype: 1 solid, 2 dashed, ... 0 = 1 */
-  double width;          /* line width; 0 = 2 */
+  double width;          /* line width; 0 = 2 (style "points": the point
+                            size; 0 = 0.8) */
   int point;             /* point type; 0 = 7 (filled circle) */
   const char *title;     /* legend entry; NULL or "" = not in the legend */
 } cli_figplot_series;
+
+/* A text label in data coordinates, optionally with an arrow from the
+ * text to (to_x, to_y) (arrow when to_x > 0). */
+typedef struct {
+  const char *text;      /* UTF-8, enhanced syntax */
+  double x, y;
+  double rotate;         /* degrees */
+  const char *color;     /* "#rrggbb" or NULL (black) */
+  double to_x, to_y;
+  int font_size;         /* points; 0 = the terminal's default */
+  const char *justify;   /* "left", "center", "right"; NULL = center */
+} cli_figplot_label;
 
 typedef struct {
   const char *png_path;
@@ -45,5 +61,22 @@ typedef struct {
 int cli_figplot_png(const cli_figplot_spec *spec,
                     const cli_figplot_series *series, size_t nseries,
                     char *err, size_t errlen);
+
+/* A magnified copy of the plot (same series, no labels, no key) over the
+ * data range [xmin, xmax] x [ymin, ymax], drawn in the screen rectangle
+ * (ox, oy) .. (ox + w, oy + h) (fractions of the image). */
+typedef struct {
+  double xmin, xmax, ymin, ymax;
+  double ox, oy, w, h;
+  const char *title;
+} cli_figplot_inset;
+
+/* The same with nlabels labels drawn above the data and an inset (NULL:
+ * none). */
+int cli_figplot_png_labelled(const cli_figplot_spec *spec,
+                             const cli_figplot_label *labels, size_t nlabels,
+                             const cli_figplot_inset *inset,
+                             const cli_figplot_series *series, size_t nseries,
+                             char *err, size_t errlen);
 
 #endif

@@ -9,7 +9,7 @@
 #include "cli.h"
 #include "vesflow/figures.h"
 
-/* One "# name = value" header line: text if non-NULL, else value. */
+/* One "# name: value" header line: text if non-NULL, else value. */
 typedef struct {
   const char *name;
   double value;
@@ -30,5 +30,29 @@ int cli_fig_table_write(const cli_command *cmd, const vf_fig_table *t,
  * CLI_EXIT_USAGE with a message naming the option. */
 int cli_fig_ensure_dir(const cli_command *cmd, const char *option,
                        const char *dir);
+
+/* ---- published data (data/README.md) ----
+ * The folder is, in this order: the --data DIR given (dir != NULL), else
+ * the installed copy relative to the binary (<bindir>/VESFLOW_DATA_REL,
+ * i.e. <prefix>/share/vesflow/data), else the checkout's data/ seen from a
+ * build directory inside it (<bindir>/../data). */
+
+/* The path of file `name` in the data folder (malloc'd; caller frees), or
+ * NULL with the reason in err (with dir given: that dir has no readable
+ * `name`; without: no candidate folder has it). */
+char *cli_fig_data_file(const char *dir, const char *name, char *err,
+                        size_t errlen);
+
+/* One observation of data/kantsler_steinberg_2006.tsv. */
+typedef struct {
+  double vstar, eta_in, eta_mb, shear;
+  int swinging; /* 1 swinging, 0 tumbling */
+} cli_fig_observation;
+
+/* Read up to cap observations from path (columns vstar eta_in eta_mb shear
+ * state, state "swinging" or "tumbling", every number finite).  0, or -1
+ * with the file, line and reason in err. */
+int cli_fig_read_observations(const char *path, cli_fig_observation *out,
+                              size_t cap, size_t *n, char *err, size_t errlen);
 
 #endif

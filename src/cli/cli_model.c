@@ -9,6 +9,9 @@
 
 const char *const cli_f3_names[] = {"deviatoric", "full", NULL};
 const char *const cli_reset_rule_names[] = {"nearest", "paper", NULL};
+const char *const cli_model_names[] = {"ellipsoid", "qs-harmonic", "qs-cubic",
+                                       "fixed-shape", NULL};
+const char *const cli_friction_names[] = {"ks", "qs-mb", NULL};
 
 int cli_reset_rule_value(int i) { return i == 1 ? VF_RESET_PAPER : VF_RESET_NEAREST; }
 
@@ -19,7 +22,8 @@ static const struct {
   const char *option;
 } param_options[] = {{"vstar", "--vstar"}, {"eta_in", "--eta-in"},
                      {"eta_mb", "--eta-mb"}, {"shear", "--shear"},
-                     {"kT", "--kT"}};
+                     {"kT", "--kT"}, {"model", "--model"},
+                     {"friction", "--friction"}, {"alpha_fixed", "--alpha-fixed"}};
 
 static const char *option_of_message(const char *msg) {
   for (size_t i = 0; i < sizeof param_options / sizeof param_options[0]; i++) {
@@ -57,6 +61,14 @@ int cli_model_setup(const cli_command *cmd, const vf_params *p,
     return status == VF_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_NUMERIC;
   }
   *model = vf_model_alloc(*table, p, &status);
+  if (!*model && p->level == VF_MODEL_FIXED_SHAPE && status == VF_EINVAL) {
+    cli_error(cmd, "--alpha-fixed must be 0 or in (0, %.17g) (the shape family's "
+                   "alpha_max at --vstar %g), got %g",
+              vf_shape_table_alpha_max(*table), p->vstar, p->alpha_fixed);
+    vf_shape_table_free(*table);
+    *table = NULL;
+    return CLI_EXIT_USAGE;
+  }
   if (!*model) {
     cli_error(cmd, "model: %s", vf_strerror(status));
     vf_shape_table_free(*table);
@@ -79,5 +91,17 @@ int cli_tsv_model_params(cli_tsv *w, const vf_params *p) {
   bad |= cli_tsv_param(w, "shear", p->shear);
   bad |= cli_tsv_param(w, "kT", p->kT);
   bad |= cli_tsv_param_text(w, "f3", cli_f3_names[p->f3]);
+  bad |= cli_tsv_model_level(w, p);
+  return bad ? -1 : 0;
+}
+
+int cli_tsv_model_level(cli_tsv *w, const vf_params *p) {
+  int bad = 0;
+  if (p->level != VF_MODEL_ELLIPSOID)
+    bad |= cli_tsv_param_text(w, "model", cli_model_names[p->level]);
+  if (p->friction != VF_FRICTION_KS)
+    bad |= cli_tsv_param_text(w, "friction", cli_friction_names[p->friction]);
+  if (p->level == VF_MODEL_FIXED_SHAPE && p->alpha_fixed != 0)
+    bad |= cli_tsv_param(w, "alpha_fixed", p->alpha_fixed);
   return bad ? -1 : 0;
 }

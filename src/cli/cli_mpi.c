@@ -47,6 +47,12 @@ int cli_mpi_all_ok(int ok) {
   return all;
 }
 
+/* Is this rank the one the test hook VESFLOW_MPI_FAIL_RANK names? */
+static int hook_fails(int rank) {
+  const char *fail = getenv("VESFLOW_MPI_FAIL_RANK");
+  return fail && *fail && atoi(fail) == rank;
+}
+
 /* A cell that was not computed: its coordinates and the status. */
 static void mark_failed(const vf_sweep_grid *g, size_t cell, int st, vf_sweep_cell *c) {
   memset(c, 0, sizeof *c);
@@ -60,8 +66,7 @@ static int run_part(const vf_shape_table *table, const vf_params *base,
                     const vf_sweep_grid *g, const vf_classify_params *cp, int rank,
                     const size_t *index, size_t n, vf_sweep_cell *part,
                     vf_sweep_progress_fn progress, void *pp) {
-  const char *fail = getenv("VESFLOW_MPI_FAIL_RANK");
-  if (fail && *fail && atoi(fail) == rank) {
+  if (hook_fails(rank)) {
     for (size_t k = 0; k < n; k++) mark_failed(g, index[k], VF_EFAILED, &part[k]);
     return VF_EFAILED;
   }
@@ -124,6 +129,40 @@ int cli_mpi_sweep_run(const vf_shape_table *table, const vf_params *base,
   return st;
 }
 
+/* vf_noise_split's gather: every rank's block (vf_noise_block) to every
+ * rank, in place. */
+static int noise_gather(double *data, size_t n_members, void *params) {
+  const vf_noise_split *split = params;
+  const size_t m = VF_NOISE_MEMBER_DATA;
+  int nranks = (int)split->nparts, *counts = malloc(2 * (size_t)nranks * sizeof *counts);
+  if (!counts) MPI_Abort(MPI_COMM_WORLD, 1); /* the other ranks wait here too */
+  int *displs = counts + nranks;
+  for (int r = 0; r < nranks; r++) {
+    size_t first, count;
+    vf_noise_block(n_members, split->nparts, (size_t)r, &first, &count);
+    counts[r] = (int)(count * m);
+    displs[r] = (int)(first * m);
+    if ((size_t)r == split->part && hook_fails(r))
+      for (size_t i = first; i < first + count; i++) data[m * i + 2] = VF_EFAILED;
+  }
+  int rc = MPI_Allgatherv(MPI_IN_PLACE, 0, MPI_DATATYPE_NULL, data, counts, displs,
+                          MPI_DOUBLE, MPI_COMM_WORLD);
+  free(counts);
+  return rc == MPI_SUCCESS ? 0 : -1;
+}
+
+const vf_noise_split *cli_mpi_noise_split(vf_noise_split *split) {
+  int rank = 0, nranks = 1;
+  if (!mpi_on) return NULL;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &nranks);
+  split->part = (size_t)rank;
+  split->nparts = (size_t)nranks;
+  split->gather = noise_gather;
+  split->params = split;
+  return split;
+}
+
 #else /* one process */
 
 int cli_mpi_begin(void) { return 1; }
@@ -132,6 +171,11 @@ int cli_mpi_sweep_run(const vf_shape_table *table, const vf_params *base,
                       const vf_sweep_grid *g, const vf_classify_params *cp,
                       vf_sweep_cell *cells, vf_sweep_progress_fn progress, void *pp) {
   return vf_sweep_run(table, base, g, cp, cells, progress, pp);
+}
+
+const vf_noise_split *cli_mpi_noise_split(vf_noise_split *split) {
+  (void)split;
+  return NULL;
 }
 
 #endif

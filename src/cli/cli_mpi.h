@@ -1,5 +1,6 @@
 /* src/cli/cli_mpi.h -- `mpirun -n N vesflow sweep ...`: the sweep's cells
- * split over MPI processes (ranks), one table written by rank 0.
+ * split over MPI processes (ranks), one table written by rank 0; the same
+ * for the members of the noise ensembles of `vesflow paper` (below).
  *
  * Built with the CMake option VESFLOW_MPI (VESFLOW_HAVE_MPI defined) and
  * started by mpirun (the launcher's environment names the world size), the
@@ -20,6 +21,7 @@
 
 #include <stddef.h>
 
+#include "vesflow/noise.h"
 #include "vesflow/sweep.h"
 
 /* Initialises MPI when started by mpirun with more than one rank (MPI is
@@ -38,5 +40,15 @@ int cli_mpi_sweep_run(const vf_shape_table *table, const vf_params *base,
                       const vf_sweep_grid *g, const vf_classify_params *cp,
                       vf_sweep_cell *cells, vf_sweep_progress_fn progress,
                       void *progress_params);
+
+/* The noise ensembles over the ranks (noise.h vf_noise_split; `vesflow
+ * paper`, Fig. 2): fills *split with this rank's block of members and a
+ * gather that puts every rank's block on every rank (MPI_Allgatherv), so
+ * each rank reduces the full ensemble and rank 0 writes the single-process
+ * table byte for byte.  Returns split, or NULL without MPI or outside
+ * mpirun (then the library computes every member in this process).  Every
+ * rank must run the same ensembles in the same order.  The test hook
+ * VESFLOW_MPI_FAIL_RANK=r marks rank r's members as failed (VF_EFAILED). */
+const vf_noise_split *cli_mpi_noise_split(vf_noise_split *split);
 
 #endif

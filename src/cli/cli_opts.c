@@ -446,12 +446,28 @@ static void print_option(const cli_option *opt) {
   printf("\n");
 }
 
+/* The library's limits, the same in every command's help (the values of
+ * the shared option entries of cli.h come from the same constants). */
+static void print_model_ranges(void) {
+  char vlo[48], vhi[48], eta[48], shear[48], kt[48];
+  format_bound(vlo, sizeof vlo, VF_VSTAR_MIN, 0);
+  format_bound(vhi, sizeof vhi, VF_VSTAR_MAX, 0);
+  format_bound(eta, sizeof eta, VF_ETA_MAX, 0);
+  format_bound(shear, sizeof shear, VF_SHEAR_MAX, 0);
+  format_bound(kt, sizeof kt, VF_KT_MAX, 0);
+  printf("\nmodel ranges (the library's): V* in [%s, %s] (shape_table.h); eta_in*, "
+         "eta_mb* in [0, %s],\nshear gamma_dot* in [0, %s], kT in [0, %s] (model.h); "
+         "units: time tau = eta0 R_S^3/kappa,\nangles in radians, alpha_D, V*, "
+         "viscosities (/ eta0) and gamma_dot* dimensionless\n", vlo, vhi, eta, shear, kt);
+}
+
 void cli_print_help(const cli_command *cmd, const cli_option *opts, size_t n) {
   printf("usage: vesflow %s %s\n\n%s\n\noptions:\n", cmd->name, cmd->synopsis,
          cmd->summary);
   for (size_t i = 0; i < n; i++) print_option(&opts[i]);
   printf("  -h, --help                 print this help and exit\n");
   if (cmd->details) printf("\n%s", cmd->details);
+  print_model_ranges();
   printf("\nexit status: 0 success, 1 numerical failure (partial output kept),"
          " 2 bad input (nothing written)\n");
 }

@@ -110,11 +110,11 @@ int cli_tsv_param(cli_tsv *w, const char *name, double value) {
   if (!isfinite(value))
     return set_message(w, "parameter %s is not finite", name);
   cli_format_double(num, sizeof num, value);
-  return emit_printf(w, "# %s = %s\n", name, num);
+  return emit_printf(w, "# %s: %s\n", name, num);
 }
 
 int cli_tsv_param_text(cli_tsv *w, const char *name, const char *value) {
-  return emit_printf(w, "# %s = %s\n", name, value);
+  return emit_printf(w, "# %s: %s\n", name, value);
 }
 
 int cli_tsv_comment(cli_tsv *w, const char *fmt, ...) {
@@ -162,6 +162,10 @@ cli_tsv_cell cli_tsv_num(double value) {
 cli_tsv_cell cli_tsv_word(const char *text) {
   cli_tsv_cell c = {0.0, text};
   return c;
+}
+
+cli_tsv_cell cli_tsv_opt(double value, int applies) {
+  return applies ? cli_tsv_num(value) : cli_tsv_word(CLI_TSV_NA);
 }
 
 /* A word cell must stay one whitespace-free field and must not look like a

@@ -3,8 +3,9 @@
  * File convention (documented in the README, "TSV tables"):
  *
  *   # vesflow 0.1.0 run                      <- version and command
- *   # vstar = 0.78                            <- every parameter, one a line
- *   # method = rk4
+ *   # vstar: 0.78                             <- every parameter, one a line
+ *   # method: rk4                                ("# key: value", as in the
+ *                                                engine's tables, cont_io.h)
  *   # columns:<TAB>t<TAB>alpha_D<TAB>theta<TAB>resets
  *   0<TAB>0.497853...<TAB>0.785398...<TAB>0   <- data rows
  *
@@ -14,7 +15,8 @@
  * significant) that read back to the same double, so tables are exact.
  * A column may instead hold words naming a category (cli_tsv_row_cells:
  * fixed-point type "saddle", special-point label "HB", "-" for none), one
- * whitespace-free token per cell, so awk '$11 == "LP"' selects rows.
+ * whitespace-free token per cell, so awk '$11 == "LP"' selects rows; a
+ * number that does not apply to the row is the word "-" (CLI_TSV_NA).
  * Non-finite values are refused: cli_tsv_row returns an error and writes
  * nothing for that row.  A command that stops on a numerical failure adds a
  * "# error: ..." line and still commits what it computed.
@@ -41,7 +43,7 @@ cli_tsv *cli_tsv_open(const char *path, char *err, size_t errlen);
 
 /* "# vesflow <version> <command>" -- call first. */
 int cli_tsv_header(cli_tsv *w, const char *command);
-/* "# name = value" with the round-trip format; refuses non-finite. */
+/* "# name: value" with the round-trip format; refuses non-finite. */
 int cli_tsv_param(cli_tsv *w, const char *name, double value);
 int cli_tsv_param_text(cli_tsv *w, const char *name, const char *value);
 /* "# <text>" (text must not contain a newline). */
@@ -67,6 +69,14 @@ typedef struct {
 /* Shorthands for building rows: {v, NULL} and {0, s}. */
 cli_tsv_cell cli_tsv_num(double value);
 cli_tsv_cell cli_tsv_word(const char *text);
+/* The marker of a number that does not apply to the row (l1 off a Hopf
+ * point, the fold coefficient off a fold, omega at a fold): the same "-"
+ * as in the engine's tables (cont/cont_io.h).  Never 0, which is a value
+ * (l1 = 0 at a generalised-Hopf point). */
+#define CLI_TSV_NA "-"
+/* cli_tsv_num(value) if applies, else the word CLI_TSV_NA.  An applicable
+ * value that is not finite is refused by the row writer as usual. */
+cli_tsv_cell cli_tsv_opt(double value, int applies);
 /* One data row of exactly ncol cells.  Same contract as cli_tsv_row: the
  * whole row is validated first (numbers finite, words as above); a refused
  * row returns -1 with a message naming the column and row and writes

@@ -8,6 +8,7 @@
 
 #include "cli.h"
 #include "cli_model.h"
+#include "cli_progress.h"
 #include "cli_output.h"
 #include "cli_tsv.h"
 #include "vesflow/boundary.h"
@@ -38,13 +39,11 @@ typedef struct {
 } bd_options;
 
 static int parse_boundary(const cli_command *cmd, int argc, char **argv,
-                          bd_options *o, cli_option **eta_in_opt,
-                          cli_option **eta_mb_opt, cli_option *opts,
-                          size_t nopts) {
+                          cli_option **eta_in_opt, cli_option **eta_mb_opt,
+                          cli_option *opts, size_t nopts) {
   int r = cli_parse(cmd, opts, nopts, argc, argv);
   *eta_in_opt = cli_find_option(opts, nopts, "eta-in");
   *eta_mb_opt = cli_find_option(opts, nopts, "eta-mb");
-  (void)o;
   return r;
 }
 
@@ -78,6 +77,8 @@ static const char *stop_name(int stop) {
     return "max points";
   case VF_BD_STOP_FAILED:
     return "FAILED";
+  case VF_BD_STOP_UNDEFINED:
+    return "connection undefined beyond (tank-treading boundary)";
   default:
     return "?";
   }
@@ -94,13 +95,32 @@ static int write_common_header(cli_tsv *w, const bd_options *o,
   else
     bad |= cli_tsv_param(w, "eta_in", o->params.eta_in);
   bad |= cli_tsv_param_text(w, "f3", cli_f3_names[o->params.f3]);
+  bad |= cli_tsv_model_level(w, &o->params);
   bad |= cli_tsv_param(w, "shear_lo", o->bd.shear_lo);
   bad |= cli_tsv_param(w, "shear_hi", o->bd.shear_hi);
   bad |= cli_tsv_param(w, "visc_lo", o->bd.visc_lo);
   bad |= cli_tsv_param(w, "visc_hi", o->bd.visc_hi);
-  bad |= cli_tsv_comment(
-      w, "visc = %s", o->plane == VF_BD_PLANE_ETA_IN ? "eta_in*" : "eta_mb*");
+  bad |= cli_tsv_param_text(w, "visc",
+                            o->plane == VF_BD_PLANE_ETA_IN ? "eta_in*" : "eta_mb*");
   return bad;
+}
+
+/* The row of point i of curve c. */
+static void curve_row(const vf_bd_workspace *bw, size_t c, size_t i,
+                      cli_tsv_cell row[CURVE_NCOL]) {
+  const vf_bd_point *p = vf_bd_get_point(bw, c, i);
+  /* l1, a: NAN where not defined at the point (boundary.h): "-" */
+  cli_tsv_cell cells[CURVE_NCOL] = {
+      cli_tsv_num((double)c), cli_tsv_num((double)p->kind),
+      cli_tsv_num((double)p->label), cli_tsv_num((double)p->boundary),
+      cli_tsv_num((double)p->bistable_edge), cli_tsv_num((double)p->n_other_stable),
+      cli_tsv_num((double)p->special), cli_tsv_num(p->visc), cli_tsv_num(p->shear),
+      cli_tsv_num(p->alpha), cli_tsv_num(p->theta), cli_tsv_num(p->s),
+      cli_tsv_num(p->trace), cli_tsv_num(p->det), cli_tsv_num(p->eig_re[0]),
+      cli_tsv_num(p->eig_im[0]), cli_tsv_num(p->eig_re[1]), cli_tsv_num(p->eig_im[1]),
+      cli_tsv_opt(p->l1, !isnan(p->l1)), cli_tsv_opt(p->a, !isnan(p->a)),
+      cli_tsv_num((double)p->outside)};
+  memcpy(row, cells, sizeof cells);
 }
 
 static int write_curves(cli_tsv *w, const bd_options *o,
@@ -110,7 +130,10 @@ static int write_curves(cli_tsv *w, const bd_options *o,
     const vf_bd_curve *cv = vf_bd_get_curve(bw, c);
     bad |= cli_tsv_comment(
         w, "curve %zu: %s, %zu points, first end: %s%s%s, last end: %s%s%s", c,
-        cv->kind == VF_BD_FOLD ? "fold" : "Hopf", cv->npoints,
+        cv->kind == VF_BD_FOLD   ? "fold"
+        : cv->kind == VF_BD_HOPF ? "Hopf"
+                                 : "TS line",
+        cv->npoints,
         stop_name(cv->stop[0]), cv->message[0][0] ? ": " : "", cv->message[0],
         stop_name(cv->stop[1]), cv->message[1][0] ? ": " : "", cv->message[1]);
   }
@@ -119,21 +142,28 @@ static int write_curves(cli_tsv *w, const bd_options *o,
                            "error: %zu of %zu seeds could not be "
                            "corrected onto their curve (not traced)",
                            vf_bd_nseed_failures(bw), vf_bd_nseeds(bw));
-  bad |= cli_tsv_comment(w, "kind: 1 fold (det J = 0), 2 Hopf (tr J = 0)");
+  bad |= cli_tsv_comment(w, o->bd.ts_curve
+                                ? "kind: 1 fold (det J = 0), 2 Hopf (tr J = 0), "
+                                  "3 TS line (--ts-curve: the exact "
+                                  "tumbling-to-swinging line; alpha_D = 0, "
+                                  "s = s_max, fixed-point columns 0, l1 and a not defined)"
+                                : "kind: 1 fold (det J = 0), 2 Hopf (tr J = 0)");
   bad |= cli_tsv_comment(
       w,
       "label: 1 sn-theta0 (fold on the TT boundary, theta >= -%g: towards "
       "tumbling), 2 sn-theta-neg (towards swinging), 3 sn-inner, "
       "4 hopf-super (l1 < 0), 5 hopf-sub (l1 > 0), 6 hopf-inner, "
-      "7 neutral-saddle (tr J = 0, det J < 0)",
-      o->bd.theta0_tol);
+      "7 neutral-saddle (tr J = 0, det J < 0)%s",
+      o->bd.theta0_tol, o->bd.ts_curve ? ", 8 ts-line" : "");
   bad |= cli_tsv_comment(
       w, "boundary: 1 if the segment bounds the tank-treading region; "
          "bistable_edge: 1 if it bounds the region of two stable fixed points");
   bad |= cli_tsv_comment(
       w, "special: row of the special-points table, -1 regular; trace, det, "
-         "ev* of J in reduced time; l1 first Lyapunov coefficient (Hopf, "
-         "det > 0, else 0); a fold coefficient (normalised, fold, else 0)");
+         "ev* of J in reduced time; l1 first Lyapunov coefficient (Hopf "
+         "points with det J > 0; 0 is a value: GH); a fold coefficient "
+         "(normalised, fold points); " CLI_TSV_NA " = not defined at the point "
+         "(l1 on folds, at BT and neutral saddles; a on Hopf points and at BT)");
   bad |= cli_tsv_comment(
       w, "outside (--outside): attractor just outside a saddle-node boundary "
          "point, by direct integration: 2 tumbling, 3 swinging with resets, "
@@ -143,35 +173,9 @@ static int write_curves(cli_tsv *w, const bd_options *o,
   for (size_t c = 0; c < vf_bd_ncurves(bw); c++) {
     const vf_bd_curve *cv = vf_bd_get_curve(bw, c);
     for (size_t i = 0; i < cv->npoints; i++) {
-      const vf_bd_point *p = vf_bd_get_point(bw, c, i);
-      double row[CURVE_NCOL] = {(double)c,
-                                (double)p->kind,
-                                (double)p->label,
-                                (double)p->boundary,
-                                (double)p->bistable_edge,
-                                (double)p->n_other_stable,
-                                -1.0,
-                                p->visc,
-                                p->shear,
-                                p->alpha,
-                                p->theta,
-                                p->s,
-                                p->trace,
-                                p->det,
-                                p->eig_re[0],
-                                p->eig_im[0],
-                                p->eig_re[1],
-                                p->eig_im[1],
-                                p->l1,
-                                p->a,
-                                (double)p->outside};
-      for (size_t k = 0; k < vf_bd_nspecial(bw); k++) {
-        const vf_bd_special *s = vf_bd_get_special(bw, k);
-        if (s->type != VF_BD_SP_CROSS && s->type != VF_BD_SP_END &&
-            s->curve == (int)c && s->point == (int)i)
-          row[6] = (double)k;
-      }
-      if (cli_tsv_row(w, row)) return -1;
+      cli_tsv_cell row[CURVE_NCOL];
+      curve_row(bw, c, i, row);
+      if (cli_tsv_row_cells(w, row)) return -1;
     }
   }
   return 0;
@@ -250,76 +254,138 @@ static int report_failures(const cli_command *cmd, const vf_bd_workspace *bw) {
     for (int e = 0; e < 2; e++) {
       if (cv->stop[e] != VF_BD_STOP_FAILED && cv->status[e] == VF_SUCCESS)
         continue;
-      const vf_bd_point *p =
-          vf_bd_get_point(bw, c, e == 0 ? 0 : cv->npoints - 1);
+      const vf_failure *f = vf_bd_curve_failure(bw, c, e);
       cli_error(cmd,
-                "curve %zu: continuation stopped: %s; last good point "
+                "curve %zu: continuation stopped: %s (%s); last good point "
                 "visc = %.10g, shear = %.10g, alpha_D = %.10g, "
                 "theta = %.10g",
                 c, cv->message[e][0] ? cv->message[e] : "unknown reason",
-                p->visc, p->shear, p->alpha, p->theta);
+                vf_strerror(f->status), f->param[0], f->param[1], f->alpha,
+                f->theta);
       failed = 1;
     }
   }
   return failed;
 }
 
-int cli_cmd_boundary(const cli_command *self, int argc, char **argv) {
-  bd_options o;
-  memset(&o, 0, sizeof o);
-  vf_params_default(&o.params);
-  o.params.eta_in = 1.0;
-  o.params.eta_mb = 0.0;
-  o.plane = VF_BD_PLANE_ETA_IN;
-  vf_bd_params_default(&o.bd);
-  o.shear_range[0] = o.bd.shear_lo; /* the defaults --help prints */
-  o.shear_range[1] = o.bd.shear_hi;
-  int f3 = VF_F3_DEVIATORIC;
+/* The box ranges given on the command line over the plane's defaults. */
+static void apply_ranges(bd_options *o, cli_option *opts, size_t nopts) {
+  if (cli_find_option(opts, nopts, "shear-range")->given) {
+    o->bd.shear_lo = o->shear_range[0];
+    o->bd.shear_hi = o->shear_range[1];
+  }
+  if (cli_find_option(opts, nopts, "visc-range")->given) {
+    o->bd.visc_lo = o->visc_range[0];
+    o->bd.visc_hi = o->visc_range[1];
+  }
+}
+
+/* Options into *o (the plane's defaults of vf_bd_params_plane_default,
+ * then the ranges given); CLI_PARSE_OK, _HELP or _ERROR (message printed). */
+static int parse_all(const cli_command *self, int argc, char **argv,
+                     bd_options *o) {
+  memset(o, 0, sizeof *o);
+  vf_params_default(&o->params);
+  o->params.eta_in = 1.0;
+  o->params.eta_mb = 0.0;
+  o->plane = VF_BD_PLANE_ETA_IN;
+  vf_bd_params_plane_default(&o->bd, VF_BD_PLANE_ETA_IN);
+  o->shear_range[0] = o->bd.shear_lo; /* the defaults --help prints */
+  o->shear_range[1] = o->bd.shear_hi;
+  int f3 = VF_F3_DEVIATORIC, outside = 0, ts_curve = 0;
   cli_option opts[] = {
-      CLI_OPTION_VSTAR(&o.params.vstar),
+      CLI_OPTION_VSTAR(&o->params.vstar),
       {"plane", 0, CLI_OPT_CHOICE, "P",
        "parameter plane: eta-in:shear (at fixed --eta-mb) or eta-mb:shear "
        "(at fixed --eta-in)",
-       0, 0, 0, plane_names, &o.plane, 0, 0, "eta-in:shear", 0, NULL},
+       0, 0, 0, plane_names, &o->plane, 0, 0, "eta-in:shear", 0, NULL},
       {"shear-range", 0, CLI_OPT_SPAN, "A:B",
        "shear range of the box (log axis)", 0, VF_SHEAR_MAX,
-       CLI_LO_OPEN | CLI_HI_CLOSED, NULL, o.shear_range, 0, 0, NULL, 0,
+       CLI_LO_OPEN | CLI_HI_CLOSED, NULL, o->shear_range, 0, 0, NULL, 0,
        CLI_WHY_MODEL},
       {"visc-range", 0, CLI_OPT_SPAN, "A:B",
        "viscosity range of the box (eta_in* or eta_mb*)", 0, VF_ETA_MAX,
-       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, o.visc_range, 0, 0,
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, o->visc_range, 0, 0,
        "1:10 (eta-in), 0:10 (eta-mb)", 0, CLI_WHY_MODEL},
-      CLI_OPTION_ETA_IN(&o.params.eta_in,
+      CLI_OPTION_ETA_IN(&o->params.eta_in,
                         "fixed eta_in* of the plane eta-mb:shear"),
-      CLI_OPTION_ETA_MB(&o.params.eta_mb,
+      CLI_OPTION_ETA_MB(&o->params.eta_mb,
                         "fixed eta_mb* of the plane eta-in:shear"),
       {"f3", 0, CLI_OPT_CHOICE, "R",
        "membrane-dissipation reading of f3: deviatoric or full", 0, 0, 0,
        cli_f3_names, &f3, 0, 0, "deviatoric", 0, NULL},
+      CLI_OPTIONS_MODEL(&o->params),
       {"outside", 0, CLI_OPT_FLAG, NULL,
        "integrate just outside the saddle-node boundary: attractor column "
        "and TS points (slow, seconds)",
-       0, 0, 0, NULL, &o.bd.classify_outside, 0, 0, "", 0, NULL},
+       0, 0, 0, NULL, &outside, 0, 0, "", 0, NULL},
+      {"ts-curve", 0, CLI_OPT_FLAG, NULL,
+       "also continue the exact tumbling-to-swinging line (as vesflow "
+       "tsline) and write it as a curve of kind 3 with its end points",
+       0, 0, 0, NULL, &ts_curve, 0, 0, "", 0, NULL},
       {"output", 'o', CLI_OPT_STRING, "PREFIX",
        "write PREFIX_curves.tsv and PREFIX_special.tsv (atomically)", 0, 0, 0,
-       NULL, &o.prefix, 0, 0, "both tables to stdout", 0, NULL},
+       NULL, &o->prefix, 0, 0, "both tables to stdout", 0, NULL},
   };
   size_t nopts = sizeof opts / sizeof opts[0];
   cli_option *ein, *emb;
-  int r = parse_boundary(self, argc, argv, &o, &ein, &emb, opts, nopts);
+  int r = parse_boundary(self, argc, argv, &ein, &emb, opts, nopts);
+  if (r != CLI_PARSE_OK) return r;
+  o->params.f3 = (vf_f3_reading)f3;
+  vf_bd_params_plane_default(&o->bd, (vf_bd_plane)o->plane);
+  o->bd.classify_outside = outside;
+  o->bd.ts_curve = ts_curve;
+  apply_ranges(o, opts, nopts);
+  if (validate(self, o, ein->given, emb->given)) return CLI_PARSE_ERROR;
+  return CLI_PARSE_OK;
+}
+
+/* Run, and report a failure of the run, of curves, of seeds (exit 1). */
+static int run_and_report(const cli_command *self, const bd_options *o,
+                          vf_bd_workspace *bw) {
+  int code = CLI_EXIT_OK, st;
+  cli_progress pg; /* --outside takes seconds: a line on a terminal only */
+  cli_progress_begin(&pg, self->name);
+  if (o->bd.classify_outside) cli_progress_text(&pg, "tracing the curves, classifying outside them");
+  st = vf_bd_run(bw);
+  cli_progress_clear(&pg);
+  if (st) {
+    cli_error(self, "%s (%s); the curves traced so far are written",
+              vf_strerror(st), vf_bd_message(bw));
+    code = CLI_EXIT_NUMERIC;
+  }
+  if (report_failures(self, bw)) code = CLI_EXIT_NUMERIC;
+  if (vf_bd_nseed_failures(bw) > 0) {
+    /* a curve met only by these seeds would be missing from the tables */
+    cli_error(self,
+              "%zu of %zu seeds could not be corrected onto their "
+              "curve and were not traced",
+              vf_bd_nseed_failures(bw), vf_bd_nseeds(bw));
+    code = CLI_EXIT_NUMERIC;
+  }
+  return code;
+}
+
+/* Commit both tables; a failure is exit 1 unless an earlier one was. */
+static int commit_both(const cli_command *self, cli_tsv *wc, cli_tsv *ws,
+                       int code) {
+  char err[512];
+  if (cli_tsv_commit(wc, err, sizeof err) && code == CLI_EXIT_OK) {
+    cli_error(self, "%s", err);
+    code = CLI_EXIT_NUMERIC;
+  }
+  if (cli_tsv_commit(ws, err, sizeof err) && code == CLI_EXIT_OK) {
+    cli_error(self, "%s", err);
+    code = CLI_EXIT_NUMERIC;
+  }
+  return code;
+}
+
+int cli_cmd_boundary(const cli_command *self, int argc, char **argv) {
+  bd_options o;
+  int r = parse_all(self, argc, argv, &o);
   if (r != CLI_PARSE_OK)
     return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
-  o.params.f3 = (vf_f3_reading)f3;
-  if (o.plane == VF_BD_PLANE_ETA_IN) o.bd.visc_lo = 1.0;
-  if (cli_find_option(opts, nopts, "shear-range")->given) {
-    o.bd.shear_lo = o.shear_range[0];
-    o.bd.shear_hi = o.shear_range[1];
-  }
-  if (cli_find_option(opts, nopts, "visc-range")->given) {
-    o.bd.visc_lo = o.visc_range[0];
-    o.bd.visc_hi = o.visc_range[1];
-  }
-  if (validate(self, &o, ein->given, emb->given)) return CLI_EXIT_USAGE;
 
   vf_shape_table *table = NULL;
   vf_model *model = NULL;
@@ -341,34 +407,12 @@ int cli_cmd_boundary(const cli_command *self, int argc, char **argv) {
     cli_model_release(table, model);
     return st == VF_EINVAL ? CLI_EXIT_USAGE : CLI_EXIT_NUMERIC;
   }
-  st = vf_bd_run(bw);
-  if (st) {
-    cli_error(self, "%s (%s); the curves traced so far are written",
-              vf_strerror(st), vf_bd_message(bw));
-    code = CLI_EXIT_NUMERIC;
-  }
-  if (report_failures(self, bw)) code = CLI_EXIT_NUMERIC;
-  if (vf_bd_nseed_failures(bw) > 0) {
-    /* a curve met only by these seeds would be missing from the tables */
-    cli_error(self,
-              "%zu of %zu seeds could not be corrected onto their "
-              "curve and were not traced",
-              vf_bd_nseed_failures(bw), vf_bd_nseeds(bw));
-    code = CLI_EXIT_NUMERIC;
-  }
+  code = run_and_report(self, &o, bw);
   if (write_curves(wc, &o, bw) || write_specials(ws, &o, bw)) {
     cli_error(self, "writing: %s%s", cli_tsv_message(wc), cli_tsv_message(ws));
     code = CLI_EXIT_NUMERIC;
   }
-  char err[512];
-  if (cli_tsv_commit(wc, err, sizeof err) && code == CLI_EXIT_OK) {
-    cli_error(self, "%s", err);
-    code = CLI_EXIT_NUMERIC;
-  }
-  if (cli_tsv_commit(ws, err, sizeof err) && code == CLI_EXIT_OK) {
-    cli_error(self, "%s", err);
-    code = CLI_EXIT_NUMERIC;
-  }
+  code = commit_both(self, wc, ws, code);
   vf_bd_free(bw);
   cli_model_release(table, model);
   return code;

@@ -65,6 +65,7 @@ static int parse_cont(const cli_command *cmd, int argc, char **argv, cont_option
       CLI_OPTION_ETA_MB(&o->params.eta_mb, "membrane viscosity eta_mb* (unless varied)"),
       CLI_OPTION_SHEAR(&o->params.shear, "reduced shear rate gamma_dot* (unless varied)", 1, 0),
       CLI_OPTION_F3(&f3),
+      CLI_OPTIONS_MODEL(&o->params),
       {"log", 0, CLI_OPT_FLAG, NULL,
        "continue in ln(parameter): steps uniform in decades (needs --from, --to > 0)", 0, 0, 0,
        NULL, &o->log_scale, 0, 0, "", 0, NULL},
@@ -140,10 +141,12 @@ static int write_header(cli_tsv *w, const cont_options *o, const char *const *co
   bad |= cli_tsv_comment(w, "label (a word): - regular point, LP fold, BP branch point, "
                             "HB Hopf, EP start or end of a branch");
   if (special)
-    bad |= cli_tsv_comment(w, "omega: HB imaginary part of the critical pair, 0 for LP/BP; "
+    bad |= cli_tsv_comment(w, "omega: HB imaginary part of the critical pair; "
                               "coef: LP fold coefficient a = <p,B(q,q)>/2, HB first Lyapunov "
-                              "coefficient l1 (< 0 supercritical), BP 0; status 0 = located and "
-                              "polished, else the cont_ status code of the failed stage");
+                              "coefficient l1 (< 0 supercritical, 0 a value: GH); "
+                              CLI_TSV_NA " = not defined at the point (omega at LP and BP, "
+                              "coef at BP); status 0 = located and polished, else the cont_ "
+                              "status code of the failed stage");
   else
     bad |= cli_tsv_comment(w, "theta in radians, continuous along a branch (mod pi); "
                               "s = sqrt(alpha_max - alpha_D); type (a word): stable_node, "
@@ -173,15 +176,19 @@ static int write_rows(cont_run *R, size_t branch) {
   return 0;
 }
 
-/* The special-point row; returns 0 if every number in it is finite. */
+/* The special-point row; returns 0 if every number that applies is
+ * finite.  omega applies at HB, coef at HB (l1) and LP (a): elsewhere the
+ * marker CLI_TSV_NA (continue.h: NAN there). */
 static int special_row(size_t branch, const vf_continue_special *sp, cli_tsv_cell v[SP_NCOL]) {
+  int hb = sp->type == VF_CONT_HB, lp = sp->type == VF_CONT_LP;
   double num[SP_NCOL] = {(double)branch, (double)sp->row, 0.0, sp->status, sp->param,
                          sp->alpha, sp->theta, sp->s, sp->omega, sp->coef,
                          sp->ev_re[0], sp->ev_im[0], sp->ev_re[1], sp->ev_im[1]};
+  int applies[SP_NCOL] = {1, 1, 1, 1, 1, 1, 1, 1, hb, hb || lp, 1, 1, 1, 1};
   int finite = 1;
   for (size_t j = 0; j < SP_NCOL; j++) {
-    v[j] = cli_tsv_num(num[j]);
-    finite &= isfinite(num[j]) != 0;
+    v[j] = cli_tsv_opt(num[j], applies[j]);
+    finite &= !applies[j] || isfinite(num[j]) != 0;
   }
   v[2] = cli_tsv_word(vf_continue_label_name(sp->type)); /* the "label" column */
   return finite ? 0 : -1;
@@ -211,15 +218,15 @@ static int write_specials(cont_run *R, size_t branch) {
   return 0;
 }
 
-/* Report why a branch stopped early, with its last good point. */
+/* Report why a branch stopped early, with its last good point (the
+ * library's failure record). */
 static void report_failure(cont_run *R, size_t branch) {
   const vf_continue_branch *b = vf_continue_get_branch(R->w, branch);
+  const vf_failure *f = vf_continue_branch_failure(R->w, branch);
   char last[256] = "no point";
-  if (b->nrows > 0) {
-    const vf_continue_row *r = vf_continue_get_row(R->w, branch, b->nrows - 1);
+  if (f->has_point)
     snprintf(last, sizeof last, "%s = %.10g, alpha_D = %.10g, theta = %.10g",
-             param_column[R->o->vary], r->param, r->fp.alpha, r->fp.theta);
-  }
+             param_column[R->o->vary], f->param[0], f->alpha, f->theta);
   cli_error(R->cmd, "branch %zu stopped: %s after %zu points; last good point %s", branch,
             b->message, b->nrows, last);
   cli_tsv_comment(R->br, "error: branch %zu stopped: %s; last good point %s", branch,
@@ -357,8 +364,7 @@ int cli_cmd_continue(const cli_command *self, int argc, char **argv) {
   vf_continue_params par;
   vf_continue_params_default(&par);
   par.eq.curve.max_points = (int)o.max_points;
-  par.eq.curve.hmax = o.step_max;
-  if (par.eq.curve.h0 > par.eq.curve.hmax) par.eq.curve.h0 = par.eq.curve.hmax;
+  vf_continue_params_set_step_max(&par, o.step_max);
   int st;
   cont_run R = {self, &o, NULL, NULL, NULL, CLI_EXIT_OK};
   R.w = vf_continue_alloc(table, &o.params, (vf_param_id)o.vary, o.from, o.to, o.log_scale, &par,

@@ -28,6 +28,7 @@ static int parse_fp(const cli_command *cmd, int argc, char **argv, fp_options *o
       CLI_OPTION_ETA_MB(&o->params.eta_mb, "membrane viscosity eta_mb*"),
       CLI_OPTION_SHEAR(&o->params.shear, "reduced shear rate gamma_dot*", 1, 1),
       CLI_OPTION_F3(&f3),
+      CLI_OPTIONS_MODEL(&o->params),
       {"output", 'o', CLI_OPT_STRING, "FILE",
        "write the table to FILE (atomically)", 0, 0, 0, NULL, &o->output, 0, 0,
        "stdout", 0, NULL},
@@ -44,7 +45,10 @@ static int write_header(cli_tsv *w, const vf_params *p, size_t n) {
   bad |= cli_tsv_comment(w, "all tank-treading fixed points (d alpha_D/dt = d theta/dt = 0), "
                             "sorted by alpha_D; theta in radians in (-pi/2, pi/2]");
   bad |= cli_tsv_comment(w, "s = sqrt(alpha_max - alpha_D); trace, det, ev* of the Jacobian "
-                            "(reduced time t/tau); residual = max |dy/dt|");
+                            "of (alpha_D, theta); residual = max |dy/dt|");
+  bad |= cli_tsv_comment(w, "units: alpha_D, s, B, stable dimensionless; theta in radians; "
+                            "trace, ev*_re, ev*_im, residual in 1/tau, det in 1/tau^2, "
+                            "tau = eta0 R_S^3/kappa");
   bad |= cli_tsv_comment(w, "stable: 1 if both eigenvalues have Re < 0; type (a word): "
                             "stable_node, unstable_node, stable_focus, unstable_focus, saddle, "
                             "nonhyperbolic");

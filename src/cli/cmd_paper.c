@@ -18,6 +18,8 @@
 #include "cli_model.h"
 #include "cli_figplot.h"
 #include "cli_figtable.h"
+#include "cli_mpi.h"
+#include "cli_progress.h"
 #include "vesflow/dynamics.h"
 #include "vesflow/figures.h"
 #include "vesflow/status.h"
@@ -30,6 +32,9 @@ typedef struct {
   int quick;         /* low resolution (tests, smoke runs) */
   int reset_rule;    /* index into cli_reset_rule_names (Fig. 2 runs) */
   const char *only;  /* comma-separated step names, or NULL for all */
+  int root;          /* this process writes (always, except ranks > 0 under
+                        mpirun, which only share the noise ensembles) */
+  const vf_noise_split *split; /* Fig. 2's members over the ranks, or NULL */
 } paper_options;
 
 
@@ -76,6 +81,7 @@ static void fig2_params(const paper_options *o, double eta_mb,
   p->eta_mb = eta_mb;
   p->n_threads = (int)o->threads;
   p->reset_rule = cli_reset_rule_value(o->reset_rule);
+  p->noise_split = o->split;
   if (o->quick) {
     p->shear_lo = 0.5;
     p->shear_hi = 5;
@@ -111,7 +117,7 @@ static int fig2_write(const cli_command *cmd, const vf_fig2_params *p,
       "exact: noise-free flow, adaptive rk8pd + located reset (classify.h); state_exact 2 tumbling, 3 swinging with resets, 4 smooth swinging (f_exact = 0)",
       "rk4: the paper's noise-free method, RK4 step rk4_h with the reset rule at alpha_D = 0; f_rk4 = net rotation of theta by pi per unit time over the window (reset jumps included)",
       "noise: stochastic Heun ensembles (noise.h), kT = shear/kT_ratio; member i at shear row j has seed seed_first + i (seed_first = base_seed + j n_runs); f_noise_se = standard error of the mean",
-      "windows are strains (shear * t); frequencies in 1/tau",
+      "units: shear = gamma_dot* = gamma_dot eta0 R_S^3/kappa, kT = k_B T/kappa, viscosities eta_in*, eta_mb* (/ eta0), B_rest, ratios, resets, counts dimensionless; frequencies f_* and f_noise_se in 1/tau, tau = eta0 R_S^3/kappa; rk4_h, noise_dt in tau; windows are strains (shear * t, dimensionless)",
   };
   return cli_fig_table_write(cmd, t, path, par, sizeof par / sizeof par[0],
                              comments, sizeof comments / sizeof comments[0]);
@@ -153,29 +159,40 @@ static int fig2_plot(const cli_command *cmd, const paper_options *o,
   return CLI_EXIT_OK;
 }
 
+/* One Fig. 2 table; the error is reported by the process that writes. */
+static int fig2_table(const cli_command *cmd, const paper_options *o,
+                      const vf_fig2_params *p, vf_fig_table **t) {
+  int st;
+  char msg[256] = "";
+  vf_shape_table *tab = vf_shape_table_alloc(p->vstar, NULL, &st);
+  if (tab) st = vf_fig2_compute(tab, p, t, msg, sizeof msg);
+  vf_shape_table_free(tab);
+  if (st == VF_SUCCESS) return CLI_EXIT_OK;
+  if (o->root)
+    cli_error(cmd, "Fig. 2 (eta_mb %g): %s (%s)", p->eta_mb, msg, vf_strerror(st));
+  return CLI_EXIT_NUMERIC;
+}
+
+/* Both tables before any file: under mpirun every rank takes part in the
+ * same ensembles in the same order (cli_mpi.h) and only rank 0 writes. */
 static int paper_fig2(const cli_command *cmd, const paper_options *o) {
   char paths[2][PAPER_PATH_MAX];
-  for (int k = 0; k < 2; k++) {
-    vf_fig2_params p;
-    fig2_params(o, fig2_eta_mb[k], &p);
-    int st;
-    vf_shape_table *tab = vf_shape_table_alloc(p.vstar, NULL, &st);
-    vf_fig_table *t = NULL;
-    char msg[256] = "";
-    if (tab) st = vf_fig2_compute(tab, &p, &t, msg, sizeof msg);
-    vf_shape_table_free(tab);
-    if (st != VF_SUCCESS) {
-      cli_error(cmd, "Fig. 2 (eta_mb %g): %s (%s)", p.eta_mb, msg,
-                vf_strerror(st));
-      return CLI_EXIT_NUMERIC;
-    }
-    char name[64];
-    snprintf(name, sizeof name, "fig2_etamb%g.tsv", p.eta_mb);
-    path_in(paths[k], o, name);
-    int code = fig2_write(cmd, &p, t, paths[k]);
-    vf_fig_table_free(t);
-    if (code != CLI_EXIT_OK) return code;
+  vf_fig2_params p[2];
+  vf_fig_table *t[2] = {NULL, NULL};
+  int code = CLI_EXIT_OK;
+  for (int k = 0; k < 2 && code == CLI_EXIT_OK; k++) {
+    fig2_params(o, fig2_eta_mb[k], &p[k]);
+    code = fig2_table(cmd, o, &p[k], &t[k]);
   }
+  for (int k = 0; k < 2 && code == CLI_EXIT_OK && o->root; k++) {
+    char name[64];
+    snprintf(name, sizeof name, "fig2_etamb%g.tsv", p[k].eta_mb);
+    path_in(paths[k], o, name);
+    code = fig2_write(cmd, &p[k], t[k], paths[k]);
+  }
+  vf_fig_table_free(t[0]);
+  vf_fig_table_free(t[1]);
+  if (code != CLI_EXIT_OK || !o->root) return code;
   return fig2_plot(cmd, o, paths);
 }
 
@@ -229,6 +246,7 @@ static int paper_fig3(const cli_command *cmd, const paper_options *o) {
       "one row per distinct attractor at each shear (classify.h coexistence set, ic = initial condition)",
       "state 2 tumbling, 3 swinging with resets, 4 smooth swinging, 1 tank-treading",
       "alpha_amp = (alpha_max - alpha_min)/2, theta_amp = (theta_max - theta_min)/2 over one converged period (radians; tumbling: pi/2)",
+      "units: shear = gamma_dot* = gamma_dot eta0 R_S^3/kappa; alpha_* dimensionless; theta_* in radians; frequency in 1/tau, tau = eta0 R_S^3/kappa; resets_per_period, counts dimensionless",
       und};
   path_in(path, o, "fig3.tsv");
   int code = cli_fig_table_write(cmd, t, path, par, sizeof par / sizeof par[0],
@@ -248,9 +266,10 @@ static int paper_inset(const cli_command *cmd, const paper_options *o) {
     return CLI_EXIT_NUMERIC;
   }
   const char *comments[] = {
-      "F_8pi = F/(8 pi kappa), bending energy of the fixed-V* ellipsoid family (docs/model.md sections 2-3) on alpha_D = alpha_max * alpha_rel"};
+      "F_8pi = F/(8 pi kappa), bending energy of the fixed-V* ellipsoid family (docs/model.md sections 2-3) on alpha_D = alpha_max * alpha_rel",
+      "units: every column dimensionless (vstar, alpha_D, alpha_rel; F_8pi in units of 8 pi kappa)"};
   path_in(path, o, "fig3_inset.tsv");
-  int code = cli_fig_table_write(cmd, t, path, NULL, 0, comments, 1);
+  int code = cli_fig_table_write(cmd, t, path, NULL, 0, comments, 2);
   vf_fig_table_free(t);
   if (code != CLI_EXIT_OK) return code;
   cli_figplot_series s[3];
@@ -315,9 +334,10 @@ static int paper_ks_points(const cli_command *cmd, const paper_options *o) {
   }
   const char *comments[] = {
       "the experiments quoted by the paper (V* ~ 0.9): swinging at eta_in* 6, shear 17; tumbling at eta_in* 8.4, shear 4.5; eta_mb* ~ 0.1",
-      "state 1 tank-treading, 2 tumbling, 3 swinging with resets, 4 smooth swinging (initial condition 0); n_distinct over the coexistence set; B_rest < 1: the frozen rest shape would tumble"};
+      "state 1 tank-treading, 2 tumbling, 3 swinging with resets, 4 smooth swinging (initial condition 0); n_distinct over the coexistence set; B_rest < 1: the frozen rest shape would tumble",
+      "units: eta_in, eta_mb (/ eta0), shear = gamma_dot* = gamma_dot eta0 R_S^3/kappa, vstar, alpha_*, B_rest dimensionless; theta_* in radians; frequency, tumble_frequency in 1/tau, tau = eta0 R_S^3/kappa"};
   path_in(path, o, "ks_points.tsv");
-  int code = cli_fig_table_write(cmd, t, path, NULL, 0, comments, 2);
+  int code = cli_fig_table_write(cmd, t, path, NULL, 0, comments, 3);
   vf_fig_table_free(t);
   return code;
 }
@@ -339,14 +359,89 @@ static int step_fig4b(const cli_command *c, const paper_options *o) {
   return paper_fig4(o, 0);
 }
 
+static const struct {
+  const char *name;
+  paper_step_fn fn;
+} paper_steps[] = {{"fig1b", step_fig1b},       {"fig2", paper_fig2},
+                   {"fig3", paper_fig3},        {"fig3-inset", paper_inset},
+                   {"fig4a", step_fig4a},       {"fig4b", step_fig4b},
+                   {"ks-points", paper_ks_points}};
+#define PAPER_NSTEPS (sizeof paper_steps / sizeof paper_steps[0])
+
+/* --only: every name a step, no empty element.  0 or -1 (message printed). */
+static int check_only(const cli_command *self, const char *only) {
+  for (const char *p = only; p && *p;) {
+    const char *e = strchr(p, ',');
+    size_t len = e ? (size_t)(e - p) : strlen(p), known = 0;
+    for (size_t k = 0; k < PAPER_NSTEPS; k++)
+      known |= strlen(paper_steps[k].name) == len &&
+               strncmp(p, paper_steps[k].name, len) == 0;
+    if (!known) {
+      cli_error(self, "--only: unknown step '%.*s' (steps: fig1b, fig2, fig3, "
+                      "fig3-inset, fig4a, fig4b, ks-points)", (int)len, p);
+      return -1;
+    }
+    p += len + (e ? 1 : 0);
+  }
+  if (only && !only[0]) {
+    cli_error(self, "--only: empty list");
+    return -1;
+  }
+  if (only && only[strlen(only) - 1] == ',') {
+    cli_error(self, "--only: empty step name at the end of '%s'", only);
+    return -1;
+  }
+  return 0;
+}
+
+/* A rank > 0 under mpirun: only its share of the Fig. 2 ensembles, once
+ * rank 0 has reached Fig. 2 (cli_mpi_all_ok: rank 0 stopping before it
+ * releases the others). */
+static int paper_helper_rank(const cli_command *self, const paper_options *o) {
+  if (!selected(o, "fig2") || !cli_mpi_all_ok(1)) return CLI_EXIT_OK;
+  return paper_fig2(self, o);
+}
+
+/* The selected steps in order; wall time of each on stderr, progress on a
+ * terminal. */
+static int paper_run_steps(const cli_command *self, const paper_options *o) {
+  double t_all = wall_now();
+  size_t ran = 0, nsel = 0;
+  int code = CLI_EXIT_OK, fig2_agreed = !selected(o, "fig2");
+  char names[128] = "";
+  cli_progress pg;
+  cli_progress_begin(&pg, "paper");
+  for (size_t k = 0; k < PAPER_NSTEPS; k++) nsel += selected(o, paper_steps[k].name);
+  for (size_t k = 0; k < PAPER_NSTEPS && code == CLI_EXIT_OK; k++) {
+    if (!selected(o, paper_steps[k].name)) continue;
+    if (paper_steps[k].fn == paper_fig2) fig2_agreed = cli_mpi_all_ok(1);
+    cli_progress_text(&pg, "%s (step %zu of %zu)", paper_steps[k].name, ran + 1, nsel);
+    double t0 = wall_now();
+    code = paper_steps[k].fn(self, o);
+    cli_progress_clear(&pg);
+    fprintf(stderr, "paper: %-10s %s in %.1f s\n", paper_steps[k].name,
+            code == CLI_EXIT_OK ? "done" : "FAILED", wall_now() - t0);
+    size_t used = strlen(names);
+    if (code == CLI_EXIT_OK)
+      snprintf(names + used, sizeof names - used, "%s%s", ran++ ? ", " : "",
+               paper_steps[k].name);
+  }
+  if (!fig2_agreed) cli_mpi_all_ok(0); /* stopped before Fig. 2 */
+  if (code != CLI_EXIT_OK) return code;
+  if (ran == PAPER_NSTEPS)
+    fprintf(stderr, "paper: all %zu steps in %.1f s (wall)\n", ran, wall_now() - t_all);
+  else
+    fprintf(stderr, "paper: %zu of %zu steps (%s) in %.1f s (wall)\n", ran, PAPER_NSTEPS,
+            names, wall_now() - t_all);
+  return CLI_EXIT_OK;
+}
+
 int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
-  paper_options o = {"results", 0, 0, 0, NULL};
+  paper_options o = {"results", 0, 0, 0, NULL, 1, NULL};
   cli_option opts[] = {
       {"outdir", 'o', CLI_OPT_STRING, "DIR", "directory for every table and "
        "figure", 0, 0, 0, NULL, &o.dir, 0, 0, NULL, 0, NULL},
-      {"threads", 0, CLI_OPT_LONG, "N", "OpenMP threads (0 = default); the "
-       "tables do not depend on it", 0, 1024, CLI_LO_CLOSED | CLI_HI_CLOSED,
-       NULL, &o.threads, 0, 0, NULL, 0, NULL},
+      CLI_OPTION_THREADS(&o.threads),
       {"quick", 0, CLI_OPT_FLAG, "", "low resolution (seconds; for tests), "
        "NOT the published tables", 0, 0, 0, NULL, &o.quick, 0, 0, "", 0, NULL},
       CLI_OPTION_RESET_RULE(&o.reset_rule, "reset rule of the Fig. 2 RK4 and noise runs"),
@@ -360,54 +455,15 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
     cli_error(self, "--outdir: path too long or contains a quote");
     return CLI_EXIT_USAGE;
   }
-  int code;
-  static const struct {
-    const char *name;
-    paper_step_fn fn;
-  } steps[] = {{"fig1b", step_fig1b},       {"fig2", paper_fig2},
-               {"fig3", paper_fig3},        {"fig3-inset", paper_inset},
-               {"fig4a", step_fig4a},       {"fig4b", step_fig4b},
-               {"ks-points", paper_ks_points}};
-  size_t nsteps = sizeof steps / sizeof steps[0];
-  for (const char *p = o.only; p && *p;) { /* every name must be a step */
-    const char *e = strchr(p, ',');
-    size_t len = e ? (size_t)(e - p) : strlen(p), known = 0;
-    for (size_t k = 0; k < nsteps; k++)
-      known |= strlen(steps[k].name) == len && strncmp(p, steps[k].name, len) == 0;
-    if (!known) {
-      cli_error(self, "--only: unknown step '%.*s' (steps: fig1b, fig2, fig3, "
-                      "fig3-inset, fig4a, fig4b, ks-points)", (int)len, p);
-      return CLI_EXIT_USAGE;
-    }
-    p += len + (e ? 1 : 0);
+  if (check_only(self, o.only) != 0) return CLI_EXIT_USAGE;
+  vf_noise_split split;
+  o.root = cli_mpi_begin(); /* under mpirun only rank 0 writes (cli_mpi.h) */
+  o.split = cli_mpi_noise_split(&split);
+  if (!o.root) return paper_helper_rank(self, &o);
+  int code = cli_fig_ensure_dir(self, "--outdir", o.dir);
+  if (code != CLI_EXIT_OK) {
+    if (selected(&o, "fig2")) cli_mpi_all_ok(0); /* release the other ranks */
+    return code;
   }
-  if (o.only && !o.only[0]) {
-    cli_error(self, "--only: empty list");
-    return CLI_EXIT_USAGE;
-  }
-  if (o.only && o.only[strlen(o.only) - 1] == ',') {
-    cli_error(self, "--only: empty step name at the end of '%s'", o.only);
-    return CLI_EXIT_USAGE;
-  }
-  code = cli_fig_ensure_dir(self, "--outdir", o.dir);
-  if (code != CLI_EXIT_OK) return code;
-  double t_all = wall_now();
-  size_t ran = 0;
-  char names[128] = "";
-  for (size_t k = 0; k < nsteps; k++) {
-    if (!selected(&o, steps[k].name)) continue;
-    double t0 = wall_now();
-    code = steps[k].fn(self, &o);
-    fprintf(stderr, "paper: %-10s %s in %.1f s\n", steps[k].name,
-            code == CLI_EXIT_OK ? "done" : "FAILED", wall_now() - t0);
-    if (code != CLI_EXIT_OK) return code;
-    size_t used = strlen(names);
-    snprintf(names + used, sizeof names - used, "%s%s", ran++ ? ", " : "", steps[k].name);
-  }
-  if (ran == nsteps)
-    fprintf(stderr, "paper: all %zu steps in %.1f s (wall)\n", nsteps, wall_now() - t_all);
-  else
-    fprintf(stderr, "paper: %zu of %zu steps (%s) in %.1f s (wall)\n", ran, nsteps, names,
-            wall_now() - t_all);
-  return CLI_EXIT_OK;
+  return paper_run_steps(self, &o);
 }

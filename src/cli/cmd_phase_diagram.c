@@ -1,8 +1,11 @@
 /* src/cli/cmd_phase_diagram.c -- `vesflow phase-diagram`: the dynamic phase
  * diagram of the paper's Fig. 4 for several V* in one plane: the
- * tank-treading boundaries (boundary.h) and the tumbling-to-swinging lines
- * (classify.h), computed by vf_pd_compute (figures.h), as ONE table
- * PREFIX.tsv and ONE plot PREFIX.png (+ PREFIX.gp). */
+ * tank-treading boundaries (boundary.h), the tumbling-to-swinging lines of
+ * the exact flow and their reset-level reading (tsconnect.h), the bistable
+ * windows, optionally the bisection check, all computed by vf_pd_compute
+ * (figures.h), and the Kantsler-Steinberg observations read from data/
+ * (cli_figtable.h), as ONE table PREFIX.tsv and ONE plot PREFIX.png (+
+ * PREFIX.gp, drawn in cmd_phase_diagram_plot.c). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -11,33 +14,21 @@
 #include "cli.h"
 #include "cli_figplot.h"
 #include "cli_figtable.h"
+#include "cli_model.h"
+#include "cli_progress.h"
+#include "cmd_phase_diagram.h"
 #include "cli_output.h"
 #include "cli_tsv.h"
 #include "vesflow/figures.h"
 #include "vesflow/status.h"
 
-#define PD_MAX_VSTAR 8
 #define PD_PATH_MAX 4096
 /* the largest shear of vf_pd_params_check (figures.h) */
 #define PD_SHEAR_MAX 1e6
 
 static const char *const pd_planes[] = {"eta-in:shear", "eta-mb:shear", NULL};
-/* one colour per V* (colour-blind safe palette) */
-static const char *const pd_colors[PD_MAX_VSTAR] = {
-    "#0072b2", "#d55e00", "#009e73", "#cc79a7",
-    "#e69f00", "#56b4e9", "#000000", "#999999"};
-
-typedef struct {
-  const char *vstar_text, *prefix;
-  double visc_range[2], shear_range[2]; /* as given (cli_parse) */
-  int visc_given, shear_given;
-  int plane;
-  double eta_in, eta_mb;
-  long n_visc, scan_shear, refine, threads;
-  double vstar[PD_MAX_VSTAR];
-  size_t nv;
-  vf_pd_params pd;
-} pd_options;
+/* the observations' file in the data folder (data/README.md) */
+#define PD_OBS_FILE "kantsler_steinberg_2006.tsv"
 
 /* "0.78,0.85,0.9" -> o->vstar[], each in [VF_VSTAR_MIN, VF_VSTAR_MAX]
  * (shape_table.h); an empty element (",," or a trailing comma) is refused. */
@@ -91,6 +82,30 @@ static int writable(const cli_command *cmd, const char *prefix) {
   return CLI_EXIT_OK;
 }
 
+/* The Kantsler-Steinberg observations (data/README.md), drawn in the
+ * eta-in plane.  A --data folder without a valid file is refused; without
+ * --data a missing file only means no symbols (said on stderr). */
+static int read_observations(const cli_command *cmd, pd_options *o) {
+  char err[600];
+  o->nobs = 0;
+  if (o->plane != 0 && !o->data_dir) return CLI_EXIT_OK;
+  o->obs_path = cli_fig_data_file(o->data_dir, PD_OBS_FILE, err, sizeof err);
+  if (!o->obs_path) {
+    if (o->data_dir) {
+      cli_error(cmd, "--data: %s", err);
+      return CLI_EXIT_USAGE;
+    }
+    fprintf(stderr, "%s: no observation symbols: %s\n", cmd->name, err);
+    return CLI_EXIT_OK;
+  }
+  if (cli_fig_read_observations(o->obs_path, o->obs, PD_MAX_OBS, &o->nobs, err,
+                                sizeof err) != 0) {
+    cli_error(cmd, "--data: %s", err);
+    return CLI_EXIT_USAGE;
+  }
+  return CLI_EXIT_OK;
+}
+
 /* Options -> o->pd (defaults of figures.h where not given). */
 static int validate(const cli_command *cmd, pd_options *o, int eta_in_given,
                     int eta_mb_given) {
@@ -123,6 +138,9 @@ static int validate(const cli_command *cmd, pd_options *o, int eta_in_given,
   o->pd.scan_shear = (size_t)o->scan_shear;
   o->pd.refine_rounds = (int)o->refine;
   o->pd.n_threads = (int)o->threads;
+  o->pd.f3 = (vf_f3_reading)o->f3;
+  o->pd.alpha_reset = o->alpha_reset;
+  o->pd.with_bisection = o->bisection;
   if (strlen(o->prefix) + 16 > PD_PATH_MAX) {
     cli_error(cmd, "-o: path too long");
     return CLI_EXIT_USAGE;
@@ -132,7 +150,29 @@ static int validate(const cli_command *cmd, pd_options *o, int eta_in_given,
     cli_error(cmd, "%s", msg);
     return CLI_EXIT_USAGE;
   }
-  return writable(cmd, o->prefix);
+  code = read_observations(cmd, o);
+  return code != CLI_EXIT_OK ? code : writable(cmd, o->prefix);
+}
+
+/* The observations as rows of line PD_LINE_OBSERVED, one series (eta-in
+ * plane only: they were made at eta_in* 6 and 8.4, not at the eta-mb
+ * plane's fixed eta_in*).  label 3 swinging, 2 tumbling (classify.h
+ * codes; an observation does not tell whether a swing has resets); flag =
+ * the row of the data file. */
+static int append_observations(const pd_options *o, vf_fig_table **t,
+                               int series, char *err, size_t len) {
+  if (o->plane != 0 || o->nobs == 0 || !*t) return CLI_EXIT_OK;
+  for (size_t i = 0; i < o->nobs; i++) {
+    const cli_fig_observation *b = &o->obs[i];
+    double row[8] = {b->vstar, PD_LINE_OBSERVED, series, b->eta_in, b->shear,
+                     b->swinging ? VF_ATTR_SWINGING_RESET : VF_ATTR_TUMBLING,
+                     (double)i, 0};
+    if (vf_fig_table_ncol(*t) != 8 || vf_fig_table_append(*t, row) != VF_SUCCESS) {
+      snprintf(err, len, "observations: cannot append to the table");
+      return CLI_EXIT_NUMERIC;
+    }
+  }
+  return CLI_EXIT_OK;
 }
 
 /* All V* into one table; *failed_st receives the first library failure. */
@@ -140,8 +180,11 @@ static int compute(const cli_command *cmd, const pd_options *o,
                    vf_fig_table **t, int *failed_st, char *err, size_t len) {
   int series = 0;
   *failed_st = VF_SUCCESS;
+  cli_progress pg; /* on a terminal only (cli_progress.h) */
+  cli_progress_begin(&pg, cmd->name);
   for (size_t k = 0; k < o->nv; k++) {
     int st;
+    cli_progress_text(&pg, "V* %g (%zu of %zu)", o->vstar[k], k + 1, o->nv);
     vf_shape_table *tab = vf_shape_table_alloc(o->vstar[k], NULL, &st);
     if (!tab) {
       snprintf(err, len, "V* %g: shape table: %s", o->vstar[k],
@@ -154,6 +197,7 @@ static int compute(const cli_command *cmd, const pd_options *o,
     st = vf_pd_compute(tab, &o->pd, series, &series, t, &nfail, msg,
                        sizeof msg);
     vf_shape_table_free(tab);
+    cli_progress_clear(&pg);
     fprintf(stderr, "%s: V* %g: %zu rows", cmd->name, o->vstar[k],
             (*t ? vf_fig_table_nrow(*t) : 0) - before);
     if (nfail) fprintf(stderr, ", %zu line samples failed (first: %s)", nfail, msg);
@@ -164,7 +208,30 @@ static int compute(const cli_command *cmd, const pd_options *o,
       return CLI_EXIT_NUMERIC;
     }
   }
-  return CLI_EXIT_OK;
+  return append_observations(o, t, series, err, len);
+}
+
+static int write_table(const cli_command *cmd, const pd_options *o,
+                       const vf_fig_table *t, const char *path,
+                       const char *error_line);
+
+/* Compute, write the table (also the rows before a failure), plot. */
+static int run(const cli_command *self, const pd_options *o) {
+  char tsv[PD_PATH_MAX], png[PD_PATH_MAX], err[600], eline[700];
+  snprintf(tsv, sizeof tsv, "%s.tsv", o->prefix);
+  snprintf(png, sizeof png, "%s.png", o->prefix);
+  vf_fig_table *t = NULL;
+  int failed_st;
+  int code = compute(self, o, &t, &failed_st, err, sizeof err);
+  if (code != CLI_EXIT_OK) {
+    cli_error(self, "%s; the rows computed so far are kept", err);
+    snprintf(eline, sizeof eline, "error: %s", err);
+  }
+  int wcode = t ? write_table(self, o, t, tsv, code != CLI_EXIT_OK ? eline : NULL)
+                : CLI_EXIT_NUMERIC;
+  if (wcode == CLI_EXIT_OK && code == CLI_EXIT_OK) wcode = pd_plot(self, o, t, tsv, png);
+  vf_fig_table_free(t);
+  return code != CLI_EXIT_OK ? code : wcode;
 }
 
 static int write_table(const cli_command *cmd, const pd_options *o,
@@ -174,91 +241,39 @@ static int write_table(const cli_command *cmd, const pd_options *o,
       {"vstar", 0, o->vstar_text},
       {"plane", 0, pd_planes[o->plane]},
       {o->plane == 0 ? "eta_mb" : "eta_in", o->pd.fixed_visc, NULL},
-      {"f3", 0, "deviatoric"},
+      {"f3", 0, cli_f3_names[o->pd.f3]},
       {"visc_lo", o->pd.visc_lo, NULL},
       {"visc_hi", o->pd.visc_hi, NULL},
       {"shear_lo", o->pd.shear_lo, NULL},
       {"shear_hi", o->pd.shear_hi, NULL},
+      {"alpha_reset", o->pd.alpha_reset, NULL},
+      {"reading_dln", o->pd.reading_dln, NULL},
+      {"tsc_seed_visc", o->pd.tsc_seed_visc, NULL},
+      {"tsc_seed_scan", o->pd.tsc_seed_scan, NULL},
+      {"window_shears", (double)o->pd.window_shears, NULL},
+      {"window_tol", o->pd.window_tol, NULL},
+      {"bisection", o->pd.with_bisection, NULL},
       {"n_visc", (double)o->pd.n_visc, NULL},
       {"scan_shear", (double)o->pd.scan_shear, NULL},
       {"refine_rounds", o->pd.refine_rounds, NULL},
       {"refine_dln", o->pd.refine_dln, NULL},
       {"ts_rel_tol", o->pd.ts.rel_tol, NULL},
       {"ts_tight_factor", o->pd.ts.tight_factor, NULL},
-      {"ts_initial_condition", o->pd.ts.ic, NULL},
+      {"observations", 0, o->obs_path && o->plane == 0 ? o->obs_path : "none"},
   };
   const char *comments[] = {
       "visc = eta_in* (eta-in plane) or eta_mb* (eta-mb plane); shear = gamma_dot*",
-      "line 1: tank-treading boundary (fold/Hopf curves of vesflow boundary with boundary = 1); label = its segment label (1 sn-theta0, 2 sn-theta-neg, 4 hopf-super, 5 hopf-sub); flag = curve index",
-      "line 2: tumbling-to-swinging line; label = swinging kind next to it (3 with resets, 4 smooth); flag = 1 bisection in shear at fixed viscosity (vf_tsline), 2 bisection in viscosity at fixed shear; every point passed the tighter-tolerance check",
-      "series: one polyline per number (plot each separately)",
+      "line 1: tank-treading boundary (fold/Hopf curves of vesflow boundary with boundary = 1); label = segment label (1 sn-theta0, 2 sn-theta-neg, 4 hopf-super, 5 hopf-sub); flag = curve index",
+      "line 2: tumbling-to-swinging line of the exact flow, the connection of vesflow tsline continued in the plane (same seed and steps); flag 3; label on the two end rows = stop reason (1 box edge, 2 tank-treading boundary, 3 max points)",
+      "line 3: the reset-level reading of that line (an orbit reaching alpha_D = alpha_reset counts as swinging: the paper's reset rule at a finite resolution); ref_shear = the exact line's shear at that viscosity; flag 1 where |ln(shear/ref_shear)| > reading_dln",
+      "line 4: bistable windows (two or more stable tank-treading states), closed polygons; label = number of stable fixed points inside; flag = window index",
+      "line 5 (--bisection): the line bisected by direct integration (flag 1 in shear, 2 in viscosity; to ts_rel_tol); label = swinging kind (3 with resets, 4 smooth); ref_shear = the exact line's shear at that viscosity",
+      "line 6 (eta-in plane): observations of Kantsler & Steinberg 2006 as quoted by Noguchi & Gompper 2007 (data/kantsler_steinberg_2006.tsv; V* ~ 0.9, eta_mb* ~ 0.1, values approximate); label 3 swinging, 2 tumbling; flag = row in that file",
+      "series: one polyline or polygon per number (plot each separately)",
       error_line ? error_line : "complete",
   };
   return cli_fig_table_write(cmd, t, path, par, sizeof par / sizeof par[0],
                              comments, sizeof comments / sizeof comments[0]);
-}
-
-/* Which V* (index) and line a series belongs to: from its first row. */
-static void series_info(const vf_fig_table *t, int s, const pd_options *o,
-                        size_t *vi, int *line) {
-  for (size_t i = 0; i < vf_fig_table_nrow(t); i++) {
-    const double *r = vf_fig_table_row(t, i);
-    if ((int)r[2] != s) continue;
-    *line = (int)r[1];
-    for (size_t k = 0; k < o->nv; k++)
-      if (r[0] == o->vstar[k]) *vi = k;
-    return;
-  }
-}
-
-static int plot(const cli_command *cmd, const pd_options *o,
-                const vf_fig_table *t, const char *tsv, const char *png) {
-  size_t nrow = vf_fig_table_nrow(t);
-  int nseries = nrow ? (int)vf_fig_table_get(t, nrow - 1, 2) + 1 : 0;
-  for (size_t i = 0; i < nrow; i++)
-    if ((int)vf_fig_table_get(t, i, 2) + 1 > nseries)
-      nseries = (int)vf_fig_table_get(t, i, 2) + 1;
-  if (nseries == 0) {
-    cli_error(cmd, "nothing to plot");
-    return CLI_EXIT_NUMERIC;
-  }
-  cli_figplot_series *ser = calloc((size_t)nseries, sizeof *ser);
-  char (*using)[96] = calloc((size_t)nseries, sizeof *using);
-  char (*title)[96] = calloc((size_t)nseries, sizeof *title);
-  int titled[PD_MAX_VSTAR][3] = {{0}};
-  if (!ser || !using || !title) {
-    free(ser); free(using); free(title);
-    cli_error(cmd, "out of memory");
-    return CLI_EXIT_NUMERIC;
-  }
-  for (int s = 0; s < nseries; s++) {
-    size_t vi = 0;
-    int line = 1;
-    series_info(t, s, o, &vi, &line);
-    snprintf(using[s], sizeof using[s], "4:($3==%d ? $5 : 1/0)", s);
-    if (!titled[vi][line])
-      snprintf(title[s], sizeof title[s], "V* = %g, %s", o->vstar[vi],
-               line == 1 ? "tank-treading boundary" : "tumbling → swinging");
-    titled[vi][line] = 1;
-    ser[s] = (cli_figplot_series){tsv, using[s], "lines", pd_colors[vi],
-                                  line == 1 ? 2 : 1, 2.0, 0, title[s]};
-  }
-  char err[512];
-  const char *vlabel = o->plane == 0 ? "η_{in}*" : "η_{mb}*";
-  char ttl[160];
-  snprintf(ttl, sizeof ttl, "Dynamic phase diagram (Fig. 4%s), %s = %g",
-           o->plane == 0 ? "b" : "a", o->plane == 0 ? "η_{mb}*" : "η_{in}*",
-           o->pd.fixed_visc);
-  cli_figplot_spec spec = {png, ttl, vlabel, "γ̇* = γ̇ η_0 R_S^3 / κ", 0, 1,
-                           o->pd.visc_lo, o->pd.visc_hi, o->pd.shear_lo,
-                           o->pd.shear_hi, "outside right top", 1200, 650};
-  int r = cli_figplot_png(&spec, ser, (size_t)nseries, err, sizeof err);
-  free(ser); free(using); free(title);
-  if (r != 0) {
-    cli_error(cmd, "plot: %s", err);
-    return CLI_EXIT_NUMERIC;
-  }
-  return CLI_EXIT_OK;
 }
 
 int cli_cmd_phase_diagram(const cli_command *self, int argc, char **argv) {
@@ -268,6 +283,7 @@ int cli_cmd_phase_diagram(const cli_command *self, int argc, char **argv) {
   vf_pd_params_default(&o.pd);
   o.shear_range[0] = o.pd.shear_lo; /* the default --help prints */
   o.shear_range[1] = o.pd.shear_hi;
+  o.alpha_reset = o.pd.alpha_reset;
   cli_option opts[] = {
       {"vstar", 0, CLI_OPT_STRING, "V1,V2,...",
        "reduced volumes, comma-separated, each in [" CLI_VSTAR_RANGE_TEXT "]", 0, 0, 0, NULL,
@@ -276,21 +292,32 @@ int cli_cmd_phase_diagram(const cli_command *self, int argc, char **argv) {
        &o.plane, 0, 0, NULL, 0, NULL},
       CLI_OPTION_ETA_MB(&o.eta_mb, "fixed eta_mb* in the eta-in:shear plane"),
       CLI_OPTION_ETA_IN(&o.eta_in, "fixed eta_in* in the eta-mb:shear plane"),
+      CLI_OPTION_F3(&o.f3),
       {"visc-range", 0, CLI_OPT_SPAN, "A:B", "viscosity axis", 0, VF_ETA_MAX,
        CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, o.visc_range, 0, 0,
        "1:10 (eta-in), 0:10 (eta-mb)", 0, CLI_WHY_MODEL},
       {"shear-range", 0, CLI_OPT_SPAN, "A:B", "shear axis (log)", 0, PD_SHEAR_MAX,
        CLI_LO_OPEN | CLI_HI_CLOSED, NULL, o.shear_range, 0, 0, NULL, 0,
        "vf_pd_params_check's limit (figures.h)"},
-      {"n-visc", 0, CLI_OPT_LONG, "N", "initial viscosity samples of the "
-       "tumbling-to-swinging line (bisection in shear)", 2, 10000,
+      {"alpha-reset", 0, CLI_OPT_DOUBLE, "A", "level of the reset reading drawn "
+       "beside the exact line where they differ (0: none)", 0, 1e-2,
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.alpha_reset, 0, 0, NULL, 0,
+       "a level above 1e-2 is no resolution of alpha_D = 0"},
+      {"bisection", 0, CLI_OPT_FLAG, NULL, "also bisect the tumbling-to-swinging "
+       "line by direct integration (a check of the exact line; slower)", 0, 0, 0,
+       NULL, &o.bisection, 0, 0, "", 0, NULL},
+      {"n-visc", 0, CLI_OPT_LONG, "N", "--bisection: initial viscosity samples "
+       "(bisection in shear)", 2, 10000,
        CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.n_visc, 0, 0, NULL, 0, NULL},
-      {"scan-shear", 0, CLI_OPT_LONG, "N", "log-spaced shears: bracket scan "
-       "and samples of the bisection in viscosity", 2, 10000,
+      {"scan-shear", 0, CLI_OPT_LONG, "N", "--bisection: log-spaced shears of the "
+       "bracket scan and of the bisection in viscosity", 2, 10000,
        CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.scan_shear, 0, 0, NULL, 0, NULL},
-      {"refine", 0, CLI_OPT_LONG, "R", "refinement rounds of the viscosity "
-       "samples", 0, 20, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.refine, 0, 0,
-       NULL, 0, NULL},
+      {"refine", 0, CLI_OPT_LONG, "R", "--bisection: refinement rounds of the "
+       "viscosity samples", 0, 20, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o.refine,
+       0, 0, NULL, 0, NULL},
+      {"data", 0, CLI_OPT_STRING, "DIR", "folder of the published data "
+       "(kantsler_steinberg_2006.tsv)", 0, 0, 0, NULL, &o.data_dir, 0, 0,
+       "the installed share/vesflow/data, else data/ of the checkout", 0, NULL},
       {"threads", 0, CLI_OPT_LONG, "N", "OpenMP threads (0 = default); the "
        "output does not depend on it", 0, 1024, CLI_LO_CLOSED | CLI_HI_CLOSED,
        NULL, &o.threads, 0, 0, NULL, 0, NULL},
@@ -304,20 +331,7 @@ int cli_cmd_phase_diagram(const cli_command *self, int argc, char **argv) {
   o.shear_given = cli_find_option(opts, nopt, "shear-range")->given;
   int code = validate(self, &o, cli_find_option(opts, nopt, "eta-in")->given,
                       cli_find_option(opts, nopt, "eta-mb")->given);
-  if (code != CLI_EXIT_OK) return code;
-  char tsv[PD_PATH_MAX], png[PD_PATH_MAX], err[600], eline[700];
-  snprintf(tsv, sizeof tsv, "%s.tsv", o.prefix);
-  snprintf(png, sizeof png, "%s.png", o.prefix);
-  vf_fig_table *t = NULL;
-  int failed_st;
-  code = compute(self, &o, &t, &failed_st, err, sizeof err);
-  if (code != CLI_EXIT_OK) {
-    cli_error(self, "%s; the rows computed so far are kept", err);
-    snprintf(eline, sizeof eline, "error: %s", err);
-  }
-  int wcode = t ? write_table(self, &o, t, tsv, code != CLI_EXIT_OK ? eline : NULL)
-                : CLI_EXIT_NUMERIC;
-  if (wcode == CLI_EXIT_OK && code == CLI_EXIT_OK) wcode = plot(self, &o, t, tsv, png);
-  vf_fig_table_free(t);
-  return code != CLI_EXIT_OK ? code : wcode;
+  if (code == CLI_EXIT_OK) code = run(self, &o);
+  free(o.obs_path);
+  return code;
 }

@@ -1,8 +1,9 @@
 /* src/cli/cmd_plot.c -- `vesflow plot FILE.tsv [-o FILE.png]`: draws any
  * table the toolkit writes, deciding what it is from the table's own header
- * (the "# vesflow <version> <command>" line and "# columns:" list, or the
- * engine's "# cont-branch 1" / "# cont-special 1" / "# cont-curve2 1" /
- * "# cont-special2 1" format lines and column-header line).
+ * (the "# vesflow <version> <command>" line, or the engine's
+ * "# cont-branch 2" / "# cont-special 2" / "# cont-curve2 2" /
+ * "# cont-special2 2" / "# cont-po-branch 2" format lines, and the
+ * "# columns:" list of both).
  *
  * Conventions of the drawings (those of AUTO-07p and MATCONT): equilibrium
  * branches solid where stable (n_unstable = 0) and dashed where unstable,
@@ -82,14 +83,17 @@ static void split_columns(plot_table *t, const char *s) {
   }
 }
 
-/* "# name = value" */
+/* "# name: value" (name one word), or the "# name = value" of tables
+ * written by earlier versions */
 static void header_param(plot_table *t, const char *line) {
-  const char *eq = strstr(line, " = ");
-  if (!eq || t->nparams >= PLOT_MAXPARAMS) return;
-  size_t n = (size_t)(eq - line - 2);
-  if (n == 0 || n > 40 || strcspn(line + 2, " ") != n) return;
+  size_t n = strcspn(line + 2, " :");
+  const char *v = line + 2 + n;
+  if (strncmp(v, ": ", 2) == 0) v += 2;
+  else if (strncmp(v, " = ", 3) == 0) v += 3;
+  else return;
+  if (n == 0 || n > 40 || t->nparams >= PLOT_MAXPARAMS) return;
   t->pname[t->nparams] = dupn(line + 2, n);
-  t->pval[t->nparams++] = dupn(eq + 3, strcspn(eq + 3, "\r\n"));
+  t->pval[t->nparams++] = dupn(v, strcspn(v, "\r\n"));
 }
 
 static void header_line(plot_table *t, const char *line, int first) {
@@ -100,13 +104,13 @@ static void header_line(plot_table *t, const char *line, int first) {
     sscanf(line + 2, "%63s", t->source);
     return;
   }
+  /* the engine's "# key: value" lines (cont_tsv.h) */
   if (strncmp(line, "# columns:\t", 11) == 0) split_columns(t, line + 11);
-  else if (sscanf(line, "# n=%*d np=%d free_parameter_index=%d", &a, &b) == 2)
-    t->eng_np = a, t->eng_k = b;
-  else if (sscanf(line, "# %*s curve, n=%*d np=%d free_parameter_indices=%d,%d",
-                  &t->eng_np, &a, &b) == 3)
-    t->eng_k = a, t->eng_k2 = b, t->eng_hopf = strncmp(line, "# Hopf", 6) == 0 ||
-                                               strncmp(line, "# hopf", 6) == 0;
+  else if (sscanf(line, "# np: %d", &a) == 1) t->eng_np = a;
+  else if (sscanf(line, "# free_parameter_index: %d", &a) == 1) t->eng_k = a;
+  else if (sscanf(line, "# free_parameter_indices: %d,%d", &a, &b) == 2)
+    t->eng_k = a, t->eng_k2 = b;
+  else if (strncmp(line, "# curve: hopf", 13) == 0) t->eng_hopf = 1;
   else header_param(t, line);
 }
 
@@ -236,8 +240,6 @@ static int read_table(const char *path, plot_table *t, plot_kind *kind) {
   while (g && getline(&line, &cap, fp) > 0) {
     if (line[0] == '#') {
       header_line(t, line, first);
-    } else if (strncmp(t->source, "cont-", 5) == 0 && t->ncols == 0) {
-      split_columns(t, line);          /* the engine's column-header line */
     } else {
       if (*kind == PK_UNKNOWN) *kind = table_kind(t);
       if (*kind == PK_UNKNOWN) break;

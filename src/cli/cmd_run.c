@@ -6,6 +6,7 @@
 
 #include "cli.h"
 #include "cli_model.h"
+#include "cli_progress.h"
 #include "cli_run.h"
 #include "cli_tsv.h"
 #include "vesflow/dynamics.h"
@@ -55,9 +56,9 @@ static int write_header(cli_tsv *w, const cli_run_config *c, double alpha0) {
   bad |= cli_tsv_param(w, "reset_alpha", d->reset_alpha);
   bad |= cli_tsv_param_text(w, "reset_rule",
                             cli_reset_rule_names[d->reset_rule == VF_RESET_PAPER]);
-  bad |= cli_tsv_comment(w, "t in units of tau = eta0 R_S^3/kappa; theta in "
-                            "radians, unwrapped; resets = number of "
-                            "alpha_D = 0 resets so far");
+  bad |= cli_tsv_comment(w, "units: t in tau = eta0 R_S^3/kappa; alpha_D "
+                            "dimensionless; theta in radians, unwrapped; "
+                            "resets = number of alpha_D = 0 resets so far");
   bad |= cli_tsv_columns(w, run_columns, 4);
   return bad ? -1 : 0;
 }
@@ -66,21 +67,15 @@ static int write_header(cli_tsv *w, const cli_run_config *c, double alpha0) {
 typedef struct {
   cli_tsv *w;
   double t_end;
-  int tty;      /* stderr is a terminal: show progress there */
-  int percent;  /* last percentage shown */
+  cli_progress pg; /* on a terminal only (cli_progress.h) */
 } run_sink;
 
 static int write_sample(const vf_dyn_sample *smp, void *params) {
   run_sink *sink = params;
   double row[4] = {smp->t, smp->alpha, smp->theta, (double)smp->resets};
-  if (sink->tty) {
-    int pct = (int)(100.0 * smp->t / sink->t_end);
-    if (pct != sink->percent) {
-      sink->percent = pct;
-      fprintf(stderr, "\rrun: t = %.6g of %.6g (%d%%)%s", smp->t,
-              sink->t_end, pct, pct >= 100 ? "\n" : "");
-    }
-  }
+  if (cli_progress_due(&sink->pg))
+    cli_progress_text(&sink->pg, "t = %.6g of %.6g (%d%%)", smp->t, sink->t_end,
+                      (int)(100.0 * smp->t / sink->t_end));
   return cli_tsv_row(sink->w, row) == 0 ? 0 : -1;
 }
 
@@ -106,9 +101,10 @@ static int initial_alpha(const cli_command *cmd, const cli_run_config *c,
 static int integrate(const cli_command *cmd, const cli_run_config *c,
                      vf_dyn *d, cli_tsv *w) {
   char work[160];
-  run_sink sink = {w, c->dyn.t_end, isatty(fileno(stderr)), -1};
+  run_sink sink = {w, c->dyn.t_end, {0, 0, NULL, 0}};
+  cli_progress_begin(&sink.pg, "run");
   int st = vf_dyn_run(d, write_sample, &sink);
-  if (sink.tty && sink.percent >= 0 && sink.percent < 100) fputc('\n', stderr);
+  cli_progress_clear(&sink.pg);
   if (st == VF_SUCCESS) return CLI_EXIT_OK;
   vf_dyn_sample last;
   vf_dyn_get(d, &last);
@@ -277,6 +273,7 @@ int cli_cmd_run(const cli_command *self, int argc, char **argv) {
        CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &max_steps, 0, 0, NULL, 0,
        "the default is about 5 s of rk4, 15 s of adaptive on one core"},
       CLI_OPTION_F3(&f3),
+      CLI_OPTIONS_MODEL(&c.model),
       CLI_OPTION_RESET_RULE(&reset_rule, "reset rule at alpha_D = 0"),
       {"output", 'o', CLI_OPT_STRING, "FILE",
        "write the table to FILE (atomically)", 0, 0, 0, NULL,

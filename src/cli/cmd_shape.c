@@ -78,7 +78,8 @@ static int write_header(cli_tsv *w, const shape_options *o,
                             "s = sqrt(alpha_max - alpha_D) in [0, s_max]",
                          o->points);
   bad |= cli_tsv_comment(w, "units: F_8pi = F/(8 pi kappa); dF_dalpha, "
-                            "P_dF_dalpha in kappa; a1:a2:a3 with a1 = 1");
+                            "P_dF_dalpha in kappa; a1:a2:a3 with a1 = 1; "
+                            "alpha_D, s, f0..f3 and B dimensionless");
   bad |= cli_tsv_columns(w, shape_columns, SHAPE_NCOL);
   return bad ? -1 : 0;
 }

@@ -7,11 +7,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "cli.h"
 #include "cli_mpi.h"
 #include "cli_model.h"
+#include "cli_progress.h"
 #include "cli_tsv.h"
 #include "vesflow/classify.h"
 #include "vesflow/model.h"
@@ -66,8 +66,7 @@ static int parse_sweep(const cli_command *cmd, int argc, char **argv,
                         "inner viscosity eta_in* when --x eta-mb"),
       CLI_OPTION_ETA_MB(&o->params.eta_mb,
                         "membrane viscosity eta_mb* when --x eta-in"),
-      {"threads", 0, CLI_OPT_LONG, "N", "OpenMP threads (0 = all cores)", 0,
-       1024, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->threads, 0, 0, NULL, 0, NULL},
+      CLI_OPTION_THREADS(&o->threads),
       {"ics", 0, CLI_OPT_LONG, "N",
        "initial conditions per cell for coexistence", 1,
        VF_COEXIST_NIC, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->ics, 0, 0,
@@ -77,6 +76,7 @@ static int parse_sweep(const cli_command *cmd, int argc, char **argv,
        1000, 1e10, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->max_steps, 0, 0,
        NULL, 0, "the default is a few seconds per initial condition"},
       CLI_OPTION_F3(&f3),
+      CLI_OPTIONS_MODEL(&o->params),
       {"output", 'o', CLI_OPT_STRING, "FILE",
        "write the table to FILE (atomically)", 0, 0, 0, NULL, &o->output, 0,
        0, "stdout", 0, NULL},
@@ -152,8 +152,10 @@ static int build_grid(const cli_command *cmd, sweep_options *o) {
   return check_grid_values(cmd, o);
 }
 
+/* state: the attractor's name (classify.h vf_attractor_name, a word as
+ * fixed-points' type), state_code: its vf_attractor_kind number. */
 static const char *const sweep_columns[] = {
-    "x", "shear", "state", "branch", "alpha_min", "alpha_max", "theta_min",
+    "x", "shear", "state", "state_code", "branch", "alpha_min", "alpha_max", "theta_min",
     "theta_max", "period", "frequency", "f_tumble", "rotations",
     "resets_per_period", "n_attractors", "bistable", "n_undecided",
     "primary_ic", "status"};
@@ -183,8 +185,16 @@ static int write_header(cli_tsv *w, const sweep_options *o) {
   bad |= cli_tsv_param(w, "cap_strain", cp.cap_strain);
   bad |= cli_tsv_param(w, "cap_bending", cp.cap_bending);
   bad |= cli_tsv_param(w, "alpha_reset", cp.alpha_reset);
-  bad |= cli_tsv_comment(w, "state: 0 undecided, 1 tank-treading, 2 tumbling, "
-                            "3 swinging with resets, 4 smooth swinging");
+  bad |= cli_tsv_comment(w, "units: x (eta_in* or eta_mb*, viscosity / eta0), "
+                            "shear (gamma_dot* = gamma_dot eta0 R_S^3/kappa), "
+                            "alpha_min, alpha_max dimensionless; theta_min, "
+                            "theta_max in radians; period in tau = eta0 "
+                            "R_S^3/kappa; frequency, f_tumble in 1/tau; "
+                            "rotations, resets_per_period and counts "
+                            "dimensionless");
+  bad |= cli_tsv_comment(w, "state (a word) and state_code: undecided 0, "
+                            "tank-treading 1, tumbling 2, swinging-reset 3 "
+                            "(swinging with resets), swinging-smooth 4");
   bad |= cli_tsv_comment(w, "branch (tank-treading): +1 theta* > 0, -1 "
                             "theta* < 0; alpha/theta min..max over one "
                             "converged period (radians; tumbling: -pi/2..pi/2)");
@@ -205,37 +215,67 @@ static int write_header(cli_tsv *w, const sweep_options *o) {
   return bad ? -1 : 0;
 }
 
-static void fill_row(const vf_sweep_cell *c, double row[SWEEP_NCOL]) {
+static void fill_row(const vf_sweep_cell *c, cli_tsv_cell cell[SWEEP_NCOL]) {
+  const double num[] = {
+      c->attr.branch, c->attr.alpha_min, c->attr.alpha_max, c->attr.theta_min,
+      c->attr.theta_max, c->attr.period, c->attr.frequency,
+      c->attr.tumble_frequency, c->attr.rotations, c->attr.resets_per_period,
+      c->n_distinct, c->bistable, c->n_undecided, c->primary_ic, c->status};
   size_t j = 0;
-  row[j++] = c->x;
-  row[j++] = c->shear;
-  row[j++] = c->attr.kind;
-  row[j++] = c->attr.branch;
-  row[j++] = c->attr.alpha_min;
-  row[j++] = c->attr.alpha_max;
-  row[j++] = c->attr.theta_min;
-  row[j++] = c->attr.theta_max;
-  row[j++] = c->attr.period;
-  row[j++] = c->attr.frequency;
-  row[j++] = c->attr.tumble_frequency;
-  row[j++] = c->attr.rotations;
-  row[j++] = c->attr.resets_per_period;
-  row[j++] = c->n_distinct;
-  row[j++] = c->bistable;
-  row[j++] = c->n_undecided;
-  row[j++] = c->primary_ic;
-  row[j++] = c->status;
+  cell[j++] = cli_tsv_num(c->x);
+  cell[j++] = cli_tsv_num(c->shear);
+  cell[j++] = cli_tsv_word(vf_attractor_name(c->attr.kind));
+  cell[j++] = cli_tsv_num(c->attr.kind);
+  for (size_t k = 0; k < sizeof num / sizeof num[0]; k++) cell[j++] = cli_tsv_num(num[k]);
 }
 
-/* A progress bar on stderr, only when stderr is a terminal. */
-static void progress_bar(size_t done, size_t total, void *params) {
-  (void)params;
-  int width = 40, filled = (int)(width * done / total);
-  fprintf(stderr, "\rsweep [");
-  for (int i = 0; i < width; i++) fputc(i < filled ? '#' : '.', stderr);
-  fprintf(stderr, "] %zu/%zu", done, total);
-  if (done == total) fputc('\n', stderr);
-  fflush(stderr);
+/* Cells done so far, on a terminal only (cli_progress.h). */
+static void show_progress(size_t done, size_t total, void *params) {
+  cli_progress_count(params, done, total);
+}
+
+/* Rank 0: the header, one row per cell (the first failed cell named), the
+ * undecided count and the commit.  Returns the exit code. */
+static int write_table(const cli_command *self, cli_tsv *w, const sweep_options *o,
+                       const vf_sweep_cell *cells, int st) {
+  char err[512];
+  int code = CLI_EXIT_OK;
+  size_t n = o->grid.nx * o->grid.ny, undecided = 0, failed = 0;
+  if (write_header(w, o) != 0) {
+    cli_error(self, "header: %s", cli_tsv_message(w));
+    code = CLI_EXIT_NUMERIC;
+  }
+  for (size_t k = 0; k < n && code == CLI_EXIT_OK; k++) {
+    cli_tsv_cell row[SWEEP_NCOL];
+    fill_row(&cells[k], row);
+    if (cells[k].n_undecided) undecided++;
+    if (cells[k].status != VF_SUCCESS && cells[k].status != VF_EUNDECIDED) {
+      if (failed++ == 0)
+        cli_error(self, "cell x = %g, shear = %g: %s%s", cells[k].x,
+                  cells[k].shear, vf_strerror(cells[k].status),
+                  cells[k].status == VF_EWORK
+                      ? " (--max-steps, per initial condition); the other "
+                        "cells are kept"
+                      : "");
+    }
+    if (cli_tsv_row_cells(w, row) != 0) {
+      cli_error(self, "%s", cli_tsv_message(w));
+      code = CLI_EXIT_NUMERIC;
+    }
+  }
+  if (undecided)
+    fprintf(stderr, "vesflow sweep: %zu of %zu cells have undecided initial "
+                    "conditions (status 9)\n", undecided, n);
+  if (failed) {
+    cli_tsv_comment(w, "error: %zu cells failed (first: %s)", failed,
+                    vf_strerror(st));
+    code = CLI_EXIT_NUMERIC;
+  }
+  if (cli_tsv_commit(w, err, sizeof err) != 0) {
+    cli_error(self, "%s", err);
+    code = CLI_EXIT_NUMERIC;
+  }
+  return code;
 }
 
 int cli_cmd_sweep(const cli_command *self, int argc, char **argv) {
@@ -278,48 +318,17 @@ int cli_cmd_sweep(const cli_command *self, int argc, char **argv) {
   vf_classify_params cp;
   vf_classify_params_default(&cp);
   cp.max_steps = (unsigned long)o.max_steps;
+  cli_progress pg;
+  cli_progress_begin(&pg, "sweep");
   int st = cli_mpi_sweep_run(table, &o.params, &o.grid, &cp, cells,
-                             isatty(fileno(stderr)) ? progress_bar : NULL, NULL);
+                             root && pg.on ? show_progress : NULL, &pg);
+  cli_progress_clear(&pg);
   if (!root) { /* its cells went to rank 0 */
     free(cells);
     cli_model_release(table, model);
     return CLI_EXIT_OK;
   }
-  if (write_header(w, &o) != 0) {
-    cli_error(self, "header: %s", cli_tsv_message(w));
-    code = CLI_EXIT_NUMERIC;
-  }
-  size_t undecided = 0, failed = 0;
-  for (size_t k = 0; k < n && code == CLI_EXIT_OK; k++) {
-    double row[SWEEP_NCOL];
-    fill_row(&cells[k], row);
-    if (cells[k].n_undecided) undecided++;
-    if (cells[k].status != VF_SUCCESS && cells[k].status != VF_EUNDECIDED) {
-      if (failed++ == 0)
-        cli_error(self, "cell x = %g, shear = %g: %s%s", cells[k].x,
-                  cells[k].shear, vf_strerror(cells[k].status),
-                  cells[k].status == VF_EWORK
-                      ? " (--max-steps, per initial condition); the other "
-                        "cells are kept"
-                      : "");
-    }
-    if (cli_tsv_row(w, row) != 0) {
-      cli_error(self, "%s", cli_tsv_message(w));
-      code = CLI_EXIT_NUMERIC;
-    }
-  }
-  if (undecided)
-    fprintf(stderr, "vesflow sweep: %zu of %zu cells have undecided initial "
-                    "conditions (status 9)\n", undecided, n);
-  if (failed) {
-    cli_tsv_comment(w, "error: %zu cells failed (first: %s)", failed,
-                    vf_strerror(st));
-    code = CLI_EXIT_NUMERIC;
-  }
-  if (cli_tsv_commit(w, err, sizeof err) != 0) {
-    cli_error(self, "%s", err);
-    code = CLI_EXIT_NUMERIC;
-  }
+  code = write_table(self, w, &o, cells, st);
   free(cells);
   cli_model_release(table, model);
   return code;

@@ -69,6 +69,9 @@ static int tsl_header(cli_tsv *w, const tsl_options *o, int seed_ok, double v0,
                          o->plane == 0 ? "eta_in*" : "eta_mb*");
   bad |= cli_tsv_comment(w, "dvisc, dlnshear: unit tangent in (visc, ln shear); "
                             "turning 1 at a located turning point in visc");
+  bad |= cli_tsv_comment(w, "units: every column dimensionless (visc / eta0; shear "
+                            "gamma_dot* = gamma_dot eta0 R_S^3/kappa; the tangent in "
+                            "(visc, ln shear))");
   bad |= cli_tsv_columns(w, tsl_columns, TSL_NCOL);
   return bad;
 }

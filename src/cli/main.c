@@ -76,7 +76,7 @@ static const cli_command commands[] = {
      cli_cmd_boundary},
     {"sweep", "map of attractors (tank-treading, tumbling, swinging) over a viscosity x shear grid",
      "--vstar V --x eta-in|eta-mb --x-range A:B:N [--y shear] --y-range A:B:N [--log-y] [--threads N] [--eta-in X | --eta-mb Y] [--ics N] [--max-steps N] [--f3 R] [-o FILE]",
-     "Each cell is classified by direct integration until Poincare returns\nconverge (vesflow/classify.h), from --ics initial conditions (default 4)\nfor coexistence.  Columns: x (the swept viscosity), shear, state (0\nundecided, 1 tank-treading, 2 tumbling, 3 swinging with resets, 4 smooth\nswinging), branch (tank-treading: +1 theta* > 0, -1 theta* < 0),\nalpha_min alpha_max theta_min theta_max over one period, period, frequency,\nf_tumble (half-turns of theta per tau), rotations, resets_per_period,\nn_attractors, bistable, n_undecided, primary_ic, status.  Rows are x outer,\nshear inner; the table is identical for any --threads.  A progress bar is\nshown on stderr when it is a terminal.\n",
+     "Each cell is classified by direct integration until Poincare returns\nconverge (vesflow/classify.h), from --ics initial conditions (default 4)\nfor coexistence.  Columns: x (the swept viscosity), shear, state (a word:\nundecided, tank-treading, tumbling, swinging-reset, swinging-smooth),\nstate_code (its number 0..4, in that order), branch (tank-treading: +1 theta* > 0, -1 theta* < 0),\nalpha_min alpha_max theta_min theta_max over one period, period, frequency,\nf_tumble (half-turns of theta per tau), rotations, resets_per_period,\nn_attractors, bistable, n_undecided, primary_ic, status.  Rows are x outer,\nshear inner; the table is identical for any --threads.  Progress (cells\ndone) is shown on stderr only when it is a terminal.\n",
      cli_cmd_sweep},
     {"phase-diagram", "the dynamic phase diagram (paper Fig. 4): tank-treading boundaries and tumbling-to-swinging lines for several V*",
      "[--vstar V1,V2,...] [--plane eta-in:shear|eta-mb:shear] [--eta-mb Y | --eta-in X] [--visc-range A:B] [--shear-range A:B] [--n-visc N] [--scan-shear N] [--refine R] [--threads N] [-o PREFIX]",
@@ -90,9 +90,31 @@ static const cli_command commands[] = {
      "--vstar V [--plane eta-in:shear|eta-mb:shear] [--shear-range A:B] [--visc-range A:B] [--eta-mb Y | --eta-in X] [--f3 R] [--alpha-reset A] [-o FILE]",
      "The line where the orbit leaving alpha_D = 0 (theta = pi/4) returns to it\nexactly along the incoming separatrix (theta = -pi/4) (vesflow/tsconnect.h),\nseeded by a scan from the box's right edge and traced by pseudo-arclength\nin (viscosity, ln shear) in both directions, to the box edge and to where\nthe connection ends at the tank-treading boundary.  No reset level enters;\n--alpha-reset A > 0 traces instead the reading of a classifier that resets\nevery orbit reaching alpha_D = A upward.  Columns: half, point, visc,\nshear, dvisc, dlnshear (unit tangent), turning.  A failure is reported with\nits reason and last good point (exit 1), rows kept.\n",
      cli_cmd_tsline},
+    {"compare", "the tank-treading boundaries of the model levels (ellipsoid, qs-harmonic, qs-cubic, fixed-shape) in one table and plot",
+     "--vstar V [--plane eta-in:shear|eta-mb:shear] [--eta-mb Y | --eta-in X] [--shear-range A:B] [--visc-range A:B] [--f3 R] [--friction R] [-o PREFIX]",
+     "The fold and Hopf curves and codimension-two points of `boundary` for each\nmodel level of docs/model_levels.md, in one table (column model) and, with\n-o PREFIX, PREFIX.tsv and the plot PREFIX.png (boundary segments, BT/CP/GH\npoints).  A level whose boundary has no curve in the box (qs-harmonic: its\ntank-treading points lie on the circle's end; any qs level in the eta-mb\nplane with --friction ks, where eta_mb does not enter) has no rows.\n",
+     cli_cmd_compare},
+    {"cycles", "swinging and tumbling cycles continued in one parameter: period, Floquet multiplier, amplitudes, end at the tumbling-to-swinging connection",
+     "--vstar V --vary shear|eta-in|eta-mb --from A --to B [--kind swinging|tumbling] [--eta-in X] [--eta-mb Y] [--shear G] [--f3 R] [--alpha-end A] [--max-points N] [-o FILE] [--special FILE]",
+     "Periodic orbits of the model continued by collocation (vesflow/cycles.h).\n"
+     "swinging (default): closed cycles born at every Hopf point of the\n"
+     "tank-treading branches in [from, to] (none there: from the integrated\n"
+     "swinging orbit, as tumbling); tumbling: the rotating cycle (theta\n"
+     "decreases by pi per period) integrated at --from and continued towards\n"
+     "--to (or at --to, back).  A branch never crosses alpha_D = 0, where the field is\n"
+     "singular: it stops where min alpha_D falls to --alpha-end times\n"
+     "alpha_max (label TS), with the connection parameter extrapolated and\n"
+     "the tumbling-to-swinging connection located there (vesflow/tsconnect.h).\n"
+     "Branch table (-o): branch, point, the parameter, period (tau units),\n"
+     "multiplier, alpha_min, alpha_max, theta_min, theta_max, amplitude,\n"
+     "winding, stable, label.  Special points (--special): branch, point,\n"
+     "label (HB, EP, LPC, PD, NS, TS), parameter, period, multiplier,\n"
+     "alpha_min, l1, omega, p_star, shear_conn.  A branch that fails is\n"
+     "reported with its reason and last good point (exit 1), rows kept.\n",
+     cli_cmd_cycles},
     {"plot", "draw any table vesflow writes (branches, boundaries, sweeps, phase diagrams, runs) as a PNG",
      "FILE.tsv [-o FILE.png]",
-     "Reads the table's header (the '# vesflow <version> <command>' line and\n'# columns:', or the engine's '# cont-branch 1', '# cont-special 1',\n'# cont-curve2 1', '# cont-special2 1' format lines) to decide what it is,\nand draws it through gnuplot: continue branches solid where stable and\ndashed where unstable, special points (LP, HB, BP) labelled; boundary\ncurves (solid where they bound tank-treading) with the special points of\nthe PREFIX_special.tsv beside them (BT, CP, GH, X, TS); sweep maps as one\ncoloured cell per state, bistable cells marked; phase diagrams; run\ntrajectories as alpha_D(t), theta(t) and the (alpha_D, theta) plane; the\npaper's tables, fixed points and the shape family.  The gnuplot script is\nkept beside the image (.gp).  A file that is not such a table: exit 2.\n",
+     "Reads the table's header (the '# vesflow <version> <command>' line and\n'# columns:', or the engine's '# cont-branch 2', '# cont-special 2',\n'# cont-curve2 2', '# cont-special2 2', '# cont-po-branch 2' format lines\nand '# columns:') to decide what it is,\nand draws it through gnuplot: continue branches solid where stable and\ndashed where unstable, special points (LP, HB, BP) labelled; boundary\ncurves (solid where they bound tank-treading) with the special points of\nthe PREFIX_special.tsv beside them (BT, CP, GH, X, TS); sweep maps as one\ncoloured cell per state, bistable cells marked; phase diagrams; run\ntrajectories as alpha_D(t), theta(t) and the (alpha_D, theta) plane; the\npaper's tables, fixed points and the shape family.  The gnuplot script is\nkept beside the image (.gp).  A file that is not such a table: exit 2.\n",
      cli_cmd_plot},
 };
 static const size_t ncommands = sizeof commands / sizeof commands[0];

@@ -37,8 +37,8 @@ check() {
 }
 
 # --- reading tables (conventions of src/cli/cli_tsv.h) -------------------------
-# param <file> <name>: the value of a "# name = value" header line
-param() { awk -v k="$2" '$1 == "#" && $2 == k && $3 == "=" { print $4 }' "$1"; }
+# param <file> <name>: the value of a "# name: value" header line
+param() { awk -v k="$2:" '$1 == "#" && $2 == k { print $3; exit }' "$1"; }
 # rows <file>: number of data rows
 rows() { grep -v '^#' "$1" | grep -c .; }
 # ncols <file>: number of names on the "# columns:" line

@@ -15,7 +15,7 @@ fp="$work/fp.tsv"
 "$bin" fixed-points --vstar 0.78 --eta-in 2.385 --eta-mb 0 --shear 0.37 -o "$fp"
 check "fixed-points: exit 0" test $? -eq 0
 check "fixed-points: 3 rows" test "$(rows "$fp")" -eq 3
-check "fixed-points: header count = 3" grep -q '^# count = 3$' "$fp"
+check "fixed-points: header count = 3" grep -q '^# count: 3$' "$fp"
 check "fixed-points: 13 columns" test "$(ncols "$fp")" -eq 13
 check "fixed-points: every row has 13 fields" fields_ok "$fp"
 check "fixed-points: no nan/inf" no_nan "$fp"

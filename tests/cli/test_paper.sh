@@ -48,15 +48,15 @@ check "no temporary files left" bash -c "! ls -A '$out' | grep -q tmp"
 check "fig2 columns" has_columns "$out/fig2_etamb2.9.tsv" shear f_KS ratio_exact ratio_rk4 \
   ratio_noise ratio_noise_se seed_first n_runs
 check "fig2 header records eta_mb 2.9 and the seed" bash -c \
-  "grep -q '^# eta_mb = 2.9$' '$out/fig2_etamb2.9.tsv' && grep -q '^# base_seed = ' '$out/fig2_etamb2.9.tsv'"
-check "fig2 (4.1) header records eta_mb 4.1" grep -q '^# eta_mb = 4.1$' "$out/fig2_etamb4.1.tsv"
+  "grep -q '^# eta_mb: 2.9$' '$out/fig2_etamb2.9.tsv' && grep -q '^# base_seed: ' '$out/fig2_etamb2.9.tsv'"
+check "fig2 (4.1) header records eta_mb 4.1" grep -q '^# eta_mb: 4.1$' "$out/fig2_etamb4.1.tsv"
 check "fig3 columns" has_columns "$out/fig3.tsv" shear state alpha_amp theta_amp frequency
 check "fig3 header: V* 0.9, eta_in 6, eta_mb 0" bash -c \
-  "grep -q '^# vstar = 0.9$' '$out/fig3.tsv' && grep -q '^# eta_in = 6$' '$out/fig3.tsv' && grep -q '^# eta_mb = 0$' '$out/fig3.tsv'"
+  "grep -q '^# vstar: 0.9$' '$out/fig3.tsv' && grep -q '^# eta_in: 6$' '$out/fig3.tsv' && grep -q '^# eta_mb: 0$' '$out/fig3.tsv'"
 check "inset has the three V*" bash -c \
   "[ \"\$(grep -v '^#' '$out/fig3_inset.tsv' | cut -f1 | sort -u | tr '\n' ' ')\" = '0.78 0.85 0.9 ' ]"
-check "fig4a is the eta-mb plane" grep -q '^# plane = eta-mb:shear$' "$out/fig4a.tsv"
-check "fig4b is the eta-in plane" grep -q '^# plane = eta-in:shear$' "$out/fig4b.tsv"
+check "fig4a is the eta-mb plane" grep -q '^# plane: eta-mb:shear$' "$out/fig4a.tsv"
+check "fig4b is the eta-in plane" grep -q '^# plane: eta-in:shear$' "$out/fig4b.tsv"
 for f in fig4a fig4b; do
   check "$f columns" has_columns "$out/$f.tsv" vstar line series visc shear label flag
   check "$f has tank-treading boundary rows (line 1)" bash -c "grep -v '^#' '$out/$f.tsv' | awk -F'\t' '\$2 == 1' | grep -q ."

@@ -55,8 +55,8 @@ check "fixed points" plotted "$w/fp.tsv" "fixed points" "title 'stable'"
 check "shape family" plotted "$w/shape.tsv" "shape family" "F / 8πκ"
 
 # the engine's own format (as cont_eq_write_branch writes it)
-printf '# cont-branch 1\n# n=1 np=2 free_parameter_index=1\n# columns: row, parameters, state, ...\nrow\ta\tb\tx\tn_unstable\ttf_fold\ttf_bp\ttf_hopf\tlabel\n0\t1\t-1\t1\t0\t1\t1\t-\tEP\n1\t1\t-0.5\t0.7\t0\t1\t1\t-\t-\n2\t1\t0\t0\t1\t0\t1\t-\tLP\n3\t1\t-0.5\t-0.7\t1\t-1\t1\t-\tEP\n# stopped: left the parameter box\n' >"$w/eng.tsv"
-check "engine branch (cont-branch 1): free parameter b (column 3) against x (column 4)" \
+printf '# cont-branch 2\n# units: the problem'"'"'s own\n# n: 1\n# np: 2\n# free_parameter_index: 1\n# legend: row, parameters, state, ...\n# columns:\trow\ta\tb\tx\tn_unstable\ttf_fold\ttf_bp\ttf_hopf\tlabel\n0\t1\t-1\t1\t0\t1\t1\t-\tEP\n1\t1\t-0.5\t0.7\t0\t1\t1\t-\t-\n2\t1\t0\t0\t1\t0\t1\t-\tLP\n3\t1\t-0.5\t-0.7\t1\t-1\t1\t-\tEP\n# stopped: left the parameter box\n' >"$w/eng.tsv"
+check "engine branch (cont-branch 2): free parameter b (column 3) against x (column 4)" \
   plotted "$w/eng.tsv" "equilibrium branch" "using 3:(keep(0 == b && column(5) == 0"
 
 # ---- bad input: exit 2, one line, nothing written --------------------------------

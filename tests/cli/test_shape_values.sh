@@ -16,7 +16,7 @@ cli_test_init "$@"
 # header_close <file> <name> <want> <abs tol>
 header_close() {
   awk -v name="$2" -v want="$3" -v tol="$4" '
-    $1 == "#" && $2 == name && $3 == "=" { got = $4; found = 1 }
+    $1 == "#" && $2 == name ":" { got = $3; found = 1 }
     END { d = got - want; if (d < 0) d = -d
           printf "got %s, want %s, tol %s", got, want, tol
           exit !(found && d <= tol) }' "$1"
@@ -25,7 +25,7 @@ header_close() {
 # <tolerance>: max over rows of the error <= tolerance.
 rows_satisfy() {
   awk -F'\t' -v tol="$3" '
-    /^# alpha_max = / { amax = $0; sub(/.*= /, "", amax); amax += 0 }
+    /^# alpha_max: / { amax = $0; sub(/.*: /, "", amax); amax += 0 }
     /^#/ { next }
     { a = $1; a2 = $3; F = $5; dF = $6; PdF = $7; f0 = $8; f1 = $9; f2 = $10
       f3 = $11; B = $12; s = $13; err = '"$2"'; if (err < 0) err = -err

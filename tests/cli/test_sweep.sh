@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # tests/cli/test_sweep.sh -- `vesflow sweep`: bad input gives exit 2, one
 # stderr line naming the option and no output file; a small sweep writes a
-# complete table (header, one row per cell, right column count, no nan/inf,
-# states of the known Fig. 1b cells); the table is byte-identical for
-# --threads 1 and 2; no progress bar when stderr is not a terminal.
+# complete table (header with units, one row per cell, right column count, no
+# nan/inf, states of the known Fig. 1b cells as words with their codes); the
+# table is byte-identical for --threads 1 and 2; no progress when stderr is
+# not a terminal (on a terminal: test_progress.sh).
 # Usage: bash test_sweep.sh <path-to-vesflow>
 set -u
 bin=${1:?usage: test_sweep.sh <path-to-vesflow>}
@@ -67,20 +68,31 @@ if [ ! -s "$work/err1" ]; then ok "no progress bar when stderr is not a terminal
 ncol=$(grep '^# columns:' "$work/t1.tsv" | awk -F'\t' '{print NF - 1}')
 rows=$(grep -vc '^#' "$work/t1.tsv")
 badcols=$(grep -v '^#' "$work/t1.tsv" | awk -F'\t' -v n="$ncol" 'NF != n' | wc -l)
-if [ "$ncol" -eq 18 ] && [ "$rows" -eq 4 ] && [ "$badcols" -eq 0 ]; then
-  ok "table: 18 columns, 4 rows (2 x 2 cells)"
+if [ "$ncol" -eq 19 ] && [ "$rows" -eq 4 ] && [ "$badcols" -eq 0 ]; then
+  ok "table: 19 columns, 4 rows (2 x 2 cells)"
 else
   bad "table: $ncol columns, $rows rows, $badcols malformed"
 fi
 if grep -v '^#' "$work/t1.tsv" | grep -qiE 'nan|inf'; then bad "nan/inf in table"; else ok "no nan/inf in the table"; fi
 # cells: (eta_mb 0.5, 1.8) tank-treading; (2.9, 1.8) tumbling; (2.9, 10) smooth swinging
-st=$(grep -v '^#' "$work/t1.tsv" | awk -F'\t' '{printf "%s:%s:%s ", $1, $2, $3}')
-if [ "$st" = "0.5:1.8:1 0.5:10:1 2.9:1.8:2 2.9:10:4 " ]; then
-  ok "states: TT at eta_mb 0.5; tumbling at (2.9, 1.8); swinging at (2.9, 10)"
+# state is the library's name (a word), state_code its number
+st=$(grep -v '^#' "$work/t1.tsv" | awk -F'\t' '{printf "%s:%s:%s:%s ", $1, $2, $3, $4}')
+if [ "$st" = "0.5:1.8:tank-treading:1 0.5:10:tank-treading:1 2.9:1.8:tumbling:2 2.9:10:swinging-smooth:4 " ]; then
+  ok "states (word and code): TT at eta_mb 0.5; tumbling at (2.9, 1.8); swinging at (2.9, 10)"
 else
   bad "states: $st"
 fi
-if grep -q '^# shear_spacing = linear' "$work/t1.tsv" && grep -q '^# x = eta_mb' "$work/t1.tsv"; then
+if grep -q $'^# columns:\tx\tshear\tstate\tstate_code\tbranch' "$work/t1.tsv"; then
+  ok "columns: state (word), then state_code"
+else
+  bad "columns: $(grep '^# columns:' "$work/t1.tsv")"
+fi
+if grep -q '^# units: .*theta_min, theta_max in radians; period in tau = eta0 R_S^3/kappa' "$work/t1.tsv"; then
+  ok "header states the units (radians, tau)"
+else
+  bad "no units line in the header"
+fi
+if grep -q '^# shear_spacing: linear' "$work/t1.tsv" && grep -q '^# x: eta_mb' "$work/t1.tsv"; then
   ok "header records the grid"
 else
   bad "header lacks the grid"

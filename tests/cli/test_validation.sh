@@ -114,7 +114,7 @@ check "run --help: --max-steps default 10000000" help_has run "--max-steps" "def
 rc=$?
 st=$(grep -v '^#' "$work/sw.tsv" | awk -F'\t' '{printf "%s ", $NF}')
 if [ "$rc" -eq 1 ] && grep -q "work limit" "$work/sw.err" && [ "$st" = "11 0 " ] &&
-   grep -q '^# max_steps = 20000$' "$work/sw.tsv"; then
+   grep -q '^# max_steps: 20000$' "$work/sw.tsv"; then
   ok "sweep --max-steps 20000: shear 1e-3 cell stops (status 11), shear 1 kept, exit 1: $(head -1 "$work/sw.err")"
 else
   bad "sweep --max-steps 20000 -> exit $rc, statuses '$st': $(cat "$work/sw.err")"
@@ -130,7 +130,7 @@ if command -v script >/dev/null; then
     ok "run: progress on a terminal, same table"
   else bad "run: no progress on a terminal (script)"; fi
   script -qc "'$bin' ${sweep_ok[*]} --x-range 1:2:2 --y-range 1:2:2 -o '$work/ps.tsv'" /dev/null >"$work/tty2.out" 2>&1
-  if grep -q "sweep \[" "$work/tty2.out"; then ok "sweep: progress on a terminal"
+  if grep -q "sweep: [0-9]*/4 " "$work/tty2.out"; then ok "sweep: progress on a terminal"
   else bad "sweep: no progress on a terminal"; fi
 fi
 cli_test_done

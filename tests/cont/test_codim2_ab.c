@@ -309,18 +309,18 @@ static void from_codim1(check_tally *T) {
     int rows = 0, hdr = 0, tabs_hdr = -1, bad_cols = 0, table = 0, bt_rows = 0;
     int first_ok = 0, stopped = 0;
     while (fgets(line, sizeof line, fp)) {
-      if (line[0] == '#') {
-        if (!strncmp(line, "# cont-curve2 1", 15)) first_ok = 1, table = 1;
-        if (!strncmp(line, "# cont-special2 1", 17)) table = 2;
-        if (!strncmp(line, "# stopped: Bogdanov-Takens", 26)) stopped++;
-        continue;
-      }
       int tabs = 0;
       for (char *c = line; *c; c++) tabs += *c == '\t';
-      if (!strncmp(line, "row\tDa\tB\tu1\tu2\tkappa\tomega\tl1\tt_p1\tt_p2\tlabel",
-                   45)) {
+      if (!strcmp(line, "# columns:\trow\tDa\tB\tu1\tu2\tkappa\tomega\tl1\tt_p1"
+                        "\tt_p2\tlabel\n")) {
         hdr++;
-        tabs_hdr = tabs;
+        tabs_hdr = tabs - 1; /* the tab after "# columns:" */
+        continue;
+      }
+      if (line[0] == '#') {
+        if (!strcmp(line, "# cont-curve2 2\n")) first_ok = 1, table = 1;
+        if (!strcmp(line, "# cont-special2 2\n")) table = 2;
+        if (!strncmp(line, "# stopped: Bogdanov-Takens", 26)) stopped++;
         continue;
       }
       if (table == 1) {

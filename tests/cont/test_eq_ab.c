@@ -103,12 +103,12 @@ static void tsv_roundtrip(check_tally *T, const cont_eq *b) {
   int header = 0, rows = 0, values_ok = 1, nan_cells = 0, warnings = 0;
   while (fgets(line, sizeof line, fp)) {
     if (!strncmp(line, "# warning:", 10)) warnings++;
-    if (line[0] == '#') continue;
-    if (!strncmp(line, "type\trow\tstatus\tDa\tB\tbeta\tu1\tu2\tomega\tl1\t"
-                 "criticality\ta\tn_unstable\tev0_re", 60)) {
+    if (!strncmp(line, "# columns:\ttype\trow\tstatus\tDa\tB\tbeta\tu1\tu2\tomega"
+                 "\tl1\tcriticality\ta\tn_unstable\tev0_re", 71)) {
       header = 1;
       continue;
     }
+    if (line[0] == '#') continue;
     /* split on tabs: numbers, or "-" where a value does not apply */
     char *f[16];
     int nf = 0;

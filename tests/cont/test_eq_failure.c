@@ -70,8 +70,7 @@ static void run(check_tally *T, int fatal) {
       if (strstr(line, "# failure:") && strstr(line, cont_strerror(want)))
         footer_fail = 1;
       if (strstr(line, "# corrector residuals")) footer_res = 1;
-    } else if (!strncmp(line, "row\t", 4)) {
-      header = 1;
+      if (!strncmp(line, "# columns:\trow\t", 15)) header = 1;
     } else {
       data++;
     }

@@ -41,8 +41,8 @@ static int split(char *line, char **f) {
 }
 
 /* Read the table starting at the current position of fp: '#' lines
- * (warnings kept), the header line, then data rows until EOF or the next
- * format line "# cont-". */
+ * (warnings kept; the column names from "# columns:"), then data rows
+ * until EOF or the next format line "# cont-". */
 static void read_table(FILE *fp, table *t) {
   char line[8192], *f[MAXCOL];
   int seen_format = 0;
@@ -59,15 +59,17 @@ static void read_table(FILE *fp, table *t) {
       }
       if (!strncmp(line, "# warning:", 10) && t->nwarn < 64)
         snprintf(t->warn[t->nwarn++], sizeof t->warn[0], "%.150s", line);
+      if (!strncmp(line, "# columns:\t", 11)) {
+        int nf = split(line + 11, f);
+        t->ncol = nf;
+        for (int k = 0; k < nf; k++)
+          snprintf(t->head[k], sizeof t->head[0], "%s", f[k]);
+      }
       pos = ftell(fp);
       continue;
     }
     int nf = split(line, f);
-    if (t->ncol == 0) {
-      t->ncol = nf;
-      for (int k = 0; k < nf; k++)
-        snprintf(t->head[k], sizeof t->head[0], "%s", f[k]);
-    } else if (t->nrow < MAXROW) {
+    if (t->nrow < MAXROW) {
       if (nf != t->ncol) t->badcols++;
       for (int k = 0; k < nf; k++) {
         if (strstr(f[k], "nan") || strstr(f[k], "inf")) t->nonfinite++;

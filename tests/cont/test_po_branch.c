@@ -50,7 +50,7 @@ static void check_tables(check_tally *T, const cont_po_branch *b, const char *ta
   buf[len] = 0;
   fclose(fp);
   int bad = strstr(buf, "nan") != NULL || strstr(buf, "inf\t") != NULL;
-  check_true(T, !bad && strstr(buf, "# stopped:") != NULL && strstr(buf, "cont-po-branch 1"),
+  check_true(T, !bad && strstr(buf, "# stopped:") != NULL && strstr(buf, "# cont-po-branch 2\n"),
              "%s: tables without nan, with format and stopped lines", tag);
 }
 

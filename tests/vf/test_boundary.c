@@ -33,6 +33,16 @@ typedef struct {
   vf_param_id vid;
 } brute;
 
+/* l1 and a are values where they are defined and NAN elsewhere
+ * (boundary.h): a on every fold point, l1 on Hopf points with det J > 0
+ * clear of BT (det J above a margin; between 0 and the margin either). */
+static int coefficients_ok(const vf_bd_point *q) {
+  if (q->kind == VF_BD_FOLD) return isfinite(q->a) && isnan(q->l1);
+  if (!isnan(q->a)) return 0;
+  if (q->det > 1e-6 * (1.0 + fabs(q->det))) return isfinite(q->l1) != 0;
+  return q->det > 0 || isnan(q->l1);
+}
+
 static void brute_set(brute *b, double v, double shear) {
   vf_model_set_param(b->m, b->vid, v);
   vf_model_set_param(b->m, VF_PAR_SHEAR, shear);
@@ -191,10 +201,10 @@ static void check_plane(check_tally *t, const vf_shape_table *table,
       const vf_bd_point *q = vf_bd_get_point(w, c, i);
       double vals[] = {q->visc,      q->shear,     q->alpha,     q->theta,
                        q->s,         q->trace,     q->det,       q->eig_re[0],
-                       q->eig_re[1], q->eig_im[0], q->eig_im[1], q->l1,
-                       q->a};
+                       q->eig_re[1], q->eig_im[0], q->eig_im[1]};
       for (size_t k = 0; k < sizeof vals / sizeof vals[0]; k++)
         if (!isfinite(vals[k])) nonfinite++;
+      if (!coefficients_ok(q)) nonfinite++;
       if (q->bistable_edge) nbistable++;
       if (!q->boundary) continue;
       if (q->shear < low_shear) {
@@ -435,7 +445,7 @@ static void check_high_shear(check_tally *t, const vf_shape_table *table) {
     for (size_t i = 0; i < cv->npoints; i++) {
       const vf_bd_point *q = vf_bd_get_point(w, c, i);
       if (!isfinite(q->alpha) || !isfinite(q->theta) || !isfinite(q->trace) ||
-          !isfinite(q->det) || !isfinite(q->l1) || !isfinite(q->a))
+          !isfinite(q->det) || !coefficients_ok(q))
         nonfinite++;
       if (q->s < 0) negative_s++;
       closest = fmin(closest, amax - q->alpha);

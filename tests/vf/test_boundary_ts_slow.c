@@ -6,7 +6,8 @@
  * (TS point) is located along the fold curve.  Independent check: the
  * tumbling-to-swinging line of classify.h (vf_tsline: bisection in shear at
  * FIXED viscosity, from its own initial condition) at the TS point's
- * outside viscosity gives the same shear.  V* = 0.78, (eta_mb*, shear) at
+ * viscosity (where its class was read, just outside the fold) gives the
+ * same shear.  V* = 0.78, (eta_mb*, shear) at
  * eta_in* = 1 (the plane of the paper's Fig. 1b / Fig. 2). */
 #include <math.h>
 #include <stdio.h>
@@ -14,7 +15,6 @@
 #include "check.h"
 #include "vesflow/boundary.h"
 #include "vesflow/classify.h"
-#include "vesflow/fixed_points.h"
 #include "vesflow/model.h"
 #include "vesflow/status.h"
 
@@ -72,17 +72,10 @@ int main(void) {
              "above (%d wrong)",
              nbelow, nabove, bad);
 
-  /* independent: vf_tsline at the outside viscosity of the TS point */
+  /* independent: vf_tsline at the TS point's viscosity (recorded where its
+   * class was read, just outside the fold) */
   vf_model *m = vf_model_alloc(table, &p, &st);
-  vf_fp_workspace *fpw = vf_fp_alloc(NULL);
-  double dv = bp.outside_dvisc * fmax(1.0, ts->visc);
-  size_t np = 0, nm = 0;
-  vf_model_set_param(m, VF_PAR_SHEAR, ts->shear);
-  vf_model_set_param(m, VF_PAR_ETA_MB, ts->visc + dv);
-  vf_fp_find(fpw, m, NULL, 0, &np);
-  vf_model_set_param(m, VF_PAR_ETA_MB, ts->visc - dv);
-  vf_fp_find(fpw, m, NULL, 0, &nm);
-  double vout = np < nm ? ts->visc + dv : ts->visc - dv;
+  double vout = ts->visc;
   vf_model_set_param(m, VF_PAR_ETA_MB, vout);
   vf_classify_workspace *cw = vf_classify_alloc(m, NULL, &st);
   vf_tsline_params tp;
@@ -105,7 +98,6 @@ int main(void) {
                 "TS shear = tumbling-to-swinging line of vf_tsline");
   }
   vf_classify_free(cw);
-  vf_fp_free(fpw);
   vf_model_free(m);
   vf_bd_free(w);
   vf_shape_table_free(table);

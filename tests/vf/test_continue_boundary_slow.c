@@ -175,7 +175,11 @@ static void compare_direction(check_tally *T, const vf_shape_table *tab, const v
       if (sp->param <= VISC_LO + EDGE || sp->param >= VISC_HI - EDGE) continue;
       /* what the command would not tabulate (exit 1): a failed stage or a
        * non-finite coefficient */
-      if (sp->status != 0 || !isfinite(sp->omega) || !isfinite(sp->coef)) unpolished++;
+      int hb = sp->type == VF_CONT_HB, bp = sp->type == VF_CONT_BP;
+      /* (omega is defined only at HB, coef not at BP: NAN there) */
+      if (sp->status != 0 || (hb != (isfinite(sp->omega) != 0)) ||
+          (!bp && !isfinite(sp->coef)))
+        unpolished++;
       int hit = -1;
       for (size_t i = 0; i < nref && hit < 0; i++)
         if (ref[i].kind == kind && fabs(ref[i].visc - sp->param) <= MATCH_TOL * (1 + ref[i].visc) &&

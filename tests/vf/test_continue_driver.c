@@ -78,6 +78,7 @@ static double fold_by_count(ctx *c, double a, double b) {
 static double trace_near(ctx *c, double eta_in, double alpha, double *det) {
   vf_fixed_point fp[VF_FP_MAX_POINTS];
   size_t n = finder_at(c, eta_in, fp), best = 0;
+  if (det) *det = NAN;
   if (n == 0) return NAN;
   for (size_t i = 1; i < n; i++)
     if (fabs(fp[i].alpha - alpha) < fabs(fp[best].alpha - alpha)) best = i;

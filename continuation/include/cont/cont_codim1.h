@@ -16,13 +16,11 @@
  *  - Hopf polish (dense): Newton on (x, p_k) for  f = 0,  psi = 0,  psi =
  *    the bialternate determinant above (scaled by |J|_inf^m, m = n(n-1)/2,
  *    fixed at the first iterate), grad psi by central differences.
- *  - First Lyapunov coefficient (Kuznetsov eq. (3.20) and sec. 10.2, with
- *    <u,v> = u^H v, J q = i w q, J^T p = -i w p, <q,q> = 1, <p,q> = 1):
- *      c1 = 1/2 <p, C(q,q,qbar)> - <p, B(q, J^{-1} B(q,qbar))>
- *           + 1/2 <p, B(qbar, (2 i w - J)^{-1} B(q,q))>,   l1 = Re c1 / w.
- *    l1 < 0: supercritical (stable cycles), l1 > 0: subcritical.
- *  - Fold coefficient a = 1/2 <p, B(q,q)>, J q = 0, J^T p = 0, <q,q> = 1,
- *    <p,q> = 1, q oriented so that its largest-magnitude entry is positive.
+ *  - First Lyapunov coefficient l1 and fold coefficient a: the formulas of
+ *    cont/cont_normal_form.h (Kuznetsov normalisation <q,q> = 1,
+ *    <p,q> = 1; a with q oriented so that its largest-magnitude entry is
+ *    positive), on the eigenvectors of dgeev (Hopf) and on the null vectors
+ *    of the minimally augmented system (fold).
  *  - Branch direction at a branch point (Kuznetsov sec. 10.2.3 / Keller):
  *    with DH = [J f_p] of rank n-1, null space span{phi1 = known tangent,
  *    phi2}, left null vector psi, the algebraic branching equation

@@ -140,6 +140,18 @@ typedef struct cont_curve2 cont_curve2;
  * be NULL (defaults).  NULL on bad input or no memory. */
 cont_curve2 *cont_curve2_alloc(const cont_problem *P, int kind, int ip1,
                                int ip2, const cont_curve2_params *par);
+/* The same, saying why it refused: *status (may be NULL) = CONT_SUCCESS,
+ * CONT_EINVAL or CONT_ENOMEM; *why (may be NULL) = a static one-line text
+ * naming the offending argument or field, "" on success. */
+cont_curve2 *cont_curve2_alloc_status(const cont_problem *P, int kind,
+                                      int ip1, int ip2,
+                                      const cont_curve2_params *par,
+                                      int *status, const char **why);
+/* NULL if P, the free parameters ip1, ip2 and par (not NULL) are
+ * acceptable for a curve of either kind, else a static text naming the
+ * first that is not (the problem, par.fd, par.curve included). */
+const char *cont_curve2_params_check(const cont_problem *P, int ip1, int ip2,
+                                     const cont_curve2_params *par);
 void cont_curve2_free(cont_curve2 *W);
 
 /* Stop the run when component k of y = (x, p1, p2) (k = n: p[ip1],
@@ -202,6 +214,15 @@ int cont_curve2_correct(cont_curve2 *W, double *y, int fix_k, double value,
 
 /* CONT_CURVE_* or CONT_CURVE2_STOP_*; and the tracer's failure record. */
 int cont_curve2_stop_reason(const cont_curve2 *W);
+/* Text of a stop reason: CONT_CURVE2_STOP_* here, else the tracer's
+ * (cont_curve_stop_name).  Static storage, never NULL. */
+const char *cont_curve2_stop_name(int reason);
+/* Counters since _alloc of the curve's tracer (cont_curve_get_stats) and
+ * of its evaluation workspace (cont_eval_get_stats: f, Jacobians, f calls
+ * of differences); either pointer may be NULL, not both.  CONT_EINVAL for
+ * W NULL. */
+int cont_curve2_get_stats(const cont_curve2 *W, cont_curve_stats *curve,
+                          cont_eval_stats *eval);
 const cont_curve_failure_info *cont_curve2_failure(const cont_curve2 *W);
 
 /* Stored points in order along the curve: every accepted point and every
@@ -220,8 +241,8 @@ int cont_curve2_special(const cont_curve2 *W, int i, cont_curve2_record *pt);
  * BT -- and also "-" for a value that applies but is non-finite, named in a
  * "# warning: row R column C: ..." line after the rows; then '#' lines
  * saying why the run stopped and, on failure, the corrector residual
- * history).  Formats "cont-curve2 1" (every stored point) and
- * "cont-special2 1" (located points); columns in the README.  xnames (n) and
+ * history).  Formats "cont-curve2 2" (every stored point) and
+ * "cont-special2 2" (located points); layout in cont_io.h.  xnames (n) and
  * pnames (np) may be NULL ("x0".., "p0"..).  CONT_EIO on a write error. */
 int cont_curve2_write_tsv(FILE *fp, const cont_curve2 *W,
                           const char *const *xnames, const char *const *pnames);
@@ -256,6 +277,10 @@ cont_curve2_chain *cont_curve2_chain_alloc(const cont_problem *P, int ip1,
                                            int ip2,
                                            const cont_curve2_params *par,
                                            int max_curves);
+/* The same, saying why it refused (as cont_curve2_alloc_status). */
+cont_curve2_chain *cont_curve2_chain_alloc_status(
+    const cont_problem *P, int ip1, int ip2, const cont_curve2_params *par,
+    int max_curves, int *status, const char **why);
 void cont_curve2_chain_free(cont_curve2_chain *C);
 
 /* Box for component k of (x, p[ip1], p[ip2]) (as cont_curve2_set_box),

@@ -262,6 +262,41 @@ int cont_curve_stop_reason(const cont_curve *c);
 const char *cont_curve_stop_name(int reason);
 const cont_curve_failure_info *cont_curve_failure(const cont_curve *c);
 
+/* Arclength weights: w (N+1 entries, each finite and > 0, copied) makes
+ * the tracer measure arclength in the norm |v|_W = sqrt(sum_j w_j v_j^2):
+ * the pseudo-arclength equation becomes <t_k, y - y_k>_W = h, the tangent
+ * is unit in |.|_W (cont_curve_tangent), and the step h, hmax, the angle
+ * between tangents, the location's arclength s and the closed-curve test
+ * are all in that norm, so consecutive points lie about h apart in |.|_W.
+ * Give w_j ~ 1 / (typical size of y_j)^2 for components whose scales
+ * differ by decades.  w = NULL (the default) is all 1: the plain Euclidean
+ * norm, bit for bit the unweighted tracer.  Takes effect at the next step
+ * (call it before cont_curve_set).  CONT_EINVAL for c NULL or an entry not
+ * finite and > 0 (the weights are then unchanged). */
+int cont_curve_set_weights(cont_curve *c, const double *w);
+/* The weights in use (N+1, owned by the tracer), NULL when all 1. */
+const double *cont_curve_weights(const cont_curve *c);
+
+/* Counters since _alloc (as SUNDIALS' CVodeGetNum*): each getter writes
+ * *n and returns CONT_SUCCESS, or CONT_EINVAL for c or n NULL.
+ *   newton_iters     corrector iterations (bordered solves) of every
+ *                    corrector run: steps, start, location, _correct
+ *   corrector_fails  corrector runs that did not converge (or whose
+ *                    evaluation failed)
+ *   step_rejections  trial steps not accepted: failed (corrector, angle,
+ *                    monitor) or refined near special points, retried
+ *                    shorter
+ *   steps            accepted steps (cont_curve_iterate successes) */
+int cont_curve_get_num_newton_iters(const cont_curve *c, long *n);
+int cont_curve_get_num_corrector_fails(const cont_curve *c, long *n);
+int cont_curve_get_num_step_rejections(const cont_curve *c, long *n);
+int cont_curve_get_num_steps(const cont_curve *c, long *n);
+typedef struct {
+  long newton_iters, corrector_fails, step_rejections, steps;
+} cont_curve_stats;
+/* All four at once; CONT_EINVAL for c or st NULL. */
+int cont_curve_get_stats(const cont_curve *c, cont_curve_stats *st);
+
 /* Events located during the last iterate (in order of arclength). */
 int cont_curve_nevents(const cont_curve *c);
 /* Event k: which test function, its status, the located point and tangent

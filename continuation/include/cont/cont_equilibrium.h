@@ -177,7 +177,18 @@ int cont_eq_param_index(const cont_eq *b);/* k */
 /* Why the last run stopped (CONT_CURVE_* of cont_curve.h) and diagnostics. */
 int cont_eq_stop_reason(const cont_eq *b);
 const cont_curve_failure_info *cont_eq_failure(const cont_eq *b);
-/* The underlying tracer (e.g. to change its step). */
+/* Text of a stop reason: the branch's reasons are the tracer's, so this is
+ * cont_curve_stop_name.  Static storage, never NULL. */
+const char *cont_eq_stop_name(int reason);
+/* Counters (cont_curve_get_stats of the tracer since the branch's last
+ * tracer was built, cont_eval_get_stats of E since its _alloc: E may be
+ * shared with other users); either pointer may be NULL, not both.
+ * CONT_EINVAL for b NULL. */
+int cont_eq_get_stats(const cont_eq *b, cont_curve_stats *curve,
+                      cont_eval_stats *eval);
+/* The underlying tracer (e.g. to change its step or set arclength weights
+ * with cont_curve_set_weights; cont_eq_set_user_functions builds a new
+ * tracer, which starts with no weights). */
 cont_curve *cont_eq_curve(cont_eq *b);
 
 #ifdef __cplusplus

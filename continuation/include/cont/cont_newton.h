@@ -36,6 +36,12 @@ typedef struct cont_newton cont_newton;
 
 /* E is borrowed (must outlive the solver); par copied (NULL = defaults). */
 cont_newton *cont_newton_alloc(cont_eval *E, const cont_newton_params *par);
+/* The same, saying why it refused: *status (may be NULL) = CONT_SUCCESS,
+ * CONT_EINVAL (E NULL or par not acceptable) or CONT_ENOMEM; *why (may be
+ * NULL) = a static one-line text naming the field, "" on success. */
+cont_newton *cont_newton_alloc_status(cont_eval *E,
+                                      const cont_newton_params *par,
+                                      int *status, const char **why);
 void cont_newton_free(cont_newton *s);
 
 /* Start from x0 (n) at parameters p (np, copied). Evaluates f(x0). */
@@ -47,9 +53,26 @@ int cont_newton_iterate(cont_newton *s);
  * CONT_EINVAL before a successful set. */
 int cont_newton_test(const cont_newton *s);
 
+/* Accessors; for s = NULL they return NULL, NAN and 0. */
 const double *cont_newton_x(const cont_newton *s);   /* current iterate */
 double cont_newton_residual(const cont_newton *s);   /* |f(x)|_inf */
 int cont_newton_iters(const cont_newton *s);
+
+/* Where the iteration stands (cont_newton_stop_reason). */
+enum {
+  CONT_NEWTON_RUNNING = 0,    /* not set yet, or set and not converged */
+  CONT_NEWTON_CONVERGED = 1,  /* cont_newton_test says converged */
+  CONT_NEWTON_MAXITER = 2,    /* maxit iterations done, not converged */
+  CONT_NEWTON_NODECREASE = 3, /* the last iterate found no decrease down to
+                                 min_damp (CONT_EMAXITER) */
+  CONT_NEWTON_SINGULAR = 4,   /* the last iterate met a singular J */
+  CONT_NEWTON_FAILED = 5      /* the last iterate's evaluation failed (or
+                                 s = NULL) */
+};
+int cont_newton_stop_reason(const cont_newton *s);
+/* Text of a CONT_NEWTON_* reason; "unknown" for any other value.  Static
+ * storage. */
+const char *cont_newton_stop_name(int reason);
 
 /* Driver: x (n) in = guess, out = solution.  Returns CONT_SUCCESS,
  * CONT_EMAXITER (no convergence in maxit), CONT_ESING, or an evaluation

@@ -141,6 +141,16 @@ cont_po_branch *cont_po_branch_alloc(cont_po *w, int k, int nuser,
 cont_po_branch *cont_po_branch_alloc2(cont_po *w, int k, int k2, int nuser,
                                       cont_po_user_fn fn, void *user,
                                       const cont_po_branch_params *par);
+/* The same two, saying why they refused: *status (may be NULL) =
+ * CONT_SUCCESS, CONT_EINVAL or CONT_ENOMEM; *why (may be NULL) = a static
+ * one-line text naming the offending argument or field, "" on success. */
+cont_po_branch *cont_po_branch_alloc_status(cont_po *w, int k, int nuser,
+                                            cont_po_user_fn fn, void *user,
+                                            const cont_po_branch_params *par,
+                                            int *status, const char **why);
+cont_po_branch *cont_po_branch_alloc2_status(
+    cont_po *w, int k, int k2, int nuser, cont_po_user_fn fn, void *user,
+    const cont_po_branch_params *par, int *status, const char **why);
 void cont_po_branch_free(cont_po_branch *b);
 int cont_po_branch_set_pbox(cont_po_branch *b, double lo, double hi);
 /* Two-parameter mode: box for p_k2. */
@@ -176,6 +186,14 @@ const cont_po_law *cont_po_branch_law(const cont_po_branch *b);
 /* CONT_CURVE_* of cont_curve.h, or CONT_PO_STOP_PERIOD (IP). */
 enum { CONT_PO_STOP_PERIOD = 16 };
 int cont_po_branch_stop_reason(const cont_po_branch *b);
+/* Text of a stop reason: CONT_PO_STOP_PERIOD here, else the tracer's
+ * (cont_curve_stop_name).  Static storage, never NULL. */
+const char *cont_po_branch_stop_name(int reason);
+/* Counters since _alloc of the branch's tracer (cont_curve_get_stats) and
+ * of the orbit workspace's evaluation workspace (cont_eval_get_stats);
+ * either pointer may be NULL, not both.  CONT_EINVAL for b NULL. */
+int cont_po_branch_get_stats(const cont_po_branch *b, cont_curve_stats *curve,
+                             cont_eval_stats *eval);
 const cont_curve_failure_info *cont_po_branch_failure(const cont_po_branch *b);
 int cont_po_branch_nuser(const cont_po_branch *b);
 int cont_po_branch_param_index(const cont_po_branch *b);
@@ -188,7 +206,7 @@ cont_po *cont_po_branch_po(const cont_po_branch *b);
 /* 1 if test function j is computed (NS: n >= 3; each by its detect flag). */
 int cont_po_branch_tf_defined(const cont_po_branch *b, int j);
 
-/* Tables (formats "cont-po-branch 1" and "cont-po-special 1", the
+/* Tables (formats "cont-po-branch 2" and "cont-po-special 2", the
  * conventions of cont_io.h: '#' lines, a column line, "-" for not
  * applicable or non-finite (then a warning line), never nan, a "# stopped:"
  * footer).  Branch columns: row, parameters, T, min/max of each coordinate,

@@ -111,9 +111,25 @@ typedef struct {
    * the best pair is kept); the result is D(h) of the accepted pair, so a
    * stencil accepted at the first h gives the fixed-step value.  The steps thus adapt to features far below the typical size
    * 1 (a fold of curvature scale 1e-5 is located to 1e-6 relative and its
-   * fold coefficient to 1e-5 with defaults) at 2x (J) and 2x (B) the f calls of
-   * the fixed stencil, more where steps shrink.  0: fixed steps as above.  C and df/dp keep fixed
-   * steps. */
+   * fold coefficient to 1e-5 with defaults) at 2x the f calls of the fixed
+   * stencil where a balance is made (every B; a Jacobian only now and
+   * then, below), more where steps shrink.  0: fixed steps as above.  C and df/dp keep fixed
+   * steps.
+   * Jacobians reuse their balance: the workspace keeps the accepted step
+   * of each column (as a ratio to the default step) and the length L_j
+   * over which column j's derivative changes by O(1), estimated from the
+   * accepted pair (D(2h) - D(h) ~ 3 h^2 |D| / (2 L^2)).  The next
+   * Jacobians take one central stencil per column at the kept ratio (the
+   * fixed-step value and f calls where the ratio is 1) while every x_i
+   * stays within 0.25 L_i and every p_k within 0.25 max(|p_k|, p_typ[k] or
+   * 1) of the point of the balance, for at most 16 Jacobians; then every
+   * column is balanced again (cont_eval_get_num_jac_balances counts the
+   * balances).  A column whose kept step would now miss its tolerance
+   * (the balance's error estimate, scaled by (h / h_balance)^2, above
+   * 1e-6 |D(h)|_inf + rounding: its entries shrank, as next to a singular
+   * Jacobian) is balanced at once.  A Jacobian may thus depend on the points evaluated before
+   * it, within the accuracy of the balance; cont_eval_forget_steps makes
+   * the next one balance afresh. */
   int step_control;
 } cont_fd_params;
 
@@ -123,6 +139,13 @@ void cont_fd_params_default(cont_fd_params *fd);
  * when jac_sparse is set, no NaN bound and p_lo[k] < p_hi[k] where both are
  * given), else CONT_EINVAL. */
 int cont_problem_check(const cont_problem *P);
+/* NULL if P is well formed, else a static one-line text naming what is not
+ * (e.g. "problem: np (number of parameters) must be >= 1"). */
+const char *cont_problem_why(const cont_problem *P);
+/* NULL if fd suits P (steps finite and > 0, typical sizes finite and > 0),
+ * else a static one-line text naming the field. */
+const char *cont_fd_params_check(const cont_fd_params *fd,
+                                 const cont_problem *P);
 
 /* Which stencil a difference of step h > 0 in parameter k at value pk uses
  * inside P's parameter domain: 0 = central (p +- h inside, or no bounds),
@@ -140,12 +163,44 @@ typedef struct cont_eval cont_eval;
  * a CSC copy for jac_sparse), so no evaluation below allocates.  NULL on
  * bad input. */
 cont_eval *cont_eval_alloc(const cont_problem *P, const cont_fd_params *fd);
+/* The same, saying why it refused: *status (may be NULL) = CONT_SUCCESS,
+ * CONT_EINVAL (P or fd not acceptable) or CONT_ENOMEM; *why (may be NULL)
+ * = a static one-line text naming the offending field (e.g. "problem: f
+ * (the vector field) is required"), "" on success. */
+cont_eval *cont_eval_alloc_status(const cont_problem *P,
+                                  const cont_fd_params *fd, int *status,
+                                  const char **why);
 void cont_eval_free(cont_eval *E);
+/* The workspace's copy of the problem (NULL for E = NULL). */
 const cont_problem *cont_eval_problem(const cont_eval *E);
 
+/* Counters since _alloc (as SUNDIALS' CVodeGetNum*): each getter writes
+ * *n and returns CONT_SUCCESS, or CONT_EINVAL for E or n NULL.
+ *   f_evals      calls of P->f made through E (direct and for differences)
+ *   jac_evals    Jacobians formed: cont_eval_jac and cont_eval_jac_sparse
+ *                calls, and the Jacobians that B and C from the exact
+ *                Jacobian form (one per user jac / jac_sparse call when
+ *                the problem has one)
+ *   fd_f_evals   the calls of P->f among f_evals that serve a finite
+ *                difference (J, df/dp, B, C)
+ *   jac_balances difference Jacobians whose steps were balanced afresh
+ *                (cont_fd_params step_control) */
+int cont_eval_get_num_f_evals(const cont_eval *E, long *n);
+int cont_eval_get_num_jac_evals(const cont_eval *E, long *n);
+int cont_eval_get_num_fd_f_evals(const cont_eval *E, long *n);
+int cont_eval_get_num_jac_balances(const cont_eval *E, long *n);
+typedef struct {
+  long f_evals, jac_evals, fd_f_evals, jac_balances;
+} cont_eval_stats;
+/* All four at once; CONT_EINVAL for E or st NULL. */
+int cont_eval_get_stats(const cont_eval *E, cont_eval_stats *st);
+/* Forget the kept Jacobian steps: the next difference Jacobian balances
+ * every column afresh (nothing for E = NULL). */
+void cont_eval_forget_steps(cont_eval *E);
+
 /* Each returns CONT_SUCCESS, CONT_ERECOVER (callback > 0), CONT_ECALLBACK
- * (callback < 0) or CONT_ENAN (a callback returned 0 with a NaN or Inf in
- * its output). */
+ * (callback < 0), CONT_ENAN (a callback returned 0 with a NaN or Inf in
+ * its output) or CONT_EINVAL (E or an array NULL). */
 int cont_eval_f(cont_eval *E, const double *x, const double *p, double *f);
 /* Dense n x n Jacobian (column-major). */
 int cont_eval_jac(cont_eval *E, const double *x, const double *p, double *J);
