@@ -12,7 +12,7 @@ option(VESFLOW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitize
 option(VESFLOW_OPENMP "Use OpenMP for sweeps" ON)
 option(VESFLOW_MPI "Distributed sweeps and noise ensembles over MPI ranks (mpirun -n N vesflow ...)" OFF)
 
-add_compile_options(-Wall -Wextra -Wshadow -Wno-unused-parameter)
+add_compile_options(-Wall -Wextra -Wshadow)
 # _POSIX_C_SOURCE for isatty/getopt_long helpers; no GNU extensions in the numerics.
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 if(VESFLOW_SANITIZE)

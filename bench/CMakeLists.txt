@@ -1,8 +1,20 @@
 # Benchmarks: not tests. Each bench_*.c becomes an executable; scripts/bench runs them.
-file(GLOB bench_srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.c)
-foreach(src ${bench_srcs})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
+set(bench_names
+    bench_boundary
+    bench_classify
+    bench_cont
+    bench_cont2
+    bench_cycles
+    bench_dynamics
+    bench_figures
+    bench_fixed_points
+    bench_model
+    bench_models
+    bench_po
+    bench_sparse
+    bench_tsline)
+foreach(name ${bench_names})
+  add_executable(${name} ${name}.c)
   target_link_libraries(${name} PRIVATE vesflow_lib)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 endforeach()

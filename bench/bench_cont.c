@@ -36,6 +36,7 @@ static int br_f(const double *u, const double *p, double *f, void *v) {
   return 0;
 }
 static int br_fp(const double *u, const double *p, int k, double *fp, void *v) {
+  (void)k; (void)p;
   for (int i = 0; i < ((const bratu *)v)->N; i++) fp[i] = exp(u[i]);
   return 0;
 }

@@ -143,6 +143,7 @@ static double kernel_table_point(void *ctx, long count) {
 
 /* The model as a vf_ode system (time does not enter the model). */
 static int ode_rhs(double t, const double y[], double dydt[], void *params) {
+  (void)t;
   return vf_model_rhs(params, y, dydt) == VF_SUCCESS ? 0 : 1;
 }
 

@@ -2,7 +2,37 @@
 # it must never include a vesflow header.  Compiled once (position-independent)
 # into an object library; libcont.a (target cont, what the tests link) and
 # libcont.so (target cont_shared) are made from the same objects.
-file(GLOB CONT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.c)
+# Every source is listed: a new file is added here on purpose.
+set(CONT_SOURCES
+    src/cont_codim1.c
+    src/cont_codim2.c
+    src/cont_codim2_sys.c
+    src/cont_csc.c
+    src/cont_curve.c
+    src/cont_curve2_chain.c
+    src/cont_dense.c
+    src/cont_eig.c
+    src/cont_eigs.c
+    src/cont_equilibrium.c
+    src/cont_fold_curve.c
+    src/cont_hopf_curve.c
+    src/cont_io.c
+    src/cont_newton.c
+    src/cont_normal_form.c
+    src/cont_po_basis.c
+    src/cont_po_branch.c
+    src/cont_po_branch_run.c
+    src/cont_po_colloc.c
+    src/cont_po_floquet.c
+    src/cont_po_io.c
+    src/cont_po_law.c
+    src/cont_po_ode.c
+    src/cont_po_shoot.c
+    src/cont_po_sparse.c
+    src/cont_problem.c
+    src/cont_splu.c
+    src/cont_status.c
+    src/cont_tsv.c)
 add_library(cont_obj OBJECT ${CONT_SOURCES})
 set_target_properties(cont_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(cont_obj PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -1,7 +1,44 @@
 # The vesicle model library (prefix vf_) and the vesflow command-line tool.
 # One object library, two archives: libvesflow.a (target vesflow_lib, what the
 # tests, benchmarks and the command link) and libvesflow.so (vesflow_shared).
-file(GLOB VF_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+# Every source is listed: a new file is added here on purpose.
+set(VF_SOURCES
+    boundary.c
+    boundary_classify.c
+    boundary_eval.c
+    boundary_outside.c
+    boundary_problem.c
+    boundary_seed.c
+    boundary_special.c
+    boundary_trace.c
+    boundary_tsline.c
+    chebyshev.c
+    classify.c
+    continue.c
+    cycles.c
+    cycles_end.c
+    cycles_start.c
+    dynamics.c
+    energy.c
+    figures.c
+    figures_fig2.c
+    figures_fig3.c
+    figures_phase.c
+    figures_phase_bisect.c
+    figures_phase_window.c
+    figures_points.c
+    fixed_points.c
+    geometry.c
+    keller_skalak.c
+    model.c
+    model_qs.c
+    noise.c
+    ode.c
+    problem.c
+    shape_table.c
+    status.c
+    sweep.c
+    tsconnect.c)
 add_library(vesflow_obj OBJECT ${VF_SOURCES})
 set_target_properties(vesflow_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(vesflow_obj PRIVATE ${PROJECT_SOURCE_DIR}/include
@@ -28,7 +65,32 @@ target_link_libraries(vesflow_shared PUBLIC cont_shared PRIVATE vesflow_dep::mod
 add_library(vesflow::vesflow ALIAS vesflow_shared)
 add_library(vesflow::vesflow_static ALIAS vesflow_lib)
 
-file(GLOB VF_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.c)
+set(VF_CLI_SOURCES
+    cli/cli_figplot.c
+    cli/cli_figtable.c
+    cli/cli_model.c
+    cli/cli_mpi.c
+    cli/cli_opts.c
+    cli/cli_output.c
+    cli/cli_plot.c
+    cli/cli_progress.c
+    cli/cli_tsv.c
+    cli/cli_vary.c
+    cli/cmd_boundary.c
+    cli/cmd_compare.c
+    cli/cmd_continue.c
+    cli/cmd_cycles.c
+    cli/cmd_fig1b.c
+    cli/cmd_fixed_points.c
+    cli/cmd_paper.c
+    cli/cmd_phase_diagram.c
+    cli/cmd_phase_diagram_plot.c
+    cli/cmd_plot.c
+    cli/cmd_run.c
+    cli/cmd_shape.c
+    cli/cmd_sweep.c
+    cli/cmd_tsline.c
+    cli/main.c)
 if(VF_CLI_SOURCES)
   add_executable(vesflow ${VF_CLI_SOURCES})
   target_link_libraries(vesflow PRIVATE vesflow_lib)

@@ -277,6 +277,7 @@ static void result_from_section(vf_classify_workspace *w, const section *sec,
  * section 5, in y = (s, theta)), or in the fixed-shape mode only the theta
  * equation with B frozen at B(alpha0) (as dynamics.h does). */
 static int refine_rhs(double t, const double y[], double f[], void *params) {
+  (void)t;
   const vf_classify_workspace *w = params;
   if (w->p.fixed_shape) {
     f[0] = 0.0;
@@ -479,6 +480,7 @@ static int fixed_point_test(vf_classify_workspace *w, const double y[2]) {
  * g = s_reset - s > 0 while alpha_D > alpha_reset (s grows toward s_max as
  * alpha_D falls to 0). */
 static double reset_event(double t, const double y[], void *params) {
+  (void)t;
   const vf_classify_workspace *w = params;
   return w->s_reset - y[0];
 }
@@ -493,6 +495,7 @@ static double reset_event(double t, const double y[], void *params) {
  * trajectory from alpha_D = 0, where the field is singular).  The jump's end
  * points (alpha_D ~ 0) join the period's extremes. */
 static int reset_apply(double t, double y[], void *params) {
+  (void)t;
   vf_classify_workspace *w = params;
   double theta_new = vf_reset_theta(w->p.reset_rule, y[1]);
   section_extend_point(&w->rot, 0.0, y[1]);

@@ -121,6 +121,7 @@ static int mirror(const vf_dyn *d, const double y[2], double ym[2]) {
 }
 
 static int dyn_rhs(double t, const double y[], double f[], void *p) {
+  (void)t;
   const vf_dyn *d = p;
   if (!isfinite(y[0]) || !isfinite(y[1])) return 1;
   if (d->par.fixed_shape) {
@@ -138,6 +139,7 @@ static int dyn_rhs(double t, const double y[], double f[], void *p) {
 }
 
 static int dyn_noise(double t, const double y[], double g[], void *p) {
+  (void)t;
   const vf_dyn *d = p;
   if (!isfinite(y[0]) || !isfinite(y[1])) return 1;
   if (d->par.fixed_shape) {
@@ -172,6 +174,7 @@ static int dyn_project(double t, double y[], void *p) {
 /* The event: alpha_D falls to VF_DYN_EVENT_FRACTION * reset_alpha
  * (dynamics.h). */
 static double dyn_event(double t, const double y[], void *p) {
+  (void)t;
   const vf_dyn *d = p;
   return y[0] - d->u_event; /* > 0 while alpha_D > reset_alpha / 2 */
 }
@@ -278,6 +281,7 @@ typedef struct {
 } run_ctx;
 
 static int run_sample(double t, const double y[], void *p) {
+  (void)t; (void)y;
   run_ctx *c = p;
   vf_dyn_sample smp;
   vf_dyn_get(c->d, &smp);

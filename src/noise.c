@@ -76,6 +76,7 @@ typedef struct {
 } member;
 
 static void on_reset(const vf_dyn_reset_info *info, void *params) {
+  (void)info;
   member *mb = params;
   if (mb->counting) mb->resets++;
 }

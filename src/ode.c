@@ -237,6 +237,7 @@ typedef int (*dense_fn)(vf_ode_solver *s, double t_a, double H, double sigma);
  * sec. II.6): b1 = sig - 3/2 sig^2 + 2/3 sig^3, b2 = b3 = sig^2 - 2/3 sig^3,
  * b4 = -1/2 sig^2 + 2/3 sig^3; it equals the RK4 step at sig = 1. */
 static int dense_rk4(vf_ode_solver *s, double t_a, double H, double sig) {
+  (void)t_a;
   double s2 = sig * sig, s3 = s2 * sig;
   double b1 = sig - 1.5 * s2 + s3 * (2.0 / 3.0);
   double b23 = s2 - s3 * (2.0 / 3.0);
@@ -249,6 +250,7 @@ static int dense_rk4(vf_ode_solver *s, double t_a, double H, double sig) {
 
 /* Heun: the straight line between the step's end points. */
 static int dense_linear(vf_ode_solver *s, double t_a, double H, double sig) {
+  (void)H; (void)t_a;
   for (size_t i = 0; i < s->dim; ++i)
     s->ytmp[i] = s->y[i] + sig * (s->y1[i] - s->y[i]);
   return VF_SUCCESS;

@@ -11,6 +11,7 @@
 #include "cli_progress.h"
 #include "cli_output.h"
 #include "cli_tsv.h"
+#include "cli_vary.h"
 #include "vesflow/boundary.h"
 #include "vesflow/model.h"
 #include "vesflow/status.h"
@@ -268,18 +269,6 @@ static int report_failures(const cli_command *cmd, const vf_bd_workspace *bw) {
   return failed;
 }
 
-/* The box ranges given on the command line over the plane's defaults. */
-static void apply_ranges(bd_options *o, cli_option *opts, size_t nopts) {
-  if (cli_find_option(opts, nopts, "shear-range")->given) {
-    o->bd.shear_lo = o->shear_range[0];
-    o->bd.shear_hi = o->shear_range[1];
-  }
-  if (cli_find_option(opts, nopts, "visc-range")->given) {
-    o->bd.visc_lo = o->visc_range[0];
-    o->bd.visc_hi = o->visc_range[1];
-  }
-}
-
 /* Options into *o (the plane's defaults of vf_bd_params_plane_default,
  * then the ranges given); CLI_PARSE_OK, _HELP or _ERROR (message printed). */
 static int parse_all(const cli_command *self, int argc, char **argv,
@@ -335,7 +324,7 @@ static int parse_all(const cli_command *self, int argc, char **argv,
   vf_bd_params_plane_default(&o->bd, (vf_bd_plane)o->plane);
   o->bd.classify_outside = outside;
   o->bd.ts_curve = ts_curve;
-  apply_ranges(o, opts, nopts);
+  cli_vary_box_ranges(&o->bd, opts, nopts, o->shear_range, o->visc_range);
   if (validate(self, o, ein->given, emb->given)) return CLI_PARSE_ERROR;
   return CLI_PARSE_OK;
 }

@@ -11,6 +11,7 @@
 #include "cli_output.h"
 #include "cli_plot.h"
 #include "cli_tsv.h"
+#include "cli_vary.h"
 #include "vesflow/boundary.h"
 #include "vesflow/model.h"
 #include "vesflow/status.h"
@@ -66,14 +67,7 @@ static int parse_compare(const cli_command *self, int argc, char **argv, cmp_opt
   o->params.f3 = (vf_f3_reading)f3;
   o->params.friction = (vf_friction)friction;
   vf_bd_params_plane_default(&o->bd, (vf_bd_plane)o->plane);
-  if (cli_find_option(opts, n, "shear-range")->given) {
-    o->bd.shear_lo = o->shear_range[0];
-    o->bd.shear_hi = o->shear_range[1];
-  }
-  if (cli_find_option(opts, n, "visc-range")->given) {
-    o->bd.visc_lo = o->visc_range[0];
-    o->bd.visc_hi = o->visc_range[1];
-  }
+  cli_vary_box_ranges(&o->bd, opts, n, o->shear_range, o->visc_range);
   const char *fixed_other = o->plane == VF_BD_PLANE_ETA_IN ? "eta-in" : "eta-mb";
   if (cli_find_option(opts, n, fixed_other)->given) {
     cli_error(self, "--%s is the varied parameter of the plane %s; fix the other viscosity",

@@ -9,16 +9,12 @@
 
 #include "cli.h"
 #include "cli_model.h"
-#include "cli_output.h"
 #include "cli_tsv.h"
+#include "cli_vary.h"
 #include "cont/cont_status.h"
 #include "vesflow/continue.h"
 #include "vesflow/fixed_points.h"
 #include "vesflow/status.h"
-
-static const char *const vary_names[] = {"shear", "eta-in", "eta-mb", NULL};
-/* column / header names of the varied parameter, indexed by vf_param_id */
-static const char *const param_column[] = {"shear", "eta_in", "eta_mb"};
 
 static const char *const branch_columns[] = {
     "branch", "point", "PARAM", "alpha_D", "theta", "s", "n_unstable",
@@ -53,18 +49,8 @@ static int parse_cont(const cli_command *cmd, int argc, char **argv, cont_option
   int f3 = VF_F3_DEVIATORIC;
   cli_option opts[] = {
       CLI_OPTION_VSTAR(&o->params.vstar),
-      {"vary", 0, CLI_OPT_CHOICE, "P", "the continuation parameter: shear, eta-in or eta-mb",
-       0, 0, 0, vary_names, &o->vary, 1, 0, NULL, 0, NULL},
-      {"from", 0, CLI_OPT_DOUBLE, "A", "start value of the varied parameter", 0, 0,
-       CLI_LO_CLOSED, NULL, &o->from, 1, 0, NULL, 0,
-       "and within the range of the --vary option"},
-      {"to", 0, CLI_OPT_DOUBLE, "B", "end value of the varied parameter (!= --from)", 0, 0,
-       CLI_LO_CLOSED, NULL, &o->to, 1, 0, NULL, 0,
-       "and within the range of the --vary option"},
-      CLI_OPTION_ETA_IN(&o->params.eta_in, "inner viscosity eta_in* (unless varied)"),
-      CLI_OPTION_ETA_MB(&o->params.eta_mb, "membrane viscosity eta_mb* (unless varied)"),
-      CLI_OPTION_SHEAR(&o->params.shear, "reduced shear rate gamma_dot* (unless varied)", 1, 0),
-      CLI_OPTION_F3(&f3),
+      CLI_OPTIONS_VARY(&o->vary, &o->from, &o->to),
+      CLI_OPTIONS_VARY_FIXED(&o->params, &f3),
       CLI_OPTIONS_MODEL(&o->params),
       {"log", 0, CLI_OPT_FLAG, NULL,
        "continue in ln(parameter): steps uniform in decades (needs --from, --to > 0)", 0, 0, 0,
@@ -76,68 +62,30 @@ static int parse_cont(const cli_command *cmd, int argc, char **argv, cont_option
        "with --log in (s, theta, ln parameter)", o->step_min, 10,
        CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->step_max, 0, 0, NULL, 0,
        "the tracer's smallest step hmin, cont_curve.h"},
-      {"output", 'o', CLI_OPT_STRING, "FILE", "write the branch table to FILE (atomically)", 0,
-       0, 0, NULL, &o->output, 0, 0, "stdout", 0, NULL},
-      {"special", 0, CLI_OPT_STRING, "FILE", "write the special-point table to FILE", 0, 0, 0,
-       NULL, &o->special, 0, 0, "none", 0, NULL},
+      CLI_OPTIONS_VARY_TABLES(&o->output, &o->special),
   };
   size_t nopt = sizeof opts / sizeof opts[0];
   int r = cli_parse(cmd, opts, nopt, argc, argv);
   o->params.f3 = (vf_f3_reading)f3;
   if (r != CLI_PARSE_OK) return r;
-  const char *pname = vary_names[o->vary];
-  if (o->from == o->to) {
-    cli_error(cmd, "--from and --to must differ, got %g twice", o->from);
-    return CLI_PARSE_ERROR;
-  }
-  if ((o->log_scale || o->vary == VF_PAR_SHEAR) && !(o->from > 0 && o->to > 0)) {
-    cli_error(cmd, "--from and --to must be > 0 %s, got %g and %g",
-              o->log_scale ? "with --log" : "for --vary shear", o->from, o->to);
-    return CLI_PARSE_ERROR;
-  }
-  cli_option *given = cli_find_option(opts, nopt, pname);
-  if (given && given->given) {
-    cli_error(cmd, "--%s is the varied parameter: give its range with --from/--to only", pname);
-    return CLI_PARSE_ERROR;
-  }
-  /* both ends in the varied option's own range, as if typed to it */
-  if (cli_check_value(cmd, given, "--from", o->from) != CLI_PARSE_OK ||
-      cli_check_value(cmd, given, "--to", o->to) != CLI_PARSE_OK)
-    return CLI_PARSE_ERROR;
-  /* the same file under two spellings (./x, a link, dir/../x) too */
-  if (o->special && cli_output_same_file(o->special, o->output)) {
-    cli_error(cmd, "-o '%s' and --special '%s' name the same file",
-              o->output, o->special);
-    return CLI_PARSE_ERROR;
-  }
-  return CLI_PARSE_OK;
-}
-
-static void set_varied(vf_params *p, int which, double value) {
-  if (which == VF_PAR_SHEAR) p->shear = value;
-  else if (which == VF_PAR_ETA_IN) p->eta_in = value;
-  else p->eta_mb = value;
+  return cli_vary_check(cmd, opts, nopt, o->vary, o->from, o->to, o->log_scale, o->output,
+                        o->special);
 }
 
 static int write_header(cli_tsv *w, const cont_options *o, const char *const *cols, size_t ncol,
                         int special) {
   const char *names[SP_NCOL > BR_NCOL ? SP_NCOL : BR_NCOL];
-  for (size_t i = 0; i < ncol; i++) /* "PARAM" is the varied parameter's column */
-    names[i] = strcmp(cols[i], "PARAM") == 0 ? param_column[o->vary] : cols[i];
-  int bad = cli_tsv_header(w, "continue");
-  bad |= cli_tsv_model_params(w, &o->params);
-  bad |= cli_tsv_param_text(w, "vary", param_column[o->vary]);
-  bad |= cli_tsv_param(w, "from", o->from);
-  bad |= cli_tsv_param(w, "to", o->to);
+  cli_vary_column_names(cols, ncol, o->vary, names);
+  int bad = cli_vary_header(w, "continue", &o->params, o->vary, o->from, o->to);
   bad |= cli_tsv_param_text(w, "log", o->log_scale ? "yes" : "no");
   bad |= cli_tsv_param(w, "max_points", (double)o->max_points);
   bad |= cli_tsv_param(w, "step_max", o->step_max);
   bad |= cli_tsv_comment(w, "(the %s value above is the start; it is the varied parameter)",
-                         param_column[o->vary]);
+                         cli_vary_column[o->vary]);
   bad |= cli_tsv_comment(w, "branches start at every fixed point at %s = from and at %s = to "
                             "(first those at from); a branch through fixed points at both ends "
                             "is traced once; s >= 0 (alpha_D <= alpha_max) on every branch",
-                         param_column[o->vary], param_column[o->vary]);
+                         cli_vary_column[o->vary], cli_vary_column[o->vary]);
   bad |= cli_tsv_comment(w, "label (a word): - regular point, LP fold, BP branch point, "
                             "HB Hopf, EP start or end of a branch");
   if (special)
@@ -155,13 +103,6 @@ static int write_header(cli_tsv *w, const cont_options *o, const char *const *co
   return bad ? -1 : 0;
 }
 
-static int emit(cont_run *R, cli_tsv *w, const cli_tsv_cell *row) {
-  if (cli_tsv_row_cells(w, row) == 0) return 0;
-  cli_error(R->cmd, "%s", cli_tsv_message(w));
-  R->code = CLI_EXIT_NUMERIC;
-  return -1;
-}
-
 static int write_rows(cont_run *R, size_t branch) {
   const vf_continue_branch *b = vf_continue_get_branch(R->w, branch);
   for (size_t i = 0; i < b->nrows; i++) {
@@ -171,7 +112,7 @@ static int write_rows(cont_run *R, size_t branch) {
         cli_tsv_num(r->fp.alpha), cli_tsv_num(r->fp.theta), cli_tsv_num(r->fp.s),
         cli_tsv_num(r->n_unstable), cli_tsv_num(r->fp.trace), cli_tsv_num(r->fp.det),
         cli_tsv_word(vf_fp_type_name(r->fp.type)), cli_tsv_word(vf_continue_label_name(r->label))};
-    if (emit(R, R->br, v) != 0) return -1;
+    if (cli_vary_emit(R->cmd, R->br, v, &R->code) != 0) return -1;
   }
   return 0;
 }
@@ -196,7 +137,7 @@ static int special_row(size_t branch, const vf_continue_special *sp, cli_tsv_cel
 
 static int write_specials(cont_run *R, size_t branch) {
   const vf_continue_branch *b = vf_continue_get_branch(R->w, branch);
-  const char *pname = param_column[R->o->vary];
+  const char *pname = cli_vary_column[R->o->vary];
   for (size_t k = 0; k < b->nspecial; k++) {
     const vf_continue_special *sp = vf_continue_get_special(R->w, branch, k);
     cli_tsv_cell v[SP_NCOL];
@@ -213,7 +154,7 @@ static int write_specials(cont_run *R, size_t branch) {
       R->code = CLI_EXIT_NUMERIC;
       continue;
     }
-    if (R->sp && emit(R, R->sp, v) != 0) return -1;
+    if (R->sp && cli_vary_emit(R->cmd, R->sp, v, &R->code) != 0) return -1;
   }
   return 0;
 }
@@ -226,7 +167,7 @@ static void report_failure(cont_run *R, size_t branch) {
   char last[256] = "no point";
   if (f->has_point)
     snprintf(last, sizeof last, "%s = %.10g, alpha_D = %.10g, theta = %.10g",
-             param_column[R->o->vary], f->param[0], f->alpha, f->theta);
+             cli_vary_column[R->o->vary], f->param[0], f->alpha, f->theta);
   cli_error(R->cmd, "branch %zu stopped: %s after %zu points; last good point %s", branch,
             b->message, b->nrows, last);
   cli_tsv_comment(R->br, "error: branch %zu stopped: %s; last good point %s", branch,
@@ -242,7 +183,7 @@ static void report_stop(cont_run *R, size_t branch) {
   } else if (b->stop == VF_CONT_STOP_JOINED) {
     const vf_fixed_point *fp = vf_continue_get_start(R->w, (size_t)b->joined);
     cli_tsv_comment(R->br, "branch %zu ended at %s = %s on the fixed point alpha_D = %.17g: "
-                    "it is not continued again", branch, param_column[R->o->vary],
+                    "it is not continued again", branch, cli_vary_column[R->o->vary],
                     (size_t)b->joined < vf_continue_nstart_from(R->w) ? "from" : "to",
                     fp->alpha);
   } else if (b->stop == VF_CONT_STOP_MAXPOINTS) {
@@ -256,7 +197,7 @@ static void report_stop(cont_run *R, size_t branch) {
 static int write_results(cont_run *R) {
   const cont_options *o = R->o;
   size_t n = vf_continue_nstart(R->w), nfrom = vf_continue_nstart_from(R->w);
-  const char *pname = param_column[o->vary];
+  const char *pname = cli_vary_column[o->vary];
   cli_tsv_comment(R->br, "%zu fixed point(s) at %s = %.17g (from), %zu at %s = %.17g (to)",
                   nfrom, pname, o->from, n - nfrom, pname, o->to);
   for (size_t b = 0; b < vf_continue_nbranches(R->w); b++) {
@@ -273,16 +214,16 @@ static int write_results(cont_run *R) {
 static int continue_all(cont_run *R) {
   int st = vf_continue_set(R->w);
   if (st != VF_SUCCESS) {
-    cli_error(R->cmd, "fixed points at %s = %g (--from): %s", param_column[R->o->vary],
+    cli_error(R->cmd, "fixed points at %s = %g (--from): %s", cli_vary_column[R->o->vary],
               R->o->from, vf_strerror(st));
     return -1;
   }
   int st_to = vf_continue_end_status(R->w, 1);
   if (st_to != VF_SUCCESS) {
     cli_error(R->cmd, "fixed points at %s = %g (--to): %s; branches are traced from --from only",
-              param_column[R->o->vary], R->o->to, vf_strerror(st_to));
+              cli_vary_column[R->o->vary], R->o->to, vf_strerror(st_to));
     cli_tsv_comment(R->br, "error: fixed points at %s = %.17g (to): %s; branches traced from "
-                    "from only", param_column[R->o->vary], R->o->to, vf_strerror(st_to));
+                    "from only", cli_vary_column[R->o->vary], R->o->to, vf_strerror(st_to));
     R->code = CLI_EXIT_NUMERIC;
   }
   while (st == VF_SUCCESS && vf_continue_test(R->w) == VF_CONTINUE)
@@ -295,42 +236,14 @@ static int continue_all(cont_run *R) {
   return bad;
 }
 
-static int open_tables(cont_run *R) {
-  char err[512];
-  R->br = cli_tsv_open(R->o->output, err, sizeof err);
-  if (!R->br) {
-    cli_error(R->cmd, "-o: %s", err);
-    return -1;
-  }
-  if (R->o->special) {
-    R->sp = cli_tsv_open(R->o->special, err, sizeof err);
-    if (!R->sp) {
-      cli_error(R->cmd, "--special: %s", err);
-      cli_tsv_discard(R->br);
-      R->br = NULL;
-      return -1;
-    }
-  }
+static int write_headers(void *run) {
+  const cont_run *R = run;
   int bad = write_header(R->br, R->o, branch_columns, BR_NCOL, 0);
   if (R->sp) bad |= write_header(R->sp, R->o, special_columns, SP_NCOL, 1);
-  if (bad) {
-    cli_error(R->cmd, "header: %s", cli_tsv_message(R->br));
-    R->code = CLI_EXIT_NUMERIC;
-  }
-  return 0;
+  return bad;
 }
 
-static void commit_tables(cont_run *R) {
-  char err[512];
-  if (R->br && cli_tsv_commit(R->br, err, sizeof err) != 0) {
-    cli_error(R->cmd, "%s", err);
-    R->code = CLI_EXIT_NUMERIC;
-  }
-  if (R->sp && cli_tsv_commit(R->sp, err, sizeof err) != 0) {
-    cli_error(R->cmd, "%s", err);
-    R->code = CLI_EXIT_NUMERIC;
-  }
-}
+static int compute(void *run) { return continue_all(run); }
 
 int cli_cmd_continue(const cli_command *self, int argc, char **argv) {
   cont_options o;
@@ -346,42 +259,26 @@ int cli_cmd_continue(const cli_command *self, int argc, char **argv) {
   o.step_min = defaults.eq.curve.hmin;
   int r = parse_cont(self, argc, argv, &o);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
-  set_varied(&o.params, o.vary, o.from);
-
   vf_shape_table *table = NULL;
   vf_model *model = NULL;
-  int code = cli_model_setup(self, &o.params, &table, &model);
+  int code = cli_vary_model_setup(self, &o.params, o.vary, o.from, o.to, &table, &model);
   if (code != CLI_EXIT_OK) return code;
-  /* the end value must be acceptable to the model too */
-  vf_params pend = o.params;
-  set_varied(&pend, o.vary, o.to);
-  char msg[256] = "";
-  if (vf_params_check(&pend, msg, sizeof msg) != VF_SUCCESS) {
-    cli_error(self, "--to %g rejected by the model: %s", o.to, msg);
-    cli_model_release(table, model);
-    return CLI_EXIT_USAGE;
-  }
   vf_continue_params par;
   vf_continue_params_default(&par);
   par.eq.curve.max_points = (int)o.max_points;
   vf_continue_params_set_step_max(&par, o.step_max);
   int st;
+  char msg[256] = "";
   cont_run R = {self, &o, NULL, NULL, NULL, CLI_EXIT_OK};
   R.w = vf_continue_alloc(table, &o.params, (vf_param_id)o.vary, o.from, o.to, o.log_scale, &par,
                           &st, msg, sizeof msg);
   if (!R.w) {
-    cli_error(self, "continuation: %s (%s)", vf_strerror(st), msg);
-    cli_model_release(table, model);
-    return CLI_EXIT_NUMERIC;
-  }
-  if (open_tables(&R) != 0) {
+    code = cli_vary_alloc_failed(self, "continuation", st, msg);
+  } else {
+    code = cli_vary_execute(self, o.output, o.special, &R.br, &R.sp, &R.code, write_headers,
+                            compute, &R);
     vf_continue_free(R.w);
-    cli_model_release(table, model);
-    return CLI_EXIT_USAGE;
   }
-  if (continue_all(&R) != 0) R.code = CLI_EXIT_NUMERIC;
-  commit_tables(&R);
-  vf_continue_free(R.w);
   cli_model_release(table, model);
-  return R.code;
+  return code;
 }

@@ -8,14 +8,12 @@
 
 #include "cli.h"
 #include "cli_model.h"
-#include "cli_output.h"
 #include "cli_tsv.h"
+#include "cli_vary.h"
 #include "vesflow/cycles.h"
 #include "vesflow/status.h"
 
-static const char *const cyc_vary_names[] = {"shear", "eta-in", "eta-mb", NULL};
 static const char *const cyc_kind_names[] = {"swinging", "tumbling", NULL};
-static const char *const cyc_param_column[] = {"shear", "eta_in", "eta_mb"};
 
 static const char *const cyc_branch_columns[] = {
     "branch", "point", "PARAM", "period", "multiplier", "alpha_min", "alpha_max",
@@ -42,53 +40,15 @@ typedef struct {
   int code;
 } cyc_run;
 
-/* Range checks beyond the option table (the varied option's own range). */
-static int cyc_check(const cli_command *cmd, cli_option *opts, size_t nopt,
-                     const cyc_options *o) {
-  const char *pname = cyc_vary_names[o->vary];
-  if (o->from == o->to) {
-    cli_error(cmd, "--from and --to must differ, got %g twice", o->from);
-    return CLI_PARSE_ERROR;
-  }
-  if (o->vary == VF_PAR_SHEAR && !(o->from > 0 && o->to > 0)) {
-    cli_error(cmd, "--from and --to must be > 0 for --vary shear, got %g and %g", o->from,
-              o->to);
-    return CLI_PARSE_ERROR;
-  }
-  cli_option *given = cli_find_option(opts, nopt, pname);
-  if (given && given->given) {
-    cli_error(cmd, "--%s is the varied parameter: give its range with --from/--to only", pname);
-    return CLI_PARSE_ERROR;
-  }
-  if (cli_check_value(cmd, given, "--from", o->from) != CLI_PARSE_OK ||
-      cli_check_value(cmd, given, "--to", o->to) != CLI_PARSE_OK)
-    return CLI_PARSE_ERROR;
-  if (o->special && cli_output_same_file(o->special, o->output)) {
-    cli_error(cmd, "-o '%s' and --special '%s' name the same file", o->output, o->special);
-    return CLI_PARSE_ERROR;
-  }
-  return CLI_PARSE_OK;
-}
-
 static int cyc_parse(const cli_command *cmd, int argc, char **argv, cyc_options *o) {
   int f3 = VF_F3_DEVIATORIC;
   cli_option opts[] = {
       CLI_OPTION_VSTAR(&o->params.vstar),
-      {"vary", 0, CLI_OPT_CHOICE, "P", "the continuation parameter: shear, eta-in or eta-mb",
-       0, 0, 0, cyc_vary_names, &o->vary, 1, 0, NULL, 0, NULL},
-      {"from", 0, CLI_OPT_DOUBLE, "A", "start value of the varied parameter", 0, 0,
-       CLI_LO_CLOSED, NULL, &o->from, 1, 0, NULL, 0,
-       "and within the range of the --vary option"},
-      {"to", 0, CLI_OPT_DOUBLE, "B", "end value of the varied parameter (!= --from)", 0, 0,
-       CLI_LO_CLOSED, NULL, &o->to, 1, 0, NULL, 0,
-       "and within the range of the --vary option"},
+      CLI_OPTIONS_VARY(&o->vary, &o->from, &o->to),
       {"kind", 0, CLI_OPT_CHOICE, "K",
        "swinging (from the Hopf points in the range) or tumbling (from the orbit at --from)",
        0, 0, 0, cyc_kind_names, &o->kind, 0, 0, "swinging", 0, NULL},
-      CLI_OPTION_ETA_IN(&o->params.eta_in, "inner viscosity eta_in* (unless varied)"),
-      CLI_OPTION_ETA_MB(&o->params.eta_mb, "membrane viscosity eta_mb* (unless varied)"),
-      CLI_OPTION_SHEAR(&o->params.shear, "reduced shear rate gamma_dot* (unless varied)", 1, 0),
-      CLI_OPTION_F3(&f3),
+      CLI_OPTIONS_VARY_FIXED(&o->params, &f3),
       {"alpha-end", 0, CLI_OPT_DOUBLE, "A",
        "a branch stops where min alpha_D over the cycle falls to A alpha_max (the connection "
        "at alpha_D = 0)", VF_CYC_ALPHA_END_MIN, 0.1, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL,
@@ -97,32 +57,25 @@ static int cyc_parse(const cli_command *cmd, int argc, char **argv, cyc_options 
        "(VF_CYC_ALPHA_END_MIN, cycles.h)"},
       {"max-points", 0, CLI_OPT_LONG, "N", "accepted points per branch at most", 10, 100000,
        CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->max_points, 0, 0, NULL, 0, NULL},
-      {"output", 'o', CLI_OPT_STRING, "FILE", "write the branch table to FILE (atomically)", 0,
-       0, 0, NULL, &o->output, 0, 0, "stdout", 0, NULL},
-      {"special", 0, CLI_OPT_STRING, "FILE", "write the special-point table to FILE", 0, 0, 0,
-       NULL, &o->special, 0, 0, "none", 0, NULL},
+      CLI_OPTIONS_VARY_TABLES(&o->output, &o->special),
   };
   size_t nopt = sizeof opts / sizeof opts[0];
   int r = cli_parse(cmd, opts, nopt, argc, argv);
   o->params.f3 = (vf_f3_reading)f3;
-  return r != CLI_PARSE_OK ? r : cyc_check(cmd, opts, nopt, o);
+  return r != CLI_PARSE_OK ? r : cli_vary_check(cmd, opts, nopt, o->vary, o->from, o->to, 0,
+                                                 o->output, o->special);
 }
 
 static int cyc_header(cli_tsv *w, const cyc_options *o, int special) {
   const char *const *cols = special ? cyc_special_columns : cyc_branch_columns;
   size_t ncol = special ? CYC_SP_NCOL : CYC_BR_NCOL;
   const char *names[CYC_BR_NCOL > CYC_SP_NCOL ? CYC_BR_NCOL : CYC_SP_NCOL];
-  for (size_t i = 0; i < ncol; i++)
-    names[i] = strcmp(cols[i], "PARAM") == 0 ? cyc_param_column[o->vary] : cols[i];
-  int bad = cli_tsv_header(w, "cycles");
-  bad |= cli_tsv_model_params(w, &o->params);
-  bad |= cli_tsv_param_text(w, "vary", cyc_param_column[o->vary]);
-  bad |= cli_tsv_param(w, "from", o->from);
-  bad |= cli_tsv_param(w, "to", o->to);
+  cli_vary_column_names(cols, ncol, o->vary, names);
+  int bad = cli_vary_header(w, "cycles", &o->params, o->vary, o->from, o->to);
   bad |= cli_tsv_param_text(w, "kind", cyc_kind_names[o->kind]);
   bad |= cli_tsv_param(w, "alpha_end", o->alpha_end);
   bad |= cli_tsv_comment(w, "(the %s value above is the start; it is the varied parameter)",
-                         cyc_param_column[o->vary]);
+                         cli_vary_column[o->vary]);
   if (special)
     bad |= cli_tsv_comment(w, "label: HB Hopf start (l1, omega in tau units), EP start or end, "
                               "LPC fold of cycles, PD, NS, TS end at alpha_D -> 0; p_star: "
@@ -140,13 +93,6 @@ static int cyc_header(cli_tsv *w, const cyc_options *o, int special) {
   return bad ? -1 : 0;
 }
 
-static int cyc_emit(cyc_run *R, cli_tsv *w, const cli_tsv_cell *row) {
-  if (cli_tsv_row_cells(w, row) == 0) return 0;
-  cli_error(R->cmd, "%s", cli_tsv_message(w));
-  R->code = CLI_EXIT_NUMERIC;
-  return -1;
-}
-
 static const char *cyc_label(int label) {
   return label ? vf_cycles_sp_name(label - 1) : "-";
 }
@@ -161,7 +107,7 @@ static int cyc_rows(cyc_run *R, size_t b) {
         cli_tsv_num(r->alpha_max), cli_tsv_num(r->theta_min), cli_tsv_num(r->theta_max),
         cli_tsv_num(r->amplitude), cli_tsv_num(r->winding), cli_tsv_num(r->stable),
         cli_tsv_word(cyc_label(r->label))};
-    if (cyc_emit(R, R->br, v) != 0) return -1;
+    if (cli_vary_emit(R->cmd, R->br, v, &R->code) != 0) return -1;
   }
   return 0;
 }
@@ -178,7 +124,7 @@ static int cyc_specials(cyc_run *R) {
         cli_tsv_opt(s->l1, hb), cli_tsv_opt(s->omega, hb),
         cli_tsv_opt(s->p_star, ts && isfinite(s->p_star)),
         cli_tsv_opt(s->shear_conn, ts && isfinite(s->shear_conn))};
-    if (cyc_emit(R, R->sp, v) != 0) return -1;
+    if (cli_vary_emit(R->cmd, R->sp, v, &R->code) != 0) return -1;
   }
   return 0;
 }
@@ -186,7 +132,7 @@ static int cyc_specials(cyc_run *R) {
 /* How branch b ended; a failure names its last good point. */
 static void cyc_report(cyc_run *R, size_t b) {
   const vf_cycles_branch *br = vf_cycles_get_branch(R->w, b);
-  const char *pname = cyc_param_column[R->o->vary];
+  const char *pname = cli_vary_column[R->o->vary];
   cli_tsv_comment(R->br, "branch %zu (%s): %zu points (engine: %ld points, %ld special), "
                   "ended: %s", b, vf_cycles_kind_name(br->kind), br->nrows,
                   br->engine_points, br->engine_specials, vf_cycles_stop_name(br->stop));
@@ -226,43 +172,14 @@ static int cyc_compute(cyc_run *R) {
   return bad;
 }
 
-static int cyc_open(cyc_run *R) {
-  char err[512];
-  R->br = cli_tsv_open(R->o->output, err, sizeof err);
-  if (!R->br) {
-    cli_error(R->cmd, "-o: %s", err);
-    return -1;
-  }
-  if (R->o->special && !(R->sp = cli_tsv_open(R->o->special, err, sizeof err))) {
-    cli_error(R->cmd, "--special: %s", err);
-    cli_tsv_discard(R->br);
-    R->br = NULL;
-    return -1;
-  }
+static int cyc_headers(void *run) {
+  const cyc_run *R = run;
   int bad = cyc_header(R->br, R->o, 0);
   if (R->sp) bad |= cyc_header(R->sp, R->o, 1);
-  if (bad) {
-    cli_error(R->cmd, "header: %s", cli_tsv_message(R->br));
-    R->code = CLI_EXIT_NUMERIC;
-  }
-  return 0;
+  return bad;
 }
 
-static void cyc_commit(cyc_run *R) {
-  char err[512];
-  cli_tsv *t[2] = {R->br, R->sp};
-  for (int i = 0; i < 2; i++)
-    if (t[i] && cli_tsv_commit(t[i], err, sizeof err) != 0) {
-      cli_error(R->cmd, "%s", err);
-      R->code = CLI_EXIT_NUMERIC;
-    }
-}
-
-static void cyc_set_varied(vf_params *p, int which, double value) {
-  if (which == VF_PAR_SHEAR) p->shear = value;
-  else if (which == VF_PAR_ETA_IN) p->eta_in = value;
-  else p->eta_mb = value;
-}
+static int cyc_run_all(void *run) { return cyc_compute(run); }
 
 int cli_cmd_cycles(const cli_command *self, int argc, char **argv) {
   cyc_options o;
@@ -275,38 +192,24 @@ int cli_cmd_cycles(const cli_command *self, int argc, char **argv) {
   o.max_points = par.branch.curve.max_points;
   int r = cyc_parse(self, argc, argv, &o);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
-  cyc_set_varied(&o.params, o.vary, o.from);
   vf_shape_table *table = NULL;
   vf_model *model = NULL;
-  int code = cli_model_setup(self, &o.params, &table, &model);
+  int code = cli_vary_model_setup(self, &o.params, o.vary, o.from, o.to, &table, &model);
   if (code != CLI_EXIT_OK) return code;
-  vf_params pend = o.params;
-  cyc_set_varied(&pend, o.vary, o.to);
-  char msg[256] = "";
-  if (vf_params_check(&pend, msg, sizeof msg) != VF_SUCCESS) {
-    cli_error(self, "--to %g rejected by the model: %s", o.to, msg);
-    cli_model_release(table, model);
-    return CLI_EXIT_USAGE;
-  }
   par.alpha_end = o.alpha_end;
   par.branch.curve.max_points = (int)o.max_points;
   int st;
+  char msg[256] = "";
   cyc_run R = {self, &o, NULL, NULL, NULL, CLI_EXIT_OK};
   R.w = vf_cycles_alloc(table, &o.params, (vf_param_id)o.vary, o.from, o.to, o.kind, &par,
                         &st, msg, sizeof msg);
   if (!R.w) {
-    cli_error(self, "cycles: %s (%s)", vf_strerror(st), msg);
-    cli_model_release(table, model);
-    return CLI_EXIT_NUMERIC;
-  }
-  if (cyc_open(&R) != 0) {
+    code = cli_vary_alloc_failed(self, "cycles", st, msg);
+  } else {
+    code = cli_vary_execute(self, o.output, o.special, &R.br, &R.sp, &R.code, cyc_headers,
+                            cyc_run_all, &R);
     vf_cycles_free(R.w);
-    cli_model_release(table, model);
-    return CLI_EXIT_USAGE;
   }
-  if (cyc_compute(&R) != 0) R.code = CLI_EXIT_NUMERIC;
-  cyc_commit(&R);
-  vf_cycles_free(R.w);
   cli_model_release(table, model);
-  return R.code;
+  return code;
 }

@@ -232,8 +232,7 @@ static void add_line(const pd_options *o, const char *tsv,
 }
 
 /* The observations: swinging and tumbling symbols. */
-static void add_observed(const pd_options *o, const char *tsv,
-                         const pd_series_info *info, int nseries,
+static void add_observed(const char *tsv, const pd_series_info *info, int nseries,
                          pd_series_list *L) {
   int s = 0;
   while (s < nseries && !(info[s].present && info[s].line == PD_LINE_OBSERVED)) s++;
@@ -272,7 +271,7 @@ int pd_plot(const cli_command *cmd, const pd_options *o, const vf_fig_table *t,
     static const int order[] = {4, 1, 2, 3, 5};
     for (size_t k = 0; k < sizeof order / sizeof order[0]; k++)
       add_line(o, tsv, info, nseries, order[k], titled, &L);
-    add_observed(o, tsv, info, nseries, &L);
+    add_observed(tsv, info, nseries, &L);
     cli_figplot_label lab[PD_MAX_LABELS];
     size_t nlab = region_labels(o, t, info, nseries, lab);
     char ttl[320], err[512];

@@ -53,6 +53,7 @@ static int sw_jac(const double *x, const double *p, double *J, void *u) {
 
 static int sw_fp(const double *x, const double *p, int k, double *fp,
                  void *u) {
+  (void)k; (void)p; (void)u;
   fp[0] = x[0];
   fp[1] = fp[2] = 0.0;
   return 0;

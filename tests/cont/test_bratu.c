@@ -30,6 +30,7 @@ static int br_f(const double *u, const double *p, double *f, void *v) {
   return 0;
 }
 static int br_fp(const double *u, const double *p, int k, double *fp, void *v) {
+  (void)k; (void)p;
   int N = ((const bratu *)v)->N;
   for (int i = 0; i < N; i++) fp[i] = exp(u[i]);
   return 0;

@@ -52,6 +52,7 @@ static int monitor(const cont_curve_point *pt, double *tf, int *want,
 }
 static int event(const cont_curve_point *pt, int which, int status,
                  const double *tf, void *user) {
+  (void)tf;
   circ_user *u = user;
   if (status == CONT_SUCCESS && u->nev[which] < 4) {
     u->ev_y[which][u->nev[which]][0] = pt->y[0];

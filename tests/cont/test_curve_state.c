@@ -19,11 +19,13 @@
 #define M_PI_VALUE 3.14159265358979323846
 
 static int ell_H(const double *y, double *h, void *u) {
+  (void)u;
   h[0] = (y[0] / EA) * (y[0] / EA) + (y[1] / EB) * (y[1] / EB) - 1.0;
   return 0;
 }
 
 static int ell_DH(const double *y, double *DH, void *u) {
+  (void)u;
   DH[0] = 2 * y[0] / (EA * EA);
   DH[1] = 2 * y[1] / (EB * EB);
   return 0;
@@ -65,6 +67,7 @@ static void ellipse(check_tally *T, double hmax) {
 }
 
 static int sq_f(const double *x, const double *p, double *f, void *u) {
+  (void)u;
   f[0] = x[0] * x[0] + (p[0] - 1.0);
   f[1] = x[1] - 0.5 * x[0];
   return 0;

@@ -32,6 +32,7 @@
 #include "cont/cont_po_branch.h"
 
 static int sc_f(const double *x, const double *p, double *f, void *u) {
+  (void)u;
   f[0] = p[0] - x[0] * x[0] * x[0] + x[0];
   f[1] = -x[1] + 3e-6 * sin(2 * x[0]);
   return 0;

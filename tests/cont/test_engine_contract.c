@@ -27,6 +27,7 @@ typedef struct {
 } null_row;
 
 static int sq_f(const double *x, const double *p, double *f, void *u) {
+  (void)u;
   f[0] = x[0] * x[0] - p[0];
   f[1] = x[1] - 0.5 * x[0];
   return 0;
@@ -460,12 +461,14 @@ static void stop_names(check_tally *T) {
 }
 
 static int sing_f(const double *x, const double *p, double *f, void *u) {
+  (void)u;
   f[0] = x[0] + x[1] - p[0];
   f[1] = 2 * x[0] + 2 * x[1] - 2 * p[0] + 1.0; /* J singular, no root */
   return 0;
 }
 
 static int sing_jac(const double *x, const double *p, double *J, void *u) {
+  (void)p; (void)u; (void)x;
   J[0] = 1, J[1] = 2, J[2] = 1, J[3] = 2;
   return 0;
 }

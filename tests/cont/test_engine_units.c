@@ -15,12 +15,14 @@
 
 /* ---- a cubic map with exact derivatives: f = A x + Q(x,x) + K(x,x,x) + p */
 static int cub_f(const double *x, const double *p, double *f, void *u) {
+  (void)u;
   f[0] = 2.385 * x[0] - 0.71 * x[1] + 1.3 * x[0] * x[1] + 0.37 * x[2] * x[2] * x[0] + p[0];
   f[1] = -1.12 * x[1] + 0.5 * x[2] + 0.83 * x[0] * x[0] - 0.29 * x[1] * x[1] * x[1] + p[1] * x[0];
   f[2] = 0.61 * x[0] - 1.9 * x[2] + 0.44 * x[1] * x[2] + 0.17 * x[0] * x[1] * x[2];
   return 0;
 }
 static int cub_jac(const double *x, const double *p, double *J, void *u) {
+  (void)u;
   J[0] = 2.385 + 1.3 * x[1] + 0.37 * x[2] * x[2];
   J[1] = 1.66 * x[0] + p[1];
   J[2] = 0.61 + 0.17 * x[1] * x[2];
@@ -33,6 +35,7 @@ static int cub_jac(const double *x, const double *p, double *J, void *u) {
   return 0;
 }
 static int cub_fp(const double *x, const double *p, int k, double *fp, void *u) {
+  (void)p; (void)u;
   fp[0] = k == 0 ? 1.0 : 0.0;
   fp[1] = k == 1 ? x[0] : 0.0;
   fp[2] = 0.0;
@@ -41,6 +44,7 @@ static int cub_fp(const double *x, const double *p, int k, double *fp, void *u) 
 /* exact symmetric second / third derivatives */
 static int cub_B(const double *x, const double *p, const double *a,
                  const double *b, double *o, void *u) {
+  (void)p; (void)u;
   o[0] = 1.3 * (a[0] * b[1] + a[1] * b[0]) +
          0.37 * 2 * (x[2] * x[2] * 0 + x[0] * a[2] * b[2] + x[2] * (a[0] * b[2] + a[2] * b[0]));
   o[1] = 0.83 * 2 * a[0] * b[0] - 0.29 * 6 * x[1] * a[1] * b[1];
@@ -51,6 +55,7 @@ static int cub_B(const double *x, const double *p, const double *a,
 }
 static int cub_C(const double *x, const double *p, const double *a,
                  const double *b, const double *c, double *o, void *u) {
+  (void)p; (void)u; (void)x;
   /* d3 of 0.37 x0 x2^2: 0.37 * 2 (a0 b2 c2 + a2 b0 c2 + a2 b2 c0) */
   o[0] = 0.74 * (a[0] * b[2] * c[2] + a[2] * b[0] * c[2] + a[2] * b[2] * c[0]);
   o[1] = -0.29 * 6 * a[1] * b[1] * c[1];
@@ -120,15 +125,18 @@ static void fd_fallbacks(check_tally *T) {
 
 /* ---- Newton ---- */
 static int atan_f(const double *x, const double *p, double *f, void *u) {
+  (void)u;
   f[0] = atan(x[0] - p[0]);       /* undamped Newton diverges from |x| > 1.39 */
   f[1] = x[1] * x[1] * x[1] + x[1] - 2.385;
   return 0;
 }
 static int noroot_f(const double *x, const double *p, double *f, void *u) {
+  (void)p; (void)u;
   f[0] = x[0] * x[0] + 0.5;
   return 0;
 }
 static int sing_f(const double *x, const double *p, double *f, void *u) {
+  (void)p; (void)u;
   f[0] = x[0] * x[0] - 1.0;   /* J = 2 x = 0 at x = 0 */
   return 0;
 }

@@ -98,6 +98,7 @@ static void nan_reported(check_tally *T) {
 
 /* Hopf normal form, mu = p: omega = W0; its B callback always fails */
 static int hb_f(const double *x, const double *p, double *f, void *u) {
+  (void)u;
   double r2 = x[0] * x[0] + x[1] * x[1];
   f[0] = p[0] * x[0] - W0 * x[1] - x[0] * r2;
   f[1] = W0 * x[0] + p[0] * x[1] - x[1] * r2;
@@ -105,6 +106,7 @@ static int hb_f(const double *x, const double *p, double *f, void *u) {
 }
 static int hb_B_fails(const double *x, const double *p, const double *q1,
                       const double *q2, double *out, void *u) {
+  (void)out; (void)p; (void)q1; (void)q2; (void)u; (void)x;
   return 1;
 }
 

@@ -20,6 +20,7 @@
 
 /* ---- Bogdanov-Takens normal form, p = (b1, b2, s) ---- */
 static int bt_f(const double *x, const double *p, double *f, void *u) {
+  (void)u;
   f[0] = x[1];
   f[1] = p[0] + p[1] * x[0] + x[0] * x[0] + p[2] * x[0] * x[1];
   return 0;
@@ -97,6 +98,7 @@ static void neutral(check_tally *T, int n, double dir) {
 
 /* ---- circle, p = (omega) ---- */
 static int circ_f(const double *x, const double *p, double *f, void *u) {
+  (void)u;
   f[0] = p[0] - sin(x[0]);
   return 0;
 }
@@ -211,11 +213,13 @@ out:
  * y_i' = -(i+1.3) y_i), diagonal CSC Jacobian; the BP test is the sign of
  * the UMFPACK determinant of the bordered matrix ---- */
 static int tc4_f(const double *x, const double *p, double *f, void *u) {
+  (void)u;
   f[0] = p[0] * x[0] - x[0] * x[0];
   for (int i = 1; i < 4; i++) f[i] = -(i + 1.3) * x[i];
   return 0;
 }
 static int tc4_jac(const double *x, const double *p, cont_csc *J, void *u) {
+  (void)u;
   for (int j = 0; j < 4; j++) {
     J->colptr[j] = j;
     J->rowind[j] = j;

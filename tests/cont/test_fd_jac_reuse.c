@@ -137,6 +137,7 @@ static void reuse_ab(check_tally *T) {
 #define P0 0.5317
 
 static int fl_f(const double *x, const double *p, double *f, void *ud) {
+  (void)ud;
   double u = x[0] - 2 * LS;
   f[0] = (p[0] - P0) - LS * (expm1(u / LS) - u / LS);
   f[1] = -1.7 * x[1] + 0.2 * u;

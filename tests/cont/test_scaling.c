@@ -21,6 +21,7 @@
 #include "eq_helpers.h"
 
 static int dec_f(const double *x, const double *p, double *f, void *u) {
+  (void)u;
   f[0] = p[0] - x[0] * x[0] * x[0];
   f[1] = 0.37 * x[0] - x[1];
   return 0;
@@ -66,6 +67,7 @@ static void decades(check_tally *T, double dir) {
 #define P0 0.5317
 
 static int fl_f(const double *x, const double *p, double *f, void *ud) {
+  (void)ud;
   double u = x[0] - 2 * LS;
   f[0] = (p[0] - P0) - LS * (expm1(u / LS) - u / LS);
   f[1] = -1.7 * x[1] + 0.2 * u;
@@ -73,6 +75,7 @@ static int fl_f(const double *x, const double *p, double *f, void *ud) {
 }
 
 static int fl_jac(const double *x, const double *p, double *J, void *ud) {
+  (void)p; (void)ud;
   double u = x[0] - 2 * LS;
   J[0] = -expm1(u / LS);
   J[1] = 0.2;
@@ -83,6 +86,7 @@ static int fl_jac(const double *x, const double *p, double *J, void *ud) {
 
 static int fl_B(const double *x, const double *p, const double *q1,
                 const double *q2, double *out, void *ud) {
+  (void)p; (void)ud;
   double u = x[0] - 2 * LS;
   out[0] = -exp(u / LS) / LS * q1[0] * q2[0];
   out[1] = 0.0;

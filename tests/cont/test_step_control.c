@@ -43,6 +43,7 @@ static int cusp_f(const double *x, const double *p, double *f, void *ud) {
 /* exact Jacobian: differences of f would shift the folds by h^2 / (6 u)
  * (6e-10 at u = 0.01), more than the position tolerance here */
 static int cusp_jac(const double *x, const double *p, double *J, void *ud) {
+  (void)p;
   double a = *(const double *)ud, u = x[0] - U0;
   J[0] = -3 * u * u + a;
   J[1] = 0.6 * u;
@@ -90,6 +91,7 @@ static void fold_pair(check_tally *T, double a, double dir) {
 }
 
 static int hf_f(const double *x, const double *p, double *f, void *ud) {
+  (void)ud;
   double u = x[0] - U0, r2 = x[1] * x[1] + x[2] * x[2], mu = u - UH;
   f[0] = -u * u - (p[0] - PC);
   f[1] = mu * x[1] - W * x[2] - x[1] * r2;
@@ -136,6 +138,7 @@ static void hopf_fold(check_tally *T, double us) {
 #define B2 (-0.0371)
 
 static int bt_f(const double *x, const double *p, double *f, void *ud) {
+  (void)ud;
   f[0] = x[1];
   f[1] = p[0] + B2 * x[0] + x[0] * x[0] - x[0] * x[1];
   return 0;

@@ -31,20 +31,24 @@
 typedef struct { double a, b; } gbm_par;
 
 static int gbm_rhs(double t, const double y[], double f[], void *p) {
+  (void)t;
   const gbm_par *q = p;
   for (int i = 0; i < 2; ++i) f[i] = q->a * y[i];
   return 0;
 }
 static int gbm_noise(double t, const double y[], double g[], void *p) {
+  (void)t;
   const gbm_par *q = p;
   for (int i = 0; i < 2; ++i) g[i] = q->b * y[i];
   return 0;
 }
 static int gbm_rhs1(double t, const double y[], double f[], void *p) {
+  (void)t;
   f[0] = ((const gbm_par *)p)->a * y[0];
   return 0;
 }
 static int gbm_noise1(double t, const double y[], double g[], void *p) {
+  (void)t;
   g[0] = ((const gbm_par *)p)->b * y[0];
   return 0;
 }
@@ -138,10 +142,12 @@ static void test_orders(check_tally *T) {
  * order 1/2 here.  Reference: Heun on the same path with h = T/2048. */
 typedef struct { double sig, c; } lev_par;
 static int lev_rhs(double t, const double y[], double f[], void *p) {
+  (void)p; (void)t; (void)y;
   f[0] = f[1] = 0.0;
   return 0;
 }
 static int lev_noise(double t, const double y[], double g[], void *p) {
+  (void)t;
   const lev_par *q = p;
   g[0] = q->sig;
   g[1] = q->c * y[0];
@@ -181,6 +187,7 @@ static void test_noncommutative(check_tally *T) {
 
 typedef struct { double buf[2 * 201]; int n; } traj;
 static int rec(double t, const double y[], void *p) {
+  (void)t;
   traj *tr = p;
   if (tr->n < 201) { tr->buf[2 * tr->n] = y[0]; tr->buf[2 * tr->n + 1] = y[1]; }
   tr->n++;
@@ -222,6 +229,7 @@ static void test_reproducible(check_tally *T) {
 
 /* Without noise Heun is the explicit trapezoidal rule: global order 2. */
 static int lin_rhs(double t, const double y[], double f[], void *p) {
+  (void)p;
   f[0] = -2.385 * y[0] + sin(1.37 * t);
   return 0;
 }

@@ -26,22 +26,28 @@ static double lin_exact(const lin_par *q, double y0, double t) {
 
 /* ---- harmonic oscillator y'' = -om^2 y ---- */
 static int osc_rhs(double t, const double y[], double f[], void *p) {
+  (void)t;
   double om = *(const double *)p;
   f[0] = y[1];
   f[1] = -om * om * y[0];
   return 0;
 }
-static double osc_event(double t, const double y[], void *p) { return y[0] - 0.4; }
+static double osc_event(double t, const double y[], void *p) {
+  (void)p; (void)t;
+  return y[0] - 0.4; }
 
 /* ---- bouncing ball: y'' = -g, reset v -> -e v at y = 0 ---- */
 typedef struct { double grav, e; } ball_par;
 static int ball_rhs(double t, const double y[], double f[], void *p) {
+  (void)t;
   const ball_par *b = p;
   f[0] = y[1];
   f[1] = -b->grav;
   return 0;
 }
-static double ball_event(double t, const double y[], void *p) { return y[0]; }
+static double ball_event(double t, const double y[], void *p) {
+  (void)p; (void)t;
+  return y[0]; }
 typedef struct { const ball_par *b; double times[8]; int n; } ball_log;
 static int ball_apply(double t, double y[], void *p) {
   ball_log *log = p;
@@ -54,12 +60,14 @@ static int ball_apply(double t, double y[], void *p) {
 
 /* ---- relaxation with a hard wall: y' = lam (1 - y), rhs refuses y > 1 ---- */
 static int wall_rhs(double t, const double y[], double f[], void *p) {
+  (void)t;
   double lam = *(const double *)p;
   if (y[0] > 1.0) return 1; /* recoverable: outside the domain */
   f[0] = lam * (1.0 - y[0]);
   return 0;
 }
 static int fatal_rhs(double t, const double y[], double f[], void *p) {
+  (void)p; (void)y;
   f[0] = 0.0;
   return t > 0.3 ? -1 : 0;
 }
@@ -79,6 +87,7 @@ static double rk4_error(const lin_par *q, double y0, double T, int nsteps) {
 
 typedef struct { double tmax_dev; int n; double t0, dt; } sample_log;
 static int log_sample(double t, const double y[], void *p) {
+  (void)y;
   sample_log *l = p;
   double want = l->t0 + l->n * l->dt;
   double dev = fabs(t - want);
