@@ -167,12 +167,22 @@ vf_model *vf_model_alloc(const vf_shape_table *table, const vf_params *p, int *s
 
 void vf_model_free(vf_model *m) { free(m); }
 
+/* setup_level reads only these fields: when none changed (a viscosity or
+ * the shear set along a branch, the hot path) its results stand. */
+static int same_level(const vf_params *a, const vf_params *b) {
+  return a->level == b->level && a->vstar == b->vstar && a->f3 == b->f3 &&
+         a->alpha_fixed == b->alpha_fixed;
+}
+
 int vf_model_set_params(vf_model *m, const vf_params *p) {
   if (!m || !params_fit_table(p, m->table)) return VF_EINVAL;
-  vf_model trial = *m;
-  trial.par = *p;
-  if (setup_level(&trial) != VF_SUCCESS) return VF_EINVAL;
-  *m = trial;
+  if (!same_level(&m->par, p)) {
+    vf_model trial = *m;
+    trial.par = *p;
+    if (setup_level(&trial) != VF_SUCCESS) return VF_EINVAL;
+    *m = trial;
+  }
+  m->par = *p;
   update_coefficients(m);
   return VF_SUCCESS;
 }

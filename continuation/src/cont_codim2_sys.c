@@ -13,6 +13,7 @@
 #include "cont/cont_normal_form.h"
 #include "cont/cont_status.h"
 #include "cont_dense.h"
+#include "cont_problem_impl.h"
 
 static double scale1(double a) { return fabs(a) > 1.0 ? fabs(a) : 1.0; }
 
@@ -251,6 +252,30 @@ int cont_cd2_jz_apply(cont_cd2_sys *S, int z, int ncol, const double *U, double 
   return jp_from_f(S, ip, &c, h, ncol, U, out);
 }
 
+/* g_derivative for every state z < n into row n of DH (leading dimension
+ * n + 1), the same sums in the same order: J_z U_k = B(U_k, e_z) for all z
+ * at once per column U_k (fold: U = v, W = w; Hopf: U = Vm, W = Wm), so
+ * that the shifted Jacobians of B are shared by the n states. */
+static int g_state_derivatives(cont_cd2_sys *S, double *DH) {
+  int n = S->n, N = n + 1, st;
+  int ncol = S->kind == CONT_CURVE2_FOLD ? 1 : n;
+  const double *U = S->kind == CONT_CURVE2_FOLD ? S->v : S->Vm;
+  const double *W = S->kind == CONT_CURVE2_FOLD ? S->w : S->Wm;
+  double *Bk = S->big; /* n x n scratch (big is free here) */
+  for (int z = 0; z < n; z++) DH[n + (size_t)z * N] = 0.0;
+  for (int k = 0; k < ncol; k++) {
+    const double *Uk = U + (size_t)k * n, *Wk = W + (size_t)k * n;
+    if ((st = cont_eval_B_unit_columns(S->E, S->x, S->p, Uk, Bk))) return st;
+    for (int z = 0; z < n; z++) {
+      double s = DH[n + (size_t)z * N];
+      for (int i = 0; i < n; i++) s += Wk[i] * Bk[i + (size_t)z * n];
+      DH[n + (size_t)z * N] = s;
+    }
+  }
+  for (int z = 0; z < n; z++) DH[n + (size_t)z * N] = -DH[n + (size_t)z * N];
+  return CONT_SUCCESS;
+}
+
 /* -w^T L_z v: fold  -w^T J_z v;  Hopf  -<Wm, J_z Vm>_F, since for
  * antisymmetric V, W  W^T (2 A (.) I) V = <W, A V + V A^T>/2 = <W, A V>. */
 static int g_derivative(cont_cd2_sys *S, int z, double *gz) {
@@ -276,7 +301,8 @@ int cont_cd2_DH(cont_cd2_sys *S, const double *y, double *DH) {
     return st;
   if ((st = cont_eval_fp(S->E, S->x, S->p, S->ip2, &DH[(size_t)(n + 1) * N])))
     return st;
-  for (int z = 0; z < n + 2; z++)
+  if ((st = g_state_derivatives(S, DH))) return st;
+  for (int z = n; z < n + 2; z++)
     if ((st = g_derivative(S, z, &DH[n + (size_t)z * N]))) return st;
   return CONT_SUCCESS;
 }

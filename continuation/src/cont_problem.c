@@ -10,6 +10,7 @@
 #include "cont/cont_status.h"
 #include "cont_dense.h"
 #include "cont_refuse.h"
+#include "cont_problem_impl.h"
 
 struct cont_eval {
   cont_problem P;
@@ -21,6 +22,8 @@ struct cont_eval {
   cont_csc *Jsp;              /* sparse Jacobian scratch (owned) */
   double *Jd;                 /* dense Jacobian scratch (n*n, with jac) */
   double *jv;                 /* n: J v */
+  double *Bcols;              /* 2 n*n + 2 n (with jac): the stencils of
+                                 cont_eval_B_unit_columns and their |J e_z| */
   double *d1, *d2, *d3;       /* n: stencil values at h, h/2; best value */
   double fmag;                /* largest |f| (or |J v|) of the last stencil */
   /* Accepted Jacobian steps (cont_fd_params step_control): per column j
@@ -180,8 +183,9 @@ cont_eval *cont_eval_alloc_status(const cont_problem *P,
   }
   carve(E, block, n, np);
   if (P->jac) E->Jd = malloc(sizeof(double) * n * n);
+  if (P->jac) E->Bcols = malloc(sizeof(double) * 2 * n * (n + 1));
   if (P->jac_sparse) E->Jsp = alloc_own_csc(P->n, P->nnz);
-  if ((P->jac && !E->Jd) || (P->jac_sparse && !E->Jsp)) {
+  if ((P->jac && (!E->Jd || !E->Bcols)) || (P->jac_sparse && !E->Jsp)) {
     cont_eval_free(E);
     return NULL;
   }
@@ -195,6 +199,7 @@ void cont_eval_free(cont_eval *E) {
   free(E->xt); /* the block */
   free_own_csc(E->Jsp);
   free(E->Jd);
+  free(E->Bcols);
   free(E);
 }
 
@@ -712,6 +717,82 @@ int cont_eval_B(cont_eval *E, const double *x, const double *p,
     for (int i = 0; i < n; i++) E->acc[i] *= n1 * n2;
   }
   memcpy(out, E->acc, sizeof(double) * n);
+  return CONT_SUCCESS;
+}
+
+/* One stencil of B_stencil (from the exact dense Jacobian, step hs) for
+ * every v = e_z at once: D[:, z] = [J(x + hs u) e_z - J(x - hs u) e_z] / 2hs
+ * with the sums of B_stencil (J e_z as jac_times forms it, 0 + J[i][z])
+ * and fmag[z] the largest |J e_z|_inf of the two shifts. */
+static int B_stencil_unit_columns(cont_eval *E, const double *x,
+                                  const double *p, double hs, double *D,
+                                  double *fmag) {
+  int n = E->P.n, st;
+  memset(D, 0, sizeof(double) * n * n);
+  memset(fmag, 0, sizeof(double) * n);
+  for (int s1 = -1; s1 <= 1; s1 += 2) {
+    double c = s1;
+    for (int i = 0; i < n; i++) {
+      double s = x[i];
+      s += hs * c * E->u[i];
+      E->xt[i] = s;
+    }
+    if ((st = cont_eval_jac(E, E->xt, p, E->Jd))) return st;
+    for (int z = 0; z < n; z++) {
+      double *col = D + (size_t)z * n, m = 0.0;
+      const double *Jz = E->Jd + (size_t)z * n;
+      for (int i = 0; i < n; i++) {
+        double jv = 0.0 + Jz[i];
+        if (fabs(jv) > m) m = fabs(jv);
+        col[i] += c * jv;
+      }
+      fmag[z] = fmax(fmag[z], m);
+    }
+  }
+  for (size_t k = 0; k < (size_t)n * n; k++) D[k] /= 2 * hs;
+  return CONT_SUCCESS;
+}
+
+int cont_eval_B_unit_columns(cont_eval *E, const double *x, const double *p,
+                             const double *q, double *out) {
+  if (!E || !x || !p || !q || !out) return CONT_EINVAL;
+  int n = E->P.n, st;
+  double *e = E->t1;
+  if (E->P.B || !E->P.jac || !BC_via_jac(E) || !fd_controlled(E)) {
+    for (int z = 0; z < n; z++) {
+      memset(e, 0, sizeof(double) * n);
+      e[z] = 1.0;
+      if ((st = cont_eval_B(E, x, p, q, e, out + (size_t)z * n))) return st;
+    }
+    return CONT_SUCCESS;
+  }
+  /* B_controlled's first pair (2h, h) for all columns from four
+   * Jacobians; a column whose pair is not accepted at once goes the
+   * whole way through cont_eval_B */
+  double n1 = normalise(n, q, E->u);
+  if (!(n1 > 0)) {
+    memset(out, 0, sizeof(double) * n * n);
+    return CONT_SUCCESS;
+  }
+  double h = E->fd.B_step * scale_dir(E, x);
+  double *D2 = E->Bcols, *D1 = D2 + (size_t)n * n, *m2 = D1 + (size_t)n * n,
+         *m1 = m2 + n;
+  if ((st = B_stencil_unit_columns(E, x, p, 2 * h, D2, m2))) return st;
+  if ((st = B_stencil_unit_columns(E, x, p, h, D1, m1))) return st;
+  for (int z = 0; z < n; z++) {
+    double best = 0.0, *o = out + (size_t)z * n;
+    double noise = 4 * DBL_EPSILON * m2[z] / (2 * h) +
+                   4 * DBL_EPSILON * m1[z] / h;
+    memcpy(E->d1, D2 + (size_t)z * n, sizeof(double) * n);
+    memcpy(E->d2, D1 + (size_t)z * n, sizeof(double) * n);
+    if (fd_control_step(E, noise, h, h, 0, &best) == 0.0) {
+      for (int i = 0; i < n; i++) o[i] = E->d3[i] * n1; /* |e_z| = 1 */
+      continue;
+    }
+    memset(e, 0, sizeof(double) * n);
+    e[z] = 1.0;
+    if ((st = cont_eval_B(E, x, p, q, e, o))) return st; /* E->u as here */
+  }
   return CONT_SUCCESS;
 }
 
