@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "boundary_internal.h"
+#include "cont/cont_status.h"
 #include "status_internal.h"
 
 /* A located crossing of a traced curve with a seed line (seed dedup). */
@@ -46,6 +47,49 @@ struct vf_bd_workspace {
 };
 
 /* ---------------------------------------------------------------------- */
+const char *vf_bd_curve_stop_name(int stop) {
+  switch (stop) {
+  case VF_BD_STOP_BOX:
+    return "box edge";
+  case VF_BD_STOP_CLOSED:
+    return "closed";
+  case VF_BD_STOP_MAXPTS:
+    return "max points";
+  case VF_BD_STOP_FAILED:
+    return "FAILED";
+  case VF_BD_STOP_UNDEFINED:
+    return "connection undefined beyond (tank-treading boundary)";
+  default:
+    return "?";
+  }
+}
+
+/* Sum of the engine counters of the two traced curve types. */
+int vf_bd_get_stats(const vf_bd_workspace *w, cont_curve_stats *curve,
+                    cont_eval_stats *eval) {
+  if (!w) return VF_EINVAL;
+  cont_curve_stats cs = {0, 0, 0, 0};
+  cont_eval_stats es = {0, 0, 0, 0};
+  for (int d = 0; d < 2; d++) {
+    cont_curve_stats c1;
+    cont_eval_stats e1;
+    if (!w->tracer.c2[d] ||
+        cont_curve2_get_stats(w->tracer.c2[d], &c1, &e1) != CONT_SUCCESS)
+      continue;
+    cs.newton_iters += c1.newton_iters;
+    cs.corrector_fails += c1.corrector_fails;
+    cs.step_rejections += c1.step_rejections;
+    cs.steps += c1.steps;
+    es.f_evals += e1.f_evals;
+    es.jac_evals += e1.jac_evals;
+    es.fd_f_evals += e1.fd_f_evals;
+    es.jac_balances += e1.jac_balances;
+  }
+  if (curve) *curve = cs;
+  if (eval) *eval = es;
+  return VF_SUCCESS;
+}
+
 const char *vf_bd_label_name(int label) {
   switch (label) {
   case VF_BD_LABEL_SN_THETA0:

@@ -62,6 +62,8 @@ struct vf_classify_workspace {
   section shp;   /* maxima of alpha_D */
   double fp_dist_prev;
   int decided, capped, started;
+  int fail_status;        /* status of the failed iterate, 0 if none */
+  long checks;            /* check intervals begun since vf_classify_set */
   vf_attractor res;
 };
 
@@ -617,6 +619,8 @@ int vf_classify_set(vf_classify_workspace *w, double alpha0, double theta0) {
   w->have_prev = 0;
   w->fp_dist_prev = INFINITY;
   w->decided = w->capped = 0;
+  w->fail_status = 0;
+  w->checks = 0;
   w->started = 1;
   memset(&w->res, 0, sizeof w->res);
   w->res.kind = VF_ATTR_UNDECIDED;
@@ -700,9 +704,10 @@ int vf_classify_iterate(vf_classify_workspace *w) {
   if (!w || !w->started) return VF_EINVAL;
   if (w->decided || w->capped) return VF_SUCCESS;
   double t_target = fmin(now_t(w) + w->dt_check, w->t_cap);
+  w->checks++;
   int st = advance(w, t_target);
   w->res.steps = work_done(w);
-  if (st != VF_SUCCESS) return st;
+  if (st != VF_SUCCESS) { w->fail_status = st; return st; }
   const double *y = vf_ode_solver_y(w->main);
   w->res.t_used = t_target;
   w->res.resets_total = w->resets;
@@ -723,6 +728,36 @@ int vf_classify_test(const vf_classify_workspace *w) {
 
 const vf_attractor *vf_classify_result(const vf_classify_workspace *w) {
   return &w->res;
+}
+
+int vf_classify_stop_reason(const vf_classify_workspace *w) {
+  if (!w || !w->started) return VF_CLASSIFY_RUNNING;
+  if (w->decided) return VF_CLASSIFY_DECIDED;
+  if (w->capped) return VF_CLASSIFY_CAPPED;
+  if (w->fail_status == VF_EWORK) return VF_CLASSIFY_WORK_LIMIT;
+  if (w->fail_status != 0) return VF_CLASSIFY_INTEGRATOR;
+  return VF_CLASSIFY_RUNNING;
+}
+
+const char *vf_classify_stop_name(int reason) {
+  switch (reason) {
+  case VF_CLASSIFY_RUNNING: return "running";
+  case VF_CLASSIFY_DECIDED: return "attractor decided";
+  case VF_CLASSIFY_CAPPED: return "time cap reached undecided";
+  case VF_CLASSIFY_WORK_LIMIT: return "work limit (max_steps) reached";
+  case VF_CLASSIFY_INTEGRATOR: return "integrator failed";
+  default: return "unknown";
+  }
+}
+
+int vf_classify_get_stats(const vf_classify_workspace *w, long *steps,
+                          long *fine_steps, long *checks, long *resets) {
+  if (!w) return VF_EINVAL;
+  if (steps) *steps = (long)vf_ode_solver_nsteps(w->main);
+  if (fine_steps) *fine_steps = (long)w->fine_steps;
+  if (checks) *checks = w->checks;
+  if (resets) *resets = w->resets;
+  return VF_SUCCESS;
 }
 
 int vf_classify(vf_classify_workspace *w, double alpha0, double theta0,

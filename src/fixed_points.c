@@ -39,6 +39,8 @@ struct vf_fp_workspace {
   double y[2], f[2];
   double resid;
   double step;     /* size of the last Newton step taken (step_size) */
+  /* counters since the last vf_fp_find (vf_fp_get_stats) */
+  long n_newton, n_polish, n_polish_ok;
 };
 
 void vf_fp_params_default(vf_fp_params *p) {
@@ -477,6 +479,7 @@ static double step_size(const double y[2], const double dy[2]) {
  * rounding size (newton_tol) is taken as it is. */
 int vf_fp_newton_iterate(vf_fp_workspace *w) {
   double J[4], sigma[2];
+  w->n_newton++;
   int st = vf_model_jac(w->nm, w->y, J);
   if (st != VF_SUCCESS) return st;
   if ((st = row_scales(w->nm, w->y, w->f, J, sigma)) != VF_SUCCESS) return st;
@@ -543,8 +546,30 @@ static int fill_point(vf_fp_workspace *w, const vf_model *m, const double y[2],
  * decreases the scaled residual any more is accepted if that residual is at
  * rounding level (scaled_tol).  Either way the scaled residual must end
  * below scaled_tol, else VF_EMAXITER. */
+/* One polish, counted (vf_fp_get_stats). */
+static int polish_once(vf_fp_workspace *w, const vf_model *m,
+                       const double y0[2], vf_fixed_point *fp);
+
 int vf_fp_polish(vf_fp_workspace *w, const vf_model *m, const double y0[2],
                  vf_fixed_point *fp) {
+  if (!w) return VF_EINVAL;
+  w->n_polish++;
+  int st = polish_once(w, m, y0, fp);
+  if (st == VF_SUCCESS) w->n_polish_ok++;
+  return st;
+}
+
+int vf_fp_get_stats(const vf_fp_workspace *w, long *newton_iters,
+                    long *polishes, long *polishes_ok) {
+  if (!w) return VF_EINVAL;
+  if (newton_iters) *newton_iters = w->n_newton;
+  if (polishes) *polishes = w->n_polish;
+  if (polishes_ok) *polishes_ok = w->n_polish_ok;
+  return VF_SUCCESS;
+}
+
+static int polish_once(vf_fp_workspace *w, const vf_model *m,
+                       const double y0[2], vf_fixed_point *fp) {
   int st = vf_fp_newton_set(w, m, y0);
   if (st != VF_SUCCESS) return st;
   /* after the first step below newton_tol, up to 3 more while they still
@@ -624,6 +649,7 @@ int vf_fp_find(vf_fp_workspace *w, const vf_model *m, vf_fixed_point *out,
                size_t max_out, size_t *n_found) {
   if (!w || !m || !n_found || (max_out > 0 && !out)) return VF_EINVAL;
   *n_found = 0;
+  w->n_newton = w->n_polish = w->n_polish_ok = 0;
   const vf_params *p = vf_model_params(m);
   if (!(p->shear > 0.0) || !isfinite(p->shear)) return VF_EINVAL;
   size_t ncand = 0;

@@ -74,6 +74,7 @@ vf_register_tests(vf vesflow_lib
     test_model
     test_model_levels
     test_model_qs
+    test_model_stats
     test_noise
     test_noise_split
     test_ode

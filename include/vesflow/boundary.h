@@ -136,6 +136,7 @@
 #include <stddef.h>
 
 #include "cont/cont_curve.h"
+#include "cont/cont_problem.h"
 #include "vesflow/model.h"
 #include "vesflow/status.h"
 
@@ -199,6 +200,10 @@ typedef enum {
                               (it has met the tank-treading boundary,
                               VF_TSC_STOP_UNDEFINED of tsconnect.h) */
 } vf_bd_stop;
+
+/* Text of a vf_bd_stop ("box edge", "closed", "max points", "FAILED", ...);
+ * "?" for any other value.  Static storage, never NULL. */
+const char *vf_bd_curve_stop_name(int stop);
 
 /* Every tolerance, count and step of the computation.  Defaults
  * (vf_bd_params_default) in brackets. */
@@ -385,6 +390,15 @@ const vf_bd_special *vf_bd_get_special(const vf_bd_workspace *w, size_t k);
 /* Last error message ("" if none). */
 const char *vf_bd_message(const vf_bd_workspace *w);
 const vf_bd_params *vf_bd_get_params(const vf_bd_workspace *w);
+/* Counters of the engine summed over the workspace's fold and Hopf curves
+ * (cont_curve2_get_stats of each) since vf_bd_alloc, as SUNDIALS'
+ * CVodeGetNum*: *curve the tracers' Newton iterations, corrector failures,
+ * step rejections and accepted steps (cont_curve_stats), *eval the
+ * evaluations of f and Jacobians (cont_eval_stats).  Either pointer may be
+ * NULL.  Seeds, classification and the TS line are not counted.
+ * VF_SUCCESS, or VF_EINVAL for w NULL (nothing written). */
+int vf_bd_get_stats(const vf_bd_workspace *w, cont_curve_stats *curve,
+                    cont_eval_stats *eval);
 
 /* The plane's viscosity parameter id (VF_PAR_ETA_IN or VF_PAR_ETA_MB). */
 vf_param_id vf_bd_visc_param(vf_bd_plane plane);

@@ -228,6 +228,36 @@ int vf_classify_test(const vf_classify_workspace *w);
 /* The current result (kind VF_ATTR_UNDECIDED until decided). */
 const vf_attractor *vf_classify_result(const vf_classify_workspace *w);
 
+/* Why the run stands where it does (vf_classify_stop_reason). */
+enum {
+  VF_CLASSIFY_RUNNING = 0,    /* set, not yet decided, capped or failed
+                                 (also before the first vf_classify_set) */
+  VF_CLASSIFY_DECIDED = 1,    /* an attractor was decided */
+  VF_CLASSIFY_CAPPED = 2,     /* the time cap t_cap passed undecided */
+  VF_CLASSIFY_WORK_LIMIT = 3, /* params.max_steps spent (VF_EWORK) */
+  VF_CLASSIFY_INTEGRATOR = 4  /* the integrator failed (another status) */
+};
+/* The stop reason of the current run (a VF_CLASSIFY_* value); w NULL
+ * gives VF_CLASSIFY_RUNNING (0).  vf_classify_set sets it back to running;
+ * it does not change what vf_classify_test returns. */
+int vf_classify_stop_reason(const vf_classify_workspace *w);
+/* Text for a VF_CLASSIFY_* reason ("attractor decided", ...); "unknown"
+ * for any other value.  Static storage, never NULL. */
+const char *vf_classify_stop_name(int reason);
+/* Counters of the current run (since the last successful vf_classify_set;
+ * all 0 before the first), as SUNDIALS'
+ * CVodeGetNum*: any pointer may be NULL (that counter is not written).
+ *   steps       accepted steps of the trajectory integrator
+ *   fine_steps  steps re-integrating sample intervals to locate section
+ *               events (steps + fine_steps is the work of params.max_steps
+ *               and vf_attractor.steps)
+ *   checks      check intervals begun (vf_classify_iterate calls that
+ *               integrated)
+ *   resets      applications of the reset rule (vf_attractor.resets_total)
+ * VF_SUCCESS, or VF_EINVAL for w NULL (nothing written). */
+int vf_classify_get_stats(const vf_classify_workspace *w, long *steps,
+                          long *fine_steps, long *checks, long *resets);
+
 /* Driver: set, then iterate until test says stop.  Fills *out (also when
  * undecided).  VF_SUCCESS, VF_EUNDECIDED, VF_EINVAL, VF_EWORK (the work
  * limit params.max_steps; *out holds the state of the run so far) or an

@@ -234,6 +234,20 @@ void vf_fp_newton_state(const vf_fp_workspace *w, double y[2], double *residual)
 int vf_fp_polish(vf_fp_workspace *w, const vf_model *m, const double y0[2],
                  vf_fixed_point *fp);
 
+/* Counters since the start of the last vf_fp_find (or since _alloc, before
+ * the first), as SUNDIALS' CVodeGetNum*; polishes and Newton steps called
+ * directly are counted as well.  Any pointer may be NULL.
+ *   newton_iters      vf_fp_newton_iterate calls (every polish's steps,
+ *                     including the last, rejected one)
+ *   polishes          vf_fp_polish calls (two per candidate root in the
+ *                     find: from theta and from its mirror)
+ *   polishes_ok       of those, the ones that converged (VF_SUCCESS); a
+ *                     find's n_found <= polishes_ok (duplicates and points
+ *                     outside the family are dropped)
+ * VF_SUCCESS, or VF_EINVAL for w NULL (nothing written). */
+int vf_fp_get_stats(const vf_fp_workspace *w, long *newton_iters,
+                    long *polishes, long *polishes_ok);
+
 #ifdef __cplusplus
 }
 #endif

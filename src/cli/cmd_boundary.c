@@ -68,22 +68,7 @@ static int validate(const cli_command *cmd, bd_options *o, int eta_in_given,
   return 0;
 }
 
-static const char *stop_name(int stop) {
-  switch (stop) {
-  case VF_BD_STOP_BOX:
-    return "box edge";
-  case VF_BD_STOP_CLOSED:
-    return "closed";
-  case VF_BD_STOP_MAXPTS:
-    return "max points";
-  case VF_BD_STOP_FAILED:
-    return "FAILED";
-  case VF_BD_STOP_UNDEFINED:
-    return "connection undefined beyond (tank-treading boundary)";
-  default:
-    return "?";
-  }
-}
+static const char *stop_name(int stop) { return vf_bd_curve_stop_name(stop); }
 
 static int write_common_header(cli_tsv *w, const bd_options *o,
                                const char *what) {

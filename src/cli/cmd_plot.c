@@ -9,6 +9,8 @@
  * branches solid where stable (n_unstable = 0) and dashed where unstable,
  * special points (LP, HB, BP; BT, CP, GH on two-parameter curves) marked and
  * labelled; boundary curves solid where they bound the tank-treading region;
+ * periodic-orbit branches (`vesflow cycles`) as period and amplitude panels
+ * in the same style; `vesflow compare` as one boundary colour per model level;
  * sweep maps as one coloured cell per grid point and state; trajectories as
  * alpha_D(t), theta(t) and the (alpha_D, theta) plane.
  *
@@ -36,8 +38,11 @@
 typedef enum {
   PK_UNKNOWN = 0, PK_RUN, PK_BRANCH, PK_SPECIAL, PK_BD_CURVES, PK_BD_SPECIAL,
   PK_SWEEP, PK_PHASE, PK_FIXED, PK_SHAPE, PK_FIG2, PK_FIG3, PK_INSET, PK_KS,
-  PK_TSLINE, PK_ENG_PO, PK_ENG_POSPECIAL, PK_ENG_BRANCH, PK_ENG_SPECIAL, PK_ENG_CURVE2, PK_ENG_SPECIAL2
+  PK_TSLINE, PK_ENG_PO, PK_ENG_POSPECIAL, PK_ENG_BRANCH, PK_ENG_SPECIAL, PK_ENG_CURVE2, PK_ENG_SPECIAL2,
+  PK_CYCLES, PK_CYC_SPECIAL, PK_COMPARE
 } plot_kind;
+
+#define PLOT_MAXMODELS 8
 
 /* What the header says, and the few facts of the rows a drawing needs. */
 typedef struct {
@@ -52,6 +57,8 @@ typedef struct {
   double xs[2], ys[2];         /* sweep: grid spacing in x and in ln shear */
   double series_vstar[PLOT_MAXSERIES];
   int series_line[PLOT_MAXSERIES];
+  char model[PLOT_MAXMODELS][32]; /* compare: the model levels, in order */
+  int nmodels;
 } plot_table;
 
 typedef struct {
@@ -158,6 +165,11 @@ static plot_kind table_kind(const plot_table *t) {
   if (strcmp(s, "boundary") == 0)
     return has(t, "kind", "visc") ? PK_BD_CURVES : has(t, "type", "visc") ? PK_BD_SPECIAL
                                                                           : PK_UNKNOWN;
+  if (strcmp(s, "cycles") == 0)
+    return has(t, "period", "stable") ? PK_CYCLES : has(t, "label", "period") ? PK_CYC_SPECIAL
+                                                                             : PK_UNKNOWN;
+  if (strcmp(s, "compare") == 0 && has(t, "model", "kind") && has(t, "visc", "curve"))
+    return PK_COMPARE;
   if (strcmp(s, "sweep") == 0 && has(t, "x", "shear") && has(t, "state", NULL)) return PK_SWEEP;
   if (has(t, "series", "line") && has(t, "visc", "shear")) return PK_PHASE;
   if (strcmp(s, "fixed-points") == 0 && has(t, "alpha_D", "stable")) return PK_FIXED;
@@ -206,13 +218,27 @@ static double min_gap(double *v, long n, int logscale) {
   return gap;
 }
 
+/* compare: the model level of a row, noted once (at most PLOT_MAXMODELS). */
+static void note_model(plot_table *t, const char *line, int mc) {
+  for (int i = 1; i < mc && line; i++) {
+    line = strchr(line, '\t');
+    if (line) line++;
+  }
+  size_t n = line ? strcspn(line, "\t\r\n") : 0;
+  if (n == 0 || n >= sizeof t->model[0] || strcspn(line, "'") < n) return;
+  for (int i = 0; i < t->nmodels; i++)
+    if (strncmp(t->model[i], line, n) == 0 && t->model[i][n] == '\0') return;
+  if (t->nmodels < PLOT_MAXMODELS) memcpy(t->model[t->nmodels++], line, n);
+}
+
 typedef struct {
   double xv[4096], yv[4096];
   long nx, ny;
 } grid_scan;
 
 static void scan_row(plot_table *t, plot_kind k, const char *line, grid_scan *g) {
-  int gc = k == PK_BRANCH ? col(t, "branch") : k == PK_BD_CURVES ? col(t, "curve")
+  int gc = k == PK_BRANCH || k == PK_CYCLES ? col(t, "branch")
+           : k == PK_BD_CURVES || k == PK_COMPARE ? col(t, "curve")
            : k == PK_PHASE ? col(t, "series") : 0;
   double gv = gc ? field(line, gc) : NAN;
   if (isfinite(gv) && gv >= 0 && gv < PLOT_MAXSERIES && gv > t->max_group) t->max_group = (long)gv;
@@ -220,6 +246,7 @@ static void scan_row(plot_table *t, plot_kind k, const char *line, grid_scan *g)
     t->series_vstar[(int)gv] = field(line, col(t, "vstar"));
     t->series_line[(int)gv] = (int)field(line, col(t, "line"));
   }
+  if (k == PK_COMPARE) note_model(t, line, col(t, "model"));
   if (k == PK_SWEEP) {
     double x = field(line, col(t, "x")), y = field(line, col(t, "shear"));
     if (isfinite(x)) note_grid(g->xv, &g->nx, x);
@@ -371,6 +398,23 @@ static int is_yes(const char *v) { return v && strcmp(v, "yes") == 0; }
 
 /* ---- equilibrium branches and special points -------------------------------- */
 
+/* The lines of branches (group g = 0..max_group, one colour each): solid
+ * where stable[0] holds on the row, dashed where stable[1] does; then the
+ * legend's two entries (the plot command continues after them). */
+static void gp_stability_lines(FILE *fp, const plot_job *j, int xc, int yc, const char *g,
+                               const char stable[2][32]) {
+  static const char *const style[2] = {"lw 2.5", "lw 1.5 dt 2"};
+  for (int u = 0; u < 2; u++) {
+    fprintf(fp, "for [b=0:%ld] ", j->t->max_group);
+    gp_data(fp, j);
+    fprintf(fp, " using %d:(keep(%s == b && %s, %s) ? $%d : NaN) with lines %s "
+                "lc rgb word(cl, b %% %zu + 1) notitle, \\\n     ",
+            xc, g, stable[u], g, yc, style[u], NCOLORS);
+  }
+  fprintf(fp, "NaN with lines lw 2.5 lc rgb '#555555' title 'stable', \\\n     "
+              "NaN with lines lw 1.5 dt 2 lc rgb '#555555' title 'unstable', \\\n     ");
+}
+
 static void draw_branch(FILE *fp, const plot_job *j) {
   const plot_table *t = j->t;
   int po = j->kind == PK_ENG_PO, eng = j->kind == PK_ENG_BRANCH || po;
@@ -391,19 +435,43 @@ static void draw_branch(FILE *fp, const plot_job *j) {
   gp_keep_function(fp);
   gp_label_function(fp, "|");
   gp_colors(fp);
-  static const char *const part[2][2] = {{"== 0", "lw 2.5"}, {"> 0", "lw 1.5 dt 2"}};
+  char stable[2][32];
+  snprintf(stable[0], sizeof stable[0], "column(%d) == 0", nu);
+  snprintf(stable[1], sizeof stable[1], "column(%d) > 0", nu);
   fprintf(fp, "plot ");
-  for (int u = 0; u < 2; u++) {
-    fprintf(fp, "for [b=0:%ld] ", t->max_group);
-    gp_data(fp, j);
-    fprintf(fp, " using %d:(keep(%s == b && column(%d) %s, %s) ? $%d : NaN) with lines %s "
-                "lc rgb word(cl, b %% %zu + 1) notitle, \\\n     ",
-            xc, g, nu, part[u][0], g, yc, part[u][1], NCOLORS);
-  }
-  fprintf(fp, "NaN with lines lw 2.5 lc rgb '#555555' title 'stable', \\\n     "
-              "NaN with lines lw 1.5 dt 2 lc rgb '#555555' title 'unstable', \\\n     ");
+  gp_stability_lines(fp, j, xc, yc, g, stable);
   gp_label_series(fp, j->data, x, y, lab);
   fputc('\n', fp);
+}
+
+/* The periodic-orbit branches of `vesflow cycles`: the period and, below,
+ * the amplitude against the varied parameter, stable (stable = 1) solid. */
+static void draw_cycles(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  int xc = col(t, plot_param(t, "vary")), sc = col(t, "stable");
+  int yc[2] = {col(t, "period"), col(t, "amplitude") ? col(t, "amplitude") : col(t, "alpha_min")};
+  const char *yl[2] = {"period (τ)", col(t, "amplitude") ? "amplitude" : "min α_D"};
+  char g[32], x[16], y[16], lab[32], stable[2][32];
+  snprintf(g, sizeof g, "column(%d)", col(t, "branch"));
+  snprintf(x, sizeof x, "%d", xc);
+  snprintf(lab, sizeof lab, "strcol(%d)", col(t, "label"));
+  snprintf(stable[0], sizeof stable[0], "column(%d) == 1", sc);
+  snprintf(stable[1], sizeof stable[1], "column(%d) != 1", sc);
+  fprintf(fp, "set multiplot layout 2,1\n");
+  for (int p = 0; p < 2; p++) {
+    if (p == 0) gp_title(fp, j, "cycles");
+    else fprintf(fp, "unset title\n");
+    snprintf(y, sizeof y, "$%d", yc[p]);
+    gp_axes(fp, axis_label(t->col[xc - 1]), yl[p], is_yes(plot_param(t, "log")), 0);
+    gp_keep_function(fp);
+    gp_label_function(fp, "|");
+    gp_colors(fp);
+    fprintf(fp, "plot ");
+    gp_stability_lines(fp, j, xc, yc[p], g, stable);
+    gp_label_series(fp, j->data, x, y, lab);
+    fputc('\n', fp);
+  }
+  fprintf(fp, "unset multiplot\n");
 }
 
 /* Special-point tables alone: the points, labelled. */
@@ -413,7 +481,8 @@ static void draw_special(FILE *fp, const plot_job *j) {
   if (j->kind == PK_ENG_SPECIAL) xc = 4 + t->eng_k, yc = 4 + t->eng_np, lc = 1;
   else if (j->kind == PK_ENG_SPECIAL2) xc = 5, yc = 6, lc = 1;
   else if (j->kind == PK_ENG_POSPECIAL) xc = 5 + t->eng_k, yc = 5 + t->eng_np, lc = 1;
-  else xc = col(t, plot_param(t, "vary")), yc = col(t, "alpha_D"), lc = col(t, "label");
+  else xc = col(t, plot_param(t, "vary")), lc = col(t, "label"),
+       yc = col(t, j->kind == PK_CYC_SPECIAL ? "period" : "alpha_D");
   char x[16], y[16], lab[32];
   snprintf(x, sizeof x, "%d", xc);
   snprintf(y, sizeof y, "$%d", yc);
@@ -422,6 +491,8 @@ static void draw_special(FILE *fp, const plot_job *j) {
   gp_axes(fp, axis_label(t->col[xc - 1]), axis_label(t->col[yc - 1]),
           is_yes(plot_param(t, "log")), 0);
   gp_label_function(fp, "|");
+  /* a cycle branch's ends (EP) are the points of its special table too */
+  if (j->kind == PK_CYC_SPECIAL) fprintf(fp, "spec(s) = s ne '-' && s ne ''\n");
   fprintf(fp, "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot ");
   gp_label_series(fp, j->data, x, y, lab);
   fputc('\n', fp);
@@ -486,9 +557,47 @@ static void gp_bd_special_series(FILE *fp, const plot_job *j, const char *data) 
   }
 }
 
+/* The boundary curves c = 0..max_group of the rows where sel holds: solid
+ * where they bound the tank-treading region (boundary = 1), thin dashed
+ * where not. */
+static void gp_bd_lines(FILE *fp, const plot_job *j, const char *sel, const char *color) {
+  const plot_table *t = j->t;
+  int cc = col(t, "curve"), bc = col(t, "boundary"), vc = col(t, "visc"), sc = col(t, "shear");
+  for (int on = 1; on >= 0; on--) {
+    fprintf(fp, "for [c=0:%ld] ", t->max_group);
+    gp_data(fp, j);
+    fprintf(fp, " using %d:(keep(column(%d) == c && %s && column(%d) == %d, column(%d)) ? $%d "
+                ": NaN) with lines %s lc rgb '%s' notitle, \\\n     ", vc, cc, sel, bc, on,
+            cc, sc, on ? "lw 3" : "lw 1.2 dt 2", color);
+  }
+}
+
+/* `vesflow compare`: the boundary of each model level, one colour each,
+ * with the special points (BT, CP, GH, X) of all levels. */
+static void draw_compare(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  int mc = col(t, "model"), kc = col(t, "kind");
+  gp_title(fp, j, "tank-treading boundary per model level");
+  boundary_labels(fp, t);
+  gp_keep_function(fp);
+  gp_sp_function(fp);
+  fprintf(fp, "plot ");
+  for (int m = 0; m < t->nmodels; m++) {
+    char sel[128];
+    snprintf(sel, sizeof sel, "strcol(%d) eq '%s' && (strcol(%d) eq 'fold' || strcol(%d) eq "
+             "'hopf')", mc, t->model[m], kc, kc);
+    gp_bd_lines(fp, j, sel, plot_colors[m % NCOLORS]);
+    fprintf(fp, "NaN with lines lw 3 lc rgb '%s' title '%s', \\\n     ",
+            plot_colors[m % NCOLORS], t->model[m]);
+  }
+  fprintf(fp, "NaN with lines lw 1.2 dt 2 lc rgb '#555555' title 'fold / Hopf inside'");
+  gp_bd_special_series(fp, j, j->data);
+  fputc('\n', fp);
+}
+
 static void draw_boundary(FILE *fp, const plot_job *j) {
   const plot_table *t = j->t;
-  int cc = col(t, "curve"), kc = col(t, "kind"), bc = col(t, "boundary");
+  int cc = col(t, "curve"), kc = col(t, "kind");
   int ec = col(t, "bistable_edge"), vc = col(t, "visc"), sc = col(t, "shear");
   gp_title(fp, j, "tank-treading boundary");
   boundary_labels(fp, t);
@@ -497,15 +606,12 @@ static void draw_boundary(FILE *fp, const plot_job *j) {
   gp_sp_function(fp);
   static const char *const kinds[2][2] = {{"1", "fold"}, {"2", "hopf"}};
   fprintf(fp, "plot ");
-  for (int k = 0; k < 2; k++)
-    for (int on = 1; on >= 0; on--) {
-      fprintf(fp, "for [c=0:%ld] ", t->max_group);
-      gp_data(fp, j);
-      fprintf(fp, " using %d:(keep(column(%d) == c && (strcol(%d) eq '%s' || strcol(%d) eq "
-                  "'%s') && column(%d) == %d, column(%d)) ? $%d : NaN) with lines %s lc rgb "
-                  "'%s' notitle, \\\n     ", vc, cc, kc, kinds[k][0], kc, kinds[k][1], bc,
-              on, cc, sc, on ? "lw 3" : "lw 1.2 dt 2", plot_colors[k]);
-    }
+  for (int k = 0; k < 2; k++) {
+    char sel[96];
+    snprintf(sel, sizeof sel, "(strcol(%d) eq '%s' || strcol(%d) eq '%s')", kc, kinds[k][0],
+             kc, kinds[k][1]);
+    gp_bd_lines(fp, j, sel, plot_colors[k]);
+  }
   if (ec) {
     fprintf(fp, "for [c=0:%ld] ", t->max_group);
     gp_data(fp, j);
@@ -722,8 +828,8 @@ static void draw_other(FILE *fp, const plot_job *j) {
 
 static void write_plot_script(FILE *fp, size_t dlen, int cairo, const void *ctx) {
   const plot_job *j = ctx;
-  int wide = j->kind == PK_RUN;
-  cli_plot_preamble(fp, j->png, dlen, cairo, wide ? 1500 : 1000, wide ? 520 : 650);
+  int wide = j->kind == PK_RUN, tall = j->kind == PK_CYCLES;
+  cli_plot_preamble(fp, j->png, dlen, cairo, wide ? 1500 : 1000, wide ? 520 : tall ? 900 : 650);
   switch (j->kind) {
   case PK_RUN: draw_run(fp, j); break;
   case PK_BRANCH: case PK_ENG_BRANCH: case PK_ENG_PO: draw_branch(fp, j); break;
@@ -733,6 +839,9 @@ static void write_plot_script(FILE *fp, size_t dlen, int cairo, const void *ctx)
   case PK_ENG_CURVE2: draw_curve2(fp, j); break;
   case PK_BD_CURVES: draw_boundary(fp, j); break;
   case PK_BD_SPECIAL: draw_bd_special(fp, j); break;
+  case PK_CYCLES: draw_cycles(fp, j); break;
+  case PK_CYC_SPECIAL: draw_special(fp, j); break;
+  case PK_COMPARE: draw_compare(fp, j); break;
   case PK_SWEEP: draw_sweep(fp, j); break;
   case PK_PHASE: draw_phase(fp, j); break;
   default: draw_other(fp, j); break;
@@ -801,11 +910,20 @@ static void sibling_columns(plot_job *j, const char *special_path) {
   plot_table_free(&st);
 }
 
+/* compare: its special points are rows of the table itself (kind BT, ...). */
+static void compare_columns(plot_job *j) {
+  snprintf(j->sib_x, sizeof j->sib_x, "%d", col(j->t, "visc"));
+  snprintf(j->sib_y, sizeof j->sib_y, "$%d", col(j->t, "shear"));
+  snprintf(j->sib_lab, sizeof j->sib_lab, "sptype(strcol(%d))", col(j->t, "kind"));
+}
+
 /* The columns a drawing reads exist (a header that names the command but
  * lacks them is refused as unknown). */
 static int columns_ok(const plot_table *t, plot_kind k) {
   switch (k) {
-  case PK_BRANCH: case PK_SPECIAL: return col(t, plot_param(t, "vary")) > 0;
+  case PK_BRANCH: case PK_SPECIAL: case PK_CYC_SPECIAL: return col(t, plot_param(t, "vary")) > 0;
+  case PK_CYCLES: return col(t, plot_param(t, "vary")) > 0 && has(t, "branch", "label");
+  case PK_COMPARE: return has(t, "boundary", "shear") && t->nmodels > 0;
   case PK_ENG_BRANCH: return t->eng_np > 0 && t->eng_k >= 0 && t->ncols >= 3 + t->eng_np &&
                              col(t, "n_unstable") && col(t, "label");
   case PK_ENG_PO: return t->eng_np > 0 && t->eng_k >= 0 && t->ncols >= 5 + t->eng_np &&
@@ -863,12 +981,29 @@ static int parse_plot(const cli_command *cmd, int argc, char **argv, plot_args *
   return r == CLI_PARSE_OK && !a->data ? CLI_PARSE_ERROR : r;
 }
 
+/* The commands whose tables plot draws (those recognised by their header's
+ * command; a few figure tables are recognised by their columns). */
+#define DRAWN_LIST "run, continue, boundary, cycles, compare, sweep, phase-diagram, " \
+                   "fixed-points, shape, tsline, paper"
+
+static int drawn_command(const char *s) {
+  char item[80];
+  snprintf(item, sizeof item, ", %s,", s);
+  return strlen(s) < 64 && strstr(", " DRAWN_LIST ",", item) != NULL;
+}
+
 /* Refuse what cannot be drawn or written, before any work: exit 2. */
 static int check_inputs(const cli_command *cmd, const plot_args *a, const char *png,
                         plot_table *t, plot_kind *kind) {
   char err[512];
   if (read_table(a->data, t, kind) != 0) {
     cli_error(cmd, "FILE.tsv: cannot read '%s': %s", a->data, strerror(errno));
+    return CLI_EXIT_USAGE;
+  }
+  if (*kind == PK_UNKNOWN && t->source[0] && strncmp(t->source, "cont-", 5) != 0 &&
+      !drawn_command(t->source)) {
+    cli_error(cmd, "%s: tables of 'vesflow %s' are not drawn (drawn: %s)", a->data, t->source,
+              DRAWN_LIST);
     return CLI_EXIT_USAGE;
   }
   if (*kind == PK_UNKNOWN || !columns_ok(t, *kind) || t->nrows == 0) {
@@ -925,6 +1060,7 @@ static int render(const cli_command *cmd, const char *named, const char *png, pl
   j.data = data;
   j.sibling = sib;
   if (sib || kind == PK_BD_SPECIAL) sibling_columns(&j, sib ? special : table);
+  if (kind == PK_COMPARE) compare_columns(&j);
   int rc = CLI_EXIT_OK;
   if (!data) rc = CLI_EXIT_NUMERIC, snprintf(err, sizeof err, "cannot resolve '%s'", named);
   else if (cli_plot_render(png, write_plot_script, &j, err, sizeof err) != 0)

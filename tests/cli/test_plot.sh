@@ -54,6 +54,29 @@ check "fixed points" plotted "$w/fp.tsv" "fixed points" "title 'stable'"
 "$bin" shape --vstar 0.78 -o "$w/shape.tsv"
 check "shape family" plotted "$w/shape.tsv" "shape family" "F / 8πκ"
 
+"$bin" cycles --vstar 0.78 --vary shear --from 2 --to 4 --kind tumbling --eta-in 4.6 \
+  -o "$w/cyc.tsv" --special "$w/cyc_special.tsv" >/dev/null 2>&1
+st=$(colnum "$w/cyc.tsv" stable); pe=$(colnum "$w/cyc.tsv" period); am=$(colnum "$w/cyc.tsv" amplitude)
+sx=$(colnum "$w/cyc.tsv" shear)
+check "cycles branch: period (column $pe) against shear, stable (column $st) = 1 solid" \
+  plotted "$w/cyc.tsv" cycles "using $sx:(keep(column(1) == b && column($st) == 1, column(1)) ? \$$pe"
+check "cycles branch: amplitude (column $am) in a second panel, unstable dashed" \
+  bash -c "grep -q 'multiplot layout 2,1' '$w/cyc.gp' && grep -qF 'column($st) != 1, column(1)) ? \$$am : NaN) with lines lw 1.5 dt 2' '$w/cyc.gp'"
+check "cycles special points alone: labelled, the branch ends (EP) included" \
+  bash -c "'$bin' plot '$w/cyc_special.tsv' && grep -q \"spec(s) = s ne '-' && s ne ''\$\" '$w/cyc_special.gp' && [ -s '$w/cyc_special.png' ]"
+
+# a compare table of two model levels, as `vesflow compare` writes it
+{ printf '# vesflow 0.1.0 compare\n# vstar: 0.78\n# plane: eta-in:shear\n'
+  printf '# columns:\tmodel\tcurve\tkind\tboundary\tlabel\tvisc\tshear\talpha_D\ttheta\n'
+  printf 'ellipsoid\t0\tfold\t1\tsn\t3.97\t0.1\t0.5\t0\nellipsoid\t0\tfold\t0\tsn\t3.98\t4.1\t0.5\t0\n'
+  printf 'ellipsoid\t0\tBT\t-\t-\t3.98\t4.1\t0.5\t0\nqs-cubic\t0\tfold\t1\tsn\t1.2\t0.1\t0.5\t0\n'
+  printf 'qs-cubic\t0\tfold\t1\tsn\t1.25\t1.2\t0.5\t0\nqs-cubic\t1\thopf\t1\thb\t1.7\t90\t0.5\t0\n'
+  printf 'qs-cubic\t1\thopf\t1\thb\t1.75\t9.5\t0.5\t0\n'; } >"$w/compare.tsv"
+check "compare: one legend entry per model level" \
+  bash -c "'$bin' plot '$w/compare.tsv' >/dev/null && grep -q \"title 'ellipsoid'\" '$w/compare.gp' && grep -q \"title 'qs-cubic'\" '$w/compare.gp' && [ -s '$w/compare.png' ]"
+check "compare: boundary curves solid where boundary = 1, BT marked" \
+  bash -c "grep -qF \"strcol(1) eq 'qs-cubic' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 1\" '$w/compare.gp' && grep -q \"eq 'BT'\" '$w/compare.gp'"
+
 # the engine's own format (as cont_eq_write_branch writes it)
 printf '# cont-branch 2\n# units: the problem'"'"'s own\n# n: 1\n# np: 2\n# free_parameter_index: 1\n# legend: row, parameters, state, ...\n# columns:\trow\ta\tb\tx\tn_unstable\ttf_fold\ttf_bp\ttf_hopf\tlabel\n0\t1\t-1\t1\t0\t1\t1\t-\tEP\n1\t1\t-0.5\t0.7\t0\t1\t1\t-\t-\n2\t1\t0\t0\t1\t0\t1\t-\tLP\n3\t1\t-0.5\t-0.7\t1\t-1\t1\t-\tEP\n# stopped: left the parameter box\n' >"$w/eng.tsv"
 check "engine branch (cont-branch 2): free parameter b (column 3) against x (column 4)" \
@@ -71,7 +94,7 @@ expect_plot_usage() { # word, then arguments of vesflow plot
 expect_plot_usage "missing" 
 expect_plot_usage "cannot read" "$w/no-such-table.tsv"
 printf '# vesflow 0.1.0 frobnicate\n# columns:\ta\tb\n1\t2\n' >"$w/unknown.tsv"
-expect_plot_usage "not a table vesflow writes" "$w/unknown.tsv" -o out.png
+expect_plot_usage "tables of 'vesflow frobnicate' are not drawn (drawn: run, continue" "$w/unknown.tsv" -o out.png
 printf 'just\ttext\n1\t2\n' >"$w/plain.tsv"
 expect_plot_usage "not a table vesflow writes" "$w/plain.tsv" -o out.png
 grep '^#' "$w/cont.tsv" >"$w/empty.tsv"
