@@ -7,8 +7,11 @@
  * Continuation: cycles per CPU second over the whole branch (Hopf search
  * or start integration included, and without it), median of R runs.  Integration: every
  * k-th row's parameter classified from the rest shape (vf_classify,
- * defaults), periods compared with the branch's.  Usage: bench_cycles
- * [repeats (3)] [k (10)]. */
+ * defaults), periods compared with the branch's.  Charts: the branch in
+ * the regular chart (the default, ntst 120) against the s chart (ntst 60,
+ * as it ran before the regular chart), both to the same end (alpha_end
+ * 1e-4, the s chart's smallest), cycles per CPU second and the CPU time of
+ * the whole branch.  Usage: bench_cycles [repeats (3)] [k (10)]. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -44,13 +47,17 @@ static double cpu_now(void) {
 
 /* One continuation run (CPU seconds; *t_start the part spent in
  * vf_cycles_set: Hopf search or start integration); *w left allocated. */
-static double time_branch(const vf_shape_table *t, const bench_case *c, vf_cycles **w,
-                          double *t_start) {
+static double time_branch(const vf_shape_table *t, const bench_case *c, int chart,
+                          vf_cycles **w, double *t_start) {
   vf_params p = case_params(c);
+  vf_cycles_params cp;
+  vf_cycles_params_default(&cp);
+  cp.chart = chart;
+  if (chart == VF_CYC_CHART_S) cp.po.ntst = 60;
   int st;
   char msg[256];
   double t0 = cpu_now();
-  *w = vf_cycles_alloc(t, &p, c->vary, c->from, c->to, c->kind, NULL, &st, msg, sizeof msg);
+  *w = vf_cycles_alloc(t, &p, c->vary, c->from, c->to, c->kind, &cp, &st, msg, sizeof msg);
   if (*w) st = vf_cycles_set(*w);
   *t_start = cpu_now() - t0;
   while (*w && st == VF_SUCCESS && (st = vf_cycles_test(*w)) == VF_CONTINUE)
@@ -89,6 +96,26 @@ static double time_integration(const vf_shape_table *t, const bench_case *c,
   return dt;
 }
 
+/* The same branch in the s chart; the regular chart's rows and CPU time
+ * (median) given. */
+static void compare_charts(const vf_shape_table *t, const bench_case *c, int repeats,
+                           size_t nrows, double tc) {
+  double times[BENCH_MAX_REPEATS], starts[BENCH_MAX_REPEATS];
+  vf_cycles *w = NULL;
+  for (int r = 0; r < repeats; r++) {
+    vf_cycles_free(w);
+    times[r] = time_branch(t, c, VF_CYC_CHART_S, &w, &starts[r]);
+    if (!isfinite(times[r])) break;
+  }
+  double ts_chart = bench_median(times, repeats);
+  size_t ns = vf_cycles_nrows(w);
+  printf("%s: s chart %zu cycles in %.3f s CPU: %.0f cycles per CPU s; regular chart %zu "
+         "in %.3f s: %.0f per CPU s; ratio regular : s per cycle %.2fx, per branch %.2fx\n",
+         c->name, ns, ts_chart, ns / ts_chart, nrows, tc, nrows / tc,
+         (nrows / tc) / (ns / ts_chart), ts_chart / tc);
+  vf_cycles_free(w);
+}
+
 int main(int argc, char **argv) {
   int repeats = argc > 1 ? atoi(argv[1]) : 3, k = argc > 2 ? atoi(argv[2]) : 10;
   if (repeats < 1 || repeats > BENCH_MAX_REPEATS || k < 1) {
@@ -108,7 +135,7 @@ int main(int argc, char **argv) {
     double wall0 = bench_now();
     for (int r = 0; r < repeats; r++) {
       vf_cycles_free(w);
-      times[r] = time_branch(t, c, &w, &starts[r]);
+      times[r] = time_branch(t, c, VF_CYC_CHART_REGULAR, &w, &starts[r]);
       if (!isfinite(times[r])) { vf_cycles_free(w); vf_shape_table_free(t); return 1; }
     }
     double wall = (bench_now() - wall0) / repeats;
@@ -128,6 +155,7 @@ int main(int argc, char **argv) {
     printf("%s: ratio continuation : integration, per cycle: %.1fx (branch without its "
            "start: %.1fx)\n", c->name, (nrows / tc) / (n / ti),
            (nrows / (tc - ts)) / (n / ti));
+    compare_charts(t, c, repeats, nrows, tc);
     vf_cycles_free(w);
   }
   vf_shape_table_free(t);

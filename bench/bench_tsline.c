@@ -15,6 +15,9 @@
  * is their bracket (1e-4).  Two baselines: the phase diagram's sampling
  * (10 equally spaced viscosities), and the bisection at the viscosities of
  * the continuation's points (the same line, equal output; run once).
+ * The end on the tank-treading boundary, located by the continuation
+ * (vf_tsc_end_locate), is timed on its own and measured against the end
+ * at 10x tighter tolerances.
  * Usage: bench_tsline [--plane eta-in|eta-mb] [--vstar V] [--repeats N]. */
 #include <math.h>
 #include <stdio.h>
@@ -71,6 +74,36 @@ static double run_continuation(vf_tsc_workspace *w, vf_tsc_curve *c[2],
   return bench_now() - t0;
 }
 
+/* The end on the saddle-node curve from the last traced point before it
+ * (c's point n - 2, when c ends on the located end): seconds (median of
+ * repeats) and its relative distance in (visc, shear) from the end
+ * located at 10x tighter tolerances. */
+static double time_end(vf_tsc_workspace *w, const vf_tsc_curve *c, const bench_cfg *b,
+                       double *err, int *n_eval) {
+  vf_tsc_end_result e, tight;
+  *err = INFINITY;
+  size_t n = vf_tsc_curve_npoints(c);
+  if (vf_tsc_curve_end(c, &e) != VF_SUCCESS || n < 2) return NAN;
+  const vf_tsc_point *q = vf_tsc_curve_points(c) + n - 2;
+  int dir = q->dvisc > 0 ? 1 : -1;
+  double t[BENCH_MAX_REPEATS];
+  for (int k = 0; k < b->repeats; k++) {
+    double t0 = bench_now();
+    vf_tsc_end_locate(w, b->which, q->visc, q->shear, dir, &e, NULL, 0);
+    t[k] = bench_now() - t0;
+  }
+  vf_tsc_params tp = *vf_tsc_get_params(w), tighter = tp;
+  tighter.rtol = 1e-13;
+  tighter.atol = 1e-15;
+  vf_tsc_set_params(w, &tighter);
+  if (vf_tsc_end_locate(w, b->which, q->visc, q->shear, dir, &tight, NULL, 0) == VF_SUCCESS)
+    *err = fmax(fabs(e.fold.visc - tight.fold.visc) / tight.fold.visc,
+                fabs(e.fold.shear - tight.fold.shear) / tight.fold.shear);
+  vf_tsc_set_params(w, &tp);
+  *n_eval = e.n_eval;
+  return bench_median(t, b->repeats);
+}
+
 /* Largest relative error of the curve's points against a tighter locate. */
 static double curve_accuracy(vf_model *m, const bench_cfg *b,
                              const vf_tsc_curve *c) {
@@ -96,6 +129,18 @@ static double curve_accuracy(vf_model *m, const bench_cfg *b,
   }
   vf_tsc_free(w);
   return emax;
+}
+
+static void print_end(double tend, int end_eval, double end_err,
+                      const vf_tsc_point *q, size_t n0) {
+  if (!isfinite(tend)) {
+    printf("end on the saddle-node curve: not located\n");
+    return;
+  }
+  printf("end on the saddle-node curve (part of the continuation above): %.4f s, "
+         "%d G_f evaluations, error %.1e (vs rtol 1e-13); last traced point "
+         "%.1e off in visc\n", tend, end_eval, end_err,
+         n0 > 1 ? fabs(q[n0 - 2].visc - q[n0 - 1].visc) : NAN);
 }
 
 static void parse(int argc, char **argv, bench_cfg *b) {
@@ -171,7 +216,9 @@ int main(int argc, char **argv) {
       if (!(h == 0 && i + 1 == nh && vf_tsc_curve_stop(c[0]) == VF_TSC_STOP_UNDEFINED))
         vs[nv++] = qh[i].visc;
   }
-  double te = run_bisection(m, &b, vs, nv, &ne);
+  double te = run_bisection(m, &b, vs, nv, &ne), end_err;
+  int end_eval = 0;
+  double tend = time_end(w, c[0], &b, &end_err, &end_eval);
   free(vs);
   printf("# V* %g, %s plane, box visc [%g, %g] x shear [0.1, 100], %d repeats "
          "(median)\n", b.vstar, b.which == VF_PAR_ETA_IN ? "eta_in" : "eta_mb",
@@ -189,6 +236,7 @@ int main(int argc, char **argv) {
          b.n_visc, nb, mb, 1e3 * mb / (nb ? nb : 1));
   printf("bisection 1e-4, at the continuation's %d viscosities: %d points %8.3f s  (%.1f ms/point)\n",
          nv, ne, te, 1e3 * te / (ne ? ne : 1));
+  print_end(tend, end_eval, end_err, q, n0);
   printf("ratio, same points:        bisection / continuation(1e-12) = %.1fx, "
          "/ continuation(1e-9) = %.1fx\n", te / mc, te / mf);
   printf("ratio, phase-diagram sampling (%d samples) / continuation(1e-12) = %.1fx wall\n",

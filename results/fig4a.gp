@@ -13,11 +13,11 @@ set xrange [0:10]
 set yrange [0.10000000000000001:100]
 set key outside right top font ',11' box opaque
 set grid
-set label 1 'tank-treading' at 0.79280211601463868,2.2387211385683399 center rotate by 90 front tc rgb '#000000' font ',14'
+set label 1 'tank-treading' at 0.79280211601463724,2.2387211385683399 center rotate by 90 front tc rgb '#000000' font ',14'
 set label 2 'tumbling' at 8,0.22908676527677732 center rotate by 0 front tc rgb '#000000' font ',16'
 set label 3 'swinging' at 7.5,35.481338923357541 center rotate by 0 front tc rgb '#000000' font ',16'
-set label 4 'bistable' at 0.34868959991759829,16.105095837638924 right rotate by 0 front tc rgb '#000000' font ',11'
-set arrow 4 from 0.34868959991759829,16.105095837638924 to 1.5486895999175982,7.3204981080176914 front lw 1.2 lc rgb '#333333'
+set label 4 'bistable' at 0.34868959991849291,16.105095837639066 right rotate by 0 front tc rgb '#000000' font ',11'
+set arrow 4 from 0.34868959991849291,16.105095837639066 to 1.5486895999184929,7.3204981080177571 front lw 1.2 lc rgb '#333333'
 set multiplot
 set rmargin at screen 0.63
 plot 'fig4a.tsv' using 4:($3==4 ? $5 : 1/0) with filledcurves closed lc rgb '#7f7f7f' dt 1 lw 2.5 fs transparent solid 0.45 noborder title 'two stable tank-treading states', \
@@ -35,9 +35,9 @@ plot 'fig4a.tsv' using 4:($3==4 ? $5 : 1/0) with filledcurves closed lc rgb '#7f
      'fig4a.tsv' using 4:($3==2 ? $5 : 1/0) with lines lc rgb '#0072b2' dt 1 lw 2.5 title 'V* = 0.78 tumbling → swinging', \
      'fig4a.tsv' using 4:($3==8 ? $5 : 1/0) with lines lc rgb '#d55e00' dt 1 lw 2.5 title 'V* = 0.85 tumbling → swinging', \
      'fig4a.tsv' using 4:($3==14 ? $5 : 1/0) with lines lc rgb '#009e73' dt 1 lw 2.5 title 'V* = 0.9 tumbling → swinging', \
-     'fig4a.tsv' using 4:($3==3 ? $5 : 1/0) with lines lc rgb '#0072b2' dt 4 lw 1.5 title 'V* = 0.78 reset reading (α_{reset} = 10^{-7})', \
-     'fig4a.tsv' using 4:($3==9 ? $5 : 1/0) with lines lc rgb '#d55e00' dt 4 lw 1.5 title 'V* = 0.85 reset reading (α_{reset} = 10^{-7})', \
-     'fig4a.tsv' using 4:($3==15 ? $5 : 1/0) with lines lc rgb '#009e73' dt 4 lw 1.5 title 'V* = 0.9 reset reading (α_{reset} = 10^{-7})'
+     'fig4a.tsv' using 4:($3==3 && $7==1 ? $5 : 1/0) with lines lc rgb '#0072b2' dt 4 lw 1.5 title 'V* = 0.78 reset reading (α_{reset} = 10^{-7})', \
+     'fig4a.tsv' using 4:($3==9 && $7==1 ? $5 : 1/0) with lines lc rgb '#d55e00' dt 4 lw 1.5 title 'V* = 0.85 reset reading (α_{reset} = 10^{-7})', \
+     'fig4a.tsv' using 4:($3==15 && $7==1 ? $5 : 1/0) with lines lc rgb '#009e73' dt 4 lw 1.5 title 'V* = 0.9 reset reading (α_{reset} = 10^{-7})'
 unset label
 unset arrow
 unset key
@@ -47,8 +47,8 @@ set lmargin
 set rmargin
 set origin 0.7,0.08
 set size 0.29,0.5
-set xrange [1.0445230703598467:2.0342880323656103]
-set yrange [3.2068983832726645:100]
+set xrange [1.0445230703290243:2.0342880323861579]
+set yrange [3.2068983832726672:100]
 set title 'magnified: bistable window, V* = 0.78'
 set ytics (4.9, 12, 28, 65)
 set xtics 0.5

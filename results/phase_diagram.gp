@@ -13,13 +13,13 @@ set xrange [1:10]
 set yrange [0.10000000000000001:100]
 set key outside right top font ',11' box opaque
 set grid
-set label 1 'tank-treading' at 2.4890309329941358,3.1622776601683795 center rotate by 0 front tc rgb '#000000' font ',16'
+set label 1 'tank-treading' at 2.4890309329941362,3.1622776601683795 center rotate by 0 front tc rgb '#000000' font ',16'
 set label 2 'tumbling' at 8.1999999999999993,0.22908676527677732 center rotate by 0 front tc rgb '#000000' font ',16'
 set label 3 'swinging' at 4.4663491554187935,25.118864315095809 center rotate by 90 front tc rgb '#0072b2' font ',9'
-set label 4 'swinging' at 5.1818124283510123,25.118864315095809 center rotate by 90 front tc rgb '#d55e00' font ',9'
-set label 5 'swinging' at 6.1171872645815455,25.118864315095809 center rotate by 90 front tc rgb '#009e73' font ',9'
-set label 6 'bistable' at 2.9356720918914725,9.6345658564090844 right rotate by 0 front tc rgb '#000000' font ',11'
-set arrow 6 from 2.9356720918914725,9.6345658564090844 to 4.0156720918914726,4.3793481165495836 front lw 1.2 lc rgb '#333333'
+set label 4 'swinging' at 5.1818124283510132,25.118864315095809 center rotate by 90 front tc rgb '#d55e00' font ',9'
+set label 5 'swinging' at 6.1171872645815437,25.118864315095809 center rotate by 90 front tc rgb '#009e73' font ',9'
+set label 6 'bistable' at 2.9356720918914743,9.6345658564090844 right rotate by 0 front tc rgb '#000000' font ',11'
+set arrow 6 from 2.9356720918914743,9.6345658564090844 to 4.0156720918914743,4.3793481165495836 front lw 1.2 lc rgb '#333333'
 set multiplot
 set rmargin at screen 0.63
 plot 'phase_diagram.tsv' using 4:($3==4 ? $5 : 1/0) with filledcurves closed lc rgb '#7f7f7f' dt 1 lw 2.5 fs transparent solid 0.45 noborder title 'two stable tank-treading states', \

@@ -16,6 +16,7 @@ set(VF_SOURCES
     classify.c
     continue.c
     cycles.c
+    cycles_chart.c
     cycles_end.c
     cycles_start.c
     dynamics.c
@@ -35,10 +36,13 @@ set(VF_SOURCES
     noise.c
     ode.c
     problem.c
+    qs_cycles.c
+    redcell.c
     shape_table.c
     status.c
     sweep.c
-    tsconnect.c)
+    tsconnect.c
+    tsconnect_end.c)
 add_library(vesflow_obj OBJECT ${VF_SOURCES})
 set_target_properties(vesflow_obj PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(vesflow_obj PRIVATE ${PROJECT_SOURCE_DIR}/include
@@ -86,6 +90,9 @@ set(VF_CLI_SOURCES
     cli/cmd_phase_diagram.c
     cli/cmd_phase_diagram_plot.c
     cli/cmd_plot.c
+    cli/cmd_redcell.c
+    cli/cmd_redcell_data.c
+    cli/cmd_redcell_tst.c
     cli/cmd_run.c
     cli/cmd_shape.c
     cli/cmd_sweep.c

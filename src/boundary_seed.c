@@ -129,46 +129,21 @@ static void sample_at(bd_eval *e, double s, double th, double v, double u,
   m->ok = 1;
 }
 
-/* manifold_sample (below) on another model level (model.h): its dF/ds and
- * its B inverted for the viscosity by the model. */
-static void level_manifold_sample(bd_eval *e, double s, double u, bd_msample *m) {
+/* The fixed point at shape s on the shear line u, if any (docs/model.md section
+ * 5): sin 2theta = c F'(alpha) / shear with c = 3 / (16 pi V*) and
+ * F' = -(dF/ds) / (2s) (the model level's dF/ds, model.h) does not involve
+ * the viscosities, and cos 2theta = 1/B fixes the plane's viscosity
+ * (vf_model_visc_for_B: B = b1 + b2 / D solved for D = 1 + f2 (eta_in - 1)
+ * + f2 f3 eta_mb on the ellipsoid, docs/model.md section 4). */
+static void manifold_sample(bd_eval *e, double s, double u, bd_msample *m) {
   const vf_model *md = e->model;
+  memset(m, 0, sizeof *m);
+  m->s = s;
   double c = 3.0 / (16.0 * BD_PI * e->base.vstar), a = vf_model_alpha_of_s(md, s), v;
   double sin2t = c * (-0.5 * vf_model_bending_ds(md, s) / s) / exp(u);
   if (!(fabs(sin2t) < 1.0) || !(a > 0) || !(s > 0)) return;
   double th = 0.5 * asin(sin2t);
   if (vf_model_visc_for_B(md, s, 1.0 / cos(2.0 * th), e->vid, &v)) return;
-  sample_at(e, s, th, v, u, m);
-}
-
-/* The fixed point at shape s on the shear line u, if any (docs/model.md section
- * 5): sin 2theta = c F'(alpha) / shear with c = 3 / (16 pi V*) does not
- * involve the viscosities, and cos 2theta = 1/B with B = b1 + b2 / D
- * (docs/model.md section 4, b1 = f0 f1, b2 = f0 / f1) fixes
- * D = 1 + f2 (eta_in - 1) + f2 f3 eta_mb, hence the plane's viscosity. */
-static void manifold_sample(bd_eval *e, double s, double u, bd_msample *m) {
-  vf_shape_point sp;
-  memset(m, 0, sizeof *m);
-  m->s = s;
-  if (vf_model_level_of(e->model) != VF_MODEL_ELLIPSOID) {
-    level_manifold_sample(e, s, u, m);
-    return;
-  }
-  if (vf_shape_table_eval(e->table, s, &sp)) return;
-  double c = 3.0 / (16.0 * BD_PI * e->base.vstar);
-  double sin2t = c * sp.dF_dalpha / exp(u);
-  double a = sp.alpha;
-  if (!(fabs(sin2t) < 1.0) || !(a > 0)) return;
-  double th = 0.5 * asin(sin2t), B = 1.0 / cos(2.0 * th);
-  double b1 = 2.0 * a / (1.0 + a * a);
-  double b2 = (1.0 - a * a) * (1.0 - a * a) / (2.0 * a * (1.0 + a * a));
-  if (!(B > b1)) return;
-  double D = b2 / (B - b1);
-  double f3 = e->base.f3 == VF_F3_FULL ? sp.f3full : sp.f3dev;
-  double v = e->plane == VF_BD_PLANE_ETA_IN
-                 ? 1.0 + (D - 1.0 - sp.f2 * f3 * e->base.eta_mb) / sp.f2
-                 : (D - 1.0 - sp.f2 * (e->base.eta_in - 1.0)) / (sp.f2 * f3);
-  if (!isfinite(v)) return;
   sample_at(e, s, th, v, u, m);
 }
 

@@ -32,7 +32,8 @@ const char *vf_cycles_sp_name(int type) {
 void vf_cycles_params_default(vf_cycles_params *p) {
   memset(p, 0, sizeof *p);
   cont_po_params_default(&p->po);
-  p->po.ntst = 60;
+  p->po.ntst = 120; /* the regular chart's end at alpha_end 1e-12: p to 4e-12
+                       (60: 1e-8; the s chart ran with 60) */
   cont_po_branch_params_default(&p->branch);
   p->branch.curve.h0 = 0.01;
   p->branch.curve.hmax = 0.05;
@@ -47,13 +48,17 @@ void vf_cycles_params_default(vf_cycles_params *p) {
   p->law_points = 5;
   p->connection_bracket = 0.05;
   p->log_shear = 1;
+  p->chart = VF_CYC_CHART_REGULAR;
 }
 
 int vf_cycles_params_check(const vf_cycles_params *p, char *msg, size_t len) {
   if (!p) return vf__invalid(msg, len, "cycles: params is NULL");
-  if (!(p->alpha_end >= VF_CYC_ALPHA_END_MIN && p->alpha_end <= 0.1))
-    return vf__invalid(msg, len, "cycles: alpha_end must be in [%g, 0.1]",
-                       VF_CYC_ALPHA_END_MIN);
+  if (p->chart != VF_CYC_CHART_S && p->chart != VF_CYC_CHART_REGULAR)
+    return vf__invalid(msg, len, "cycles: chart must be VF_CYC_CHART_S or VF_CYC_CHART_REGULAR");
+  double amin = p->chart == VF_CYC_CHART_S ? VF_CYC_ALPHA_END_MIN_S : VF_CYC_ALPHA_END_MIN;
+  if (!(p->alpha_end >= amin && p->alpha_end <= 0.1))
+    return vf__invalid(msg, len, "cycles: alpha_end must be in [%g, 0.1]%s", amin,
+                       p->chart == VF_CYC_CHART_S ? " in the s chart" : "");
   if (!(p->t_transient_strain >= 0 && p->t_transient_strain <= 1e6))
     return vf__invalid(msg, len, "cycles: t_transient_strain must be in [0, 1e6]");
   if (p->law_points < 3 || p->law_points > 32)
@@ -67,8 +72,8 @@ int vf_cycles_params_check(const vf_cycles_params *p, char *msg, size_t len) {
   if (p->n_at_values > 1000)
     return vf__invalid(msg, len, "cycles: n_at_values must be <= 1000");
   if (p->branch.detect_pd != 1)
-    return vf__invalid(msg, len, "cycles: branch.detect_pd must be 1 (the "
-                       "multiplier is read from the PD test 1 + mu)");
+    return vf__invalid(msg, len, "cycles: branch.detect_pd must be 1 (the s chart "
+                       "reads the multiplier from the PD test 1 + mu)");
   return vf_continue_params_check(&p->cont, msg, len);
 }
 
@@ -99,6 +104,11 @@ static int check_alloc_args(const vf_shape_table *table, const vf_params *base,
   return VF_SUCCESS;
 }
 
+/* (C2) of cycles_chart.c is the Keller-Skalak ellipsoid's B. */
+static int ks_ellipsoid(const vf_params *p) {
+  return p->level == VF_MODEL_ELLIPSOID && p->friction == VF_FRICTION_KS;
+}
+
 /* Problem (per_shear, log shear), engine evaluator, orbit, integrator. */
 static int alloc_engine(vf_cycles *w) {
   int st;
@@ -114,7 +124,15 @@ static int alloc_engine(vf_cycles *w) {
   w->po = w->E ? cont_po_alloc(w->E, &w->par.po) : NULL;
   w->ode = w->E ? cont_ode_alloc(w->E, NULL) : NULL;
   w->model = vf_model_alloc(w->table, &w->base, &st);
-  return w->E && w->po && w->ode && w->model ? VF_SUCCESS : VF_ENOMEM;
+  if (!(w->E && w->po && w->ode && w->model)) return VF_ENOMEM;
+  w->regular = w->par.chart == VF_CYC_CHART_REGULAR && ks_ellipsoid(&w->base);
+  if (!w->regular) return VF_SUCCESS;
+  if ((st = vf__cyc_chart_init(&w->chart, w->pr, w->table, w->par.po.ncol))) return st;
+  w->Ec = cont_eval_alloc(&w->chart.cp, NULL);
+  w->poc = w->Ec ? cont_po_alloc(w->Ec, &w->par.po) : NULL;
+  w->tr_tau = malloc((VF_CYC_TRANSFER + 1) * sizeof *w->tr_tau);
+  w->tr_x = malloc(2 * (VF_CYC_TRANSFER + 1) * sizeof *w->tr_x);
+  return w->poc && w->tr_tau && w->tr_x ? VF_SUCCESS : VF_ENOMEM;
 }
 
 vf_cycles *vf_cycles_alloc(const vf_shape_table *table, const vf_params *base,
@@ -125,6 +143,10 @@ vf_cycles *vf_cycles_alloc(const vf_shape_table *table, const vf_params *base,
   vf_cycles_params def;
   if (!params) vf_cycles_params_default(&def);
   if (st == VF_SUCCESS) st = vf_cycles_params_check(params ? params : &def, msg, msglen);
+  if (st == VF_SUCCESS && !ks_ellipsoid(base) &&
+      (params ? params : &def)->alpha_end < VF_CYC_ALPHA_END_MIN_S)
+    st = vf__invalid(msg, msglen, "cycles: alpha_end must be >= %g for a model level other "
+                     "than the Keller-Skalak ellipsoid (the s chart)", VF_CYC_ALPHA_END_MIN_S);
   vf_cycles *w = st == VF_SUCCESS ? calloc(1, sizeof *w) : NULL;
   if (st == VF_SUCCESS && !w) st = VF_ENOMEM;
   if (w) {
@@ -150,6 +172,11 @@ void vf_cycles_free(vf_cycles *w) {
   cont_eval_free(w->E);
   vf_problem_free(w->pr);
   vf_model_free(w->model);
+  cont_po_free(w->poc);
+  cont_eval_free(w->Ec);
+  vf__cyc_chart_release(&w->chart);
+  free(w->tr_tau);
+  free(w->tr_x);
   free(w->starts);
   free(w->branches);
   free(w->rows);
@@ -174,13 +201,25 @@ int vf__cyc_add_special(vf_cycles *w, const vf_cycles_special *sp) {
 }
 
 /* The event g = min alpha_D / alpha_max - alpha_end (the end at alpha_D -> 0;
- * min alpha_D is at the largest s of the orbit). */
+ * min alpha_D is at the largest s of the orbit, the smallest xi); in the
+ * regular chart g = ln(min alpha_D / (alpha_end alpha_max)) (linear in
+ * xi_min: located as well at alpha_end 1e-100), and g[1 + n_at_values ..
+ * 3 + n_at_values] carry vf__cyc_chart_measures to the rows (all > 0:
+ * never located). */
 static int connection_event(const cont_po_orbit *o, double *g, void *user) {
   const vf_cycles *w = user;
-  double smax = cont_po_orbit_max(o, 0, NULL);
-  g[0] = (w->alpha_max - smax * smax) / w->alpha_max - w->par.alpha_end;
+  size_t nat = w->par.n_at_values;
+  if (w->regular) {
+    double xi = cont_po_orbit_min(o, 0, NULL), e = exp(xi);
+    g[0] = xi + log(2.0 * w->chart.sm - e) - log(w->par.alpha_end * w->alpha_max);
+    int st = vf__cyc_chart_measures(&w->chart, o, &g[1 + nat]);
+    if (st != 0) return st;
+  } else {
+    double smax = cont_po_orbit_max(o, 0, NULL);
+    g[0] = (w->alpha_max - smax * smax) / w->alpha_max - w->par.alpha_end;
+  }
   /* g_1+j: the varied parameter (engine coordinate) minus at_values[j] */
-  for (size_t j = 0; j < w->par.n_at_values; j++)
+  for (size_t j = 0; j < nat; j++)
     g[1 + j] = o->p[w->vary] - vf_problem_param_coord(w->pr, w->par.at_values[j], w->vary);
   return 0;
 }
@@ -213,15 +252,25 @@ static void convert_row(const vf_cycles *w, int i, vf_cycles_row *r) {
   /* on an end of the range (box edge, start): the value given, not exp(ln) */
   if (er.p[w->vary] == vf_problem_param_coord(w->pr, w->from, w->vary)) r->param = w->from;
   if (er.p[w->vary] == vf_problem_param_coord(w->pr, w->to, w->vary)) r->param = w->to;
-  r->period = er.T / shear;
   r->mu = er.tf[1] - 1.0; /* the PD test of a planar cycle is 1 + mu */
-  r->alpha_min = w->alpha_max - er.xmax[0] * er.xmax[0];
-  r->alpha_max = w->alpha_max - er.xmin[0] * er.xmin[0];
+  if (w->regular) { /* xi is largest where alpha_D is */
+    const double *meas = er.tf + CONT_PO_NTF + 1 + w->par.n_at_values;
+    r->period = meas[0] / shear;
+    r->mu = meas[2];
+    r->alpha_min = vf__cyc_chart_alpha(&w->chart, er.xmin[0]);
+    r->alpha_max = vf__cyc_chart_alpha(&w->chart, er.xmax[0]);
+    r->amplitude = sqrt(meas[1]);
+  } else {
+    r->period = er.T / shear;
+    r->alpha_min = w->alpha_max - er.xmax[0] * er.xmax[0];
+    r->alpha_max = w->alpha_max - er.xmin[0] * er.xmin[0];
+    r->amplitude = er.l2;
+  }
   r->theta_min = er.xmin[1], r->theta_max = er.xmax[1];
   center_theta(&r->theta_min, &r->theta_max);
-  r->amplitude = er.l2;
   r->winding = w->kind == VF_CYC_TUMBLING ? 1 : 0;
-  r->stable = er.nunstable == 0 && fabs(r->mu) < 1;
+  /* the regular chart's mu is Liouville's, not the monodromy's */
+  r->stable = (w->regular || er.nunstable == 0) && fabs(r->mu) < 1;
   r->label = 0;
   r->at_value = -1;
 }
@@ -245,6 +294,21 @@ static void special_from_row(const vf_cycles *w, int type, const vf_cycles_row *
   sp->l1 = sp->omega = sp->p_star = sp->shear_conn = NAN;
 }
 
+/* Next to the connection the branch's parameter stops moving within the
+ * collocation's resolution (|p - p*| ~ alpha_min^nu, below 1e-12 relative
+ * at alpha_min 1e-11 in the eta_in plane) and the tangent's parameter
+ * component changes sign on noise: an LPC located where the last
+ * law_points rows span less than 1e-9 (1 + |p|) in the parameter is no
+ * fold. */
+static int param_frozen(const vf_cycles *w, const vf_cycles_branch *b) {
+  size_t n = b->nrows < (size_t)w->par.law_points ? b->nrows : (size_t)w->par.law_points;
+  if (n < 3) return 0;
+  const vf_cycles_row *r = &w->rows[b->first_row + b->nrows - n];
+  double lo = r[0].param, hi = r[0].param;
+  for (size_t i = 1; i < n; i++) lo = fmin(lo, r[i].param), hi = fmax(hi, r[i].param);
+  return hi - lo < 1e-9 * (1.0 + fabs(hi));
+}
+
 /* Convert the engine rows not seen yet; a located connection event ends
  * the branch (*at_connection). */
 static int take_rows(vf_cycles *w, int *at_connection) {
@@ -264,7 +328,7 @@ static int take_rows(vf_cycles *w, int *at_connection) {
       r->at_value = es.which - 1; /* a grid value, not the connection */
       continue;
     }
-    if (type < 0) continue;
+    if (type < 0 || (type == VF_CYC_SP_LPC && param_frozen(w, b))) continue;
     r->label = type + 1;
     vf_cycles_special sp;
     special_from_row(w, type, r, &sp);
@@ -286,8 +350,19 @@ static int begin_branch(vf_cycles *w) {
   vf_cycles_branch *b = &w->branches[w->nbr++];
   memset(b, 0, sizeof *b);
   b->kind = w->kind, b->first_row = w->nrows;
-  w->br = cont_po_branch_alloc(w->po, w->vary, 1 + (int)w->par.n_at_values,
-                               connection_event, w, &w->par.branch);
+  cont_po_branch_params bp = w->par.branch;
+  /* regular chart: the period in tau grows like |ln alpha_min| towards the
+   * connection, so the step cap is relative to it (component T of the
+   * tracer's y = (c U, T, p)) */
+  if (w->regular && bp.curve.hmax_rel_index == -1)
+    bp.curve.hmax_rel_index = 2 * (w->par.po.ntst * w->par.po.ncol + 1);
+  /* a planar cycle has mu = exp(int tr J) > 0: no period doubling; the
+   * regular chart's mu is Liouville's (the monodromy's PD test loses its
+   * trivial multiplier near alpha_D = 0 and crosses 0 spuriously) */
+  if (w->regular) bp.detect_pd = 0;
+  w->br = cont_po_branch_alloc(w->regular ? w->poc : w->po, w->vary,
+                               1 + (int)w->par.n_at_values + (w->regular ? 3 : 0),
+                               connection_event, w, &bp);
   if (!w->br) return VF_ENOMEM;
   double lo = vf_problem_param_coord(w->pr, fmin(w->from, w->to), w->vary);
   double hi = vf_problem_param_coord(w->pr, fmax(w->from, w->to), w->vary);

@@ -9,8 +9,11 @@
 #include "cycles_internal.h"
 
 /* Near the connection min alpha_D ~ c |p - p*|^(1/nu) (cycles.h), so
- * y = alpha_min^nu is linear in p: least-squares line through the last
- * law_points rows of branch b, p* its zero (NaN if undetermined). */
+ * y = alpha_min^nu is linear in p: least-squares line p = p* + b y through
+ * the last law_points rows of branch b, p* its value at y = 0 (NaN if
+ * undetermined).  p is fitted against y, not y against p: close to the
+ * connection the rows' p differ by less than their discretisation error
+ * while y still falls by decades. */
 static double extrapolate_pstar(const vf_cycles *w, size_t b, double nu) {
   const vf_cycles_branch *br = &w->branches[b];
   size_t n = br->nrows < (size_t)w->par.law_points ? br->nrows : (size_t)w->par.law_points;
@@ -18,13 +21,13 @@ static double extrapolate_pstar(const vf_cycles *w, size_t b, double nu) {
   const vf_cycles_row *r = &w->rows[br->first_row + br->nrows - n];
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (size_t i = 0; i < n; i++) {
-    double x = r[i].param, y = pow(fmax(r[i].alpha_min, 0.0), nu);
+    double x = pow(fmax(r[i].alpha_min, 0.0), nu), y = r[i].param;
     sx += x, sy += y, sxx += x * x, sxy += x * y;
   }
   double den = n * sxx - sx * sx;
   if (!(fabs(den) > 0)) return NAN;
-  double slope = (n * sxy - sx * sy) / den, icpt = (sy - slope * sx) / n;
-  return slope != 0 ? -icpt / slope : NAN;
+  double slope = (n * sxy - sx * sy) / den;
+  return (sy - slope * sx) / n;
 }
 
 /* The model at the varied parameter's value (the others as in base). */

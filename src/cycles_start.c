@@ -163,27 +163,36 @@ int vf__cyc_find_starts(vf_cycles *w) {
 }
 
 /* Hopf start: the eigenvector at the polished point, omega in the engine's
- * time unit (1/shear). */
+ * time unit (1/shear; in the regular chart alpha_D/shear: at an equilibrium
+ * the time change scales the Jacobian by alpha_D, the coordinate change is
+ * a similarity). */
 static int start_hopf(vf_cycles *w, const vf__cyc_start *s) {
-  double p[VF_PROBLEM_NP], qr[2], qi[2], om;
+  double p[VF_PROBLEM_NP], qr[2], qi[2], om, x[2] = {s->x[0], s->x[1]};
   vf__cyc_engine_p(w, s->param, p);
-  double shear = vf_problem_param_value(w->pr, p, VF_PAR_SHEAR);
-  int st = cont_po_hopf_vector(w->E, s->x, p, s->omega / shear, qr, qi, &om);
-  if (st == 0) st = cont_po_branch_set_hopf(w->br, s->x, p, om, qr, qi);
+  double shear = vf_problem_param_value(w->pr, p, VF_PAR_SHEAR), hint = s->omega / shear;
+  if (w->regular) {
+    hint *= vf_model_alpha_of_s(w->model, s->x[0]);
+    x[0] = vf__cyc_chart_xi(&w->chart, s->x[0]);
+  }
+  int st = cont_po_hopf_vector(w->regular ? w->Ec : w->E, x, p, hint, qr, qi, &om);
+  if (st == 0) st = cont_po_branch_set_hopf(w->br, x, p, om, qr, qi);
   return st;
 }
 
 /* Integrated start: collocation from one integrated period (closed with
- * theta(T) = theta(0) - pi for a tumbling cycle), then continued towards
- * the other end. */
+ * theta(T) = theta(0) - pi for a tumbling cycle) in the s chart, carried
+ * over to the regular chart, then continued towards the other end. */
 static int start_integrated(vf_cycles *w, const vf__cyc_start *s) {
   double p[VF_PROBLEM_NP];
   vf__cyc_engine_p(w, s->param, p);
   double shear = vf_problem_param_value(w->pr, p, VF_PAR_SHEAR);
-  double shift[2] = {0.0, -M_PI};
-  int st = cont_po_set_shift(w->po, w->kind == VF_CYC_TUMBLING ? shift : NULL);
+  double shift[2] = {0.0, -M_PI}, *sh = w->kind == VF_CYC_TUMBLING ? shift : NULL;
+  int st = cont_po_set_shift(w->po, sh);
   if (st == 0) st = cont_po_init_flow(w->po, w->ode, s->x, s->period * shear, p);
   if (st == 0) st = cont_po_solve(w->po, NULL);
+  if (st == 0 && w->regular) st = cont_po_set_shift(w->poc, sh);
+  if (st == 0 && w->regular)
+    st = vf__cyc_chart_transfer(&w->chart, w->po, w->poc, w->tr_tau, w->tr_x);
   double dir = vf_problem_param_coord(w->pr, s->toward, w->vary) - p[w->vary];
   if (st == 0) st = cont_po_branch_set_orbit(w->br, dir);
   return st;
@@ -191,6 +200,6 @@ static int start_integrated(vf_cycles *w, const vf__cyc_start *s) {
 
 int vf__cyc_start_branch(vf_cycles *w, const vf__cyc_start *s) {
   if (s->integrated) return start_integrated(w, s);
-  int st = cont_po_set_shift(w->po, NULL);
+  int st = cont_po_set_shift(w->regular ? w->poc : w->po, NULL);
   return st ? st : start_hopf(w, s);
 }

@@ -140,10 +140,22 @@ static int dyn_advance(vf_dyn *d, double t_stop, rotation_count *rc) {
   return VF_SUCCESS;
 }
 
+/* Rotations per unit time from the passages of one window of length
+ * t_meas.  For a periodic rotation (N - 1)/(t_last - t_first) is exact
+ * whatever the window's phase.  Passages bunched into a small part of the
+ * window (reset jumps of an orbit that otherwise swings: two passages one
+ * step apart would give 1/h) say nothing about a period, so unless the
+ * passages span at least half the window the mean rate N / t_meas is
+ * used. */
+static double rotation_frequency(const rotation_count *rc, double t_meas) {
+  if (rc->n_pass >= 2 && rc->t_last - rc->t_first >= 0.5 * t_meas)
+    return (double)(rc->n_pass - 1) / (rc->t_last - rc->t_first);
+  return (double)rc->n_pass / t_meas;
+}
+
 /* The paper's noise-free method: RK4 with step h and the reset rule
- * (dynamics.h).  Frequency = (N - 1)/(t_last - t_first) from N >= 2 first
- * passages in the window (exact for a periodic orbit, whatever the window
- * phase), else N / window; resets per unit time in the window. */
+ * (dynamics.h).  Frequency by rotation_frequency; resets per unit time in
+ * the window. */
 static int fig2_rk4(const vf_model *m, const vf_fig2_params *p, double shear,
                     double *f, double *resets) {
   vf_dyn_params dp;
@@ -168,8 +180,7 @@ static int fig2_rk4(const vf_model *m, const vf_fig2_params *p, double shear,
   vf_dyn_get(d, &smp);
   vf_dyn_free(d);
   if (st != VF_SUCCESS) return st;
-  *f = rc.n_pass >= 2 ? (double)(rc.n_pass - 1) / (rc.t_last - rc.t_first)
-                      : (double)rc.n_pass / t_meas;
+  *f = rotation_frequency(&rc, t_meas);
   *resets = (double)(smp.resets - resets0) / t_meas;
   return VF_SUCCESS;
 }
@@ -268,6 +279,10 @@ static void fig2_cycles(const vf_shape_table *table, const vf_fig2_params *p,
   vf_cycles_params cp;
   vf_cycles_params_default(&cp);
   cp.at_values = grid, cp.n_at_values = p->n_shear;
+  /* in the eta_mb plane min alpha_D ~ |shear - shear*|^(1/nu) with nu ~ 0.1:
+   * only an end near alpha_D = 0 reaches the grid shears close to the
+   * connection (the regular chart resolves it, cycles.h) */
+  cp.alpha_end = VF_CYC_ALPHA_END_MIN;
   int st;
   vf_cycles *w = vf_cycles_alloc(table, &mp, VF_PAR_SHEAR, p->shear_lo, p->shear_hi,
                                  VF_CYC_TUMBLING, &cp, &st, NULL, 0);

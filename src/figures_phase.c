@@ -3,7 +3,8 @@
  * boundary of boundary.h, the tumbling-to-swinging line of the exact flow
  * continued as the connection of tsconnect.h, its reset-level reading,
  * the bistable windows (figures_phase_window.c) and the bisection check
- * (figures_phase_bisect.c). */
+ * (figures_phase_bisect.c); lines 1 and 4 on every model level, 2, 3, 5
+ * on the ellipsoid (vf_tsc_level_has_connection). */
 #include "vesflow/figures.h"
 
 #include <math.h>
@@ -37,6 +38,25 @@ void vf_pd_params_default(vf_pd_params *p) {
   p->window_shears = 41;
   p->window_tol = 1e-10;
   p->with_bisection = 0;
+  p->level = VF_MODEL_ELLIPSOID;
+  p->friction = VF_FRICTION_KS;
+  p->alpha_fixed = 0.0;
+}
+
+/* The model level of p (model.h), checked against the other lines. */
+static int check_level(const vf_pd_params *p, char *msg, size_t len) {
+  if (p->level < VF_MODEL_ELLIPSOID || p->level > VF_MODEL_FIXED_SHAPE)
+    return vf__fig_fail(msg, len, VF_EINVAL, "phase diagram: unknown model level");
+  if (p->friction != VF_FRICTION_KS && p->friction != VF_FRICTION_QS_MB)
+    return vf__fig_fail(msg, len, VF_EINVAL, "phase diagram: unknown friction");
+  if (!(p->alpha_fixed >= 0 && p->alpha_fixed < 1))
+    return vf__fig_fail(msg, len, VF_EINVAL,
+                        "phase diagram: alpha_fixed must be 0 or in (0, alpha_max)");
+  if (p->with_bisection && !vf_tsc_level_has_connection(p->level, NULL))
+    return vf__fig_fail(msg, len, VF_EINVAL,
+                        "phase diagram: with_bisection checks the tumbling-to-swinging "
+                        "line, computed on the ellipsoid level only");
+  return VF_SUCCESS;
 }
 
 static int check_lines(const vf_pd_params *p, char *msg, size_t len) {
@@ -82,6 +102,7 @@ int vf_pd_params_check(const vf_pd_params *p, char *msg, size_t len) {
     return vf__fig_fail(msg, len, VF_EINVAL,
                 "phase diagram: refine_rounds in [0, 20], refine_dln > 0");
   int st = check_lines(p, msg, len);
+  if (st == VF_SUCCESS) st = check_level(p, msg, len);
   return st != VF_SUCCESS ? st : vf__fig_check_threads(p->n_threads, msg, len);
 }
 
@@ -117,6 +138,51 @@ static int pd_boundary_rows(const vf_bd_workspace *bd, double vstar,
     }
     if (open) (*series)++;
   }
+  return st;
+}
+
+/* The model point at the lower-left corner of the diagram's box. */
+static void pd_base_params(const vf_shape_table *table, const vf_pd_params *p,
+                           vf_params *base) {
+  vf_params_default(base);
+  base->vstar = vf_shape_table_vstar(table);
+  base->eta_in = p->plane == VF_BD_PLANE_ETA_MB ? p->fixed_visc : p->visc_lo;
+  base->eta_mb = p->plane == VF_BD_PLANE_ETA_IN ? p->fixed_visc : p->visc_lo;
+  base->shear = p->shear_lo;
+  base->f3 = p->f3;
+  base->level = p->level;
+  base->friction = p->friction;
+  base->alpha_fixed = p->alpha_fixed;
+}
+
+int vf_pd_harmonic_limit(const vf_shape_table *table, const vf_pd_params *p,
+                         double *visc) {
+  if (!table || !p || !visc) return VF_EINVAL;
+  vf_params base;
+  pd_base_params(table, p, &base);
+  base.level = VF_MODEL_QS_HARMONIC;
+  int st;
+  vf_model *m = vf_model_alloc(table, &base, &st);
+  if (!m) return st;
+  /* tank-treading iff B = A1/alpha >= 1 at the circle's end s = 0 */
+  st = vf_model_visc_for_B(m, 0.0, 1.0, vf_bd_visc_param(p->plane), visc);
+  vf_model_free(m);
+  if (st == VF_SUCCESS && !(*visc >= 0)) st = VF_EDOM;
+  return st;
+}
+
+/* Line 1 of the qs-harmonic level: its limit across the box, where it
+ * lies inside the box's viscosity range (else no rows). */
+static int pd_harmonic_rows(const vf_shape_table *table, const vf_pd_params *p,
+                            vf_fig_table *t, int *series) {
+  double visc;
+  if (vf_pd_harmonic_limit(table, p, &visc) != VF_SUCCESS ||
+      !(visc >= p->visc_lo && visc <= p->visc_hi))
+    return VF_SUCCESS;
+  double vstar = vf_shape_table_vstar(table);
+  int st = append_row(t, vstar, 1, *series, visc, p->shear_lo, 0, -1, 0);
+  if (st == VF_SUCCESS) st = append_row(t, vstar, 1, *series, visc, p->shear_hi, 0, -1, 0);
+  (*series)++;
   return st;
 }
 
@@ -295,6 +361,22 @@ static int pd_ts_lines(const vf_shape_table *table, const vf_params *base,
 
 /* ------------------------------------------------------- driver */
 
+/* The model of base can be built on table (e.g. alpha_fixed below this
+ * V*'s alpha_max): VF_SUCCESS or VF_EINVAL with the reason. */
+static int pd_level_check(const vf_shape_table *table, const vf_params *base,
+                          char *msg, size_t len) {
+  int st = vf_params_check(base, msg, len);
+  if (st != VF_SUCCESS) return st;
+  vf_model *m = vf_model_alloc(table, base, &st);
+  if (!m)
+    return vf__fig_fail(msg, len, st, "phase diagram: model %s at V* %g: %s",
+                        vf_model_level_name(base->level), base->vstar,
+                        st == VF_EINVAL ? "alpha_fixed beyond this V*'s alpha_max"
+                                        : vf_strerror(st));
+  vf_model_free(m);
+  return VF_SUCCESS;
+}
+
 int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
                   int series_base, int *series_next, vf_fig_table **out,
                   size_t *n_failed, char *msg, size_t len) {
@@ -305,12 +387,8 @@ int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
   int st = vf_pd_params_check(p, msg, len);
   if (st != VF_SUCCESS) return st;
   vf_params base;
-  vf_params_default(&base);
-  base.vstar = vf_shape_table_vstar(table);
-  base.eta_in = p->plane == VF_BD_PLANE_ETA_MB ? p->fixed_visc : p->visc_lo;
-  base.eta_mb = p->plane == VF_BD_PLANE_ETA_IN ? p->fixed_visc : p->visc_lo;
-  base.shear = p->shear_lo;
-  base.f3 = p->f3;
+  pd_base_params(table, p, &base);
+  if ((st = pd_level_check(table, &base, msg, len)) != VF_SUCCESS) return st;
   if (!*out) *out = vf_fig_table_alloc(VF__PD_NCOL, pd_names);
   if (!*out) return VF_ENOMEM;
   if (vf_fig_table_ncol(*out) != VF__PD_NCOL)
@@ -319,7 +397,9 @@ int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
   size_t first = vf_fig_table_nrow(*out);
   vf_bd_workspace *bd = pd_boundary(table, &base, p, &st, msg, len);
   if (st == VF_SUCCESS) st = pd_boundary_rows(bd, base.vstar, *out, &series);
-  if (st == VF_SUCCESS)
+  if (st == VF_SUCCESS && p->level == VF_MODEL_QS_HARMONIC)
+    st = pd_harmonic_rows(table, p, *out, &series);
+  if (st == VF_SUCCESS && vf_tsc_level_has_connection(p->level, NULL))
     st = pd_ts_lines(table, &base, p, *out, first, &series, n_failed, msg, len);
   if (st == VF_SUCCESS)
     st = vf__pd_window_rows(table, &base, p, bd, *out, &series, msg, len);

@@ -12,6 +12,9 @@
 #include "vesflow/status.h"
 
 #define FP_PI 3.14159265358979323846
+/* Largest sample count whose cosine matrix is tabulated (the usual series
+ * need 16 or 32 samples a piece; 64: 43 kB with cheb_min_points 16). */
+#define FP_DCT_MAX 64
 
 struct vf_fp_workspace {
   vf_fp_params par;
@@ -19,7 +22,10 @@ struct vf_fp_workspace {
   double *fval;    /* samples of h at the Chebyshev nodes (nmax) */
   double *coef;    /* Chebyshev coefficients of h on [0, s_max] (nmax) */
   double *dcoef;   /* coefficients of dh/dx (nmax + 1) */
-  double *costab;  /* cos(pi m / (2N)), m < 4N (4 nmax) */
+  double *costab;  /* cos(pi m / (2 nmax)), m < 4 nmax: the table of every
+                    * N = nmax / r at stride r (cheb_coefficients) */
+  double *dct;     /* cos(pi k (2j + 1) / (2N)), k, j < N, row by row, for
+                    * N = cheb_min_points 2^i <= FP_DCT_MAX one after the other */
   double *H;       /* colleague matrix, nmax x nmax */
   double *wr, *wi; /* its eigenvalues */
   double *scale;   /* balancing factors */
@@ -39,6 +45,10 @@ struct vf_fp_workspace {
   double y[2], f[2];
   double resid;
   double step;     /* size of the last Newton step taken (step_size) */
+  double J[4], Jy[2]; /* the Jacobian at Jy (J_valid): the last one computed */
+  int J_valid;
+  double sigma[2];  /* row_scales at Jy (sigma_valid; f there is w->f) */
+  int sigma_valid;
   /* counters since the last vf_fp_find (vf_fp_get_stats) */
   long n_newton, n_polish, n_polish_ok;
 };
@@ -69,6 +79,32 @@ static int params_valid(const vf_fp_params *p) {
          p->newton_tol > 0 && p->newton_maxiter >= 1 && p->scaled_tol > 0 &&
          p->polish_jump_tol > 0 && p->dedup_tol > 0 &&
          p->hyperbolic_tol >= 0 && p->b_tol >= 0;
+}
+
+/* The cosine matrix of N samples (N <= FP_DCT_MAX), or NULL. */
+static const double *dct_matrix(const vf_fp_workspace *w, size_t N) {
+  size_t off = 0;
+  for (size_t n = w->par.cheb_min_points; n <= w->nmax && n <= FP_DCT_MAX; n *= 2) {
+    if (n == N) return w->dct + off;
+    off += n * n;
+  }
+  return NULL;
+}
+
+/* Tabulate the cosine matrices from costab (the same doubles). */
+static int dct_alloc(vf_fp_workspace *w) {
+  size_t total = 0;
+  for (size_t n = w->par.cheb_min_points; n <= w->nmax && n <= FP_DCT_MAX; n *= 2)
+    total += n * n;
+  if (total == 0) return VF_SUCCESS;
+  if (!(w->dct = malloc(total * sizeof(double)))) return VF_ENOMEM;
+  for (size_t n = w->par.cheb_min_points; n <= w->nmax && n <= FP_DCT_MAX; n *= 2) {
+    double *C = (double *)dct_matrix(w, n);
+    for (size_t k = 0; k < n; k++)
+      for (size_t j = 0; j < n; j++)
+        C[k * n + j] = w->costab[(w->nmax / n) * ((k * (2 * j + 1)) % (4 * n))];
+  }
+  return VF_SUCCESS;
 }
 
 vf_fp_workspace *vf_fp_alloc(const vf_fp_params *params) {
@@ -105,6 +141,11 @@ vf_fp_workspace *vf_fp_alloc(const vf_fp_params *params) {
     vf_fp_free(w);
     return NULL;
   }
+  for (size_t q = 0; q < 4 * n; q++) w->costab[q] = cos(FP_PI * q / (2.0 * n));
+  if (dct_alloc(w) != VF_SUCCESS) {
+    vf_fp_free(w);
+    return NULL;
+  }
   return w;
 }
 
@@ -114,6 +155,7 @@ void vf_fp_free(vf_fp_workspace *w) {
   free(w->coef);
   free(w->dcoef);
   free(w->costab);
+  free(w->dct);
   free(w->H);
   free(w->wr);
   free(w->wi);
@@ -184,18 +226,25 @@ int vf_fp_scalar(const vf_model *m, double s, double *h) {
 /* ---- Chebyshev series of h on [0, s_max] ------------------------------- */
 
 /* Coefficients from N samples at the Chebyshev points of the first kind,
- * x_j = cos(pi (j + 1/2) / N); returns the largest |coefficient|. */
+ * x_j = cos(pi (j + 1/2) / N); returns the largest |coefficient|.
+ * cos(pi q / (2N)) is the table entry r q, r = nmax / N a power of 2 (the
+ * same double: pi q r / (2 N r) rounds as pi q / (2N)). */
 static double cheb_coefficients(vf_fp_workspace *w, const vf_model *m,
                                 size_t N, double a, double b) {
-  for (size_t q = 0; q < 4 * N; q++) w->costab[q] = cos(FP_PI * q / (2.0 * N));
+  size_t r = w->nmax / N;
   for (size_t j = 0; j < N; j++) {
-    double x = w->costab[(2 * j + 1) % (4 * N)];
+    double x = w->costab[r * ((2 * j + 1) % (4 * N))];
     w->fval[j] = scalar_h(m, a + 0.5 * (b - a) * (1.0 + x));
   }
   double amax = 0.0;
+  const double *C = dct_matrix(w, N); /* the same doubles, tabulated */
   for (size_t k = 0; k < N; k++) {
     double sum = 0.0;
-    for (size_t j = 0; j < N; j++) sum += w->fval[j] * w->costab[(k * (2 * j + 1)) % (4 * N)];
+    if (C)
+      for (size_t j = 0; j < N; j++) sum += w->fval[j] * C[k * N + j];
+    else
+      for (size_t j = 0; j < N; j++)
+        sum += w->fval[j] * w->costab[r * ((k * (2 * j + 1)) % (4 * N))];
     w->coef[k] = (k == 0 ? 1.0 : 2.0) * sum / N;
     if (fabs(w->coef[k]) > amax) amax = fabs(w->coef[k]);
   }
@@ -452,6 +501,22 @@ int vf_fp_scaled_residual(const vf_model *m, const double y[2], double *r) {
   return VF_SUCCESS;
 }
 
+/* The Jacobian at the Newton iterate w->y, computed once per iterate: the
+ * step, the final residual test and the classification of a polish all
+ * need it at the same point (the model does not change within a polish). */
+static int iterate_jac(vf_fp_workspace *w, const double **J) {
+  if (!(w->J_valid && w->Jy[0] == w->y[0] && w->Jy[1] == w->y[1])) {
+    w->J_valid = w->sigma_valid = 0;
+    int st = vf_model_jac(w->nm, w->y, w->J);
+    if (st != VF_SUCCESS) return st;
+    w->Jy[0] = w->y[0];
+    w->Jy[1] = w->y[1];
+    w->J_valid = 1;
+  }
+  *J = w->J;
+  return VF_SUCCESS;
+}
+
 int vf_fp_newton_set(vf_fp_workspace *w, const vf_model *m, const double y0[2]) {
   if (!w || !m || !y0) return VF_EINVAL;
   w->nm = m;
@@ -461,6 +526,7 @@ int vf_fp_newton_set(vf_fp_workspace *w, const vf_model *m, const double y0[2]) 
   if (st != VF_SUCCESS) return st;
   w->resid = max_abs2(w->f);
   w->step = INFINITY;
+  w->J_valid = w->sigma_valid = 0; /* a new start (the model may have changed) */
   return VF_SUCCESS;
 }
 
@@ -472,17 +538,38 @@ static double step_size(const double y[2], const double dy[2]) {
   return fmax(fabs(dy[0]) / s_ref, fabs(dy[1]) / fmax(1.0, fabs(y[1])));
 }
 
+/* Move the iterate to yt, where the field is ft. */
+static void take_step(vf_fp_workspace *w, const double yt[2], const double ft[2]) {
+  double taken[2] = {yt[0] - w->y[0], yt[1] - w->y[1]};
+  w->step = step_size(w->y, taken);
+  w->y[0] = yt[0];
+  w->y[1] = yt[1];
+  w->f[0] = ft[0];
+  w->f[1] = ft[1];
+  w->resid = max_abs2(ft);
+}
+
+/* The row scales at the iterate, kept with its Jacobian. */
+static int iterate_scales(vf_fp_workspace *w, const double **J, const double **sigma) {
+  int st = iterate_jac(w, J);
+  if (st == VF_SUCCESS && !w->sigma_valid) {
+    if ((st = row_scales(w->nm, w->y, w->f, *J, w->sigma)) != VF_SUCCESS) return st;
+    w->sigma_valid = 1;
+  }
+  *sigma = w->sigma;
+  return st;
+}
+
 /* Newton step dy = -J^{-1} f, halved while it leaves the domain or does not
  * decrease the residual scaled by the row sizes at the current iterate (a
  * weighted norm: the rows differ by the factor shear, so max|f| would let
  * the theta row, of size ~shear, go unresolved).  A full step already at
  * rounding size (newton_tol) is taken as it is. */
 int vf_fp_newton_iterate(vf_fp_workspace *w) {
-  double J[4], sigma[2];
+  const double *J, *sigma;
   w->n_newton++;
-  int st = vf_model_jac(w->nm, w->y, J);
+  int st = iterate_scales(w, &J, &sigma);
   if (st != VF_SUCCESS) return st;
-  if ((st = row_scales(w->nm, w->y, w->f, J, sigma)) != VF_SUCCESS) return st;
   double det = J[0] * J[3] - J[1] * J[2];
   if (det == 0.0 || !isfinite(det)) return VF_ESING;
   double dy[2] = {-(J[3] * w->f[0] - J[1] * w->f[1]) / det,
@@ -491,16 +578,16 @@ int vf_fp_newton_iterate(vf_fp_workspace *w) {
   double lambda = 1.0;
   for (int k = 0; k < 60; k++, lambda *= 0.5) {
     double yt[2] = {w->y[0] + lambda * dy[0], w->y[1] + lambda * dy[1]}, ft[2];
+    if (yt[0] == w->y[0] && yt[1] == w->y[1]) {
+      /* the step rounds away: so does every shorter one (rounding is
+       * monotone), and the field there is w->f, which does not decrease */
+      if (k == 0 && merit == 0.0) take_step(w, yt, w->f);
+      return k == 0 && merit == 0.0 ? VF_SUCCESS : VF_ESTEP;
+    }
     if (vf_model_rhs(w->nm, yt, ft) != VF_SUCCESS) continue;
     double mt = scaled_max(ft, sigma);
     if (mt < merit || (k == 0 && mt == 0.0)) {
-      double taken[2] = {yt[0] - w->y[0], yt[1] - w->y[1]};
-      w->step = step_size(w->y, taken);
-      w->y[0] = yt[0];
-      w->y[1] = yt[1];
-      w->f[0] = ft[0];
-      w->f[1] = ft[1];
-      w->resid = max_abs2(ft);
+      take_step(w, yt, ft);
       return VF_SUCCESS;
     }
   }
@@ -526,18 +613,15 @@ static double wrap_theta(double th) {
   return r;
 }
 
-static int fill_point(vf_fp_workspace *w, const vf_model *m, const double y[2],
-                      double resid, vf_fixed_point *fp) {
-  double J[4];
-  int st = vf_model_jac(m, y, J);
-  if (st != VF_SUCCESS) return st;
+/* The point at y with its Jacobian J there. */
+static void fill_point(const vf_fp_workspace *w, const vf_model *m, const double y[2],
+                       const double J[4], double resid, vf_fixed_point *fp) {
   fp->s = y[0];
   fp->alpha = vf_model_alpha_of_s(m, y[0]);
   fp->theta = wrap_theta(y[1]);
   fp->residual = resid;
   fp->B = vf_model_B(m, fp->alpha);
   vf_fp_classify(J, w->par.hyperbolic_tol, fp);
-  return VF_SUCCESS;
 }
 
 /* Newton until a step is below newton_tol in the regular coordinate (the
@@ -582,10 +666,13 @@ static int polish_once(vf_fp_workspace *w, const vf_model *m,
     if (st == VF_ESTEP) break;
     if (st != VF_SUCCESS) return st;
   }
-  double scaled;
-  if ((st = vf_fp_scaled_residual(m, w->y, &scaled)) != VF_SUCCESS) return st;
-  if (!(scaled <= w->par.scaled_tol)) return VF_EMAXITER;
-  return fp ? fill_point(w, m, w->y, w->resid, fp) : VF_SUCCESS;
+  /* the scaled residual at the iterate, whose field is w->f */
+  const double *J, *sigma;
+  if (!(vf_model_params(m)->shear > 0.0)) return VF_EINVAL;
+  if ((st = iterate_scales(w, &J, &sigma)) != VF_SUCCESS) return st;
+  if (!(scaled_max(w->f, sigma) <= w->par.scaled_tol)) return VF_EMAXITER;
+  if (fp) fill_point(w, m, w->y, J, w->resid, fp);
+  return VF_SUCCESS;
 }
 
 /* ---- the driver ---------------------------------------------------------- */

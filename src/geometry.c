@@ -214,24 +214,65 @@ int vf_family_axes(const vf_family *fam, double s, double *p, double *q) {
   return vf__family_axes_ext(fam, s, p, q);
 }
 
-int vf__family_axes_ext(const vf_family *fam, double s, double *p, double *q) {
-  if (!fam || !isfinite(s) || s * s > 2.0 * fam->alpha_max) return VF_EDOM;
-  if (s == 0) { *p = fam->p_min; *q = fam->q_fold; return VF_SUCCESS; }
-  double alpha = fam->alpha_max - s * s;
-  double pp = (1.0 - alpha) / (1.0 + alpha);
+/* The root q of V*(1, pp, q) = V* below (upper = 0) or above (upper = 1) the
+ * maximum q_f(pp); q_f itself when the maximum is at V* to rounding. */
+static int root_at_p(const vf_family *fam, double pp, int upper, double *q) {
   double qf;
   int st = q_of_max(pp, fam, &qf);
   if (st) return st;
   fam_ctx c = {pp, log(fam->vstar)};
   double root = 0, f_at_qf = 0;
   if ((st = vstar_q_fn(qf, &c, &f_at_qf))) return st;
-  if (f_at_qf <= 0) { *p = pp; *q = qf; return VF_SUCCESS; } /* at the fold to rounding */
-  if (s > 0) st = vf__root_brent(vstar_q_fn, &c, 1e-6, qf, fam->tol, fam->maxiter, &root);
+  if (f_at_qf <= 0) { *q = qf; return VF_SUCCESS; } /* at the fold to rounding */
+  if (!upper) st = vf__root_brent(vstar_q_fn, &c, 1e-6, qf, fam->tol, fam->maxiter, &root);
   else st = vf__root_brent(vstar_q_fn, &c, qf, 1e3, fam->tol, fam->maxiter, &root);
   if (st) return st == VF_EINVAL ? VF_EFAILED : st;
-  *p = pp;
   *q = root;
   return VF_SUCCESS;
+}
+
+int vf__family_axes_ext(const vf_family *fam, double s, double *p, double *q) {
+  if (!fam || !isfinite(s) || s * s > 2.0 * fam->alpha_max) return VF_EDOM;
+  if (s == 0) { *p = fam->p_min; *q = fam->q_fold; return VF_SUCCESS; }
+  double alpha = fam->alpha_max - s * s;
+  double pp = (1.0 - alpha) / (1.0 + alpha);
+  int st = root_at_p(fam, pp, s < 0, q);
+  if (st == VF_SUCCESS) *p = pp;
+  return st;
+}
+
+int vf_family_q_roots(const vf_family *fam, double p, double *q_lo, double *q_hi) {
+  if (!fam || !q_lo || !q_hi || !isfinite(p) || p < fam->p_min || p > 1.0) return VF_EDOM;
+  if (p == fam->p_min) { *q_lo = *q_hi = fam->q_fold; return VF_SUCCESS; }
+  int st = root_at_p(fam, p, 0, q_lo);
+  if (st == VF_SUCCESS) st = root_at_p(fam, p, 1, q_hi);
+  return st;
+}
+
+int vf_family_dq_dp(double p, double q, double *dq_dp) {
+  double gp = 0, gq = 0;
+  if (!dq_dp) return VF_EINVAL;
+  int st = vf_vstar_log_grad(p, q, &gp, &gq);
+  if (st) return st;
+  if (gq == 0) return VF_EDOM; /* the fold: dq/dp is infinite there */
+  *dq_dp = -gp / gq; /* implicit function theorem on ln V*(1, p, q) = const */
+  return VF_SUCCESS;
+}
+
+/* ln V*(1, p, 1) - ln V*: the a3 = a1 member, increasing in p. */
+static int oblate_upper_fn(double p, void *data, double *fx) {
+  fam_ctx *c = data;
+  double lnv = 0;
+  int st = vf__log_vstar(p, 1.0, &lnv);
+  *fx = lnv - c->target;
+  return st;
+}
+
+int vf_family_p_oblate_upper(const vf_family *fam, double *p) {
+  if (!fam || !p) return VF_EINVAL;
+  fam_ctx c = {0, log(fam->vstar)};
+  int st = vf__root_brent(oblate_upper_fn, &c, 1e-3, 1.0, fam->tol, fam->maxiter, p);
+  return st == VF_EINVAL ? VF_EFAILED : st;
 }
 
 int vf_family_axes_of_alpha(const vf_family *fam, double alpha, double axes[3]) {

@@ -2,6 +2,7 @@
  * the exact flow (tsconnect.h: local expansion, defining function, locate,
  * continuation in a parameter plane). */
 #include "vesflow/tsconnect.h"
+#include "tsconnect_internal.h"
 
 #include <float.h>
 #include <math.h>
@@ -23,10 +24,34 @@ struct vf_tsc_workspace {
   /* per-evaluation constants */
   double am, smax, k0, A1, shear, sign; /* sign: +1 forward, -1 backward */
   double u_sec, u_switch, s_sec, dir_u;  /* dir_u: required sign of du/dtau */
+  double e_leave[2], r_leave; /* vf__tsc_leave: centre and radius */
   int full;
 };
 
 /* ------------------------------------------------------------ params */
+
+int vf_tsc_level_has_connection(vf_model_level level, const char **why) {
+  const char *reason = NULL;
+  switch (level) {
+  case VF_MODEL_ELLIPSOID: break;
+  case VF_MODEL_QS_HARMONIC:
+    reason = "qs-harmonic has a first integral: closed orbits, no tumbling or "
+             "swinging attractor to separate";
+    break;
+  case VF_MODEL_QS_CUBIC:
+    reason = "on the qs circle alpha_D = 0 is the regular point u22 = 0 that a "
+             "cycle passes smoothly (docs/model_levels.md), not the ellipsoid's "
+             "saddles whose connection tsconnect.h continues";
+    break;
+  case VF_MODEL_FIXED_SHAPE:
+    reason = "the frozen shape never reaches alpha_D = 0: outside tank-treading "
+             "every orbit tumbles";
+    break;
+  default: reason = "unknown model level"; break;
+  }
+  if (why) *why = reason;
+  return reason == NULL;
+}
 
 void vf_tsc_params_default(vf_tsc_params *p) {
   p->alpha_start = 1e-6;
@@ -38,6 +63,7 @@ void vf_tsc_params_default(vf_tsc_params *p) {
   p->shear_rtol = 1e-12;
   p->max_iter = 100;
   p->expansion_order = 2;
+  p->fold_eps = 1e-3;
 }
 
 
@@ -57,6 +83,8 @@ int vf_tsc_params_check(const vf_tsc_params *p, char *msg, size_t msglen) {
     return vf__invalid(msg, msglen, "shear_rtol must lie in [1e-15, 1e-2], max_iter >= 1");
   if (p->expansion_order != 1 && p->expansion_order != 2)
     return vf__invalid(msg, msglen, "expansion_order must be 1 or 2");
+  if (!(p->fold_eps >= 1e-7 && p->fold_eps <= 1e-3))
+    return vf__invalid(msg, msglen, "fold_eps must lie in [1e-7, 1e-3]");
   return VF_SUCCESS;
 }
 
@@ -76,7 +104,7 @@ static void d_of(const vf_model *m, double s, double v[3], double d[3],
 int vf_tsc_local_expansion(const vf_model *m, vf_tsc_local *out) {
   if (!m || !out) return VF_EINVAL;
   const vf_params *p = vf_model_params(m);
-  if (!(p->shear > 0)) return VF_EINVAL;
+  if (!(p->shear > 0) || p->level != VF_MODEL_ELLIPSOID) return VF_EINVAL;
   double A0, A1, v[3], d[3], D0, dD_ds, s = vf_model_s_max(m);
   vf_model_coefficients(m, &A0, &A1);
   d_of(m, s, v, d, &D0, &dD_ds);
@@ -136,6 +164,12 @@ static double ev_u_sec(double t, const double z[], void *params) {
 static double ev_s_sec(double t, const double y[], void *params) {
   (void)t;
   return y[0] - ((vf_tsc_workspace *)params)->s_sec;
+}
+/* Distance from e_leave in (s, theta), minus r_leave. */
+static double ev_leave(double t, const double y[], void *params) {
+  (void)t;
+  const vf_tsc_workspace *w = params;
+  return hypot(y[0] - w->e_leave[0], y[1] - w->e_leave[1]) - w->r_leave;
 }
 /* du/dtau = d alpha/dt: from < 0 to >= 0 at a minimum of alpha_D. */
 static double ev_umin(double t, const double z[], void *params) {
@@ -246,10 +280,9 @@ static int run_to_event(vf_tsc_workspace *w, vf_ode_rhs_fn rhs,
   return st == VF_ODE_STOPPED ? VF_SUCCESS : st;
 }
 
-/* Per-evaluation constants; the expansion. */
-static int prepare(vf_tsc_workspace *w, vf_tsc_local *loc) {
+int vf__tsc_prepare(vf_tsc_workspace *w, vf_tsc_local *loc) {
   const vf_params *par = vf_model_params(w->model);
-  if (!(par->shear > 0)) return VF_EINVAL;
+  if (!(par->shear > 0) || par->level != VF_MODEL_ELLIPSOID) return VF_EINVAL;
   int st = vf_tsc_local_expansion(w->model, loc);
   if (st) return st;
   double A0;
@@ -275,9 +308,8 @@ static double manifold_theta(const vf_tsc_workspace *w, double theta0,
   return theta0 + a1 * a + (w->p.expansion_order == 2 ? a2 * a * a : 0.0);
 }
 
-/* theta_s: W^s(S-) backward from alpha_start to alpha_sec. */
-static int incoming(vf_tsc_workspace *w, const vf_tsc_local *loc,
-                    vf_tsc_eval_info *info) {
+int vf__tsc_incoming(vf_tsc_workspace *w, const vf_tsc_local *loc,
+                     vf_tsc_eval_info *info) {
   double z[2] = {log(w->p.alpha_start),
                  manifold_theta(w, -0.25 * VF_PI, loc->a1_in, loc->a2_in)}, t;
   w->sign = -1.0;
@@ -286,6 +318,36 @@ static int incoming(vf_tsc_workspace *w, const vf_tsc_local *loc,
                               CHECK_MONOTONE, z, &t, &side, &info->nsteps);
   info->theta_s = z[1];
   return st == VF_EUNDECIDED ? VF_EFAILED : st;
+}
+
+int vf__tsc_return(vf_tsc_workspace *w, double y[2], double cap_strain,
+                   vf_tsc_eval_info *info) {
+  double t;
+  int side, st = run_to_event(w, rhs_reg, ev_s_sec, cap_strain / w->shear,
+                              CHECK_RETURN, y, &t, &side, &info->nsteps);
+  info->t_return += t;
+  info->theta_u = y[1];
+  if (st == VF_EUNDECIDED) info->G = side * 0.5 * VF_PI;
+  return st;
+}
+
+int vf__tsc_leave(vf_tsc_workspace *w, const double e[2], double radius,
+                  double cap_strain, double y[2], vf_tsc_eval_info *info) {
+  double t;
+  int side;
+  w->e_leave[0] = e[0];
+  w->e_leave[1] = e[1];
+  w->r_leave = radius;
+  int st = run_to_event(w, rhs_reg, ev_leave, cap_strain / w->shear, CHECK_NONE,
+                        y, &t, &side, &info->nsteps);
+  info->t_return += t;
+  return st;
+}
+
+void vf__tsc_finish(vf_tsc_eval_info *info) {
+  double d = info->theta_u - info->theta_s;
+  info->rotations = (int)lround(d / VF_PI);
+  info->G = d - info->rotations * VF_PI;
 }
 
 /* W^u(S+) forward to its first descending crossing of alpha_sec; y ends
@@ -301,27 +363,19 @@ static int outgoing(vf_tsc_workspace *w, const vf_tsc_local *loc,
   if (st) return st == VF_EUNDECIDED ? VF_EFAILED : st;
   y[0] = sqrt(w->am - exp(z[0]));
   y[1] = z[1];
-  double t;
-  st = run_to_event(w, rhs_reg, ev_s_sec, w->p.cap_strain / w->shear,
-                    CHECK_RETURN, y, &t, &side, &info->nsteps);
-  info->t_return = t;
-  info->theta_u = y[1];
-  if (st == VF_EUNDECIDED) info->G = side * 0.5 * VF_PI;
-  return st;
+  return vf__tsc_return(w, y, w->p.cap_strain, info);
 }
 
 int vf_tsc_eval(vf_tsc_workspace *w, vf_tsc_eval_info *info) {
   if (!w || !info) return VF_EINVAL;
   memset(info, 0, sizeof *info);
   vf_tsc_local loc;
-  int st = prepare(w, &loc);
+  int st = vf__tsc_prepare(w, &loc);
   if (st) return st;
   double y[2];
-  if ((st = incoming(w, &loc, info))) return st;
+  if ((st = vf__tsc_incoming(w, &loc, info))) return st;
   if ((st = outgoing(w, &loc, info, y))) return st;
-  double d = info->theta_u - info->theta_s;
-  info->rotations = (int)lround(d / VF_PI);
-  info->G = d - info->rotations * VF_PI;
+  vf__tsc_finish(info);
   return VF_SUCCESS;
 }
 
@@ -337,7 +391,7 @@ int vf_tsc_eval_reset(vf_tsc_workspace *w, double alpha_reset,
   }
   if (st) return st;
   vf_tsc_local loc;
-  if ((st = prepare(w, &loc))) return st;
+  if ((st = vf__tsc_prepare(w, &loc))) return st;
   /* from the return at alpha_sec on in (E1)-(E2) to the minimum of alpha */
   double z[2] = {w->u_sec, info->theta_u}, tau, g_conn = info->G;
   int side;
@@ -474,6 +528,8 @@ struct vf_tsc_curve {
   double y_last[2], h_last; /* the last H evaluation (reused by DH) */
   int have_last;
   double tprev;          /* visc component of the previous tangent */
+  vf_tsc_end_result end; /* the located end (end_status VF_SUCCESS) */
+  int end_status;
 };
 
 void vf_tsc_curve_params_default(vf_tsc_curve_params *p) {
@@ -487,13 +543,14 @@ void vf_tsc_curve_params_default(vf_tsc_curve_params *p) {
   p->h_min = 1e-4;
   p->h_max = 1.0;
   p->max_points = 400;
+  p->locate_end = 1;
 }
 
 const char *vf_tsc_stop_name(int reason) {
   switch (reason) {
   case VF_TSC_STOP_RUNNING: return "running";
   case VF_TSC_STOP_BOX: return "box edge";
-  case VF_TSC_STOP_UNDEFINED: return "connection undefined beyond (tank-treading boundary)";
+  case VF_TSC_STOP_UNDEFINED: return "ended on the tank-treading boundary";
   case VF_TSC_STOP_MAXPOINTS: return "max points";
   case VF_TSC_STOP_FAILED: return "failed";
   default: return "unknown";
@@ -597,6 +654,7 @@ vf_tsc_curve *vf_tsc_curve_alloc(vf_tsc_workspace *w,
   if (!c) { *status = VF_ENOMEM; return NULL; }
   c->w = w;
   c->p = *p;
+  c->end_status = VF_EFAILED;
   c->cap = 2 * (size_t)p->max_points + 2; /* points + located turning points */
   c->pts = malloc(c->cap * sizeof *c->pts);
   cont_curve_fns fns = {1, curve_H, curve_DH, NULL, 0, 1, curve_monitor,
@@ -640,6 +698,7 @@ int vf_tsc_curve_set(vf_tsc_curve *c, double visc, double shear, int dir) {
   c->stop = VF_TSC_STOP_RUNNING;
   c->undefined_seen = 0;
   c->fatal_status = 0;
+  c->end_status = VF_EFAILED;
   c->have_last = 0;
   c->tprev = 1.0;
   double y0[2] = {visc, log(shear)}, d[2] = {(double)dir, 0.0};
@@ -674,6 +733,32 @@ static int clip_to_box(vf_tsc_curve *c, double y[2]) {
   return 0;
 }
 
+/* The end on the saddle-node curve next to the last point (the exact
+ * connection only), appended when it lies in the box and within END_REACH
+ * of that point in (visc, ln shear); its tangent is the unit chord from
+ * the last point.  Not located: end_status says why, nothing appended. */
+#define END_REACH 1e-2
+static int append_end(vf_tsc_curve *c) {
+  const vf_tsc_point *last = &c->pts[c->npts - 1];
+  if (!c->p.locate_end || c->p.alpha_reset > 0) return VF_SUCCESS;
+  int st = vf_tsc_end_locate(c->w, c->p.which, last->visc, last->shear,
+                             last->dvisc > 0 ? 1 : -1, &c->end, NULL, 0);
+  if ((c->end_status = st)) return VF_SUCCESS;
+  const vf_tsc_fold *e = &c->end.fold;
+  double y[2] = {e->visc, log(e->shear)};
+  double d[2] = {y[0] - last->visc, y[1] - log(last->shear)}, len = hypot(d[0], d[1]);
+  if (len > END_REACH || !(len > 0) || y[0] < c->p.visc_lo || y[0] > c->p.visc_hi ||
+      e->shear < c->p.shear_lo || e->shear > c->p.shear_hi) {
+    c->end_status = VF_EFAILED;
+    return VF_SUCCESS;
+  }
+  d[0] /= len;
+  d[1] /= len;
+  st = push_point(c, y, d, 0);
+  if (!st) c->pts[c->npts - 1].shear = e->shear; /* not exp(ln shear) */
+  return st;
+}
+
 int vf_tsc_curve_iterate(vf_tsc_curve *c) {
   if (!c || c->stop != VF_TSC_STOP_RUNNING) return VF_EINVAL;
   c->undefined_seen = 0;
@@ -682,7 +767,9 @@ int vf_tsc_curve_iterate(vf_tsc_curve *c) {
     restore_model(c);
     if (c->undefined_seen && !c->fatal_status) {
       c->stop = VF_TSC_STOP_UNDEFINED;
-      return VF_SUCCESS;
+      st = append_end(c);
+      restore_model(c);
+      return st;
     }
     c->stop = VF_TSC_STOP_FAILED;
     return c->fatal_status ? c->fatal_status : VF_EFAILED;
@@ -719,6 +806,11 @@ int vf_tsc_curve_test(const vf_tsc_curve *c) {
   return c->stop == VF_TSC_STOP_RUNNING ? VF_CONTINUE : VF_SUCCESS;
 }
 int vf_tsc_curve_stop(const vf_tsc_curve *c) { return c->stop; }
+int vf_tsc_curve_end(const vf_tsc_curve *c, vf_tsc_end_result *end) {
+  if (!c) return VF_EINVAL;
+  if (c->end_status == VF_SUCCESS && end) *end = c->end;
+  return c->end_status;
+}
 size_t vf_tsc_curve_npoints(const vf_tsc_curve *c) { return c->npts; }
 const vf_tsc_point *vf_tsc_curve_points(const vf_tsc_curve *c) { return c->pts; }
 

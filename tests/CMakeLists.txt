@@ -62,10 +62,13 @@ vf_register_tests(vf vesflow_lib
     test_continue_driver
     test_continue_failure
     test_cycles
+    test_cycles_chart
+    test_cycles_levels
     test_dynamics
     test_energy
     test_figures
     test_figures_phase
+    test_figures_models
     test_figures_slow
     test_fixed_points
     test_geometry
@@ -73,16 +76,22 @@ vf_register_tests(vf vesflow_lib
     test_keller_skalak
     test_model
     test_model_levels
+    test_model_limit
     test_model_qs
     test_model_stats
     test_noise
     test_noise_split
     test_ode
     test_problem
+    test_qs_cycles
+    test_qs_cycles_line
+    test_redcell
+    test_redcell_ks
     test_shape_table
     test_sweep
     test_sweep_partition
     test_tsconnect
+    test_tsconnect_end
     test_tsconnect_slow
     test_work_limit)
 
@@ -94,6 +103,7 @@ add_test(NAME build/source_lists
 set(cli_tests
     test_bad_input
     test_boundary
+    test_compare_ts
     test_continue
     test_cycles
     test_failures
@@ -103,6 +113,7 @@ set(cli_tests
     test_fuzz
     test_help_table
     test_models
+    test_models_figures
     test_na_markers
     test_output_safety
     test_paper
@@ -112,6 +123,7 @@ set(cli_tests
     test_progress
     test_range_edges
     test_reset_rule
+    test_shape_redcell
     test_shape_values
     test_small_things
     test_sweep

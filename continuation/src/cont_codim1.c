@@ -358,6 +358,22 @@ static int refresh_borders(cont_codim1 *w) {
   return CONT_SUCCESS;
 }
 
+/* One Newton step on the extended system [f; g] = 0 in z = (x, p_k):
+ *     [J f_p; g_x^T g_p] dz = -[f; g]
+ * with J, f, f_p, g_x in w->J, w->fv, w->fp, w->gx; *dn = |dz|_inf. */
+static int extended_newton_step(cont_codim1 *w, int k, double g, double gp,
+                                double *x, double *p, double *dn) {
+  int n = w->n, st;
+  if ((st = border_factor(w, w->fp, w->gx, gp))) return st;
+  for (int i = 0; i < n; i++) w->rhs[i] = -w->fv[i];
+  w->rhs[n] = -g;
+  if ((st = border_solve(w, 0))) return st;
+  for (int i = 0; i < n; i++) x[i] += w->sol[i];
+  p[k] += w->sol[n];
+  *dn = cont_norm_inf(n + 1, w->sol);
+  return isfinite(*dn) ? CONT_SUCCESS : CONT_EFAILED;
+}
+
 static int converged(const cont_codim1 *w, double fn, double dn,
                      const double *x, const double *p, int k) {
   double zn = fmax(cont_norm_inf(w->n, x), fabs(p[k]));
@@ -388,15 +404,7 @@ int cont_fold_polish(cont_codim1 *w, int k, double *x, double *p,
     for (int i = 0; i < n; i++) w->gx[i] = -w->gx[i];
     gp = -gp;
     if ((st = cont_eval_fp(w->E, x, p, k, w->fp))) return st;
-    /* Newton: [J f_p; g_x^T g_p] dz = -[f; g] */
-    if ((st = border_factor(w, w->fp, w->gx, gp))) return st;
-    for (int i = 0; i < n; i++) w->rhs[i] = -w->fv[i];
-    w->rhs[n] = -g;
-    if ((st = border_solve(w, 0))) return st;
-    for (int i = 0; i < n; i++) x[i] += w->sol[i];
-    p[k] += w->sol[n];
-    dn = cont_norm_inf(n + 1, w->sol);
-    if (!isfinite(dn)) return CONT_EFAILED;
+    if ((st = extended_newton_step(w, k, g, gp, x, p, &dn))) return st;
     if ((st = refresh_borders(w))) return st;
   }
   return CONT_EMAXITER;
@@ -416,7 +424,7 @@ static int hopf_psi(cont_codim1 *w, const double *x, const double *p,
 int cont_hopf_polish(cont_codim1 *w, int k, double *x, double *p, int *iters) {
   if (!w || w->sparse || w->n < 2 || !x || !p || k < 0 || k >= w->np)
     return CONT_EINVAL;
-  int n = w->n, n1 = n + 1, st;
+  int n = w->n, st;
   if ((st = cont_eval_jac(w->E, x, p, w->J))) return st;
   double logscale = w->m * log(fmax(cont_norm_inf(n * n, w->J), 1e-300));
   double dn = INFINITY;
@@ -445,14 +453,7 @@ int cont_hopf_polish(cont_codim1 *w, int k, double *x, double *p, int *iters) {
     double gp = w->sol[n];
     if ((st = cont_eval_jac(w->E, x, p, w->J))) return st;
     if ((st = cont_eval_fp(w->E, x, p, k, w->fp))) return st;
-    if ((st = border_factor(w, w->fp, w->gx, gp))) return st;
-    for (int i = 0; i < n; i++) w->rhs[i] = -w->fv[i];
-    w->rhs[n] = -psi;
-    if ((st = border_solve(w, 0))) return st;
-    for (int i = 0; i < n; i++) x[i] += w->sol[i];
-    p[k] += w->sol[n];
-    dn = cont_norm_inf(n1, w->sol);
-    if (!isfinite(dn)) return CONT_EFAILED;
+    if ((st = extended_newton_step(w, k, psi, gp, x, p, &dn))) return st;
   }
   return CONT_EMAXITER;
 }

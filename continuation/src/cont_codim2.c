@@ -255,6 +255,49 @@ cont_curve2 *cont_curve2_alloc(const cont_problem *P, int kind, int ip1,
   return cont_curve2_alloc_status(P, kind, ip1, ip2, par, NULL, NULL);
 }
 
+/* The tracer of the curve in (x, p1, p2), calling back into W. */
+static cont_curve *curve2_tracer(cont_curve2 *W) {
+  cont_curve_fns fns = {0};
+  fns.N = W->n + 1;
+  fns.H = cb_H;
+  fns.DH = cb_DH;
+  fns.ntf = NTF;
+  fns.monitor = cb_monitor;
+  fns.event = cb_event;
+  fns.user = W;
+  return cont_curve_alloc(&fns, &W->par.curve);
+}
+
+/* The point and special-point tables and the scratch vectors; 0 when all
+ * were allocated. */
+static int curve2_alloc_buffers(cont_curve2 *W, const cont_problem *P) {
+  W->capsp = W->par.max_special;
+  W->cap = W->par.curve.max_points + W->capsp + 1;
+  size_t M = (size_t)W->M;
+  W->pt_y = calloc((size_t)W->cap * M, sizeof(double));
+  W->pt_val = calloc((size_t)W->cap * NVAL, sizeof(double));
+  W->pt_label = calloc(W->cap, sizeof(int));
+  W->pt_status = calloc(W->cap, sizeof(int));
+  W->sp_y = calloc((size_t)W->capsp * M, sizeof(double));
+  W->sp_val = calloc((size_t)W->capsp * NVAL, sizeof(double));
+  W->sp_label = calloc(W->capsp, sizeof(int));
+  W->sp_status = calloc(W->capsp, sizeof(int));
+  W->sp_row = calloc(W->capsp, sizeof(int));
+  W->ytmp = calloc(M, sizeof(double));
+  W->dir = calloc(M, sizeof(double));
+  W->DHtmp = calloc((M - 1) * M, sizeof(double));
+  W->xbuf = calloc(W->n, sizeof(double));
+  W->pbuf = calloc(P->np, sizeof(double));
+  W->bsave = calloc((size_t)W->S.m, sizeof(double));
+  W->csave = calloc((size_t)W->S.m, sizeof(double));
+  W->ycorr = calloc(M, sizeof(double));
+  W->anchor = calloc(M, sizeof(double));
+  return !W->bsave || !W->csave || !W->ycorr || !W->anchor || !W->pt_y ||
+         !W->pt_val || !W->pt_label || !W->pt_status || !W->sp_y ||
+         !W->sp_val || !W->sp_label || !W->sp_status || !W->sp_row ||
+         !W->ytmp || !W->dir || !W->DHtmp || !W->xbuf || !W->pbuf;
+}
+
 cont_curve2 *cont_curve2_alloc_status(const cont_problem *P, int kind,
                                       int ip1, int ip2,
                                       const cont_curve2_params *par,
@@ -278,40 +321,8 @@ cont_curve2 *cont_curve2_alloc_status(const cont_problem *P, int kind,
     cont_curve2_free(W);
     return NULL;
   }
-  cont_curve_fns fns = {0};
-  fns.N = W->n + 1;
-  fns.H = cb_H;
-  fns.DH = cb_DH;
-  fns.ntf = NTF;
-  fns.monitor = cb_monitor;
-  fns.event = cb_event;
-  fns.user = W;
-  W->tr = cont_curve_alloc(&fns, &W->par.curve);
-  W->capsp = W->par.max_special;
-  W->cap = W->par.curve.max_points + W->capsp + 1;
-  size_t M = (size_t)W->M;
-  W->pt_y = calloc((size_t)W->cap * M, sizeof(double));
-  W->pt_val = calloc((size_t)W->cap * NVAL, sizeof(double));
-  W->pt_label = calloc(W->cap, sizeof(int));
-  W->pt_status = calloc(W->cap, sizeof(int));
-  W->sp_y = calloc((size_t)W->capsp * M, sizeof(double));
-  W->sp_val = calloc((size_t)W->capsp * NVAL, sizeof(double));
-  W->sp_label = calloc(W->capsp, sizeof(int));
-  W->sp_status = calloc(W->capsp, sizeof(int));
-  W->sp_row = calloc(W->capsp, sizeof(int));
-  W->ytmp = calloc(M, sizeof(double));
-  W->dir = calloc(M, sizeof(double));
-  W->DHtmp = calloc((M - 1) * M, sizeof(double));
-  W->xbuf = calloc(W->n, sizeof(double));
-  W->pbuf = calloc(P->np, sizeof(double));
-  W->bsave = calloc((size_t)W->S.m, sizeof(double));
-  W->csave = calloc((size_t)W->S.m, sizeof(double));
-  W->ycorr = calloc(M, sizeof(double));
-  W->anchor = calloc(M, sizeof(double));
-  if (!W->bsave || !W->csave || !W->ycorr || !W->anchor ||
-      !W->tr || !W->pt_y || !W->pt_val || !W->pt_label || !W->pt_status ||
-      !W->sp_y || !W->sp_val || !W->sp_label || !W->sp_status || !W->sp_row || !W->ytmp ||
-      !W->dir || !W->DHtmp || !W->xbuf || !W->pbuf) {
+  W->tr = curve2_tracer(W);
+  if (curve2_alloc_buffers(W, P) || !W->tr) {
     cont_curve2_free(W);
     return NULL;
   }

@@ -2,6 +2,7 @@
 #include "cont/cont_curve.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -1049,28 +1050,28 @@ const double *cont_curve_weights(const cont_curve *c) {
   return c ? c->w : NULL;
 }
 
-int cont_curve_get_num_newton_iters(const cont_curve *c, long *n) {
+/* One counter of the tracer by its offset in the struct (the four
+ * cont_curve_get_num_* read the fields cont_curve_get_stats reads). */
+static int get_counter(const cont_curve *c, size_t offset, long *n) {
   if (!c || !n) return CONT_EINVAL;
-  *n = c->n_newton;
+  memcpy(n, (const char *)c + offset, sizeof *n);
   return CONT_SUCCESS;
+}
+
+int cont_curve_get_num_newton_iters(const cont_curve *c, long *n) {
+  return get_counter(c, offsetof(cont_curve, n_newton), n);
 }
 
 int cont_curve_get_num_corrector_fails(const cont_curve *c, long *n) {
-  if (!c || !n) return CONT_EINVAL;
-  *n = c->n_corr_fail;
-  return CONT_SUCCESS;
+  return get_counter(c, offsetof(cont_curve, n_corr_fail), n);
 }
 
 int cont_curve_get_num_step_rejections(const cont_curve *c, long *n) {
-  if (!c || !n) return CONT_EINVAL;
-  *n = c->n_reject;
-  return CONT_SUCCESS;
+  return get_counter(c, offsetof(cont_curve, n_reject), n);
 }
 
 int cont_curve_get_num_steps(const cont_curve *c, long *n) {
-  if (!c || !n) return CONT_EINVAL;
-  *n = c->n_steps;
-  return CONT_SUCCESS;
+  return get_counter(c, offsetof(cont_curve, n_steps), n);
 }
 
 int cont_curve_get_stats(const cont_curve *c, cont_curve_stats *st) {

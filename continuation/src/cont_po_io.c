@@ -67,8 +67,11 @@ int cont_po_write_branch(FILE *fp, const cont_po_branch *b,
       for (int k = 0; k < b->np; k++) cont_tsv_num_named(&t, row.p[k], 1, pnames, "p", k);
       cont_tsv_num(&t, row.T, 1, "T", -1);
       for (int i = 0; i < b->n; i++) {
-        cont_tsv_num(&t, row.xmin[i], 1, "x_min", i);
-        cont_tsv_num(&t, row.xmax[i], 1, "x_max", i);
+        char name[CONT_TSV_NAME_MAX];
+        cont_tsv_colname_str(name, sizeof name, xnames, "x", i, "_min");
+        cont_tsv_num(&t, row.xmin[i], 1, name, -1);
+        cont_tsv_colname_str(name, sizeof name, xnames, "x", i, "_max");
+        cont_tsv_num(&t, row.xmax[i], 1, name, -1);
       }
       cont_tsv_num(&t, row.l2, 1, "l2", -1);
       cont_tsv_int(&t, row.nunstable, 0);

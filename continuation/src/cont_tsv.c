@@ -17,10 +17,17 @@ void cont_tsv_key_int(FILE *fp, const char *key, int value) {
 
 void cont_tsv_columns(FILE *fp) { fputs("# columns:", fp); }
 
+void cont_tsv_colname_str(char *buf, size_t len, const char *const *names,
+                          const char *pre, int i, const char *post) {
+  if (names && names[i]) snprintf(buf, len, "%s%s", names[i], post);
+  else snprintf(buf, len, "%s%d%s", pre, i, post);
+}
+
 void cont_tsv_colname(FILE *fp, const char *const *names, const char *pre,
                       int i, const char *post) {
-  if (names && names[i]) fprintf(fp, "\t%s%s", names[i], post);
-  else fprintf(fp, "\t%s%d%s", pre, i, post);
+  char name[CONT_TSV_NAME_MAX];
+  cont_tsv_colname_str(name, sizeof name, names, pre, i, post);
+  fprintf(fp, "\t%s", name);
 }
 
 void cont_tsv_num(cont_tsv *t, double v, int applies, const char *col,

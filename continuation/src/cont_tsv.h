@@ -25,6 +25,7 @@
 #ifndef CONT_TSV_H
 #define CONT_TSV_H
 
+#include <stddef.h>
 #include <stdio.h>
 
 #include "cont/cont_curve.h"
@@ -51,6 +52,11 @@ void cont_tsv_columns(FILE *fp);
  * or names[i] is NULL. */
 void cont_tsv_colname(FILE *fp, const char *const *names, const char *pre,
                       int i, const char *post);
+/* The same name into buf (truncated to len - 1 characters), for warnings
+ * that must name the column as the header does. */
+#define CONT_TSV_NAME_MAX 128
+void cont_tsv_colname_str(char *buf, size_t len, const char *const *names,
+                          const char *pre, int i, const char *post);
 
 /* One numeric cell "\t<value>" (or "\t-"), named col / col_index in
  * warnings (col_index < 0: col alone). */

@@ -35,13 +35,16 @@
  * (the period stays finite: dt = alpha_D dtau near the saddles).  A branch
  * is never continued through it: the event
  *     g = min_orbit alpha_D / alpha_max - alpha_end
- * is located on the branch (UZ) and the branch stops there with reason
- * VF_CYC_STOP_CONNECTION.  The orbit leaving S+ returns at a distance G ~
+ * (the regular chart: g = ln(min alpha_D / (alpha_end alpha_max)), see
+ * vf_cycles_chart) is located on the branch (UZ) and the branch stops
+ * there with reason VF_CYC_STOP_CONNECTION.  The orbit leaving S+ returns at a distance G ~
  * (p - p*) from the separatrix and flips where G (alpha_sec/alpha)^nu ~ 1,
  * nu = beta0/A1 (tsconnect.h), so min alpha_D ~ c |p - p*|^(1/nu):
  * (min alpha_D)^nu is linear in p near the connection.  The connection's
- * parameter p* is extrapolated by a least-squares line through the last
- * law_points rows of (alpha_min^nu, p) (nu of the end point), and checked
+ * parameter p* is extrapolated by a least-squares line p = p* + b
+ * alpha_min^nu through the last law_points rows (nu of the end point; p
+ * fitted against alpha_min^nu: next to the connection p no longer moves
+ * within the collocation's resolution while alpha_min^nu still falls), and checked
  * against vf_tsc_locate: the connection in shear at the viscosities of p*
  * (for --vary shear: p* itself is a shear; else p* replaces the varied
  * viscosity), in the bracket shear x [1/(1+b), 1+b], b = connection_bracket;
@@ -102,24 +105,52 @@ typedef enum {
 const char *vf_cycles_sp_name(int type);
 
 /* Defaults (vf_cycles_params_default):
- *   po        cont_po_params_default with ntst = 60 (mesh adapted);
+ *   po        cont_po_params_default with ntst 120, mesh adapted (the s
+ *             chart ran with 60; at alpha_end 1e-12 the regular chart's
+ *             end parameter is 1e-8 off with 60, 4e-12 with 120);
  *   branch    cont_po_branch_params_default with curve.h0 = 0.01,
- *             curve.hmax = 0.05, curve.max_points = 400, tmax = 1e4
- *             strain units, hopf_eps = 1e-3, adapt_every = 3;
+ *             curve.hmax = 0.05 (regular chart: relative to the chart's
+ *             period, curve.hmax_rel_index = its component, unless set),
+ *             curve.max_points = 400, tmax = 1e4 (strain units; regular
+ *             chart: the chart's period), hopf_eps = 1e-3, adapt_every = 3;
+ *             the regular chart seeks no PD (detect_pd off: mu > 0);
  *   cont      vf_continue_params_default (the Hopf points);
- *   alpha_end 1e-4 (fraction of alpha_max, in [VF_CYC_ALPHA_END_MIN, 0.1]);
+ *   alpha_end 1e-4 (fraction of alpha_max, in [VF_CYC_ALPHA_END_MIN, 0.1];
+ *             the s chart: [VF_CYC_ALPHA_END_MIN_S, 0.1]);
  *   t_transient_strain 400 (least strain units before an integrated start);
  *   law_points 5 (rows of the alpha_min^nu line, 3..32);
  *   connection_bracket 0.05 (relative half-width of vf_tsc_locate's
  *             bracket; 0 = do not locate);
- *   log_shear 1 (shear continued in ln shear). */
-/* Smallest alpha_end: below it the collocation mesh (ntst 60, adapted) no
- * longer resolves the flip of theta near alpha_D = 0.  Measured at V* 0.78,
- * eta_in* 4.6 (connection at shear 11.22085): alpha_end 1e-4 ends at
- * 11.21928 with multiplier 0.22; 3e-5 at 11.22055, multiplier 0.12 (already
- * degraded); 1e-5 at 11.22134, past the connection, multiplier -0.07: a
- * spurious cycle. */
-#define VF_CYC_ALPHA_END_MIN 1e-4
+ *   log_shear 1 (shear continued in ln shear);
+ *   chart     VF_CYC_CHART_REGULAR (below; the s chart for model levels
+ *             other than the Keller-Skalak ellipsoid). */
+/* Smallest alpha_end of the s chart: below it the collocation mesh (ntst
+ * 60, adapted) no longer resolves the flip of theta near alpha_D = 0.
+ * Measured at V* 0.78, eta_in* 4.6 (connection at shear 11.22085):
+ * alpha_end 1e-4 ends at 11.21928 with multiplier 0.22; 3e-5 at 11.22055,
+ * multiplier 0.12 (already degraded); 1e-5 at 11.22134, past the
+ * connection, multiplier -0.07: a spurious cycle. */
+#define VF_CYC_ALPHA_END_MIN_S 1e-4
+/* Smallest alpha_end of the regular chart (see vf_cycles_chart). */
+#define VF_CYC_ALPHA_END_MIN 1e-100
+
+/* The chart of the engine's orbits.
+ *   VF_CYC_CHART_S        x = (s, theta) of problem.h, time in strain
+ *                         units: singular at alpha_D = 0 (B ~ 1/alpha_D);
+ *   VF_CYC_CHART_REGULAR  x = (xi, theta), xi = ln(s_max - s) (~ ln alpha_D
+ *                         near alpha_D = 0, smooth in s at alpha_max), time
+ *                         dtau = shear dt / alpha_D (tsconnect.h (E1)-(E2)):
+ *                         regular down to alpha_D = 0, the saddles S+- at
+ *                         xi = -inf, a passage near alpha_min costs tau ~
+ *                         |ln alpha_min| / A1.  The multiplier is that of
+ *                         the same return map; the period is the Gauss sum
+ *                         of int alpha_D dtau on the collocation points; the
+ *                         amplitude the rms of (s, theta) over physical time
+ *                         (as in the s chart); branch.tmax bounds the chart's
+ *                         period.  Analytic Jacobian and df/dp (cycles_chart.c).
+ *                         Keller-Skalak ellipsoid only (other levels: the s
+ *                         chart). */
+typedef enum { VF_CYC_CHART_S = 0, VF_CYC_CHART_REGULAR = 1 } vf_cycles_chart;
 
 typedef struct {
   cont_po_params po;
@@ -130,6 +161,7 @@ typedef struct {
   int law_points;
   double connection_bracket;
   int log_shear;
+  int chart;               /* vf_cycles_chart */
   const double *at_values; /* n_at_values values of the varied parameter
                               (borrowed; NULL / 0 = none, the default) at
                               which a row is located exactly on every branch
@@ -147,7 +179,9 @@ typedef struct {
   double param;            /* the varied parameter */
   double period;           /* tau units */
   double mu;               /* the nontrivial Floquet multiplier (real: a
-                              planar flow; 1 + mu is the engine's PD test) */
+                              planar flow; s chart: from 1 + mu, the
+                              engine's PD test; regular chart: exp(int tr J
+                              dtau), Liouville, > 0) */
   double alpha_min, alpha_max, theta_min, theta_max; /* over the cycle;
                               tumbling: theta over one period of the
                               unwrapped angle */

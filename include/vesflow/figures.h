@@ -178,6 +178,17 @@ int vf_fig3_compute(const vf_shape_table *table, const vf_fig3_params *p,
 int vf_fig3_inset(const double *vstar, size_t nv, size_t npts,
                   vf_fig_table **out, char *msg, size_t len);
 
+/* The same landscape on the state space of model level `level`
+ * (docs/model_levels.md), same columns: the ellipsoid's is vf_fig3_inset;
+ * qs-cubic: F = 8 pi + 6 Delta_S - C3 Delta_S^(3/2) sin 3chi on the
+ * constraint circle, alpha = alpha_max,L cos chi, alpha_max,L the
+ * circle's end (larger than the ellipsoid's), on the same relative grid.
+ * Other levels: VF_EINVAL with vf_fig_level_energy_why's reason in msg. */
+int vf_fig_level_energy(vf_model_level level, const double *vstar, size_t nv,
+                        size_t npts, vf_fig_table **out, char *msg, size_t len);
+/* NULL if vf_fig_level_energy draws level `level`, else why not (static). */
+const char *vf_fig_level_energy_why(vf_model_level level);
+
 /* ------------------------------------- Fig. 4: dynamic phase diagram */
 
 /* The dynamic phase diagram of one V* in one plane (paper Fig. 4), as
@@ -192,7 +203,8 @@ int vf_fig3_inset(const double *vstar, size_t nv, size_t npts,
  *           tsc; the defaults are those of `vesflow tsline`, so the two
  *           give the same points).  One series ordered by increasing
  *           viscosity; it ends on the box edge or on the tank-treading
- *           boundary (tsconnect.h: within ~1e-4 of the fold).
+ *           boundary (tsconnect.h: its last point is the end located on
+ *           the saddle-node curve, vf_tsc_curve_end).
  *   line 3  the reset-level reading of the same line (tsconnect.h,
  *           alpha_reset > 0: an orbit reaching alpha_D = alpha_reset counts
  *           as swinging, the paper's reset rule at a finite resolution),
@@ -242,10 +254,26 @@ typedef struct {
   size_t window_shears;   /* line 4: shears per window, >= 2; default 41 */
   double window_tol;      /* line 4: edge bisection, relative; 1e-10 */
   int with_bisection;     /* 1: compute line 5; default 0 */
+  vf_model_level level;   /* model level (model.h, docs/model_levels.md);
+                             default VF_MODEL_ELLIPSOID.  Lines 2, 3, 5
+                             exist for the ellipsoid only
+                             (vf_tsc_level_has_connection, tsconnect.h) */
+  vf_friction friction;   /* default VF_FRICTION_KS */
+  double alpha_fixed;     /* fixed-shape level: the frozen alpha_D, 0 (the
+                             rest prolate, default) or in (0, alpha_max) */
 } vf_pd_params;
 
 void vf_pd_params_default(vf_pd_params *p);
 int vf_pd_params_check(const vf_pd_params *p, char *msg, size_t len);
+
+/* The qs-harmonic level's tank-treading limit A1 = alpha_max
+ * (docs/model_levels.md) as the viscosity of the plane at which it lies:
+ * *visc = (30/alpha_max - 32)/23 - (the other friction terms), by
+ * vf_model_visc_for_B at the circle's end.  It does not depend on the
+ * shear.  VF_EDOM when the plane's viscosity does not enter A1 (the
+ * eta-mb plane with VF_FRICTION_KS) or no viscosity >= 0 reaches it. */
+int vf_pd_harmonic_limit(const vf_shape_table *table, const vf_pd_params *p,
+                         double *visc);
 
 /* Append the rows of one V* to *out (allocated on the first call when
  * *out is NULL; pass the same table for several V*, which then share the
@@ -253,6 +281,9 @@ int vf_pd_params_check(const vf_pd_params *p, char *msg, size_t len);
  * *series_next receives the next free one.  Columns: vstar, line (above),
  * series, visc, shear, label, flag, ref_shear:
  *   line 1: label = vf_bd_label, flag = the boundary.h curve index;
+ *           qs-harmonic: its closed-form limit (vf_pd_harmonic_limit), two
+ *           rows at shear_lo and shear_hi, label 0, flag -1 (the tracer
+ *           does not enter the circle's end, where the limit lies);
  *   line 2: flag 3 (continued); label = the tsconnect.h stop reason
  *           (VF_TSC_STOP_*) on the two end rows, 0 between;
  *   line 3: label as line 2; flag 1 where the reading differs from the
@@ -267,6 +298,9 @@ int vf_pd_params_check(const vf_pd_params *p, char *msg, size_t len);
  *           For line-5 points bisected in viscosity (flag 2) it measures
  *           their viscosity error times the line's slope, which is large
  *           where the line is nearly vertical (eta_in plane).
+ * Lines 2, 3 and 5 only where vf_tsc_level_has_connection(p->level)
+ * (tsconnect.h); lines 1 and 4 on every level, computed on the level's
+ * model.
  * Rows of one series are in curve order (line 1), increasing viscosity
  * (lines 2, 3, 5) or around the polygon (line 4).  *n_failed (may be
  * NULL) counts samples of line 5 whose bisection failed (the first reason
@@ -285,8 +319,10 @@ int vf_pd_compute(const vf_shape_table *table, const vf_pd_params *p,
  * initial condition of classify.h's coexistence set.  Columns: vstar,
  * eta_in, eta_mb, shear, state (of the primary initial condition),
  * n_distinct, alpha_min, alpha_max, theta_min, theta_max, frequency,
- * tumble_frequency, B_rest (Keller-Skalak B of the rest shape: < 1 means
- * the frozen shape would tumble).  Shape tables are built per point. */
+ * tumble_frequency, B_rest (B of the level's rest shape, vf_model_alpha_rest:
+ * Keller-Skalak's of the prolate on the ellipsoid; < 1 means the frozen
+ * shape would tumble).  The points' model levels are used (VF_EINVAL for
+ * qs-harmonic: no rest shape).  Shape tables are built per point. */
 int vf_fig_states(const vf_params *points, size_t n, vf_fig_table **out,
                   char *msg, size_t len);
 

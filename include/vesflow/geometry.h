@@ -62,6 +62,26 @@ int vf_family_axes(const vf_family *fam, double s, double *p, double *q);
  * branch.  VF_EDOM outside. */
 int vf_family_axes_of_alpha(const vf_family *fam, double alpha, double axes[3]);
 
+/* Both roots q_lo(p) <= q_hi(p) of V*(1, p, q) = V* at p in [p_min, 1]
+ * (docs/model.md section 2): q_lo is the model's family, q_hi the upper root
+ * (red-cell-like for q in [q_fold, 1], a1 >= a3 >= a2).  They merge at
+ * p_min (both q_fold there) like q - q_fold ~ +-sqrt(p - p_min), so near p_min
+ * q is ill-conditioned in p: prefer vf_family_axes with s < 0 there.
+ * VF_EDOM for p outside [p_min, 1]. */
+int vf_family_q_roots(const vf_family *fam, double p, double *q_lo, double *q_hi);
+
+/* dq/dp along either root at a point (1, p, q) of the curve V* = const:
+ * -(dlnV/dp)/(dlnV/dq) with lnV = ln V*(1, p, q), analytic.  VF_EDOM at the
+ * fold (dlnV/dq = 0,
+ * where dq/dp is infinite; dq/ds is finite there). */
+int vf_family_dq_dp(double p, double q, double *dq_dp);
+
+/* The member with a3 = a1 on the upper root: V*(1, p, 1) = V*, i.e. the
+ * oblate spheroid whose symmetry axis lies along the shear gradient (the
+ * same body as the lower root's oblate end (1, 1, p) turned by pi/2).
+ * Its regular coordinate is s = -sqrt(alpha_max - (1-p)/(1+p)). */
+int vf_family_p_oblate_upper(const vf_family *fam, double *p);
+
 #ifdef __cplusplus
 }
 #endif

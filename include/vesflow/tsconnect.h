@@ -84,7 +84,19 @@ typedef struct {
                           1e-12 */
   int max_iter;        /* locate: root-finder iterations; default 100 */
   int expansion_order; /* 1 or 2 terms of the manifold expansion; 2 */
+  double fold_eps;     /* end: start of E's exit centre manifold, distance
+                          along its unit null vector in (s, theta); default
+                          1e-3, in [1e-7, 1e-3] */
 } vf_tsc_params;
+
+/* The connection needs B ~ 1/alpha_D as alpha_D -> 0 and alpha_D a
+ * dynamic variable: the ellipsoid level (model.h) only.  The qs levels
+ * are regular at alpha_D = 0 (no saddles there), the fixed-shape level has
+ * no alpha_D dynamics.  1 for VF_MODEL_ELLIPSOID; else 0 and *why (may be
+ * NULL) a static one-line reason.  On a model of another level every
+ * evaluation below returns VF_EINVAL (so vf_tsc_find / vf_tsc_seed find no
+ * line). */
+int vf_tsc_level_has_connection(vf_model_level level, const char **why);
 
 void vf_tsc_params_default(vf_tsc_params *p);
 /* VF_SUCCESS or VF_EINVAL (msg names the field). */
@@ -171,6 +183,79 @@ int vf_tsc_seed(vf_tsc_workspace *w, int which, double visc_lo,
                 double visc_hi, double shear_lo, double shear_hi, int n_visc,
                 int n_scan, double alpha_reset, double *visc, double *shear);
 
+/* ---- the end of the line on a saddle-node curve ----
+ * Inside the tank-treading region W^u(S+) is captured by the stable node,
+ * so G is defined only outside.  On a saddle-node curve (det J = 0 at the
+ * equilibrium E = (s_E, theta_E), one zero and one negative eigenvalue)
+ * the centre flow is xi' = a xi^2 (per strain, xi along the unit null
+ * vector q of J, a the fold coefficient of cont/cont_codim1.h); orbits
+ * leave E along its one-sided centre manifold towards sign(a) q, and that
+ * half-orbit is unique.  Just outside the fold (distance mu in the
+ * viscosity) W^u(S+) passes E's ghost in a strain ~ pi/sqrt(a c mu) and
+ * leaves along the slow manifold of the perturbed field, which is smooth
+ * in mu; its offset from that manifold is contracted by exp(-lambda T) with
+ * T ~ mu^(-1/2), beyond every power.  Hence, as visc -> visc_fold from
+ * outside at fixed shear,
+ *   G(visc) = G_f + G_1 (visc - visc_fold) + O((visc - visc_fold)^2),
+ *   G_f = theta_cm(alpha_sec) - theta_s(alpha_sec) - j pi,
+ * theta_cm the first descending crossing of alpha_sec by E's exit centre
+ * manifold (the orbit "W^u(S+) into E, then out of E along its centre
+ * manifold"; where W^u(S+) does enter E, i.e. where it is captured by the
+ * node just inside).  The line G = 0 meets the saddle-node curve
+ * transversally at the zero of G_f along it: the end.
+ * Computed: E by the engine's fold polish (cont_fold_polish on f / shear,
+ * vesflow/problem.h per_shear) at fixed shear in (s, theta, visc), seeded
+ * by the nearest stable-node / saddle pair of vf_fp_find stepped inside;
+ * the exit manifold started at E + fold_eps q (off the manifold by
+ * O(fold_eps^2) in the stable direction, contracted by exp(-lambda / (a
+ * fold_eps)) before it leaves), followed unchecked (cap_strain + 4 / (a
+ * fold_eps)) to 1e-2 from E, then by the return leg of vf_tsc_eval;
+ * G_f = 0 by Brent's method in shear (shear_rtol), the fold re-polished at
+ * every shear.  Measured (test_tsconnect_end, V* 0.78): G - G_f falls with
+ * order 1.0000 in the distance; the end is independent of fold_eps,
+ * alpha_sec, alpha_start and rtol to 3e-13. */
+typedef struct {
+  double visc, shear;  /* the fold point in the plane */
+  double s, theta;     /* E (theta in [-pi/2, pi/2]) */
+  double alpha;        /* alpha_D of E */
+  double a;            /* |fold coefficient| of the field per strain */
+  double q[2];         /* unit null vector of J in (s, theta), towards the
+                          exit side of E */
+} vf_tsc_fold;
+
+/* The saddle-node point on the line `shear` next to visc: from visc in
+ * the direction dir (+-1, then the other), steps 1e-4, 2e-4, ... 0.1 times
+ * max(1, visc) until vf_fp_find sees a stable-node / saddle pair, polished
+ * from its midpoint.  The model's parameters are restored.  VF_SUCCESS,
+ * VF_EFAILED (no fold within 0.1 max(1, visc)), VF_EINVAL, engine
+ * statuses (vf_status_from_cont). */
+int vf_tsc_fold_find(vf_tsc_workspace *w, int which, double visc,
+                     double shear, int dir, vf_tsc_fold *fold);
+
+/* G_f at the fold point (info->G, theta_u = theta_cm, theta_s, rotations;
+ * the model's viscosity `which` and shear are left at the fold's).
+ * Statuses as vf_tsc_eval (VF_EUNDECIDED with the side as info->G). */
+int vf_tsc_eval_fold(vf_tsc_workspace *w, int which, const vf_tsc_fold *f,
+                     vf_tsc_eval_info *info);
+
+typedef struct {
+  vf_tsc_fold fold;    /* the end: the fold point where G_f = 0 */
+  double G_lo, G_hi;   /* G_f at the ends of the bracket in shear */
+  double bracket;      /* final bracket width in shear, relative */
+  int n_eval;          /* evaluations of G_f */
+} vf_tsc_end_result;
+
+/* The end of the line near (visc, shear) (e.g. its last traced point,
+ * outside the fold; dir the side of the fold in visc): the fold there
+ * (vf_tsc_fold_find), a bracket of a sign change of G_f in shear from 1e-3
+ * relative widened 4x up to 2x, Brent.  alpha_reset plays no part (the
+ * exact connection).  The model's parameters are restored.  VF_SUCCESS;
+ * VF_EFAILED (msg) when no fold is there (e.g. the boundary is a Hopf
+ * curve) or G_f does not change sign. */
+int vf_tsc_end_locate(vf_tsc_workspace *w, int which, double visc,
+                      double shear, int dir, vf_tsc_end_result *out,
+                      char *msg, size_t msglen);
+
 /* ---- the transition line in a (viscosity, shear) plane ----
  * The curve G(visc, ln shear) = 0 (or G_reset = 0) traced by the engine's
  * pseudo-arclength tracer (cont/cont_curve.h; DH by central differences of
@@ -182,8 +267,12 @@ int vf_tsc_seed(vf_tsc_workspace *w, int which, double visc_lo,
  * ends on it, but G stops a little outside: inside, the leaving orbit is
  * captured by the stable node; just outside, it passes the ghost of the
  * vanished pair in a strain ~ (visc - visc_fold)^(-1/2), which exceeds
- * cap_strain within ~1e-4 of the fold (V* 0.78, eta_mb plane: the end
- * 1.5e-4 outside, its shear 4e-5 above the line's value on the fold). */
+ * cap_strain within ~1e-4 of the fold, or (eta_in plane, where G grows
+ * steeply towards the fold) G rises past the value at which the returning
+ * orbit turns back above alpha_sec (V* 0.78, eta_mb plane: the last traced
+ * point 1.5e-4 outside the fold, its shear 4e-5 above the end).  With
+ * locate_end the end itself (vf_tsc_end_locate, "the end of the line"
+ * above) is then appended as the last point. */
 typedef struct {
   int which;           /* VF_PAR_ETA_IN or VF_PAR_ETA_MB */
   double visc_lo, visc_hi, shear_lo, shear_hi; /* the box */
@@ -191,6 +280,10 @@ typedef struct {
   double h0, h_min, h_max; /* arclength steps in (visc, ln shear); 0.1,
                               1e-4, 1.0 */
   int max_points;      /* default 400 */
+  int locate_end;      /* 1 (default): where G stops being defined, the
+                          end on the saddle-node curve is located
+                          (vf_tsc_end_locate) and appended as the last
+                          point; 0: not */
 } vf_tsc_curve_params;
 
 void vf_tsc_curve_params_default(vf_tsc_curve_params *p);
@@ -198,9 +291,10 @@ void vf_tsc_curve_params_default(vf_tsc_curve_params *p);
 enum {
   VF_TSC_STOP_RUNNING = 0,
   VF_TSC_STOP_BOX = 1,       /* ended on the box edge */
-  VF_TSC_STOP_UNDEFINED = 2, /* G undefined beyond the last point (the
-                                tank-treading boundary, or the end of the
-                                returning orbits) */
+  VF_TSC_STOP_UNDEFINED = 2, /* ended on the tank-treading boundary: G
+                                undefined beyond; the last point is the
+                                located end where vf_tsc_curve_end says
+                                so, else the last traced point */
   VF_TSC_STOP_MAXPOINTS = 3,
   VF_TSC_STOP_FAILED = 4
 };
@@ -230,6 +324,14 @@ int vf_tsc_curve_stop(const vf_tsc_curve *c);
 /* Driver: set + iterate/test.  VF_SUCCESS when a stop condition ended the
  * run (box, undefined edge, max points), else the failure. */
 int vf_tsc_curve_run(vf_tsc_curve *c, double visc, double shear, int dir);
+/* After a stop VF_TSC_STOP_UNDEFINED: VF_SUCCESS when the last point is
+ * the end located on the saddle-node curve (*end, may be NULL, receives
+ * it; the point's tangent is the unit chord from the traced point before
+ * it), else why not: VF_EFAILED (not attempted: locate_end 0, the reset
+ * reading, another stop; or no fold there, e.g. a Hopf boundary; or an end
+ * outside the box or farther than 1e-2 in (visc, ln shear) from the last
+ * traced point) or the locate's status. */
+int vf_tsc_curve_end(const vf_tsc_curve *c, vf_tsc_end_result *end);
 size_t vf_tsc_curve_npoints(const vf_tsc_curve *c);
 const vf_tsc_point *vf_tsc_curve_points(const vf_tsc_curve *c);
 

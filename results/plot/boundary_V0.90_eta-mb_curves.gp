@@ -11,6 +11,7 @@ set ylabel 'γ̇*'
 set logscale y
 set grid
 set key outside bottom center horizontal box
+set bmargin 10
 keep(c, g) = (k_ = (c || (k_prev && g == g_prev)), k_prev = c, g_prev = g, k_)
 k_prev = 0; g_prev = -1
 spec(s) = s ne '-' && s ne '' && s ne 'EP' && strstrt('|-|', '|'.s.'|') == 0

@@ -11,7 +11,10 @@ set ylabel 'α_D'
 set logscale x
 set grid
 set key outside bottom center horizontal box
-spec(s) = s ne '-' && s ne '' && s ne 'EP' && strstrt('|', '|'.s.'|') == 0
+set bmargin 6
+spec(s) = s ne '-' && s ne ''
+set key off
+set bmargin
 set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05
 plot 'continue_V0.78_eta-in4.2_special.tsv' using 5:(spec(strcol(3)) ? $6 : NaN) with points pt 7 ps 1.3 lc rgb '#000000' notitle, \
      'continue_V0.78_eta-in4.2_special.tsv' using 5:(spec(strcol(3)) ? $6 : NaN):(strcol(3)) with labels offset char 1.3,0.9 font ',12' notitle

@@ -10,7 +10,6 @@ set xlabel 'α_D / α_D^{max}'
 set ylabel 'F / 8πκ'
 set grid
 set key outside bottom center horizontal box
-brk(g, v) = (b_ = (g != g_last), g_last = g, b_ ? NaN : v)
-g_last = NaN
-plot '../fig3_inset.tsv' using 4:(brk($1, $3)) with lines lw 2 title 'F / 8πκ (one line per V*)'
+set bmargin 6
+plot for [g in '0.78 0.85 0.9'] '../fig3_inset.tsv' using 4:(strcol(1) eq g ? $3 : NaN) with lines lw 2 title 'V* = '.g
 set output

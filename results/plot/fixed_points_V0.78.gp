@@ -10,8 +10,7 @@ set xlabel 'α_D'
 set ylabel 'θ (rad)'
 set grid
 set key outside bottom center horizontal box
-brk(g, v) = (b_ = (g != g_last), g_last = g, b_ ? NaN : v)
-g_last = NaN
+set bmargin 6
 plot 'fixed_points_V0.78.tsv' using 1:($10 == 1 ? $2 : NaN) with points pt 7 ps 2 lc rgb '#0072b2' title 'stable', \
      'fixed_points_V0.78.tsv' using 1:($10 == 0 ? $2 : NaN) with points pt 6 ps 2 lw 2 lc rgb '#d55e00' title 'unstable'
 set output

@@ -12,8 +12,7 @@ set xlabel 'η_{in}*'
 set ylabel 'γ̇*'
 set grid
 set key outside bottom center horizontal box
-brk(g, v) = (b_ = (g != g_last), g_last = g, b_ ? NaN : v)
-g_last = NaN
+set bmargin 6
 plot '../ks_points.tsv' using 2:4 with points pt 7 ps 2 title 'observations', \
      '../ks_points.tsv' using 2:4:(' '.stname(strcol(5))) with labels left offset char 1,0 notitle
 set output

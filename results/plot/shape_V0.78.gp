@@ -10,7 +10,6 @@ set xlabel 'α_D'
 set ylabel 'F / 8πκ'
 set grid
 set key outside bottom center horizontal box
-brk(g, v) = (b_ = (g != g_last), g_last = g, b_ ? NaN : v)
-g_last = NaN
+set bmargin 6
 plot 'shape_V0.78.tsv' using 1:5 with lines lw 2 title 'F / 8πκ'
 set output

@@ -11,6 +11,7 @@ set ylabel 'γ̇*'
 set logscale y
 set grid
 set key outside bottom center horizontal box
+set bmargin 7
 set style fill solid 1.0 noborder
 plot 'sweep_V0.78_eta-in.tsv' using 1:(strcol(3) eq '0' || strcol(3) eq 'undecided' ? $2 : NaN):($1-0.25):($1+0.25):($2*exp(-0.19188209108283666)):($2*exp(0.19188209108283666)) with boxxyerror lc rgb '#bbbbbb' title 'undecided', \
      'sweep_V0.78_eta-in.tsv' using 1:(strcol(3) eq '1' || strcol(3) eq 'tank-treading' ? $2 : NaN):($1-0.25):($1+0.25):($2*exp(-0.19188209108283666)):($2*exp(0.19188209108283666)) with boxxyerror lc rgb '#009e73' title 'tank-treading', \

@@ -5,14 +5,14 @@ if (!exists('outfile')) outfile = 'tsline_V0.78_eta-in.png'
 if (outfile eq '-') { set output } else { set output outfile }
 set datafile commentschars '#'
 set datafile separator '\t'
+set ytics add ('0.002' 0.002, '0.005' 0.005, '0.02' 0.02, '0.05' 0.05, '0.2' 0.2, '0.5' 0.5, '2' 2, '5' 5, '20' 20, '50' 50, '200' 200, '500' 500, '2000' 2000, '5000' 5000, '20000' 20000, '50000' 50000, '200000' 200000, '500000' 500000)
+set arrow from 4.5999999999999996,11.220853772275852 to 4.6106707059701142,12.393960574168823 nohead back lw 2.5 lc rgb '#0072b2'
 set title 'tumbling-to-swinging line: V* = 0.78, η_{mb}* = 0, plane = eta-in:shear'
 set xlabel 'η_{in}*'
 set ylabel 'γ̇*'
 set logscale y
 set grid
 set key outside bottom center horizontal box
-brk(g, v) = (b_ = (g != g_last), g_last = g, b_ ? NaN : v)
-g_last = NaN
-plot '../tsline_V0.78_eta-in.tsv' using 3:(brk($1, $4)) with lines lw 2.5 title 'tumbling → swinging (exact-flow connection)', \
-     '../tsline_V0.78_eta-in.tsv' using 3:($7 == 1 ? $4 : NaN) with points pt 7 ps 1.5 lc rgb '#000000' title 'turning point'
+set bmargin 6
+plot for [g in '0 1'] '../tsline_V0.78_eta-in.tsv' using 3:(strcol(1) eq g ? $4 : NaN) with lines lw 2.5 lc rgb '#0072b2' title (g eq '0' ? 'tumbling → swinging (exact-flow connection)' : '')
 set output

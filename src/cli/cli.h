@@ -206,5 +206,6 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv);
 int cli_cmd_plot(const cli_command *self, int argc, char **argv);
 int cli_cmd_tsline(const cli_command *self, int argc, char **argv);
 int cli_cmd_cycles(const cli_command *self, int argc, char **argv);
+int cli_cmd_redcell(const cli_command *self, int argc, char **argv);
 
 #endif

@@ -79,4 +79,19 @@ int cli_figplot_png_labelled(const cli_figplot_spec *spec,
                              const cli_figplot_series *series, size_t nseries,
                              char *err, size_t errlen);
 
+/* The paper's Fig. 2 from its tables (`vesflow paper`, fig2_etamb*.tsv;
+ * n in 1..4, eta_mb[k] the membrane viscosity of tables[k]): per table the
+ * tumbling cycle branch (ratio_cycle where cycle = 1) as the line, the
+ * integrations (ratio_exact, ratio_rk4, ratio_noise +- ratio_noise_se) as
+ * symbols, one colour per table.  Columns found by name.  0 or -1. */
+int cli_figplot_fig2(const char *png, const char *const *tables, const double *eta_mb,
+                     size_t n, const char *title, char *err, size_t errlen);
+
+/* The paper's Fig. 3 from fig3.tsv: alpha_amp_cycle (tumbling dashed,
+ * swinging solid), theta_amp_cycle / pi (swinging) and frequency_cycle
+ * (right axis, logarithmic) of the cycle branches (cycle = 1) as lines,
+ * the integrations (alpha_amp, theta_amp / pi, frequency) as symbols. */
+int cli_figplot_fig3(const char *png, const char *table, const char *title, char *err,
+                     size_t errlen);
+
 #endif

@@ -105,3 +105,28 @@ int cli_tsv_model_level(cli_tsv *w, const vf_params *p) {
     bad |= cli_tsv_param(w, "alpha_fixed", p->alpha_fixed);
   return bad ? -1 : 0;
 }
+
+int cli_model_check_vstars(const cli_command *cmd, const vf_params *p,
+                           const double *vstar, size_t n) {
+  int code = CLI_EXIT_OK;
+  for (size_t k = 0; k < n && code == CLI_EXIT_OK; k++) {
+    vf_params at = *p;
+    at.vstar = vstar[k];
+    vf_shape_table *table;
+    vf_model *model;
+    code = cli_model_setup(cmd, &at, &table, &model);
+    cli_model_release(table, model);
+  }
+  return code;
+}
+
+size_t cli_fig_model_params(const vf_params *p, cli_fig_param par[3]) {
+  size_t n = 0;
+  if (p->level != VF_MODEL_ELLIPSOID)
+    par[n++] = (cli_fig_param){"model", 0, cli_model_names[p->level]};
+  if (p->friction != VF_FRICTION_KS)
+    par[n++] = (cli_fig_param){"friction", 0, cli_friction_names[p->friction]};
+  if (p->level == VF_MODEL_FIXED_SHAPE && p->alpha_fixed != 0)
+    par[n++] = (cli_fig_param){"alpha_fixed", p->alpha_fixed, NULL};
+  return n;
+}

@@ -5,6 +5,7 @@
 #define VESFLOW_CLI_MODEL_H
 
 #include "cli.h"
+#include "cli_figtable.h"
 #include "cli_tsv.h"
 #include "vesflow/model.h"
 
@@ -49,6 +50,17 @@ int cli_model_setup(const cli_command *cmd, const vf_params *p,
 /* The model, friction and alpha_fixed lines alone (for commands that
  * write their own parameter lines); nothing for the defaults. */
 int cli_tsv_model_level(cli_tsv *w, const vf_params *p);
+
+/* cli_model_setup's checks (a model of p built and released) at each of
+ * the n reduced volumes vstar[] in turn, for commands that compute several
+ * V*: CLI_EXIT_OK, or the first failure (one line printed). */
+int cli_model_check_vstars(const cli_command *cmd, const vf_params *p,
+                           const double *vstar, size_t n);
+
+/* The model, friction and alpha_fixed lines of a figure table's header
+ * (cli_figtable.h) into par[0..2], only where they differ from the
+ * defaults (as cli_tsv_model_level); returns their number. */
+size_t cli_fig_model_params(const vf_params *p, cli_fig_param par[3]);
 
 /* Free what cli_model_setup allocated (either may be NULL). */
 void cli_model_release(vf_shape_table *table, vf_model *model);

@@ -6,6 +6,7 @@
 #include "cli_plot.h"
 
 #include <errno.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -158,10 +159,12 @@ static int write_script(const char *path, const char *text, size_t len,
   return cli_output_commit(out, err, errlen);
 }
 
-/* The image: gnuplot into png (a temporary or the stream), then commit. */
+/* The image: gnuplot into png (a temporary or the stream), then the
+ * script, then the image committed: a failed gnuplot run leaves neither
+ * (a regular file's old contents stay). */
 static int render_image(cli_output *png, const char *png_path, size_t dlen,
-                        const char *text, size_t len, char *err,
-                        size_t errlen) {
+                        const char *script, const char *text, size_t len,
+                        char *err, size_t errlen) {
   char *dir = dlen ? strndup(png_path, dlen) : strdup(".");
   int fd = cli_output_fd(png);
   int r = dir && fd >= 0 ? run_gnuplot(dir, text, len, fd) : -1;
@@ -174,6 +177,10 @@ static int render_image(cli_output *png, const char *png_path, size_t dlen,
   }
   if (!cli_output_is_stream(png) && cli_output_size(png) <= 0) {
     snprintf(err, errlen, "gnuplot did not produce '%s'", png_path);
+    cli_output_discard(png);
+    return -1;
+  }
+  if (write_script(script, text, len, err, errlen) != 0) {
     cli_output_discard(png);
     return -1;
   }
@@ -193,10 +200,8 @@ int cli_plot_render(const char *png_path, cli_plot_script_fn write,
   cli_output *png = text ? cli_output_open(png_path, err, errlen) : NULL;
   int r = -1;
   if (!text) snprintf(err, errlen, "out of memory");
-  else if (png && write_script(script, text, len, err, errlen) != 0)
-    cli_output_discard(png);
   else if (png)
-    r = render_image(png, png_path, dlen, text, len, err, errlen);
+    r = render_image(png, png_path, dlen, script, text, len, err, errlen);
   free(script);
   free(text);
   return r;
@@ -258,4 +263,33 @@ int cli_plot_png(const cli_plot_spec *spec, const cli_plot_series *series,
   }
   line_plot lp = {spec, series, nseries};
   return cli_plot_render(spec->png_path, write_line_plot, &lp, err, errlen);
+}
+
+/* ---- reading a table's header ---------------------------------------------- */
+
+int cli_plot_tsv_column(const char *path, const char *name) {
+  FILE *fp = fopen(path, "r");
+  char *line = NULL;
+  size_t cap = 0;
+  int found = 0;
+  while (fp && !found && getline(&line, &cap, fp) > 0 && line[0] == '#') {
+    if (strncmp(line, "# columns:\t", 11) != 0) continue;
+    int k = 0;
+    for (char *f = strtok(line + 11, "\t\r\n"); f && !found; f = strtok(NULL, "\t\r\n")) {
+      k++;
+      if (strcmp(f, name) == 0) found = k;
+    }
+    break;
+  }
+  free(line);
+  if (fp) fclose(fp);
+  return found;
+}
+
+void cli_plot_log_tics(FILE *fp, char axis) {
+  fprintf(fp, "set %ctics add (", axis);
+  for (int e = -3; e <= 5; e++)
+    fprintf(fp, "%s'%g' %g, '%g' %g", e > -3 ? ", " : "", 2 * pow(10, e), 2 * pow(10, e),
+            5 * pow(10, e), 5 * pow(10, e));
+  fprintf(fp, ")\n");
 }

@@ -51,9 +51,10 @@ typedef void (*cli_plot_script_fn)(FILE *fp, size_t dlen, int cairo,
 /* The whole round trip: checks gnuplot is installed, opens the PNG's output
  * (refused before anything is written if it cannot be), builds the script
  * with write (it must start with cli_plot_preamble, which selects the
- * output), commits it to <stem>.gp, runs gnuplot in the PNG's directory
- * with outfile = '-' (the image on its standard output, into the PNG's
- * output) and commits the image.  0, or -1 with a reason in err. */
+ * output), runs gnuplot in the PNG's directory with outfile = '-' (the
+ * image on its standard output, into the PNG's output), and only when
+ * gnuplot succeeded commits the script to <stem>.gp and then the image: a
+ * failed run writes neither.  0, or -1 with a reason in err. */
 int cli_plot_render(const char *png_path, cli_plot_script_fn write,
                     const void *ctx, char *err, size_t errlen);
 
@@ -75,5 +76,14 @@ size_t cli_plot_dir_len(const char *path);
 /* path as seen from the PNG's directory (dlen characters of png): the base
  * name if it lives there, the path itself if absolute, else NULL. */
 const char *cli_plot_seen_from(const char *path, const char *png, size_t dlen);
+
+/* 1-based position of column name on the "# columns:" line of the TSV at
+ * path (tsv.h layout); 0 if absent or the file cannot be read. */
+int cli_plot_tsv_column(const char *path, const char *name);
+
+/* On the logarithmic axis 'x' or 'y', labelled tics at 2
+ * and 5 times every power of ten from 1e-3 to 1e5 besides gnuplot's
+ * decades: an axis spanning a decade or less has one label otherwise. */
+void cli_plot_log_tics(FILE *fp, char axis);
 
 #endif

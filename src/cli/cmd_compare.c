@@ -14,6 +14,7 @@
 #include "cli_vary.h"
 #include "vesflow/boundary.h"
 #include "vesflow/model.h"
+#include "vesflow/qs_cycles.h"
 #include "vesflow/status.h"
 
 #define CMP_NLEVELS 4
@@ -31,6 +32,7 @@ typedef struct {
   const char *prefix;
   vf_bd_params bd;
   int ncurves[CMP_NLEVELS]; /* per level, for the plot */
+  int ts_rows;              /* rows of qs-cubic's tumbling-to-swinging line */
 } cmp_options;
 
 static int parse_compare(const cli_command *self, int argc, char **argv, cmp_options *o) {
@@ -88,7 +90,9 @@ static int write_header(cli_tsv *w, const cmp_options *o) {
   bad |= cli_tsv_comment(w, "the tank-treading boundaries of the model levels (docs/model_levels.md): "
                             "curve points (kind fold or hopf, label as in boundary) then the special "
                             "points of each level (kind BT, CP, GH, X, END; curve = its curve); "
-                            "qs-harmonic: kind limit, its closed-form limit A1 = alpha_max");
+                            "qs-harmonic: kind limit, its closed-form limit A1 = alpha_max; "
+                            "qs-cubic: kind ts, its tumbling-to-swinging line (the cycle through "
+                            "alpha_D = 0, label UZ at the located seed), plane eta-in:shear only");
   bad |= cli_tsv_comment(w, "visc = eta_in* or eta_mb* of the plane; boundary 1 where the segment "
                             "bounds tank-treading; alpha_D, theta of the bifurcating fixed point");
   bad |= cli_tsv_columns(w, cmp_columns, CMP_NCOL);
@@ -143,6 +147,80 @@ static int write_harmonic_limit(cli_tsv *w, const cmp_options *o, const vf_shape
   return 1;
 }
 
+/* qs-cubic's tumbling-to-swinging line (vesflow/qs_cycles.h): the cycle
+ * through alpha_D = 0, located in shear at Lambda = TS_SEED_LAMBDA (S in
+ * [TS_SEED_S_SWING, TS_SEED_S_TUMBLE]: tumbling at the larger S, swinging
+ * at the smaller, for every V* since the set depends on (Lambda, S) only)
+ * and continued both ways in (eta_in*, shear) inside the box. */
+#define TS_SEED_LAMBDA 1.3851
+#define TS_SEED_S_TUMBLE 0.3457
+#define TS_SEED_S_SWING 0.2113
+#define TS_MAX_POINTS 150
+
+/* The seed (*eta, *shear) on the line; its orbit stays in w. */
+static int ts_seed(vf_qsc *w, double *eta, double *shear) {
+  double sh_from, sh_to, z0[2] = {0.3, -0.3};
+  int st = vf_qsc_from_scaled(w, TS_SEED_LAMBDA, TS_SEED_S_TUMBLE, eta, &sh_from);
+  if (!st) st = vf_qsc_from_scaled(w, TS_SEED_LAMBDA, TS_SEED_S_SWING, eta, &sh_to);
+  return st ? st : vf_qsc_locate(w, *eta, sh_from, sh_to, z0, shear);
+}
+
+/* Rows first..last (step +-1) of the current line as kind "ts" rows; the
+ * tracer's last point, just past the box edge, is left out. */
+static int ts_rows(cli_tsv *w, const vf_qsc *q, int curve, long first, long last,
+                   const double eb[2], const double sb[2]) {
+  long step = last >= first ? 1 : -1;
+  for (long i = first; i != last + step; i += step) {
+    double eta, shear;
+    vf_qsc_line_row(q, (size_t)i, &eta, &shear, NULL);
+    if (!(eta >= eb[0] && eta <= eb[1] && shear >= sb[0] && shear <= sb[1])) continue;
+    cli_tsv_cell row[CMP_NCOL] = {
+        cli_tsv_word("qs-cubic"), cli_tsv_num(curve), cli_tsv_word("ts"), cli_tsv_num(0),
+        cli_tsv_word(i == 0 ? "UZ" : "-"), cli_tsv_num(eta), cli_tsv_num(shear),
+        cli_tsv_num(0), cli_tsv_word("-")};
+    if (cli_tsv_row_cells(w, row)) return -1;
+  }
+  return 0;
+}
+
+/* The line as one curve (decreasing eta_in* reversed, then increasing).
+ * 0 written (or the seed lies outside the box), else the exit code. */
+static int write_ts_line(const cli_command *self, cmp_options *o, const vf_shape_table *table,
+                         cli_tsv *w) {
+  vf_qsc_params par;
+  vf_qsc_params_default(&par);
+  par.branch.curve.hmax = 0.5; /* the strain period dominates the arclength */
+  par.branch.curve.max_points = TS_MAX_POINTS;
+  int st, code = CLI_EXIT_OK;
+  vf_qsc *q = vf_qsc_alloc(table, &o->params, &par, &st);
+  double eb[2] = {o->bd.visc_lo, o->bd.visc_hi}, sb[2] = {o->bd.shear_lo, o->bd.shear_hi};
+  for (int dir = -1; q && code == CLI_EXIT_OK && dir <= 1; dir += 2) {
+    double eta = NAN, shear = NAN;
+    st = ts_seed(q, &eta, &shear);
+    if (st == VF_EINVAL || (!st && !(eta >= eb[0] && eta <= eb[1] && shear >= sb[0] &&
+                                     shear <= sb[1])))
+      break; /* no eta_in* >= 0 has the seed's Lambda, or the seed is outside the box */
+    if (!st) st = vf_qsc_line_set(q, dir, eb, sb);
+    if (!st) st = vf_qsc_line_run(q);
+    long n = (long)vf_qsc_line_nrows(q);
+    if (n > 0 && ts_rows(w, q, o->ncurves[VF_MODEL_QS_CUBIC], dir < 0 ? n - 1 : 1,
+                         dir < 0 ? 0 : n - 1, eb, sb)) {
+      cli_error(self, "%s", cli_tsv_message(w));
+      code = CLI_EXIT_NUMERIC;
+    } else if (n > 0) {
+      o->ts_rows += (int)n;
+    }
+    if (code == CLI_EXIT_OK && st) {
+      cli_error(self, "qs-cubic tumbling-to-swinging line: %s (%s); the rows traced so far "
+                "are written", vf_strerror(st), vf_qsc_line_stop(q));
+      code = CLI_EXIT_NUMERIC;
+    }
+  }
+  if (!q) cli_error(self, "qs-cubic tumbling-to-swinging line: %s", vf_strerror(st));
+  vf_qsc_free(q);
+  return q ? code : CLI_EXIT_NUMERIC;
+}
+
 /* One level: its boundary traced and written.  Exit code of the level. */
 static int run_level(const cli_command *self, cmp_options *o, const vf_shape_table *table,
                      int level, cli_tsv *w) {
@@ -168,6 +246,10 @@ static int run_level(const cli_command *self, cmp_options *o, const vf_shape_tab
   if (lim < 0 || write_level(w, cli_model_names[level], bw)) {
     cli_error(self, "%s", cli_tsv_message(w));
     code = CLI_EXIT_NUMERIC;
+  }
+  if (level == VF_MODEL_QS_CUBIC && o->plane == VF_BD_PLANE_ETA_IN) {
+    int c = write_ts_line(self, o, table, w);
+    if (c != CLI_EXIT_OK) code = c;
   }
   vf_bd_free(bw);
   return code;
@@ -203,6 +285,14 @@ static void write_plot(FILE *fp, size_t dlen, int cairo, const void *ctx) {
     fprintf(fp, " using (strcol(1) eq '%s' && (strcol(3) eq 'BT' || strcol(3) eq 'CP' || "
                 "strcol(3) eq 'GH') ? $6 : NaN):7 with points pt 7 ps 1.2 lc rgb '%s' notitle",
             cli_model_names[lv], colours[lv]);
+    first = 0;
+  }
+  if (o->ts_rows > 0) {
+    fprintf(fp, "%s", first ? "" : ", \\\n     ");
+    cli_plot_gp_string(fp, cp->data);
+    fprintf(fp, " using (strcol(1) eq 'qs-cubic' && strcol(3) eq 'ts' ? $6 : NaN):7 with lines "
+                "lw 2 dt 2 lc rgb '%s' title 'qs-cubic tumbling-swinging'",
+            colours[VF_MODEL_QS_CUBIC]);
     first = 0;
   }
   if (first) fprintf(fp, "NaN notitle");

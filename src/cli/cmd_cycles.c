@@ -40,6 +40,18 @@ typedef struct {
   int code;
 } cyc_run;
 
+/* The regular chart, and with it alpha_end below VF_CYC_ALPHA_END_MIN_S,
+ * exists for the Keller-Skalak ellipsoid only (cycles.h): other levels
+ * and frictions are continued in the s chart. */
+static int cyc_alpha_end_fits(const cli_command *cmd, const cyc_options *o) {
+  int regular = o->params.level == VF_MODEL_ELLIPSOID && o->params.friction == VF_FRICTION_KS;
+  if (regular || o->alpha_end >= VF_CYC_ALPHA_END_MIN_S) return 1;
+  cli_error(cmd, "--alpha-end: with --model %s --friction %s the range is [%g, 0.1] (the s chart; "
+            "below, only the ellipsoid with friction ks)", cli_model_names[o->params.level],
+            cli_friction_names[o->params.friction], VF_CYC_ALPHA_END_MIN_S);
+  return 0;
+}
+
 static int cyc_parse(const cli_command *cmd, int argc, char **argv, cyc_options *o) {
   int f3 = VF_F3_DEVIATORIC;
   cli_option opts[] = {
@@ -49,12 +61,13 @@ static int cyc_parse(const cli_command *cmd, int argc, char **argv, cyc_options 
        "swinging (from the Hopf points in the range) or tumbling (from the orbit at --from)",
        0, 0, 0, cyc_kind_names, &o->kind, 0, 0, "swinging", 0, NULL},
       CLI_OPTIONS_VARY_FIXED(&o->params, &f3),
+      CLI_OPTIONS_MODEL(&o->params),
       {"alpha-end", 0, CLI_OPT_DOUBLE, "A",
        "a branch stops where min alpha_D over the cycle falls to A alpha_max (the connection "
        "at alpha_D = 0)", VF_CYC_ALPHA_END_MIN, 0.1, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL,
        &o->alpha_end, 0, 0, NULL, 0,
-       "below, the collocation mesh no longer resolves the flip near alpha_D = 0 "
-       "(VF_CYC_ALPHA_END_MIN, cycles.h)"},
+       "the cycles are continued in the regular chart ln(s_max - s), dtau = dt/alpha_D, "
+       "checked down to 1e-100 (VF_CYC_ALPHA_END_MIN, cycles.h)"},
       {"max-points", 0, CLI_OPT_LONG, "N", "accepted points per branch at most", 10, 100000,
        CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &o->max_points, 0, 0, NULL, 0, NULL},
       CLI_OPTIONS_VARY_TABLES(&o->output, &o->special),
@@ -62,6 +75,7 @@ static int cyc_parse(const cli_command *cmd, int argc, char **argv, cyc_options 
   size_t nopt = sizeof opts / sizeof opts[0];
   int r = cli_parse(cmd, opts, nopt, argc, argv);
   o->params.f3 = (vf_f3_reading)f3;
+  if (r == CLI_PARSE_OK && !cyc_alpha_end_fits(cmd, o)) return CLI_PARSE_ERROR;
   return r != CLI_PARSE_OK ? r : cli_vary_check(cmd, opts, nopt, o->vary, o->from, o->to, 0,
                                                  o->output, o->special);
 }

@@ -8,13 +8,16 @@
  * regenerated or extended with `vesflow run` alone.  Time is scaled per
  * curve so that the figure's axis is the strain gamma_dot* t, like the
  * paper's: t_end and the output interval are given in strain units and
- * divided by the shear rate. */
+ * divided by the shear rate.  --model L (cli_model.h) integrates the same
+ * three runs on model level L (docs/model_levels.md); each table then
+ * records the level and equals `vesflow run --model L` with its options. */
 #include <errno.h>
 #include <stdio.h>
 #include <string.h>
 #include <sys/stat.h>
 
 #include "cli.h"
+#include "cli_model.h"
 #include "cli_plot.h"
 #include "cli_run.h"
 
@@ -33,6 +36,7 @@ typedef struct {
   double strain_out;   /* output interval in gamma_dot* t */
   double dt;           /* RK4 step in tau */
   int method;
+  vf_params model;     /* --model, --friction, --alpha-fixed (cli_model.h) */
 } fig1b_options;
 
 static const char *const fig1b_methods[] = {"rk4", "adaptive", NULL};
@@ -56,18 +60,24 @@ static void curve_config(const fig1b_options *o, int i, cli_run_config *c) {
   c->model.eta_in = fig1b_eta_in;
   c->model.eta_mb = fig1b_eta_mb;
   c->model.shear = fig1b_shear[i];
+  c->model.level = o->model.level;
+  c->model.friction = o->model.friction;
+  c->model.alpha_fixed = o->model.alpha_fixed;
   c->dyn.method = (vf_ode_method)o->method;
   c->dyn.ode.h = o->dt;
   c->dyn.t_end = o->strain_end / fig1b_shear[i];
   c->dyn.dt_out = o->strain_out / fig1b_shear[i];
 }
 
-/* Every run's options checked before the folder or any table is made. */
+/* Every run's options checked before the folder or any table is made;
+ * a frozen shape also against the family's alpha_max (needs the table). */
 static int check_curves(const cli_command *self, const fig1b_options *o) {
   for (int i = 0; i < FIG1B_NCURVES; i++) {
     cli_run_config c;
     curve_config(o, i, &c);
     int code = cli_run_check(self, &c);
+    if (code == CLI_EXIT_OK && i == 0 && c.model.level == VF_MODEL_FIXED_SHAPE)
+      code = cli_model_check_vstars(self, &c.model, &fig1b_vstar, 1);
     if (code != CLI_EXIT_OK) return code;
   }
   return CLI_EXIT_OK;
@@ -96,11 +106,14 @@ static int plot_curves(const cli_command *self, const fig1b_options *o,
     snprintf(legend[i], sizeof legend[i], "γ̇* = %g", fig1b_shear[i]);
     series[i] = (cli_plot_series){paths[i], xexpr[i], "($3/pi)", legend[i]};
   }
-  char title[160];
+  char title[200], level[64] = "";
   snprintf(png, sizeof png, "%s/fig1b.png", o->outdir);
+  if (o->model.level != VF_MODEL_ELLIPSOID || o->model.friction != VF_FRICTION_KS)
+    snprintf(level, sizeof level, ", model %s, friction %s",
+             cli_model_names[o->model.level], cli_friction_names[o->model.friction]);
   snprintf(title, sizeof title, "Fig. 1b: V* = 0.78, η_{in}* = 1, "
-           "η_{mb}* = 2.9, no noise (%s)",
-           vf_ode_method_name((vf_ode_method)o->method));
+           "η_{mb}* = 2.9, no noise (%s%s)",
+           vf_ode_method_name((vf_ode_method)o->method), level);
   cli_plot_spec spec = {png, title, "γ̇* t", "θ / π", 900, 600};
   if (cli_plot_png(&spec, series, FIG1B_NCURVES, err, sizeof err) != 0) {
     cli_error(self, "plot: %s", err);
@@ -114,7 +127,9 @@ int cli_cmd_fig1b(const cli_command *self, int argc, char **argv) {
    * alpha_D = 0, and fixed-step RK4 at h = 1e-3 (or 1e-5) crosses it
    * spuriously and resets; RK4 only agrees with the adaptive run for
    * h <~ 2e-6 (tests/cli/test_fig1b_methods.sh) */
-  fig1b_options o = {"results", 40.0, 0.02, 1e-3, VF_ODE_ADAPTIVE};
+  fig1b_options o = {.outdir = "results", .strain_end = 40.0, .strain_out = 0.02,
+                     .dt = 1e-3, .method = VF_ODE_ADAPTIVE};
+  vf_params_default(&o.model);
   char paths[FIG1B_NCURVES][FIG1B_PATH_MAX];
   cli_option opts[] = {
       {"outdir", 0, CLI_OPT_STRING, "DIR",
@@ -135,6 +150,7 @@ int cli_cmd_fig1b(const cli_command *self, int argc, char **argv) {
       {"method", 0, CLI_OPT_CHOICE, "M", "adaptive (GSL rk8pd, rtol 1e-10) "
        "or rk4 (the paper's; not converged at shear 3 for --dt > 2e-6)", 0,
        0, 0, fig1b_methods, &o.method, 0, 0, NULL, 0, NULL},
+      CLI_OPTIONS_MODEL(&o.model),
   };
   int r = cli_parse(self, opts, sizeof opts / sizeof opts[0], argc, argv);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;

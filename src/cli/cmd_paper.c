@@ -1,6 +1,6 @@
 /* src/cli/cmd_paper.c -- `vesflow paper`: regenerate every figure of the
  * paper (Noguchi & Gompper 2007) into one directory, each as TSV + PNG:
- *   Fig. 1b  `vesflow fig1b` (m3's driver, called as a command)
+ *   Fig. 1b  `vesflow fig1b`, called as a command
  *   Fig. 2   fig2_etamb2.9.tsv, fig2_etamb4.1.tsv, fig2.png  (figures.h)
  *   Fig. 3   fig3.tsv, fig3.png; inset fig3_inset.tsv, fig3_inset.png
  *   Fig. 4   fig4a.* (eta-mb plane), fig4b.* (eta-in plane): `vesflow
@@ -8,7 +8,8 @@
  *   ks_points.tsv  the attractors at the Kantsler-Steinberg observations
  * The numbers all come from the library (figures.h); this file only picks
  * the paper's parameters, writes and plots.  Wall time of each step goes
- * to stderr. */
+ * to stderr.  --model L (docs/model_levels.md) runs the steps defined on
+ * level L (step_undefined) and skips the others with one stderr line. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -35,11 +36,32 @@ typedef struct {
   int root;          /* this process writes (always, except ranks > 0 under
                         mpirun, which only share the noise ensembles) */
   const vf_noise_split *split; /* Fig. 2's members over the ranks, or NULL */
+  vf_params model;   /* --model, --friction, --alpha-fixed (cli_model.h) */
 } paper_options;
+
+/* Why step `name` is not defined on o's model level, or NULL if it is
+ * (the rule: such a step is skipped with one line on stderr; named in
+ * --only it is refused as bad input). */
+static const char *step_undefined(const paper_options *o, const char *name) {
+  vf_model_level lv = o->model.level;
+  int qs = lv == VF_MODEL_QS_HARMONIC || lv == VF_MODEL_QS_CUBIC;
+  if (lv == VF_MODEL_ELLIPSOID || strcmp(name, "fig1b") == 0) return NULL;
+  if (strcmp(name, "fig2") == 0 || strcmp(name, "fig3") == 0)
+    return lv == VF_MODEL_QS_HARMONIC ? "qs-harmonic has no limit cycles (closed orbits)"
+         : lv == VF_MODEL_FIXED_SHAPE ? "the frozen shape never swings and tumbles at f_KS itself"
+         : "the Fig. 2 and 3 drivers (figures.h) integrate the ellipsoid level only";
+  if (strcmp(name, "fig3-inset") == 0) return vf_fig_level_energy_why(lv);
+  if (strcmp(name, "fig4a") == 0 && qs && o->model.friction == VF_FRICTION_KS)
+    return "with --friction ks nothing of the qs levels depends on eta_mb* "
+           "(give --friction qs-mb)";
+  if (strcmp(name, "ks-points") == 0 && lv == VF_MODEL_QS_HARMONIC)
+    return "qs-harmonic has no rest shape and no limit cycles to classify";
+  return NULL;
+}
 
 
 /* Is step `name` selected by --only (a comma-separated list)? */
-static int selected(const paper_options *o, const char *name) {
+static int requested(const paper_options *o, const char *name) {
   if (!o->only) return 1;
   size_t n = strlen(name);
   for (const char *p = o->only; *p;) {
@@ -61,13 +83,40 @@ static void path_in(char *buf, const paper_options *o, const char *name) {
   snprintf(buf, PAPER_PATH_MAX, "%s/%s", o->dir, name);
 }
 
+/* Requested and defined on the model level. */
+static int selected(const paper_options *o, const char *name) {
+  return requested(o, name) && !step_undefined(o, name);
+}
+
+/* The level's options of a sub-command (fig1b, phase-diagram) appended to
+ * argv from *argc on (at most 6 entries; none for the defaults, so that
+ * the default tables are those of before).  buf holds alpha_fixed. */
+static void level_args(const paper_options *o, char **argv, int *argc,
+                       char *buf, size_t len) {
+  if (o->model.level != VF_MODEL_ELLIPSOID) {
+    argv[(*argc)++] = "--model";
+    argv[(*argc)++] = (char *)cli_model_names[o->model.level];
+  }
+  if (o->model.friction != VF_FRICTION_KS) {
+    argv[(*argc)++] = "--friction";
+    argv[(*argc)++] = (char *)cli_friction_names[o->model.friction];
+  }
+  if (o->model.level == VF_MODEL_FIXED_SHAPE && o->model.alpha_fixed != 0) {
+    snprintf(buf, len, "%.17g", o->model.alpha_fixed);
+    argv[(*argc)++] = "--alpha-fixed";
+    argv[(*argc)++] = buf;
+  }
+  argv[*argc] = NULL;
+}
+
 /* ------------------------------------------------------------- Fig. 1b */
 
 static int paper_fig1b(const paper_options *o) {
   cli_command fig1b = {"fig1b", "", "", NULL, cli_cmd_fig1b};
-  char *argv[] = {"fig1b", "--outdir", (char *)o->dir, "--strain-end", "4",
-                  NULL};
+  char *argv[12] = {"fig1b", "--outdir", (char *)o->dir, "--strain-end", "4"};
+  char alpha[32];
   int argc = o->quick ? 5 : 3;
+  level_args(o, argv, &argc, alpha, sizeof alpha);
   return cli_cmd_fig1b(&fig1b, argc, argv);
 }
 
@@ -125,34 +174,14 @@ static int fig2_write(const cli_command *cmd, const vf_fig2_params *p,
 
 static int fig2_plot(const cli_command *cmd, const paper_options *o,
                      char paths[2][PAPER_PATH_MAX]) {
-  static const char *const color[2] = {"#0072b2", "#d55e00"};
-  cli_figplot_series s[6];
-  char title[6][80];
-  size_t n = 0;
-  for (int k = 0; k < 2; k++) {
-    snprintf(title[n], sizeof title[n], "η_{mb}* = %g, noise (±1 s.e.)",
-             fig2_eta_mb[k]);
-    s[n] = (cli_figplot_series){paths[k], "1:15:16", "yerrorbars", color[k],
-                                1, 1.5, 7, title[n]};
-    n++;
-    s[n] = (cli_figplot_series){paths[k], "1:15", "lines", color[k], 1, 2.0,
-                                0, ""};
-    n++;
-    snprintf(title[n], sizeof title[n], "η_{mb}* = %g, no noise (exact flow)",
-             fig2_eta_mb[k]);
-    s[n] = (cli_figplot_series){paths[k], "1:6", "lines", color[k], 2, 2.0,
-                                0, title[n]};
-    n++;
-  }
-  /* the RK4-with-reset column (ratio_rk4) is in the tables but not drawn:
-   * its value near the transition depends on the step (results/README.md) */
+  /* the cycle branch is the line, the integrations the symbols
+   * (cli_figplot_fig2) */
+  const char *tables[2] = {paths[0], paths[1]};
   char png[PAPER_PATH_MAX], err[512];
   path_in(png, o, "fig2.png");
-  cli_figplot_spec spec = {png,
-                           "Fig. 2: V* = 0.78, η_{in}* = 1, γ̇ η_0 R_S^3/k_BT = 36.8",
-                           "γ̇*", "f_{tum} / f_{tum}^{KS}", 1, 0, 0, 0, -0.05,
-                           1.3, "bottom left", 900, 650};
-  if (cli_figplot_png(&spec, s, n, err, sizeof err) != 0) {
+  if (cli_figplot_fig2(png, tables, fig2_eta_mb, 2,
+                       "Fig. 2: V* = 0.78, η_{in}* = 1, γ̇ η_0 R_S^3/k_BT = 36.8",
+                       err, sizeof err) != 0) {
     cli_error(cmd, "plot: %s", err);
     return CLI_EXIT_NUMERIC;
   }
@@ -200,22 +229,12 @@ static int paper_fig2(const cli_command *cmd, const paper_options *o) {
 
 static int fig3_plot(const cli_command *cmd, const paper_options *o,
                      const char *tsv) {
-  /* state 2 tumbling (dashed), 3/4 swinging (solid), as the paper */
-  cli_figplot_series s[] = {
-      {tsv, "1:($2==2 ? $7 : 1/0)", "linespoints", "#0072b2", 2, 2.0, 7,
-       "α_D, tumbling"},
-      {tsv, "1:(($2==3 || $2==4) ? $7 : 1/0)", "linespoints", "#0072b2", 1,
-       2.0, 5, "α_D, swinging"},
-      {tsv, "1:(($2==3 || $2==4) ? $10/pi : 1/0)", "linespoints", "#d55e00",
-       1, 2.0, 9, "θ / π, swinging"},
-  };
+  /* the cycle branches are the lines, the integrations the symbols
+   * (cli_figplot_fig3) */
   char png[PAPER_PATH_MAX], err[512];
   path_in(png, o, "fig3.png");
-  cli_figplot_spec spec = {png,
-                           "Fig. 3: V* = 0.9, η_{in}* = 6, η_{mb}* = 0, no noise",
-                           "γ̇*", "oscillation amplitude (half peak-to-peak)",
-                           1, 0, 0, 0, 0, 0, "top right", 900, 600};
-  if (cli_figplot_png(&spec, s, sizeof s / sizeof s[0], err, sizeof err)) {
+  if (cli_figplot_fig3(png, tsv, "Fig. 3: V* = 0.9, η_{in}* = 6, η_{mb}* = 0, no noise",
+                       err, sizeof err) != 0) {
     cli_error(cmd, "plot: %s", err);
     return CLI_EXIT_NUMERIC;
   }
@@ -255,25 +274,11 @@ static int paper_fig3(const cli_command *cmd, const paper_options *o) {
   return code == CLI_EXIT_OK ? fig3_plot(cmd, o, path) : code;
 }
 
-static int paper_inset(const cli_command *cmd, const paper_options *o) {
-  static const double vstar[3] = {0.78, 0.85, 0.9};
+static int inset_plot(const cli_command *cmd, const paper_options *o,
+                      const double *vstar, const char *path) {
   static const char *const color[3] = {"#0072b2", "#d55e00", "#009e73"};
-  vf_fig_table *t = NULL;
-  char msg[256] = "", path[PAPER_PATH_MAX], png[PAPER_PATH_MAX], err[512];
-  int st = vf_fig3_inset(vstar, 3, o->quick ? 11 : 201, &t, msg, sizeof msg);
-  if (st != VF_SUCCESS) {
-    cli_error(cmd, "Fig. 3 inset: %s (%s)", msg, vf_strerror(st));
-    return CLI_EXIT_NUMERIC;
-  }
-  const char *comments[] = {
-      "F_8pi = F/(8 pi kappa), bending energy of the fixed-V* ellipsoid family (docs/model.md sections 2-3) on alpha_D = alpha_max * alpha_rel",
-      "units: every column dimensionless (vstar, alpha_D, alpha_rel; F_8pi in units of 8 pi kappa)"};
-  path_in(path, o, "fig3_inset.tsv");
-  int code = cli_fig_table_write(cmd, t, path, NULL, 0, comments, 2);
-  vf_fig_table_free(t);
-  if (code != CLI_EXIT_OK) return code;
+  char png[PAPER_PATH_MAX], err[512], using[3][64], title[3][32], head[96];
   cli_figplot_series s[3];
-  char using[3][64], title[3][32];
   for (int k = 0; k < 3; k++) {
     snprintf(using[k], sizeof using[k], "2:($1==%g ? $3 : 1/0)", vstar[k]);
     snprintf(title[k], sizeof title[k], "V* = %g", vstar[k]);
@@ -281,14 +286,43 @@ static int paper_inset(const cli_command *cmd, const paper_options *o) {
                                 title[k]};
   }
   path_in(png, o, "fig3_inset.png");
-  cli_figplot_spec spec = {png, "Fig. 3 inset: bending energy of the ellipsoid",
-                           "α_D", "F / 8πκ", 0, 0, 0, 0, 0, 0, "top right",
-                           700, 500};
+  if (o->model.level == VF_MODEL_ELLIPSOID)
+    snprintf(head, sizeof head, "Fig. 3 inset: bending energy of the ellipsoid");
+  else
+    snprintf(head, sizeof head, "Fig. 3 inset: bending energy, %s level (constraint circle)",
+             cli_model_names[o->model.level]);
+  cli_figplot_spec spec = {png, head, "α_D", "F / 8πκ", 0, 0, 0, 0, 0, 0,
+                           "top right", 700, 500};
   if (cli_figplot_png(&spec, s, 3, err, sizeof err) != 0) {
     cli_error(cmd, "plot: %s", err);
     return CLI_EXIT_NUMERIC;
   }
   return CLI_EXIT_OK;
+}
+
+/* The landscape of the model level (figures.h vf_fig_level_energy: the
+ * ellipsoid's is vf_fig3_inset). */
+static int paper_inset(const cli_command *cmd, const paper_options *o) {
+  static const double vstar[3] = {0.78, 0.85, 0.9};
+  vf_fig_table *t = NULL;
+  char msg[256] = "", path[PAPER_PATH_MAX];
+  int ell = o->model.level == VF_MODEL_ELLIPSOID;
+  int st = vf_fig_level_energy(o->model.level, vstar, 3, o->quick ? 11 : 201, &t,
+                               msg, sizeof msg);
+  if (st != VF_SUCCESS) {
+    cli_error(cmd, "Fig. 3 inset: %s (%s)", msg, vf_strerror(st));
+    return CLI_EXIT_NUMERIC;
+  }
+  const char *comments[] = {
+      ell ? "F_8pi = F/(8 pi kappa), bending energy of the fixed-V* ellipsoid family (docs/model.md sections 2-3) on alpha_D = alpha_max * alpha_rel"
+          : "F_8pi = F/(8 pi kappa) of the qs-cubic level on the constraint circle, F = 8 pi + 6 Delta_S - C3 Delta_S^(3/2) sin 3chi with alpha_D = alpha_max cos chi, alpha_max the circle's end (docs/model_levels.md), on alpha_D = alpha_max * alpha_rel",
+      "units: every column dimensionless (vstar, alpha_D, alpha_rel; F_8pi in units of 8 pi kappa)"};
+  cli_fig_param par[] = {{"model", 0, cli_model_names[o->model.level]}};
+  path_in(path, o, "fig3_inset.tsv");
+  int code = cli_fig_table_write(cmd, t, path, ell ? NULL : par, ell ? 0 : 1,
+                                 comments, 2);
+  vf_fig_table_free(t);
+  return code != CLI_EXIT_OK ? code : inset_plot(cmd, o, vstar, path);
 }
 
 /* -------------------------------------------------------------- Fig. 4 */
@@ -298,16 +332,18 @@ static int paper_fig4(const paper_options *o, int panel_a) {
   char prefix[PAPER_PATH_MAX], threads[32];
   path_in(prefix, o, panel_a ? "fig4a" : "fig4b");
   snprintf(threads, sizeof threads, "%ld", o->threads);
-  char *full[] = {"phase-diagram", "--plane",
-                  panel_a ? "eta-mb:shear" : "eta-in:shear", "--threads",
-                  threads, "-o", prefix, "--n-visc", "10", "--scan-shear", "13",
-                  "--refine", "3", NULL};
-  char *quick[] = {"phase-diagram", "--plane",
-                   panel_a ? "eta-mb:shear" : "eta-in:shear", "--threads",
-                   threads, "-o", prefix, "--vstar", "0.9", "--n-visc", "3",
-                   "--scan-shear", "4", "--refine", "0", NULL};
-  return o->quick ? cli_cmd_phase_diagram(&pd, 15, quick)
-                  : cli_cmd_phase_diagram(&pd, 13, full);
+  char *full[20] = {"phase-diagram", "--plane",
+                    panel_a ? "eta-mb:shear" : "eta-in:shear", "--threads",
+                    threads, "-o", prefix, "--n-visc", "10", "--scan-shear", "13",
+                    "--refine", "3"};
+  char *quick[22] = {"phase-diagram", "--plane",
+                     panel_a ? "eta-mb:shear" : "eta-in:shear", "--threads",
+                     threads, "-o", prefix, "--vstar", "0.9", "--n-visc", "3",
+                     "--scan-shear", "4", "--refine", "0"};
+  char alpha[32];
+  int argc = o->quick ? 15 : 13;
+  level_args(o, o->quick ? quick : full, &argc, alpha, sizeof alpha);
+  return cli_cmd_phase_diagram(&pd, argc, o->quick ? quick : full);
 }
 
 /* ------------------------------------------- Kantsler-Steinberg points */
@@ -324,6 +360,9 @@ static int paper_ks_points(const cli_command *cmd, const paper_options *o) {
     p[k].eta_in = pts[k][0];
     p[k].eta_mb = pts[k][1];
     p[k].shear = pts[k][2];
+    p[k].level = o->model.level;
+    p[k].friction = o->model.friction;
+    p[k].alpha_fixed = o->model.alpha_fixed;
   }
   vf_fig_table *t = NULL;
   char msg[256] = "", path[PAPER_PATH_MAX];
@@ -337,7 +376,9 @@ static int paper_ks_points(const cli_command *cmd, const paper_options *o) {
       "state 1 tank-treading, 2 tumbling, 3 swinging with resets, 4 smooth swinging (initial condition 0); n_distinct over the coexistence set; B_rest < 1: the frozen rest shape would tumble",
       "units: eta_in, eta_mb (/ eta0), shear = gamma_dot* = gamma_dot eta0 R_S^3/kappa, vstar, alpha_*, B_rest dimensionless; theta_* in radians; frequency, tumble_frequency in 1/tau, tau = eta0 R_S^3/kappa"};
   path_in(path, o, "ks_points.tsv");
-  int code = cli_fig_table_write(cmd, t, path, NULL, 0, comments, 3);
+  cli_fig_param par[3];
+  size_t npar = cli_fig_model_params(&o->model, par);
+  int code = cli_fig_table_write(cmd, t, path, npar ? par : NULL, npar, comments, 3);
   vf_fig_table_free(t);
   return code;
 }
@@ -368,8 +409,27 @@ static const struct {
                    {"ks-points", paper_ks_points}};
 #define PAPER_NSTEPS (sizeof paper_steps / sizeof paper_steps[0])
 
-/* --only: every name a step, no empty element.  0 or -1 (message printed). */
-static int check_only(const cli_command *self, const char *only) {
+/* Step `name` (len chars) not defined on o's level: message naming the
+ * steps of that level, 1; else 0. */
+static int undefined_named(const cli_command *self, const paper_options *o,
+                           const char *name, size_t len) {
+  char step[16], ok[128] = "";
+  snprintf(step, sizeof step, "%.*s", (int)(len < 15 ? len : 15), name);
+  const char *why = step_undefined(o, step);
+  if (!why) return 0;
+  for (size_t k = 0; k < PAPER_NSTEPS; k++)
+    if (!step_undefined(o, paper_steps[k].name))
+      snprintf(ok + strlen(ok), sizeof ok - strlen(ok), "%s%s", ok[0] ? ", " : "",
+               paper_steps[k].name);
+  cli_error(self, "--only %s: not defined for --model %s (%s); steps of this level: %s",
+            step, cli_model_names[o->model.level], why, ok);
+  return 1;
+}
+
+/* --only: every name a step defined on the level, no empty element.  0 or
+ * -1 (message printed). */
+static int check_only(const cli_command *self, const paper_options *o) {
+  const char *only = o->only;
   for (const char *p = only; p && *p;) {
     const char *e = strchr(p, ',');
     size_t len = e ? (size_t)(e - p) : strlen(p), known = 0;
@@ -381,6 +441,7 @@ static int check_only(const cli_command *self, const char *only) {
                       "fig3-inset, fig4a, fig4b, ks-points)", (int)len, p);
       return -1;
     }
+    if (undefined_named(self, o, p, len)) return -1;
     p += len + (e ? 1 : 0);
   }
   if (only && !only[0]) {
@@ -392,6 +453,15 @@ static int check_only(const cli_command *self, const char *only) {
     return -1;
   }
   return 0;
+}
+
+/* The frozen shape of --model fixed-shape on every V* the steps use
+ * (0.78, 0.85, 0.9), before any work. */
+static int check_level(const cli_command *self, const paper_options *o) {
+  static const double vstar[3] = {0.78, 0.85, 0.9};
+  int code = cli_model_check(self, &o->model);
+  if (code != CLI_EXIT_OK || o->model.level != VF_MODEL_FIXED_SHAPE) return code;
+  return cli_model_check_vstars(self, &o->model, vstar, 3);
 }
 
 /* A rank > 0 under mpirun: only its share of the Fig. 2 ensembles, once
@@ -411,7 +481,13 @@ static int paper_run_steps(const cli_command *self, const paper_options *o) {
   char names[128] = "";
   cli_progress pg;
   cli_progress_begin(&pg, "paper");
-  for (size_t k = 0; k < PAPER_NSTEPS; k++) nsel += selected(o, paper_steps[k].name);
+  for (size_t k = 0; k < PAPER_NSTEPS; k++) {
+    const char *why = step_undefined(o, paper_steps[k].name);
+    nsel += selected(o, paper_steps[k].name);
+    if (why && requested(o, paper_steps[k].name))
+      fprintf(stderr, "paper: %-10s skipped: not defined for --model %s (%s)\n",
+              paper_steps[k].name, cli_model_names[o->model.level], why);
+  }
   for (size_t k = 0; k < PAPER_NSTEPS && code == CLI_EXIT_OK; k++) {
     if (!selected(o, paper_steps[k].name)) continue;
     if (paper_steps[k].fn == paper_fig2) fig2_agreed = cli_mpi_all_ok(1);
@@ -437,7 +513,8 @@ static int paper_run_steps(const cli_command *self, const paper_options *o) {
 }
 
 int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
-  paper_options o = {"results", 0, 0, 0, NULL, 1, NULL};
+  paper_options o = {.dir = "results", .root = 1};
+  vf_params_default(&o.model);
   cli_option opts[] = {
       {"outdir", 'o', CLI_OPT_STRING, "DIR", "directory for every table and "
        "figure", 0, 0, 0, NULL, &o.dir, 0, 0, NULL, 0, NULL},
@@ -448,6 +525,7 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
       {"only", 0, CLI_OPT_STRING, "LIST", "only these steps (comma-separated: "
        "fig1b,fig2,fig3,fig3-inset,fig4a,fig4b,ks-points)", 0, 0, 0, NULL,
        &o.only, 0, 0, "all", 0, NULL},
+      CLI_OPTIONS_MODEL(&o.model),
   };
   int r = cli_parse(self, opts, sizeof opts / sizeof opts[0], argc, argv);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
@@ -455,7 +533,8 @@ int cli_cmd_paper(const cli_command *self, int argc, char **argv) {
     cli_error(self, "--outdir: path too long or contains a quote");
     return CLI_EXIT_USAGE;
   }
-  if (check_only(self, o.only) != 0) return CLI_EXIT_USAGE;
+  if (check_only(self, &o) != 0 || check_level(self, &o) != CLI_EXIT_OK)
+    return CLI_EXIT_USAGE;
   vf_noise_split split;
   o.root = cli_mpi_begin(); /* under mpirun only rank 0 writes (cli_mpi.h) */
   o.split = cli_mpi_noise_split(&split);

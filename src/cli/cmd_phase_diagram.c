@@ -106,6 +106,35 @@ static int read_observations(const cli_command *cmd, pd_options *o) {
   return CLI_EXIT_OK;
 }
 
+/* --model, --friction, --alpha-fixed -> o->pd: the options that check
+ * the tumbling-to-swinging line are refused on a level without one, and
+ * the frozen shape must lie on every V*'s family (before any work). */
+static int validate_level(const cli_command *cmd, pd_options *o) {
+  const char *why = NULL;
+  o->pd.level = o->model.level;
+  o->pd.friction = o->model.friction;
+  o->pd.alpha_fixed = o->model.alpha_fixed;
+  if (!vf_tsc_level_has_connection(o->pd.level, &why) &&
+      (o->bisection || o->alpha_reset_given)) {
+    cli_error(cmd, "%s: checks the tumbling-to-swinging line, not computed for "
+                   "--model %s (%s); levels accepted: ellipsoid",
+              o->bisection ? "--bisection" : "--alpha-reset",
+              cli_model_names[o->pd.level], why);
+    return CLI_EXIT_USAGE;
+  }
+  /* the qs levels see eta_mb* only through the friction qs-mb (A0, A1;
+   * docs/model_levels.md): with ks the eta-mb plane is one state */
+  int qs = o->pd.level == VF_MODEL_QS_HARMONIC || o->pd.level == VF_MODEL_QS_CUBIC;
+  if (qs && o->plane == 1 && o->pd.friction == VF_FRICTION_KS) {
+    cli_error(cmd, "--plane eta-mb:shear: nothing of --model %s depends on eta_mb* "
+                   "with --friction ks (give --friction qs-mb, or the eta-in:shear plane)",
+              cli_model_names[o->pd.level]);
+    return CLI_EXIT_USAGE;
+  }
+  if (o->pd.level != VF_MODEL_FIXED_SHAPE) return CLI_EXIT_OK;
+  return cli_model_check_vstars(cmd, &o->model, o->vstar, o->nv);
+}
+
 /* Options -> o->pd (defaults of figures.h where not given). */
 static int validate(const cli_command *cmd, pd_options *o, int eta_in_given,
                     int eta_mb_given) {
@@ -141,6 +170,7 @@ static int validate(const cli_command *cmd, pd_options *o, int eta_in_given,
   o->pd.f3 = (vf_f3_reading)o->f3;
   o->pd.alpha_reset = o->alpha_reset;
   o->pd.with_bisection = o->bisection;
+  if ((code = validate_level(cmd, o)) != CLI_EXIT_OK) return code;
   if (strlen(o->prefix) + 16 > PD_PATH_MAX) {
     cli_error(cmd, "-o: path too long");
     return CLI_EXIT_USAGE;
@@ -234,10 +264,38 @@ static int run(const cli_command *self, const pd_options *o) {
   return code != CLI_EXIT_OK ? code : wcode;
 }
 
+/* Parameter lines of the table header: 22 + the level's 3 */
+#define PD_NPAR 25
+
+/* The comments on lines 2 to 5, in line order: what they are, or (on
+ * another level) why the table has no line 2, 3, 5; *n of them into c.
+ * buf holds the reason line. */
+static void line_comments(const pd_options *o, const char **c, size_t *n,
+                          char *buf, size_t len) {
+  static const char *const line4 = "line 4: bistable windows (two or more stable tank-treading states), closed polygons; label = number of stable fixed points inside; flag = window index";
+  const char *why = NULL;
+  if (!vf_tsc_level_has_connection(o->pd.level, &why)) {
+    snprintf(buf, len, "tumbling-to-swinging line: not computed for this level "
+                       "(%s); no rows of lines 2, 3, 5", why);
+    c[(*n)++] = buf;
+    if (o->pd.level == VF_MODEL_QS_HARMONIC)
+      c[(*n)++] = "line 1 (qs-harmonic): label 0, flag -1: the closed-form limit "
+                  "A1 = alpha_max (docs/model_levels.md) across the shear axis, "
+                  "where it lies in the viscosity range (no line where A1 does not "
+                  "depend on the plane's viscosity)";
+    c[(*n)++] = line4;
+    return;
+  }
+  c[(*n)++] = "line 2: tumbling-to-swinging line of the exact flow, the connection of vesflow tsline continued in the plane (same seed and steps); flag 3; label on the two end rows = stop reason (1 box edge, 2 tank-treading boundary, 3 max points)";
+  c[(*n)++] = "line 3: the reset-level reading of that line (an orbit reaching alpha_D = alpha_reset counts as swinging: the paper's reset rule at a finite resolution); ref_shear = the exact line's shear at that viscosity; flag 1 where |ln(shear/ref_shear)| > reading_dln";
+  c[(*n)++] = line4;
+  c[(*n)++] = "line 5 (--bisection): the line bisected by direct integration (flag 1 in shear, 2 in viscosity; to ts_rel_tol); label = swinging kind (3 with resets, 4 smooth); ref_shear = the exact line's shear at that viscosity";
+}
+
 static int write_table(const cli_command *cmd, const pd_options *o,
                        const vf_fig_table *t, const char *path,
                        const char *error_line) {
-  cli_fig_param par[] = {
+  cli_fig_param par[PD_NPAR] = { /* the last 3 for cli_fig_model_params */
       {"vstar", 0, o->vstar_text},
       {"plane", 0, pd_planes[o->plane]},
       {o->plane == 0 ? "eta_mb" : "eta_in", o->pd.fixed_visc, NULL},
@@ -261,19 +319,25 @@ static int write_table(const cli_command *cmd, const pd_options *o,
       {"ts_tight_factor", o->pd.ts.tight_factor, NULL},
       {"observations", 0, o->obs_path && o->plane == 0 ? o->obs_path : "none"},
   };
-  const char *comments[] = {
+  size_t npar = 0, nc = 2;
+  while (npar < PD_NPAR && par[npar].name) npar++;
+  npar += cli_fig_model_params(&o->model, par + npar);
+  const char *comments[12] = {
       "visc = eta_in* (eta-in plane) or eta_mb* (eta-mb plane); shear = gamma_dot*",
-      "line 1: tank-treading boundary (fold/Hopf curves of vesflow boundary with boundary = 1); label = segment label (1 sn-theta0, 2 sn-theta-neg, 4 hopf-super, 5 hopf-sub); flag = curve index",
-      "line 2: tumbling-to-swinging line of the exact flow, the connection of vesflow tsline continued in the plane (same seed and steps); flag 3; label on the two end rows = stop reason (1 box edge, 2 tank-treading boundary, 3 max points)",
-      "line 3: the reset-level reading of that line (an orbit reaching alpha_D = alpha_reset counts as swinging: the paper's reset rule at a finite resolution); ref_shear = the exact line's shear at that viscosity; flag 1 where |ln(shear/ref_shear)| > reading_dln",
-      "line 4: bistable windows (two or more stable tank-treading states), closed polygons; label = number of stable fixed points inside; flag = window index",
-      "line 5 (--bisection): the line bisected by direct integration (flag 1 in shear, 2 in viscosity; to ts_rel_tol); label = swinging kind (3 with resets, 4 smooth); ref_shear = the exact line's shear at that viscosity",
-      "line 6 (eta-in plane): observations of Kantsler & Steinberg 2006 as quoted by Noguchi & Gompper 2007 (data/kantsler_steinberg_2006.tsv; V* ~ 0.9, eta_mb* ~ 0.1, values approximate); label 3 swinging, 2 tumbling; flag = row in that file",
-      "series: one polyline or polygon per number (plot each separately)",
-      error_line ? error_line : "complete",
-  };
-  return cli_fig_table_write(cmd, t, path, par, sizeof par / sizeof par[0],
-                             comments, sizeof comments / sizeof comments[0]);
+      "line 1: tank-treading boundary (fold/Hopf curves of vesflow boundary with boundary = 1); label = segment label (1 sn-theta0, 2 sn-theta-neg, 4 hopf-super, 5 hopf-sub); flag = curve index"};
+  char why[400];
+  line_comments(o, comments, &nc, why, sizeof why);
+  comments[nc++] = "line 6 (eta-in plane): observations of Kantsler & Steinberg 2006 as quoted by Noguchi & Gompper 2007 (data/kantsler_steinberg_2006.tsv; V* ~ 0.9, eta_mb* ~ 0.1, values approximate); label 3 swinging, 2 tumbling; flag = row in that file";
+  comments[nc++] = "series: one polyline or polygon per number (plot each separately)";
+  comments[nc++] = error_line ? error_line : "complete";
+  return cli_fig_table_write(cmd, t, path, par, npar, comments, nc);
+}
+
+/* Which of the options with a default of their own were given. */
+static void note_given(pd_options *o, cli_option *opts, size_t nopt) {
+  o->visc_given = cli_find_option(opts, nopt, "visc-range")->given;
+  o->shear_given = cli_find_option(opts, nopt, "shear-range")->given;
+  o->alpha_reset_given = cli_find_option(opts, nopt, "alpha-reset")->given;
 }
 
 int cli_cmd_phase_diagram(const cli_command *self, int argc, char **argv) {
@@ -321,14 +385,14 @@ int cli_cmd_phase_diagram(const cli_command *self, int argc, char **argv) {
       {"threads", 0, CLI_OPT_LONG, "N", "OpenMP threads (0 = default); the "
        "output does not depend on it", 0, 1024, CLI_LO_CLOSED | CLI_HI_CLOSED,
        NULL, &o.threads, 0, 0, NULL, 0, NULL},
+      CLI_OPTIONS_MODEL(&o.model),
       {"output", 'o', CLI_OPT_STRING, "PREFIX", "writes PREFIX.tsv, "
        "PREFIX.png, PREFIX.gp", 0, 0, 0, NULL, &o.prefix, 0, 0, NULL, 0, NULL},
   };
   size_t nopt = sizeof opts / sizeof opts[0];
   int r = cli_parse(self, opts, nopt, argc, argv);
   if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
-  o.visc_given = cli_find_option(opts, nopt, "visc-range")->given;
-  o.shear_given = cli_find_option(opts, nopt, "shear-range")->given;
+  note_given(&o, opts, nopt);
   int code = validate(self, &o, cli_find_option(opts, nopt, "eta-in")->given,
                       cli_find_option(opts, nopt, "eta-mb")->given);
   if (code == CLI_EXIT_OK) code = run(self, &o);

@@ -16,7 +16,8 @@ typedef struct {
   const char *vstar_text, *prefix, *data_dir;
   double visc_range[2], shear_range[2]; /* as given (cli_parse) */
   int visc_given, shear_given;
-  int plane, f3, bisection;
+  int plane, f3, bisection, alpha_reset_given;
+  vf_params model; /* --model, --friction, --alpha-fixed (cli_model.h) */
   double eta_in, eta_mb, alpha_reset;
   long n_visc, scan_shear, refine, threads;
   double vstar[PD_MAX_VSTAR];

@@ -132,16 +132,17 @@ static size_t swinging_labels(const pd_options *o, const vf_fig_table *t,
 static size_t region_labels(const pd_options *o, const vf_fig_table *t,
                             const pd_series_info *info, int nseries,
                             cli_figplot_label *lab) {
-  double range = o->pd.visc_hi - o->pd.visc_lo, bmin = o->pd.visc_hi;
+  double range = o->pd.visc_hi - o->pd.visc_lo, bmin = INFINITY;
   for (size_t i = 0; i < vf_fig_table_nrow(t); i++)
     if (cell(t, i, C_LINE) == 1) bmin = fmin(bmin, cell(t, i, C_VISC));
   size_t n = 0;
   /* the name fits across the region when it spans a third of the axis,
-   * else it stands upright in it */
-  if (bmin - o->pd.visc_lo > 0.33 * range)
+   * else it stands upright in it; no boundary in the box, no region */
+  int seen = bmin < o->pd.visc_hi;
+  if (seen && bmin - o->pd.visc_lo > 0.33 * range)
     lab[n++] = (cli_figplot_label){"tank-treading", 0.5 * (o->pd.visc_lo + bmin),
                                    shear_frac(o, 0.5), 0, NULL, 0, 0, 16, NULL};
-  else if (bmin - o->pd.visc_lo > 0.06 * range)
+  else if (seen && bmin - o->pd.visc_lo > 0.06 * range)
     lab[n++] = (cli_figplot_label){"tank-treading", 0.5 * (o->pd.visc_lo + bmin),
                                    shear_frac(o, 0.45), 90, NULL, 0, 0, 14, NULL};
   lab[n++] = (cli_figplot_label){"tumbling", o->pd.visc_lo + 0.8 * range,
@@ -151,8 +152,10 @@ static size_t region_labels(const pd_options *o, const vf_fig_table *t,
     if (info[s].present && info[s].line == 4) {
       double x, y;
       window_centre(t, s, &x, &y);
-      lab[n++] = (cli_figplot_label){"bistable", x - 0.12 * range, y * 2.2, 0,
-                                     NULL, x, y, 11, "right"};
+      /* left of the window, or right of it when the axis ends there */
+      int left = x - 0.14 * range > o->pd.visc_lo;
+      lab[n++] = (cli_figplot_label){"bistable", x + (left ? -0.12 : 0.12) * range,
+                                     y * 2.2, 0, NULL, x, y, 11, left ? "right" : "left"};
       break;
     }
   return n;
@@ -219,7 +222,9 @@ static void add_line(const pd_options *o, const char *tsv,
     const pd_series_info *in = &info[s];
     if (!in->present || in->line != line || (line == 3 && !in->any_flag)) continue;
     size_t k = L->n++;
-    snprintf(L->using[k], sizeof L->using[k], "4:($3==%d ? $5 : 1/0)", s);
+    /* the reset reading only where it differs from the exact line (flag 1) */
+    snprintf(L->using[k], sizeof L->using[k], line == 3 ? "4:($3==%d && $7==1 ? $5 : 1/0)"
+             : "4:($3==%d ? $5 : 1/0)", s);
     series_title(o, in, titled, L->title[k], sizeof L->title[k]);
     const char *color = pd_colors[in->vi];
     cli_figplot_series *c = &L->ser[k];
@@ -227,7 +232,7 @@ static void add_line(const pd_options *o, const char *tsv,
     if (line == 1) c->dash = 2, c->width = 2.0;
     if (line == 3) c->dash = 4, c->width = 1.5;
     if (line == 4) c->style = "filledcurves closed", c->color = "#7f7f7f";
-    if (line == 5) c->style = "points", c->point = 6, c->width = 0.7;
+    if (line == 5) c->style = "points", c->point = 6, c->width = 1.8;
   }
 }
 

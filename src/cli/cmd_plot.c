@@ -27,7 +27,9 @@
 
 #include "cli.h"
 #include "cli_output.h"
+#include "cli_figplot.h"
 #include "cli_plot.h"
+#include "cmd_phase_diagram.h"
 #include "vesflow/boundary.h"
 #include "vesflow/classify.h"
 
@@ -39,7 +41,7 @@ typedef enum {
   PK_UNKNOWN = 0, PK_RUN, PK_BRANCH, PK_SPECIAL, PK_BD_CURVES, PK_BD_SPECIAL,
   PK_SWEEP, PK_PHASE, PK_FIXED, PK_SHAPE, PK_FIG2, PK_FIG3, PK_INSET, PK_KS,
   PK_TSLINE, PK_ENG_PO, PK_ENG_POSPECIAL, PK_ENG_BRANCH, PK_ENG_SPECIAL, PK_ENG_CURVE2, PK_ENG_SPECIAL2,
-  PK_CYCLES, PK_CYC_SPECIAL, PK_COMPARE
+  PK_CYCLES, PK_CYC_SPECIAL, PK_COMPARE, PK_RC_ARC, PK_RC_TABLE1, PK_RC_TST
 } plot_kind;
 
 #define PLOT_MAXMODELS 8
@@ -59,6 +61,16 @@ typedef struct {
   int series_line[PLOT_MAXSERIES];
   char model[PLOT_MAXMODELS][32]; /* compare: the model levels, in order */
   int nmodels;
+  int pc[2], lc;               /* the drawing's main x, y columns; label */
+  long nplot;                  /* rows with a number in both pc columns */
+  long nlabelled, nmarked;     /* rows labelled (not "-"); of them not EP */
+  long nturning;               /* tsline: rows at a turning point */
+  char groups[256];            /* tsline, inset: the distinct values of the
+                                  column that separates the lines, as text */
+  double ts_join[4];           /* tsline: the seed and half 1's first point */
+  int ts_joined;               /* bit 1: seed seen, bit 2: half 1's first */
+  long numeric[PLOT_MAXCOLS];  /* redcell: rows with a number in column k+1
+                                  ('-' marks a value the source does not state) */
 } plot_table;
 
 typedef struct {
@@ -127,6 +139,13 @@ static const char *plot_param(const plot_table *t, const char *name) {
   return NULL;
 }
 
+static double param_num(const plot_table *t, const char *name, double otherwise) {
+  const char *v = plot_param(t, name);
+  char *end;
+  double x = v ? strtod(v, &end) : NAN;
+  return v && end != v && isfinite(x) ? x : otherwise;
+}
+
 /* 1-based column of name, 0 if absent. */
 static int col(const plot_table *t, const char *name) {
   for (int i = 0; i < t->ncols; i++)
@@ -155,6 +174,16 @@ static plot_kind engine_kind(const plot_table *t) {
   return PK_UNKNOWN;
 }
 
+/* `vesflow redcell`: the header's "# table:" names the drawing. */
+static plot_kind redcell_kind(const plot_table *t) {
+  const char *table = plot_param(t, "table");
+  if (!table) return PK_UNKNOWN;
+  if (strcmp(table, "ks-arc") == 0) return PK_RC_ARC;
+  if (strcmp(table, "ks-table1") == 0) return PK_RC_TABLE1;
+  if (strcmp(table, "tst-young") == 0 || strcmp(table, "tst-old") == 0) return PK_RC_TST;
+  return PK_UNKNOWN;
+}
+
 static plot_kind table_kind(const plot_table *t) {
   const char *s = t->source;
   if (strncmp(s, "cont-", 5) == 0) return t->ncols >= 3 ? engine_kind(t) : PK_UNKNOWN;
@@ -180,16 +209,26 @@ static plot_kind table_kind(const plot_table *t) {
   if (has(t, "alpha_amp", "theta_amp")) return PK_FIG3;
   if (has(t, "F_8pi", "alpha_rel")) return PK_INSET;
   if (has(t, "eta_in", "eta_mb") && has(t, "state", "shear")) return PK_KS;
+  if (strcmp(s, "redcell") == 0) return redcell_kind(t);
   return PK_UNKNOWN;
 }
 
 /* ---- the rows: group counts, grid spacing, phase-diagram series ----------- */
 
-static double field(const char *line, int k) { /* column k (1-based) */
+/* The text of column k (1-based) of a row, *n its length; NULL if the row
+ * has no such column. */
+static const char *column_text(const char *line, int k, size_t *n) {
   for (int i = 1; i < k && line; i++) {
     line = strchr(line, '\t');
     if (line) line++;
   }
+  *n = line && k > 0 ? strcspn(line, "\t\r\n") : 0;
+  return k > 0 ? line : NULL;
+}
+
+static double field(const char *line, int k) { /* column k (1-based) */
+  size_t n;
+  line = column_text(line, k, &n);
   if (!line) return NAN;
   char *end;
   double v = strtod(line, &end);
@@ -220,15 +259,90 @@ static double min_gap(double *v, long n, int logscale) {
 
 /* compare: the model level of a row, noted once (at most PLOT_MAXMODELS). */
 static void note_model(plot_table *t, const char *line, int mc) {
-  for (int i = 1; i < mc && line; i++) {
-    line = strchr(line, '\t');
-    if (line) line++;
-  }
-  size_t n = line ? strcspn(line, "\t\r\n") : 0;
+  size_t n;
+  line = column_text(line, mc, &n);
   if (n == 0 || n >= sizeof t->model[0] || strcspn(line, "'") < n) return;
   for (int i = 0; i < t->nmodels; i++)
     if (strncmp(t->model[i], line, n) == 0 && t->model[i][n] == '\0') return;
   if (t->nmodels < PLOT_MAXMODELS) memcpy(t->model[t->nmodels++], line, n);
+}
+
+/* The columns without which a drawing is empty (its x and y), and the
+ * label column of the kinds that mark special points (0: none). */
+static void main_columns(plot_table *t, plot_kind k) {
+  int x = col(t, plot_param(t, "vary")), np = t->eng_np, ek = t->eng_k;
+  int c[][3] = {
+      [PK_RUN] = {col(t, "t"), col(t, "alpha_D"), 0},
+      [PK_BRANCH] = {x, col(t, "alpha_D"), col(t, "label")},
+      [PK_SPECIAL] = {x, col(t, "alpha_D"), col(t, "label")},
+      [PK_CYCLES] = {x, col(t, "period"), col(t, "label")},
+      [PK_CYC_SPECIAL] = {x, col(t, "period"), col(t, "label")},
+      [PK_ENG_BRANCH] = {2 + ek, 2 + np, col(t, "label")},
+      [PK_ENG_PO] = {2 + ek, 4 + np, col(t, "label")},
+      [PK_ENG_SPECIAL] = {4 + ek, 4 + np, 1},
+      [PK_ENG_POSPECIAL] = {5 + ek, 5 + np, 1},
+      [PK_ENG_SPECIAL2] = {5, 6, 1},
+      [PK_ENG_CURVE2] = {2, 3, col(t, "label")},
+      [PK_SWEEP] = {col(t, "x"), col(t, "shear"), 0},
+      [PK_FIXED] = {col(t, "alpha_D"), col(t, "theta"), 0},
+      [PK_SHAPE] = {col(t, "alpha_D"), col(t, "F_8pi"), 0},
+      [PK_FIG2] = {col(t, "shear"), col(t, "ratio_exact"), 0},
+      [PK_FIG3] = {col(t, "shear"), col(t, "alpha_amp"), 0},
+      [PK_INSET] = {col(t, "alpha_rel"), col(t, "F_8pi"), 0},
+      [PK_KS] = {col(t, "eta_in"), col(t, "shear"), 0},
+      [PK_RC_ARC] = {col(t, "r3"), col(t, "eta_in_c"), 0},
+      [PK_RC_TABLE1] = {col(t, "a3"), col(t, "eta_in_c_model"), 0},
+      [PK_RC_TST] = {col(t, "gamma"), col(t, "f_data"), 0},
+  };
+  int n = (int)(sizeof c / sizeof c[0]);
+  int visc_shear = k == PK_BD_CURVES || k == PK_BD_SPECIAL || k == PK_COMPARE ||
+                   k == PK_PHASE || k == PK_TSLINE;
+  t->pc[0] = visc_shear ? col(t, "visc") : (int)k < n ? c[k][0] : 0;
+  t->pc[1] = visc_shear ? col(t, "shear") : (int)k < n ? c[k][1] : 0;
+  t->lc = !visc_shear && (int)k < n ? c[k][2] : 0;
+}
+
+/* Counts the rows with a label, and those with a label other than EP. */
+static void note_label(plot_table *t, const char *line) {
+  size_t n;
+  line = column_text(line, t->lc, &n);
+  if (n == 0 || (n == 1 && line[0] == '-')) return;
+  t->nlabelled++;
+  if (!(n == 2 && strncmp(line, "EP", 2) == 0)) t->nmarked++;
+}
+
+/* The text of column gc, added to t->groups if new (no quote, no blank). */
+static void note_group(plot_table *t, const char *line, int gc) {
+  size_t n, len = strlen(t->groups);
+  line = column_text(line, gc, &n);
+  if (n == 0 || n > 30 || strcspn(line, "' ") < n || len + n + 2 > sizeof t->groups) return;
+  for (const char *g = t->groups; *g; g += strcspn(g, " "), g += *g == ' ')
+    if (strncmp(g, line, n) == 0 && (g[n] == ' ' || g[n] == '\0')) return;
+  snprintf(t->groups + len, sizeof t->groups - len, "%s%.*s", len ? " " : "", (int)n, line);
+}
+
+/* tsline: half 0 starts at the seed, half 1 at the step after it, so the
+ * drawing joins the seed to half 1's first point. */
+static void note_tsline(plot_table *t, const char *line) {
+  double half = field(line, col(t, "half")), point = field(line, col(t, "point"));
+  double x = field(line, col(t, "visc")), y = field(line, col(t, "shear"));
+  if (field(line, col(t, "turning")) == 1) t->nturning++;
+  if (!isfinite(x) || !isfinite(y)) return;
+  if (half == 0 && point == 0 && !(t->ts_joined & 1))
+    t->ts_join[0] = x, t->ts_join[1] = y, t->ts_joined |= 1;
+  if (half == 1 && !(t->ts_joined & 2))
+    t->ts_join[2] = x, t->ts_join[3] = y, t->ts_joined |= 2;
+}
+
+/* redcell: which columns hold numbers on this row (one pass over it). */
+static void note_numeric(plot_table *t, const char *line) {
+  for (int k = 0; k < t->ncols && line; k++) {
+    char *end;
+    strtod(line, &end);
+    if (end != line && strchr("\t\r\n", *end)) t->numeric[k]++;
+    line = strchr(line, '\t');
+    if (line) line++;
+  }
 }
 
 typedef struct {
@@ -246,7 +360,12 @@ static void scan_row(plot_table *t, plot_kind k, const char *line, grid_scan *g)
     t->series_vstar[(int)gv] = field(line, col(t, "vstar"));
     t->series_line[(int)gv] = (int)field(line, col(t, "line"));
   }
+  if (isfinite(field(line, t->pc[0])) && isfinite(field(line, t->pc[1]))) t->nplot++;
+  note_label(t, line);
+  if (k == PK_TSLINE) note_tsline(t, line);
+  if (k == PK_TSLINE || k == PK_INSET) note_group(t, line, col(t, k == PK_TSLINE ? "half" : "vstar"));
   if (k == PK_COMPARE) note_model(t, line, col(t, "model"));
+  if (k == PK_RC_ARC || k == PK_RC_TABLE1 || k == PK_RC_TST) note_numeric(t, line);
   if (k == PK_SWEEP) {
     double x = field(line, col(t, "x")), y = field(line, col(t, "shear"));
     if (isfinite(x)) note_grid(g->xv, &g->nx, x);
@@ -268,14 +387,14 @@ static int read_table(const char *path, plot_table *t, plot_kind *kind) {
     if (line[0] == '#') {
       header_line(t, line, first);
     } else {
-      if (*kind == PK_UNKNOWN) *kind = table_kind(t);
+      if (*kind == PK_UNKNOWN) *kind = table_kind(t), main_columns(t, *kind);
       if (*kind == PK_UNKNOWN) break;
       t->nrows++;
       scan_row(t, *kind, line, g);
     }
     first = 0;
   }
-  if (*kind == PK_UNKNOWN) *kind = table_kind(t);
+  if (*kind == PK_UNKNOWN) *kind = table_kind(t), main_columns(t, *kind);
   if (g && *kind == PK_SWEEP) {
     t->xs[0] = min_gap(g->xv, g->nx, 0);
     t->ys[0] = min_gap(g->yv, g->ny, 1);
@@ -340,16 +459,20 @@ static void gp_title(FILE *fp, const plot_job *j, const char *what) {
 
 static const char *key_below = "outside bottom center horizontal box";
 
+/* A key below the plot sits at the bottom of the image, under a margin
+ * that holds the tic labels, the x label and key_rows rows of it (left to
+ * itself gnuplot 5.4 draws the key over the x label). */
 static void gp_axes_key(FILE *fp, const char *xl, const char *yl, int logx, int logy,
-                        const char *key) {
+                        const char *key, int key_rows) {
   cli_plot_labels(fp, NULL, xl, yl);
   if (logx) fprintf(fp, "set logscale x\n");
   if (logy) fprintf(fp, "set logscale y\n");
   fprintf(fp, "set grid\nset key %s\n", key);
+  if (key == key_below) fprintf(fp, "set bmargin %d\n", 5 + key_rows);
 }
 
 static void gp_axes(FILE *fp, const char *xl, const char *yl, int logx, int logy) {
-  gp_axes_key(fp, xl, yl, logx, logy, key_below); /* below: never hides data */
+  gp_axes_key(fp, xl, yl, logx, logy, key_below, 1); /* below: never hides data */
 }
 
 /* The label of a column: the model's symbols, else the name with '_'
@@ -379,7 +502,13 @@ static void gp_label_function(FILE *fp, const char *skip) {
 
 /* Points and labels of the rows whose column lc is a special label. */
 static void gp_label_series(FILE *fp, const char *data, const char *x, const char *y,
-                            const char *lab) {
+                            const char *lab, long marked) {
+  /* no element over rows that are all undefined: gnuplot 5.4 fails on it
+   * (and crashes on such labels from a one-row file) */
+  if (marked == 0) {
+    fprintf(fp, "NaN notitle");
+    return;
+  }
   cli_plot_gp_string(fp, data);
   fprintf(fp, " using %s:(spec(%s) ? %s : NaN) with points pt 7 ps 1.3 lc rgb "
               "'#000000' notitle, \\\n     ", x, lab, y);
@@ -396,6 +525,11 @@ static void gp_colors(FILE *fp) {
 
 static int is_yes(const char *v) { return v && strcmp(v, "yes") == 0; }
 
+/* A line needs two points: a table with one gets a symbol instead. */
+static const char *lines_of(const plot_table *t) {
+  return t->nplot < 2 ? "linespoints pt 7 ps 1.5" : "lines";
+}
+
 /* ---- equilibrium branches and special points -------------------------------- */
 
 /* The lines of branches (group g = 0..max_group, one colour each): solid
@@ -407,9 +541,9 @@ static void gp_stability_lines(FILE *fp, const plot_job *j, int xc, int yc, cons
   for (int u = 0; u < 2; u++) {
     fprintf(fp, "for [b=0:%ld] ", j->t->max_group);
     gp_data(fp, j);
-    fprintf(fp, " using %d:(keep(%s == b && %s, %s) ? $%d : NaN) with lines %s "
+    fprintf(fp, " using %d:(keep(%s == b && %s, %s) ? $%d : NaN) with %s %s "
                 "lc rgb word(cl, b %% %zu + 1) notitle, \\\n     ",
-            xc, g, stable[u], g, yc, style[u], NCOLORS);
+            xc, g, stable[u], g, yc, lines_of(j->t), style[u], NCOLORS);
   }
   fprintf(fp, "NaN with lines lw 2.5 lc rgb '#555555' title 'stable', \\\n     "
               "NaN with lines lw 1.5 dt 2 lc rgb '#555555' title 'unstable', \\\n     ");
@@ -440,7 +574,7 @@ static void draw_branch(FILE *fp, const plot_job *j) {
   snprintf(stable[1], sizeof stable[1], "column(%d) > 0", nu);
   fprintf(fp, "plot ");
   gp_stability_lines(fp, j, xc, yc, g, stable);
-  gp_label_series(fp, j->data, x, y, lab);
+  gp_label_series(fp, j->data, x, y, lab, t->nmarked);
   fputc('\n', fp);
 }
 
@@ -457,18 +591,22 @@ static void draw_cycles(FILE *fp, const plot_job *j) {
   snprintf(lab, sizeof lab, "strcol(%d)", col(t, "label"));
   snprintf(stable[0], sizeof stable[0], "column(%d) == 1", sc);
   snprintf(stable[1], sizeof stable[1], "column(%d) != 1", sc);
-  fprintf(fp, "set multiplot layout 2,1\n");
+  /* one legend, inside the upper panel: below a panel it would cover the
+   * x label of a stacked layout; same left margin, so the axes align */
+  fprintf(fp, "set multiplot layout 2,1\nset lmargin 10\n"
+              "set offsets graph 0.02, graph 0.02, graph 0.06, graph 0.06\n");
   for (int p = 0; p < 2; p++) {
     if (p == 0) gp_title(fp, j, "cycles");
     else fprintf(fp, "unset title\n");
     snprintf(y, sizeof y, "$%d", yc[p]);
-    gp_axes(fp, axis_label(t->col[xc - 1]), yl[p], is_yes(plot_param(t, "log")), 0);
+    gp_axes_key(fp, axis_label(t->col[xc - 1]), yl[p], is_yes(plot_param(t, "log")), 0,
+                p == 0 ? "inside top right box opaque" : "off", 0);
     gp_keep_function(fp);
     gp_label_function(fp, "|");
     gp_colors(fp);
     fprintf(fp, "plot ");
     gp_stability_lines(fp, j, xc, yc[p], g, stable);
-    gp_label_series(fp, j->data, x, y, lab);
+    gp_label_series(fp, j->data, x, y, lab, t->nmarked);
     fputc('\n', fp);
   }
   fprintf(fp, "unset multiplot\n");
@@ -490,11 +628,11 @@ static void draw_special(FILE *fp, const plot_job *j) {
   gp_title(fp, j, "special points");
   gp_axes(fp, axis_label(t->col[xc - 1]), axis_label(t->col[yc - 1]),
           is_yes(plot_param(t, "log")), 0);
-  gp_label_function(fp, "|");
-  /* a cycle branch's ends (EP) are the points of its special table too */
-  if (j->kind == PK_CYC_SPECIAL) fprintf(fp, "spec(s) = s ne '-' && s ne ''\n");
+  /* every row of a special table is a point, a branch's ends (EP) too;
+   * the labels say what they are, no legend */
+  fprintf(fp, "spec(s) = s ne '-' && s ne ''\nset key off\nset bmargin\n");
   fprintf(fp, "set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05\nplot ");
-  gp_label_series(fp, j->data, x, y, lab);
+  gp_label_series(fp, j->data, x, y, lab, t->nlabelled);
   fputc('\n', fp);
 }
 
@@ -519,7 +657,7 @@ static void draw_curve2(FILE *fp, const plot_job *j) {
     fprintf(fp, " using 2:(keep(strcol(%d) eq 'NS', 0) ? $3 : NaN) with lines lw 1.5 dt 2 "
                 "lc rgb '%s' title 'neutral saddle', \\\n     ", lc, plot_colors[1]);
   }
-  gp_label_series(fp, j->data, "2", "$3", lab);
+  gp_label_series(fp, j->data, "2", "$3", lab, t->nmarked);
   fputc('\n', fp);
 }
 
@@ -536,7 +674,7 @@ static void gp_sp_function(FILE *fp) {
 static void boundary_labels(FILE *fp, const plot_table *t) {
   const char *plane = plot_param(t, "plane");
   gp_axes_key(fp, plane && strncmp(plane, "eta-mb", 6) == 0 ? "η_{mb}*" : "η_{in}*",
-              "γ̇*", 0, 1, key_below);
+              "γ̇*", 0, 1, key_below, 5);
 }
 
 /* The special points of a boundary: one symbol per type, in the legend
@@ -649,7 +787,7 @@ static void draw_sweep(FILE *fp, const plot_job *j) {
   double hx = t->xs[0] > 0 ? t->xs[0] / 2 : 0.5, hy = t->ys[logy ? 0 : 1];
   hy = hy > 0 ? hy / 2 : (logy ? 0.1 : 0.5);
   gp_title(fp, j, "sweep");
-  gp_axes_key(fp, axis_label(plot_param(t, "x")), "γ̇*", 0, logy, key_below);
+  gp_axes_key(fp, axis_label(plot_param(t, "x")), "γ̇*", 0, logy, key_below, 2);
   fprintf(fp, "set style fill solid 1.0 noborder\n");
   const char *lo = logy ? "$%d*exp(-%.17g)" : "$%d-%.17g", *hi = logy ? "$%d*exp(%.17g)"
                                                                      : "$%d+%.17g";
@@ -720,20 +858,29 @@ static void draw_run(FILE *fp, const plot_job *j) {
 /* One curve of a plain x-y drawing: gnuplot `using` and `with`, legend. */
 typedef struct {
   const char *using, *with, *title;
+  int per_group;               /* 1: one line per value g of t->groups (the
+                                  using tests `g`, title is an expression) */
 } xy_series;
 
 static void draw_xy(FILE *fp, const plot_job *j, const char *what, const char *xl,
                     const char *yl, int logx, const xy_series *s, size_t n) {
   int logy = j->kind == PK_TSLINE;
+  /* the red-cell legends are long: room for one row per entry below */
+  int key_rows = j->kind == PK_RC_TST || j->kind == PK_RC_TABLE1 ? (int)n : 1;
   gp_title(fp, j, what);
-  gp_axes(fp, xl, yl, logx, logy);
-  /* brk(g): NaN on the first row of a new group g, so lines do not join groups */
-  fprintf(fp, "brk(g, v) = (b_ = (g != g_last), g_last = g, b_ ? NaN : v)\ng_last = NaN\n");
+  gp_axes_key(fp, xl, yl, logx, logy, key_below, key_rows);
   fprintf(fp, "plot ");
   for (size_t i = 0; i < n; i++) {
+    /* one element per group: a line does not join the groups, and no
+     * group loses a point to the break */
+    if (s[i].per_group) fprintf(fp, "for [g in '%s'] ", j->t->groups);
     gp_data(fp, j);
-    fprintf(fp, " using %s with %s ", s[i].using, s[i].with);
-    if (s[i].title) {
+    int line = strncmp(s[i].with, "lines", 5) == 0;
+    fprintf(fp, " using %s with %s%s ", s[i].using, line ? lines_of(j->t) : "",
+            s[i].with + (line ? 5 : 0));
+    if (s[i].title && s[i].per_group) {
+      fprintf(fp, "title %s", s[i].title);
+    } else if (s[i].title) {
       fprintf(fp, "title ");
       cli_plot_gp_string(fp, s[i].title);
     } else {
@@ -755,9 +902,9 @@ static void draw_ks(FILE *fp, const plot_job *j) {
   const plot_table *t = j->t;
   char u[2][128];
   xy_series s[] = {
-      {using_of(u[0], 128, t, "%d:%d", "eta_in", "shear", NULL), "points pt 7 ps 2", "observations"},
+      {using_of(u[0], 128, t, "%d:%d", "eta_in", "shear", NULL), "points pt 7 ps 2", "observations", 0},
       {using_of(u[1], 128, t, "%d:%d:(' '.stname(strcol(%d)))", "eta_in", "shear", "state"),
-       "labels left offset char 1,0", NULL}};
+       "labels left offset char 1,0", NULL, 0}};
   fprintf(fp, "stname(s) = ");
   for (int k = VF_ATTR_UNDECIDED; k <= VF_ATTR_SWINGING_SMOOTH; k++)
     fprintf(fp, "s eq '%d' ? '%s' : ", k, vf_attractor_name(k));
@@ -765,17 +912,36 @@ static void draw_ks(FILE *fp, const plot_job *j) {
   draw_xy(fp, j, "observation points", "η_{in}*", "γ̇*", 0, s, 2);
 }
 
+/* The exact-flow line, or the reset-level reading when the header gives an
+ * alpha_reset > 0; turning points marked where there are any. */
 static void draw_tsline(FILE *fp, const plot_job *j) {
   const plot_table *t = j->t;
-  char u[2][128];
-  const char *plane = plot_param(t, "plane");
+  char u[2][128], title[128], with[64];
+  const char *plane = plot_param(t, "plane"), *reset = plot_param(t, "alpha_reset");
+  int is_reset = param_num(t, "alpha_reset", 0) > 0;
+  if (is_reset)
+    snprintf(title, sizeof title, "reset reading: an orbit reaching α_D = %s counts as swinging",
+             reset);
+  else
+    snprintf(title, sizeof title, "tumbling → swinging (exact-flow connection)");
+  snprintf(with, sizeof with, "lines lw 2.5 lc rgb '%s'%s", plot_colors[is_reset ? 1 : 0],
+           is_reset ? " dt 4" : "");
+  char gtitle[320], first[32]; /* the legend names the first half only */
+  snprintf(first, sizeof first, "%.*s", (int)strcspn(t->groups, " "), t->groups);
+  snprintf(gtitle, sizeof gtitle, "(g eq '%s' ? '%s' : '')", first, title);
   xy_series s[] = {
-      {using_of(u[0], 128, t, "%d:(brk($%d, $%d))", "visc", "half", "shear"), "lines lw 2.5",
-       "tumbling → swinging (exact-flow connection)"},
+      {using_of(u[0], 128, t, "%d:(strcol(%d) eq g ? $%d : NaN)", "visc", "half", "shear"), with,
+       gtitle, 1},
       {using_of(u[1], 128, t, "%d:($%d == 1 ? $%d : NaN)", "visc", "turning", "shear"),
-       "points pt 7 ps 1.5 lc rgb '#000000'", "turning point"}};
-  draw_xy(fp, j, "tumbling-to-swinging line",
-          plane && strncmp(plane, "eta-mb", 6) == 0 ? "η_{mb}*" : "η_{in}*", "γ̇*", 0, s, 2);
+       "points pt 7 ps 1.5 lc rgb '#000000'", "turning point", 0}};
+  /* labelled tics at 1, 2, 5 per decade: the line often spans less than one */
+  cli_plot_log_tics(fp, 'y');
+  if (t->ts_joined == 3)
+    fprintf(fp, "set arrow from %.17g,%.17g to %.17g,%.17g nohead back %s\n", t->ts_join[0],
+            t->ts_join[1], t->ts_join[2], t->ts_join[3], with + 6);
+  draw_xy(fp, j, is_reset ? "tumbling-to-swinging line, reset reading" : "tumbling-to-swinging line",
+          plane && strncmp(plane, "eta-mb", 6) == 0 ? "η_{mb}*" : "η_{in}*", "γ̇*", 0, s,
+          t->nturning > 0 ? 2 : 1);
 }
 
 static void draw_other(FILE *fp, const plot_job *j) {
@@ -785,39 +951,21 @@ static void draw_other(FILE *fp, const plot_job *j) {
   case PK_FIXED: {
     xy_series s[] = {
         {using_of(u[0], 128, t, "%d:($%d == 1 ? $%d : NaN)", "alpha_D", "stable", "theta"),
-         "points pt 7 ps 2 lc rgb '#0072b2'", "stable"},
+         "points pt 7 ps 2 lc rgb '#0072b2'", "stable", 0},
         {using_of(u[1], 128, t, "%d:($%d == 0 ? $%d : NaN)", "alpha_D", "stable", "theta"),
-         "points pt 6 ps 2 lw 2 lc rgb '#d55e00'", "unstable"}};
+         "points pt 6 ps 2 lw 2 lc rgb '#d55e00'", "unstable", 0}};
     draw_xy(fp, j, "fixed points", "α_D", "θ (rad)", 0, s, 2);
     break;
   }
   case PK_SHAPE: {
     xy_series s[] = {{using_of(u[0], 128, t, "%d:%d", "alpha_D", "F_8pi", NULL),
-                      "lines lw 2", "F / 8πκ"}};
+                      "lines lw 2", "F / 8πκ", 0}};
     draw_xy(fp, j, "shape family", "α_D", "F / 8πκ", 0, s, 1);
     break;
   }
-  case PK_FIG2: {
-    xy_series s[] = {
-        {using_of(u[0], 128, t, "%d:%d", "shear", "ratio_exact", NULL), "linespoints lw 2 pt 7",
-         "exact flow"},
-        {using_of(u[1], 128, t, "%d:%d", "shear", "ratio_rk4", NULL), "points pt 4 ps 1.5",
-         "RK4 with the reset rule"},
-        {using_of(u[2], 128, t, "%d:%d:%d", "shear", "ratio_noise", "ratio_noise_se"),
-         "yerrorbars pt 9 ps 1.2", "thermal noise (± s.e.)"}};
-    draw_xy(fp, j, "tumbling frequency / Keller-Skalak", "γ̇*", "f_{tum} / f_{KS}", 1, s, 3);
-    break;
-  }
-  case PK_FIG3: {
-    xy_series s[] = {
-        {using_of(u[0], 128, t, "%d:%d", "shear", "alpha_amp", NULL), "points pt 7", "α_D amplitude"},
-        {using_of(u[1], 128, t, "%d:%d", "shear", "theta_amp", NULL), "points pt 5", "θ amplitude (rad)"}};
-    draw_xy(fp, j, "oscillation amplitudes", "γ̇*", "amplitude", 1, s, 2);
-    break;
-  }
   case PK_INSET: {
-    xy_series s[] = {{using_of(u[0], 128, t, "%d:(brk($%d, $%d))", "alpha_rel", "vstar", "F_8pi"),
-                      "lines lw 2", "F / 8πκ (one line per V*)"}};
+    xy_series s[] = {{using_of(u[0], 128, t, "%d:(strcol(%d) eq g ? $%d : NaN)", "alpha_rel",
+                               "vstar", "F_8pi"), "lines lw 2", "'V* = '.g", 1}};
     draw_xy(fp, j, "bending energy", "α_D / α_D^{max}", "F / 8πκ", 0, s, 1);
     break;
   }
@@ -826,9 +974,116 @@ static void draw_other(FILE *fp, const plot_job *j) {
   }
 }
 
+/* ---- red cells: the tables of `vesflow redcell` --------------------------------- */
+
+/* Keller & Skalak (1982) quote the threshold of their Table 1 cells as
+ * 2.8 to 3.2 (data/keller_skalak_1982_thresholds.tsv); the ks-table1 header
+ * restates it, the ks-arc header does not. */
+#define KS_QUOTED_LO 2.8
+#define KS_QUOTED_HI 3.2
+
+/* The quoted threshold range as a grey band behind the lines. */
+static void gp_ks_band(FILE *fp, const plot_table *t) {
+  double lo = param_num(t, "ks_table1_lambda_lo", KS_QUOTED_LO);
+  double hi = param_num(t, "ks_table1_lambda_hi", KS_QUOTED_HI);
+  /* %.15g: the quoted decimals as written (2.8, not 2.7999999999999998) */
+  fprintf(fp, "set object 1 rect from graph 0, first %.15g to graph 1, first %.15g "
+              "fc rgb '#dddddd' fs solid 0.5 noborder behind\n", lo, hi);
+  fprintf(fp, "set label 1 'Keller and Skalak: %g to %g' at graph 0.02, first %.15g "
+              "offset 0,-0.8 font ',11'\n", lo, hi, hi);
+}
+
+/* ks-arc: lambda_c = eta_in/eta0 at B = 1 (Keller-Skalak) along the arc of
+ * ellipsoids at V*, against r3 = a3/a1, one line per root of the arc. */
+static void draw_rc_arc(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  char u[2][128];
+  xy_series s[] = {
+      {using_of(u[0], 128, t, "%d:(strcol(%d) ne 'lower' ? $%d : NaN)", "r3", "root", "eta_in_c"),
+       "lines lw 2.5 lc rgb '#0072b2'", "vesflow, upper root (from a3 = a1)", 0},
+      {using_of(u[1], 128, t, "%d:(strcol(%d) ne 'upper' ? $%d : NaN)", "r3", "root", "eta_in_c"),
+       "lines lw 2.5 lc rgb '#d55e00'", "vesflow, lower root (fold to prolate)", 0}};
+  gp_ks_band(fp, t);
+  draw_xy(fp, j, "Keller-Skalak threshold along the red-cell-like arc",
+          "r3 = a3/a1 (a1 ≥ a3 ≥ a2; a3 along the vorticity)", "threshold λ_c = η_{in}/η_0 (B = 1)",
+          0, s, 2);
+}
+
+/* ks-table1: the threshold of each row of Keller & Skalak's Table 1, from
+ * their axes and from the model's arc member, against r3 = a3/a1; their
+ * quoted range as a band and their oblate-end value as a symbol. */
+static void draw_rc_table1(FILE *fp, const plot_job *j) {
+  const plot_table *t = j->t;
+  char u[4][128], quoted[2][160];
+  double r3 = param_num(t, "ks_oblate_r3", NAN), lc = param_num(t, "ks_oblate_lambda_c", NAN);
+  double r2 = param_num(t, "ks_oblate_r2", NAN), lm = param_num(t, "ks_oblate_eta_in_c_model", NAN);
+  snprintf(u[2], 128, "(%.15g):(%.15g) every ::0::0", r3, lc); /* one point each */
+  snprintf(u[3], 128, "(%.17g):(%.17g) every ::0::0", r3, lm);
+  snprintf(quoted[0], 160, "oblate cell r2 = %g: Keller and Skalak's λ_c = %g", r2, lc);
+  snprintf(quoted[1], 160, "oblate cell r2 = %g: vesflow λ_c = %.4g", r2, lm);
+  xy_series s[] = {
+      {using_of(u[0], 128, t, "($%d/$%d):%d", "a3", "a1", "eta_in_c_data"),
+       "points pt 7 ps 1.6 lc rgb '#000000'", "their axes (Table 1 rows)", 0},
+      {using_of(u[1], 128, t, "($%d/$%d):%d", "a3_model", "a1_model", "eta_in_c_model"),
+       "linespoints pt 6 ps 2 lw 2 lc rgb '#0072b2'", "vesflow arc member at V* (same a3/a1)", 0},
+      {u[2], "points pt 5 ps 1.6 lc rgb '#d55e00'", quoted[0], 0},
+      {u[3], "points pt 4 ps 2.4 lw 2 lc rgb '#009e73'", quoted[1], 0}};
+  gp_ks_band(fp, t);
+  fprintf(fp, "set offsets graph 0.05, graph 0.05, graph 0.1, graph 0.1\n");
+  draw_xy(fp, j, "Keller-Skalak Table 1: threshold per row", "r3 = a3/a1",
+          "threshold λ_c = η_{in}/η_0 (B = 1)", 0, s,
+          isfinite(r2) && isfinite(r3) && isfinite(lc) && isfinite(lm) ? 4 : 2);
+}
+
+/* One tst panel: measured symbols (error bars where the table has them),
+ * the model with the table's eta_m and with eta_m = 0; a column without a
+ * number (the old cells' '-') is left out, a column with gaps drawn as
+ * symbols only. */
+static int tst_panel(xy_series *s, char u[][128], const plot_table *t, const char *const c[4]) {
+  static const char *const what[3] = {"measured (Tran-Son-Tay et al. 1984)",
+                                      "model, η_m of the table", "model, η_m = 0"};
+  static const char *const style[3][2] = {
+      {"points pt 7 ps 1.4 lc rgb '#000000'", "yerrorbars pt 7 ps 1.4 lc rgb '#000000'"},
+      {"points pt 5 ps 1.6 lc rgb '#0072b2'", "linespoints pt 5 lw 2 lc rgb '#0072b2'"},
+      {"points pt 4 ps 1.6 lc rgb '#d55e00'", "linespoints pt 4 lw 2 dt 2 lc rgb '#d55e00'"}};
+  int n = 0, gc = col(t, "gamma");
+  for (int i = 0; i < 3; i++) {
+    int yc = col(t, c[i + 1]), sd = i == 0 ? col(t, c[0]) : 0;
+    long num = yc ? t->numeric[yc - 1] : 0;
+    if (num == 0) continue;
+    int bars = i == 0 && sd && t->numeric[sd - 1] > 0, full = i > 0 && num == t->nrows;
+    if (bars) snprintf(u[n], 128, "%d:%d:%d", gc, yc, sd);
+    else snprintf(u[n], 128, "%d:%d", gc, yc);
+    s[n] = (xy_series){u[n], style[i][bars || full], what[i], 0};
+    n++;
+  }
+  return n;
+}
+
+/* tst-young, tst-old: tank-treading frequency and inclination against the
+ * shear rate, side by side. */
+static void draw_rc_tst(FILE *fp, const plot_job *j) {
+  static const char *const fc[4] = {"f_sd", "f_data", "f_model", "f_model_mb0"};
+  static const char *const tc[4] = {"", "theta_data", "theta_model", "theta_model_mb0"};
+  const char *table = plot_param(j->t, "table");
+  char title[256], u[3][128];
+  xy_series s[3];
+  snprintf(title, sizeof title, "%s: red cells in shear and the fixed-ellipsoid Keller-Skalak "
+           "model, λ = η_{in}/η_0 = %.4g", table, param_num(j->t, "lambda", NAN));
+  fprintf(fp, "set datafile missing '-'\nset multiplot layout 1,2 title ");
+  cli_plot_gp_string(fp, title);
+  fprintf(fp, "\n");
+  int n = tst_panel(s, u, j->t, fc);
+  if (n > 0) draw_xy(fp, j, "tank-treading frequency", "shear rate γ̇ (1/s)", "f (rad/s)", 0, s,
+                     (size_t)n);
+  n = tst_panel(s, u, j->t, tc);
+  if (n > 0) draw_xy(fp, j, "inclination", "shear rate γ̇ (1/s)", "θ (degrees)", 0, s, (size_t)n);
+  fprintf(fp, "unset multiplot\n");
+}
+
 static void write_plot_script(FILE *fp, size_t dlen, int cairo, const void *ctx) {
   const plot_job *j = ctx;
-  int wide = j->kind == PK_RUN, tall = j->kind == PK_CYCLES;
+  int wide = j->kind == PK_RUN || j->kind == PK_RC_TST, tall = j->kind == PK_CYCLES;
   cli_plot_preamble(fp, j->png, dlen, cairo, wide ? 1500 : 1000, wide ? 520 : tall ? 900 : 650);
   switch (j->kind) {
   case PK_RUN: draw_run(fp, j); break;
@@ -844,6 +1099,9 @@ static void write_plot_script(FILE *fp, size_t dlen, int cairo, const void *ctx)
   case PK_COMPARE: draw_compare(fp, j); break;
   case PK_SWEEP: draw_sweep(fp, j); break;
   case PK_PHASE: draw_phase(fp, j); break;
+  case PK_RC_ARC: draw_rc_arc(fp, j); break;
+  case PK_RC_TABLE1: draw_rc_table1(fp, j); break;
+  case PK_RC_TST: draw_rc_tst(fp, j); break;
   default: draw_other(fp, j); break;
   }
   fprintf(fp, "set output\n");
@@ -936,6 +1194,10 @@ static int columns_ok(const plot_table *t, plot_kind k) {
   case PK_BD_SPECIAL: return has(t, "shear", NULL);
   case PK_SWEEP: return has(t, "bistable", NULL);
   case PK_PHASE: return has(t, "vstar", NULL);
+  case PK_RC_ARC: return has(t, "r3", "eta_in_c") && has(t, "root", NULL);
+  case PK_RC_TABLE1: return has(t, "a1", "a3") && has(t, "eta_in_c_data", "eta_in_c_model");
+  case PK_RC_TST: return has(t, "gamma", "f_data") && has(t, "theta_data", "f_model_mb0") &&
+                         has(t, "theta_model_mb0", NULL);
   default: return k != PK_UNKNOWN;
   }
 }
@@ -984,7 +1246,7 @@ static int parse_plot(const cli_command *cmd, int argc, char **argv, plot_args *
 /* The commands whose tables plot draws (those recognised by their header's
  * command; a few figure tables are recognised by their columns). */
 #define DRAWN_LIST "run, continue, boundary, cycles, compare, sweep, phase-diagram, " \
-                   "fixed-points, shape, tsline, paper"
+                   "fixed-points, shape, tsline, redcell, paper"
 
 static int drawn_command(const char *s) {
   char item[80];
@@ -1006,11 +1268,19 @@ static int check_inputs(const cli_command *cmd, const plot_args *a, const char *
               DRAWN_LIST);
     return CLI_EXIT_USAGE;
   }
-  if (*kind == PK_UNKNOWN || !columns_ok(t, *kind) || t->nrows == 0) {
-    cli_error(cmd, "FILE.tsv: '%s' is not a table vesflow writes (%s)", a->data,
-              t->nrows == 0 && *kind != PK_UNKNOWN ? "no data rows"
-              : "needs a '# vesflow <version> <command>' or '# cont-...' header naming its columns");
+  if (*kind == PK_UNKNOWN || !columns_ok(t, *kind)) {
+    cli_error(cmd, "FILE.tsv: '%s' is not a table vesflow writes (needs a '# vesflow "
+              "<version> <command>' or '# cont-...' header naming its columns)", a->data);
     return CLI_EXIT_USAGE;
+  }
+  if (t->nplot == 0) { /* a valid table with nothing to draw: no drawing */
+    char xn[128], yn[128];
+    snprintf(xn, sizeof xn, "%s", t->pc[0] > 0 ? t->col[t->pc[0] - 1] : "x");
+    snprintf(yn, sizeof yn, "%s", t->pc[1] > 0 ? t->col[t->pc[1] - 1] : "y");
+    if (t->nrows == 0) cli_error(cmd, "%s: nothing to draw: the table has no data rows", a->data);
+    else cli_error(cmd, "%s: nothing to draw: no row has numbers in both '%s' and '%s'",
+                   a->data, xn, yn);
+    return CLI_EXIT_NUMERIC;
   }
   if (cli_output_same_file(png, a->data)) {
     cli_error(cmd, "-o: '%s' is the table itself", png);
@@ -1050,8 +1320,108 @@ static void boundary_pair(const char *named, plot_table *t, plot_kind *kind, cha
   }
 }
 
+/* ---- phase diagrams: the drawing of `vesflow phase-diagram` itself ------------ */
+
+static const char *const pd_columns[8] = {"vstar", "line", "series", "visc",
+                                          "shear", "label", "flag", "ref_shear"};
+
+/* The rows in the column order pd_plot reads (cmd_phase_diagram_plot.c);
+ * label, flag and ref_shear default to 0 where a row has none. */
+static vf_fig_table *phase_rows(const char *path, const plot_table *t) {
+  int c[8];
+  for (int k = 0; k < 8; k++) c[k] = col(t, pd_columns[k]);
+  vf_fig_table *ft = vf_fig_table_alloc(8, pd_columns);
+  FILE *fp = ft ? fopen(path, "r") : NULL;
+  char *line = NULL;
+  size_t cap = 0;
+  int ok = fp != NULL;
+  while (ok && getline(&line, &cap, fp) > 0) {
+    if (line[0] == '#') continue;
+    double row[8];
+    int bad = 0;
+    for (int k = 0; k < 8; k++) {
+      row[k] = field(line, c[k]);
+      if (!isfinite(row[k]) && k < 5) bad = 1;
+      if (!isfinite(row[k])) row[k] = 0;
+    }
+    if (!bad && row[4] > 0) ok = vf_fig_table_append(ft, row) == 0;
+  }
+  free(line);
+  if (fp) fclose(fp);
+  if (!ok) vf_fig_table_free(ft);
+  return ok ? ft : NULL;
+}
+
+/* What the drawing needs of the command's options, from the header (the
+ * box, plane, fixed viscosity, f3, reset level) and the rows (the V*). */
+static void phase_options(const plot_table *t, const vf_fig_table *ft, pd_options *o) {
+  memset(o, 0, sizeof *o);
+  vf_pd_params_default(&o->pd);
+  const char *plane = plot_param(t, "plane"), *f3 = plot_param(t, "f3");
+  o->plane = plane && strncmp(plane, "eta-mb", 6) == 0;
+  o->pd.plane = o->plane ? VF_BD_PLANE_ETA_MB : VF_BD_PLANE_ETA_IN;
+  o->pd.fixed_visc = param_num(t, o->plane ? "eta_in" : "eta_mb", o->plane ? 1 : 0);
+  o->pd.f3 = f3 && strcmp(f3, "full") == 0 ? VF_F3_FULL : VF_F3_DEVIATORIC;
+  o->pd.alpha_reset = param_num(t, "alpha_reset", o->pd.alpha_reset);
+  double box[4] = {INFINITY, -INFINITY, INFINITY, -INFINITY};
+  for (size_t i = 0; i < vf_fig_table_nrow(ft); i++) {
+    double v = vf_fig_table_get(ft, i, 0), x = vf_fig_table_get(ft, i, 3);
+    double y = vf_fig_table_get(ft, i, 4);
+    box[0] = fmin(box[0], x), box[1] = fmax(box[1], x);
+    box[2] = fmin(box[2], y), box[3] = fmax(box[3], y);
+    size_t k = 0;
+    while (k < o->nv && o->vstar[k] != v) k++;
+    if (k == o->nv && o->nv < PD_MAX_VSTAR) o->vstar[o->nv++] = v;
+  }
+  o->pd.visc_lo = param_num(t, "visc_lo", box[0]);
+  o->pd.visc_hi = param_num(t, "visc_hi", box[1]);
+  o->pd.shear_lo = param_num(t, "shear_lo", box[2]);
+  o->pd.shear_hi = param_num(t, "shear_hi", box[3]);
+  if (!(o->pd.visc_lo < o->pd.visc_hi)) o->pd.visc_lo -= 0.5, o->pd.visc_hi += 0.5;
+  if (!(o->pd.shear_lo < o->pd.shear_hi)) o->pd.shear_lo /= 2, o->pd.shear_hi *= 2;
+}
+
+static int render_phase(const cli_command *cmd, const char *table, const char *png,
+                        const plot_table *t) {
+  vf_fig_table *ft = phase_rows(table, t);
+  char *abs = cli_plot_seen_from(table, png, cli_plot_dir_len(png)) ? NULL
+                                                                    : realpath(table, NULL);
+  int rc = CLI_EXIT_NUMERIC;
+  if (!ft || vf_fig_table_nrow(ft) == 0) {
+    cli_error(cmd, "%s: nothing to draw: no row with a viscosity and a shear > 0", table);
+  } else {
+    pd_options o;
+    phase_options(t, ft, &o);
+    rc = pd_plot(cmd, &o, ft, abs ? abs : table, png);
+  }
+  free(abs);
+  vf_fig_table_free(ft);
+  return rc;
+}
+
+/* The paper's Fig. 2 and Fig. 3 tables: the paper's own drawings
+ * (cli_figplot.h), one table at a time. */
+static int render_paper_figure(const cli_command *cmd, const char *table, const char *png,
+                               const plot_table *t, plot_kind kind) {
+  char *abs = cli_plot_seen_from(table, png, cli_plot_dir_len(png)) ? NULL
+                                                                    : realpath(table, NULL);
+  const char *path = abs ? abs : table;
+  plot_job j = {.png = png, .kind = kind, .t = t};
+  char title[512], err[512];
+  title_text(&j, kind == PK_FIG2 ? "tumbling frequency" : "oscillation amplitudes", title,
+             sizeof title);
+  double eta_mb = param_num(t, "eta_mb", 0);
+  int r = kind == PK_FIG2 ? cli_figplot_fig2(png, &path, &eta_mb, 1, title, err, sizeof err)
+                          : cli_figplot_fig3(png, path, title, err, sizeof err);
+  if (r != 0) cli_error(cmd, "%s", err);
+  free(abs);
+  return r == 0 ? CLI_EXIT_OK : CLI_EXIT_NUMERIC;
+}
+
 static int render(const cli_command *cmd, const char *named, const char *png, plot_table *t,
                   plot_kind kind) {
+  if (kind == PK_PHASE) return render_phase(cmd, named, png, t);
+  if (kind == PK_FIG2 || kind == PK_FIG3) return render_paper_figure(cmd, named, png, t, kind);
   char *table = NULL, *special = NULL, err[512];
   boundary_pair(named, t, &kind, &table, &special);
   plot_job j = {.png = png, .kind = kind, .t = t};

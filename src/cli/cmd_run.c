@@ -2,6 +2,7 @@
  * resets) of the two-variable model (docs/model.md section 5) through the
  * dynamics driver (dynamics.h). */
 #include <stdio.h>
+#include <string.h>
 #include <unistd.h>
 
 #include "cli.h"
@@ -218,75 +219,99 @@ int cli_run_write(const cli_command *cmd, const cli_run_config *c,
   return code;
 }
 
-int cli_cmd_run(const cli_command *self, int argc, char **argv) {
+/* What the options of `run` write into before they become a
+ * cli_run_config (choices and counts arrive as int / long). */
+typedef struct {
   cli_run_config c;
-  const char *output = NULL;
-  int method, f3 = VF_F3_DEVIATORIC, reset_rule = 0;
+  const char *output;
+  int method, f3, reset_rule;
   long seed, max_steps;
-  cli_run_config_default(&c);
-  method = (int)c.dyn.method;
-  seed = (long)c.dyn.seed;
-  max_steps = (long)c.dyn.ode.max_steps;
-  cli_option opts[] = {
-      CLI_OPTION_VSTAR(&c.model.vstar),
-      CLI_OPTION_ETA_IN(&c.model.eta_in, "inner viscosity eta_in*"),
-      CLI_OPTION_ETA_MB(&c.model.eta_mb, "membrane viscosity eta_mb*"),
-      CLI_OPTION_SHEAR(&c.model.shear, "reduced shear rate gamma_dot*", 0, 1),
+} run_cli;
+
+static void run_cli_default(run_cli *r) {
+  cli_run_config_default(&r->c);
+  r->output = NULL;
+  r->method = (int)r->c.dyn.method;
+  r->f3 = VF_F3_DEVIATORIC;
+  r->reset_rule = 0;
+  r->seed = (long)r->c.dyn.seed;
+  r->max_steps = (long)r->c.dyn.ode.max_steps;
+}
+
+/* The option table of `run` into opts (room for RUN_NOPTS). */
+#define RUN_NOPTS 22
+static size_t run_options(run_cli *r, cli_option *opts) {
+  const cli_option table[] = {
+      CLI_OPTION_VSTAR(&r->c.model.vstar),
+      CLI_OPTION_ETA_IN(&r->c.model.eta_in, "inner viscosity eta_in*"),
+      CLI_OPTION_ETA_MB(&r->c.model.eta_mb, "membrane viscosity eta_mb*"),
+      CLI_OPTION_SHEAR(&r->c.model.shear, "reduced shear rate gamma_dot*", 0, 1),
       {"t-end", 0, CLI_OPT_DOUBLE, "T", "end time in tau", 0, 0,
-       CLI_LO_OPEN, NULL, &c.dyn.t_end, 0, 0, NULL, 0,
+       CLI_LO_OPEN, NULL, &r->c.dyn.t_end, 0, 0, NULL, 0,
        "a run is also stopped by --max-steps"},
       {"dt", 0, CLI_OPT_DOUBLE, "H",
        "step (rk4, heun) or first step (adaptive) in tau", 0,
-       0, CLI_LO_OPEN, NULL, &c.dyn.ode.h, 0, 0, NULL, 0,
+       0, CLI_LO_OPEN, NULL, &r->c.dyn.ode.h, 0, 0, NULL, 0,
        "rk4, heun: --t-end/--dt must not exceed --max-steps"},
       {"method", 0, CLI_OPT_CHOICE, "M",
        "adaptive (GSL rk8pd, error control, located resets), rk4 (the "
-       "paper's, fixed step) or heun (stochastic, needed for --kT > 0)", 0, 0, 0, method_names, &method,
+       "paper's, fixed step) or heun (stochastic, needed for --kT > 0)", 0, 0, 0, method_names, &r->method,
        0, 0, NULL, 0, NULL},
       {"rtol", 0, CLI_OPT_DOUBLE, "R", "adaptive: relative tolerance", 0, 1,
-       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.dyn.ode.rtol, 0, 0, NULL,
+       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &r->c.dyn.ode.rtol, 0, 0, NULL,
        CLI_RUN_RTOL_FLOOR, "below ~100 ulps the rk8pd error estimate is "
        "round-off and the step collapses"},
       {"atol", 0, CLI_OPT_DOUBLE, "A", "adaptive: absolute tolerance", 0, 1,
-       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.dyn.ode.atol, 0, 0, NULL, 0, NULL},
+       CLI_LO_OPEN | CLI_HI_OPEN, NULL, &r->c.dyn.ode.atol, 0, 0, NULL, 0, NULL},
       {"h-max", 0, CLI_OPT_DOUBLE, "H", "adaptive: largest step in tau, 0 = "
-       "unlimited", 0, 0, CLI_LO_CLOSED, NULL, &c.dyn.ode.h_max, 0, 0, NULL, 0,
+       "unlimited", 0, 0, CLI_LO_CLOSED, NULL, &r->c.dyn.ode.h_max, 0, 0, NULL, 0,
        "--t-end/--h-max must not exceed --max-steps"},
-      CLI_OPTION_KT(&c.model.kT, "thermal energy k_B T/kappa (heun only)"),
+      CLI_OPTION_KT(&r->c.model.kT, "thermal energy k_B T/kappa (heun only)"),
       {"seed", 0, CLI_OPT_LONG, "S", "heun: random seed", 0,
-       4294967295.0, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &seed, 0, 0, NULL, 0,
+       4294967295.0, CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &r->seed, 0, 0, NULL, 0,
        "the generator's 32-bit seed"},
       {"alpha0", 0, CLI_OPT_DOUBLE, "A", "initial alpha_D, at most alpha_max(V*)",
-       0, 1, CLI_LO_OPEN | CLI_HI_OPEN, NULL, &c.alpha0, 0, 0,
+       0, 1, CLI_LO_OPEN | CLI_HI_OPEN, NULL, &r->c.alpha0, 0, 0,
        "the prolate rest shape", CLI_RUN_ALPHA0_FLOOR,
        "closer to alpha_D = 0 the state is the reset point itself; the "
        "smallest restart offset reset_alpha of dynamics.h"},
       {"theta0", 0, CLI_OPT_DOUBLE, "T0", "initial theta in radians", -1e6, 1e6,
-       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &c.theta0, 0, 0,
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &r->c.theta0, 0, 0,
        "pi/4 (the spherical-limit angle)", 0,
        "an unwrapped angle of 1e6 rad still resolves 1e-10 rad"},
       {"output-every", 0, CLI_OPT_DOUBLE, "DT", "output interval in tau", 0, 0,
-       CLI_LO_OPEN, NULL, &c.dyn.dt_out, 0, 0, NULL, 0,
+       CLI_LO_OPEN, NULL, &r->c.dyn.dt_out, 0, 0, NULL, 0,
        "at most 1e7 rows up to --t-end"},
       {"max-steps", 0, CLI_OPT_LONG, "N", "work limit: integrator steps of the "
        "run (then exit 1 with the rows so far)", 1000, 1e10,
-       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &max_steps, 0, 0, NULL, 0,
+       CLI_LO_CLOSED | CLI_HI_CLOSED, NULL, &r->max_steps, 0, 0, NULL, 0,
        "the default is about 5 s of rk4, 15 s of adaptive on one core"},
-      CLI_OPTION_F3(&f3),
-      CLI_OPTIONS_MODEL(&c.model),
-      CLI_OPTION_RESET_RULE(&reset_rule, "reset rule at alpha_D = 0"),
+      CLI_OPTION_F3(&r->f3),
+      CLI_OPTIONS_MODEL(&r->c.model),
+      CLI_OPTION_RESET_RULE(&r->reset_rule, "reset rule at alpha_D = 0"),
       {"output", 'o', CLI_OPT_STRING, "FILE",
        "write the table to FILE (atomically)", 0, 0, 0, NULL,
-       &output, 0, 0, "stdout", 0, NULL},
+       &r->output, 0, 0, "stdout", 0, NULL},
   };
-  size_t n = sizeof opts / sizeof opts[0];
-  int r = cli_parse(self, opts, n, argc, argv);
-  if (r != CLI_PARSE_OK) return r == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
-  c.dyn.method = (vf_ode_method)method;
-  c.dyn.seed = (unsigned long)seed;
-  c.dyn.ode.max_steps = (unsigned long)max_steps;
-  c.model.f3 = (vf_f3_reading)f3;
-  c.dyn.reset_rule = cli_reset_rule_value(reset_rule);
-  c.alpha0_given = cli_find_option(opts, n, "alpha0")->given;
-  return cli_run_write(self, &c, output);
+  _Static_assert(sizeof table / sizeof table[0] <= RUN_NOPTS,
+                 "RUN_NOPTS must hold the option table");
+  size_t n = sizeof table / sizeof table[0];
+  memcpy(opts, table, sizeof table);
+  return n;
+}
+
+int cli_cmd_run(const cli_command *self, int argc, char **argv) {
+  run_cli r;
+  cli_option opts[RUN_NOPTS];
+  run_cli_default(&r);
+  size_t n = run_options(&r, opts);
+  int code = cli_parse(self, opts, n, argc, argv);
+  if (code != CLI_PARSE_OK) return code == CLI_PARSE_HELP ? CLI_EXIT_OK : CLI_EXIT_USAGE;
+  r.c.dyn.method = (vf_ode_method)r.method;
+  r.c.dyn.seed = (unsigned long)r.seed;
+  r.c.dyn.ode.max_steps = (unsigned long)r.max_steps;
+  r.c.model.f3 = (vf_f3_reading)r.f3;
+  r.c.dyn.reset_rule = cli_reset_rule_value(r.reset_rule);
+  r.c.alpha0_given = cli_find_option(opts, n, "alpha0")->given;
+  return cli_run_write(self, &r.c, r.output);
 }

@@ -21,6 +21,21 @@ static const cli_command commands[] = {
      "(Keller-Skalak, docs/model.md section 4, at --eta-in/--eta-mb), s.  The header\n"
      "gives alpha_max, p_min, the prolate member and F at both ends.\n",
      cli_cmd_shape},
+    {"redcell", "fixed red-cell-like ellipsoids in shear: the Keller-Skalak arc, thresholds, "
+                "Table 1 and the Tran-Son-Tay overlays",
+     "[--table ks-arc|ks-table1|tst-young|tst-old] [--arc-vstar V] [--volume U] [--points N] "
+     "[--eta-mb Y] [--f3 R] [--eta-out-cp X] [--eta-in-cp X] [--data DIR] [-o FILE]",
+     "Fixed ellipsoids a1 >= a3 >= a2 (a1 a2 in the shear plane, a3 along the\n"
+     "vorticity) in the Keller-Skalak theory (vesflow/redcell.h).  ks-arc: the\n"
+     "arc of V*(1, p, q) = V* from the a3 = a1 member (upper root) through the\n"
+     "fold to the prolate a2 = a3, axes in um at --volume, with the threshold\n"
+     "eta_in_c (B = 1) and the rigid flipping period K T.  ks-table1: Keller &\n"
+     "Skalak's Table 1 rows (data/) beside the arc's members and both\n"
+     "thresholds.  tst-young, tst-old: the measured tank-treading frequency\n"
+     "and angle (Tran-Son-Tay et al. 1984, data/) beside the fixed-shape model\n"
+     "at the measured axes, with and without membrane viscosity, and the eta_m\n"
+     "that reproduces the measured frequency.\n",
+     cli_cmd_redcell},
     {"run", "integrate one trajectory (t, alpha_D, theta, resets) of the "
             "two-variable model",
      "--vstar V [--eta-in X] [--eta-mb Y] --shear G [--t-end T] [--dt H] "
@@ -39,7 +54,7 @@ static const cli_command commands[] = {
      cli_cmd_run},
     {"fig1b", "the three trajectories of the paper's Fig. 1b and their plot",
      "[--outdir DIR] [--strain-end X] [--strain-every DX] [--dt H] "
-     "[--method adaptive|rk4]",
+     "[--method adaptive|rk4] [--model M] [--friction R] [--alpha-fixed A]",
      "Writes DIR/fig1b_shear1.8.tsv, fig1b_shear3.tsv, fig1b_shear10.tsv\n"
      "(each byte-identical to the `vesflow run` recorded in its header:\n"
      "V* 0.78, eta_in* 1, eta_mb* 2.9, no noise, default start) and\n"
@@ -79,12 +94,21 @@ static const cli_command commands[] = {
      "Each cell is classified by direct integration until Poincare returns\nconverge (vesflow/classify.h), from --ics initial conditions (default 4)\nfor coexistence.  Columns: x (the swept viscosity), shear, state (a word:\nundecided, tank-treading, tumbling, swinging-reset, swinging-smooth),\nstate_code (its number 0..4, in that order), branch (tank-treading: +1 theta* > 0, -1 theta* < 0),\nalpha_min alpha_max theta_min theta_max over one period, period, frequency,\nf_tumble (half-turns of theta per tau), rotations, resets_per_period,\nn_attractors, bistable, n_undecided, primary_ic, status.  Rows are x outer,\nshear inner; the table is identical for any --threads.  Progress (cells\ndone) is shown on stderr only when it is a terminal.\n",
      cli_cmd_sweep},
     {"phase-diagram", "the dynamic phase diagram (paper Fig. 4): tank-treading boundaries and tumbling-to-swinging lines for several V*",
-     "[--vstar V1,V2,...] [--plane eta-in:shear|eta-mb:shear] [--eta-mb Y | --eta-in X] [--visc-range A:B] [--shear-range A:B] [--n-visc N] [--scan-shear N] [--refine R] [--threads N] [-o PREFIX]",
-     "One table PREFIX.tsv and one plot PREFIX.png (+ PREFIX.gp), laid out like\nthe paper's Fig. 4: viscosity across, gamma_dot* up (log).  line 1 (dashed):\nthe tank-treading boundary, the fold/Hopf curve segments of `vesflow\nboundary` that bound the tank-treading region; line 2 (solid): the\ntumbling-to-swinging line, by bisection in shear at fixed viscosity\n(vf_tsline) and in viscosity at fixed shear, each to 1e-4 relative and\nchecked under 100x tighter integration tolerances.  One colour per V*.\nDefaults: V* 0.78,0.85,0.9, eta-in plane at eta_mb* = 0, eta_in* 1..10\n(eta-mb plane: eta_in* = 1, eta_mb* 0..10), gamma_dot* 0.1..100.\n",
+     "[--vstar V1,V2,...] [--plane eta-in:shear|eta-mb:shear] [--eta-mb Y | --eta-in X] [--visc-range A:B] [--shear-range A:B] [--n-visc N] [--scan-shear N] [--refine R] [--threads N] [--model M] [--friction R] [-o PREFIX]",
+     "One table PREFIX.tsv and one plot PREFIX.png (+ PREFIX.gp), laid out like\nthe paper's Fig. 4: viscosity across, gamma_dot* up (log).  line 1 (dashed):\nthe tank-treading boundary, the fold/Hopf curve segments of `vesflow\nboundary` that bound the tank-treading region; line 2 (solid): the\ntumbling-to-swinging line, by bisection in shear at fixed viscosity\n(vf_tsline) and in viscosity at fixed shear, each to 1e-4 relative and\nchecked under 100x tighter integration tolerances.  One colour per V*.\nDefaults: V* 0.78,0.85,0.9, eta-in plane at eta_mb* = 0, eta_in* 1..10\n(eta-mb plane: eta_in* = 1, eta_mb* 0..10), gamma_dot* 0.1..100.\n"
+     "--model L: lines 1 and 4 on level L (qs-harmonic: its closed-form limit);\n"
+     "the tumbling-to-swinging lines are the ellipsoid's only (the header says\n"
+     "why; --bisection and --alpha-reset refused on the other levels).\n",
      cli_cmd_phase_diagram},
     {"paper", "regenerate every figure of the paper (Figs 1b, 2, 3 + inset, 4a, 4b) as TSV + PNG",
-     "[-o DIR] [--threads N] [--reset-rule nearest|paper] [--quick] [--only LIST]",
-     "Writes into DIR (default results): fig1b_* (as `vesflow fig1b`),\nfig2_etamb2.9.tsv, fig2_etamb4.1.tsv, fig2.png (f_tum/f_KS: exact flow,\nRK4 with the reset rule, noise ensembles with standard errors and seeds),\nfig3.tsv/png (amplitudes at V* 0.9, eta_in* 6, eta_mb* 0), fig3_inset.*\n(F(alpha_D)), fig4a.* and fig4b.* (as `vesflow phase-diagram` in the\neta-mb and eta-in planes), ks_points.tsv (the Kantsler-Steinberg points).\nEvery .png has its gnuplot script .gp.  --quick: low resolution, for tests.\n",
+     "[-o DIR] [--threads N] [--reset-rule nearest|paper] [--quick] [--only LIST] [--model M]",
+     "Writes into DIR (default results): fig1b_* (as `vesflow fig1b`),\nfig2_etamb2.9.tsv, fig2_etamb4.1.tsv, fig2.png (f_tum/f_KS: exact flow,\nRK4 with the reset rule, noise ensembles with standard errors and seeds),\nfig3.tsv/png (amplitudes at V* 0.9, eta_in* 6, eta_mb* 0), fig3_inset.*\n(F(alpha_D)), fig4a.* and fig4b.* (as `vesflow phase-diagram` in the\neta-mb and eta-in planes), ks_points.tsv (the Kantsler-Steinberg points).\nEvery .png has its gnuplot script .gp.  --quick: low resolution, for tests.\n"
+     "--model L: the figures defined on level L (docs/model_levels.md), the\n"
+     "others skipped with one line on stderr (named in --only: exit 2):\n"
+     "ellipsoid all; qs-cubic fig1b, fig3-inset (F on the constraint circle),\n"
+     "fig4b, ks-points (fig4a with --friction qs-mb); qs-harmonic fig1b, fig4b\n"
+     "(its closed-form limit; fig4a with --friction qs-mb); fixed-shape fig1b,\n"
+     "fig4a, fig4b, ks-points.  Fig. 2 and 3 are the ellipsoid's only.\n",
      cli_cmd_paper},
     {"tsline", "the tumbling-to-swinging line of the exact flow, continued as a connection at alpha_D = 0",
      "--vstar V [--plane eta-in:shear|eta-mb:shear] [--shear-range A:B] [--visc-range A:B] [--eta-mb Y | --eta-in X] [--f3 R] [--alpha-reset A] [-o FILE]",
@@ -95,16 +119,19 @@ static const cli_command commands[] = {
      "The fold and Hopf curves and codimension-two points of `boundary` for each\nmodel level of docs/model_levels.md, in one table (column model) and, with\n-o PREFIX, PREFIX.tsv and the plot PREFIX.png (boundary segments, BT/CP/GH\npoints).  A level whose boundary has no curve in the box (qs-harmonic: its\ntank-treading points lie on the circle's end; any qs level in the eta-mb\nplane with --friction ks, where eta_mb does not enter) has no rows.\n",
      cli_cmd_compare},
     {"cycles", "swinging and tumbling cycles continued in one parameter: period, Floquet multiplier, amplitudes, end at the tumbling-to-swinging connection",
-     "--vstar V --vary shear|eta-in|eta-mb --from A --to B [--kind swinging|tumbling] [--eta-in X] [--eta-mb Y] [--shear G] [--f3 R] [--alpha-end A] [--max-points N] [-o FILE] [--special FILE]",
+     "--vstar V --vary shear|eta-in|eta-mb --from A --to B [--kind swinging|tumbling] [--eta-in X] [--eta-mb Y] [--shear G] [--f3 R] [--model M] [--alpha-end A] [--max-points N] [-o FILE] [--special FILE]",
      "Periodic orbits of the model continued by collocation (vesflow/cycles.h).\n"
      "swinging (default): closed cycles born at every Hopf point of the\n"
      "tank-treading branches in [from, to] (none there: from the integrated\n"
      "swinging orbit, as tumbling); tumbling: the rotating cycle (theta\n"
      "decreases by pi per period) integrated at --from and continued towards\n"
-     "--to (or at --to, back).  A branch never crosses alpha_D = 0, where the field is\n"
-     "singular: it stops where min alpha_D falls to --alpha-end times\n"
-     "alpha_max (label TS), with the connection parameter extrapolated and\n"
-     "the tumbling-to-swinging connection located there (vesflow/tsconnect.h).\n"
+     "--to (or at --to, back).  The cycles are continued in the regular chart\n"
+     "ln(s_max - s) with time dtau = dt/alpha_D, in which alpha_D = 0 (singular\n"
+     "in t) is approached smoothly; a branch stops where min alpha_D falls to\n"
+     "--alpha-end times alpha_max (label TS), with the connection parameter\n"
+     "extrapolated and the tumbling-to-swinging connection located there\n"
+     "(vesflow/tsconnect.h).  --model other than the ellipsoid (or --friction\n"
+     "qs-mb): the s chart, --alpha-end >= 1e-4.\n"
      "Branch table (-o): branch, point, the parameter, period (tau units),\n"
      "multiplier, alpha_min, alpha_max, theta_min, theta_max, amplitude,\n"
      "winding, stable, label.  Special points (--special): branch, point,\n"

@@ -63,7 +63,7 @@ expect_usage to cycles --vstar 0.78 --vary eta-mb --from 1 --to 1e7
 expect_usage differ cycles --vstar 0.78 --vary shear --from 2.385 --to 2.385
 expect_usage kind cycles --vstar 0.78 --vary shear --from 1 --to 2 --kind rotating
 expect_usage alpha-end cycles --vstar 0.78 --vary shear --from 1 --to 2 --alpha-end 0.5
-expect_usage alpha-end cycles --vstar 0.78 --vary shear --from 1 --to 2 --alpha-end 1e-5
+expect_usage alpha-end cycles --vstar 0.78 --vary shear --from 1 --to 2 --alpha-end 1e-101
 expect_usage eta-in cycles --vstar 0.78 --vary eta-in --from 1 --to 2 --eta-in 3
 expect_usage shear cycles --vstar 0.78 --vary eta-in --from 1 --to 2 --shear 0
 expect_usage max-points cycles --vstar 0.78 --vary shear --from 1 --to 2 --max-points 3
@@ -80,4 +80,20 @@ check "cycles, no Hopf point: header and error line kept" grep -q '^# error: no 
   -o "$n" 2>"$work/tt.err"
 check "cycles, no tumbling cycle at --from: exit 1" test $? -eq 1
 check "cycles, no tumbling cycle: the attractor named" grep -q 'tank-treading' "$work/tt.err"
+# model levels: the default is --model ellipsoid --friction ks byte for byte;
+# qs-cubic cycles (s chart) named in the header; below alpha_end 1e-4 only
+# the ellipsoid with friction ks (exit 2, nothing written)
+"$bin" cycles --vstar 0.78 --vary shear --from 5 --to 6 --eta-in 4.6 --kind tumbling -o "$work/d.tsv"
+"$bin" cycles --vstar 0.78 --vary shear --from 5 --to 6 --eta-in 4.6 --kind tumbling \
+  --model ellipsoid --friction ks -o "$work/e.tsv"
+check "cycles: default = --model ellipsoid --friction ks, byte for byte" cmp -s "$work/d.tsv" "$work/e.tsv"
+q="$work/q.tsv"
+"$bin" cycles --vstar 0.9 --model qs-cubic --eta-in 3.517 --vary shear --from 1.1931 --to 1.4 -o "$q"
+check "cycles --model qs-cubic: exit 0" test $? -eq 0
+check "cycles --model qs-cubic: header names the level" test "$(param "$q" model)" = qs-cubic
+check "cycles --model qs-cubic: swinging branch from its Hopf point (HB row)" \
+  bash -c "grep -v '^#' '$q' | awk -F'\t' '\$13 == \"HB\"' | grep -q ."
+check "cycles --model qs-cubic: no NaN" no_nan "$q"
+expect_usage alpha-end cycles --vstar 0.9 --model qs-cubic --eta-in 3.517 --vary shear \
+  --from 0.4517 --to 0.3 --kind tumbling --alpha-end 1e-6
 cli_test_done

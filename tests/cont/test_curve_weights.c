@@ -24,7 +24,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "ab_problem.h"
+#include "ab_counting.h"
 #include "eq_helpers.h"
 #include "po_problems.h"
 #include "cont/cont_codim2.h"
@@ -214,22 +214,8 @@ static void curve_counters(check_tally *T, double fail_below) {
   cont_curve_free(c);
 }
 
-typedef struct {
-  long nf, njac;
-} counts;
-
-static int cab_f(const double *x, const double *p, double *f, void *u) {
-  ((counts *)u)->nf++;
-  return ab_f(x, p, f, NULL);
-}
-
-static int cab_jac(const double *x, const double *p, double *J, void *u) {
-  ((counts *)u)->njac++;
-  return ab_jac(x, p, J, NULL);
-}
-
 static void eq_counters(check_tally *T, int exact) {
-  counts C = {0, 0};
+  ab_counts C = {0, 0};
   cont_problem P = {2, 3, cab_f, exact ? cab_jac : NULL, NULL, NULL, 0, NULL,
                     NULL, &C, NULL, NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);
@@ -256,7 +242,7 @@ static void eq_counters(check_tally *T, int exact) {
 }
 
 static void curve2_counters(check_tally *T) {
-  counts C = {0, 0};
+  ab_counts C = {0, 0};
   cont_problem P = {2, 3, cab_f, cab_jac, NULL, NULL, 0, NULL, NULL, &C, NULL,
                     NULL};
   cont_curve2_params par;

@@ -197,22 +197,34 @@ static void test_complex_pairs(check_tally *T, int N, double sigma, int nev) {
   free(ere); free(eim);
 }
 
+/* Shift-invert Arnoldi (default parameters) at sigma against the nev
+ * reference eigenvalues (wre, wim) nearest sigma, to rtol: "TAG: k
+ * converged", then compare as "TAG vs REF". */
+static void check_against(check_tally *T, const cont_csc *J, int N, double sigma, int nev,
+                          const double *wre, const double *wim, double rtol,
+                          const char *tag, const char *ref) {
+  double re[MAXEV], im[MAXEV];
+  cont_eigs *w = cont_eigs_alloc(N, nev, NULL);
+  int nconv = -1;
+  int st = cont_eigs_shift_invert(w, J, sigma, re, im, &nconv);
+  check_true(T, st == CONT_SUCCESS && nconv == nev, "%s: %d converged", tag, nconv);
+  char what[96];
+  snprintf(what, sizeof what, "%s vs %s", tag, ref);
+  compare(T, what, nev, re, im, wre, wim, rtol);
+  cont_eigs_free(w);
+}
+
 /* Dense dgeev vs ARPACK on the Bratu Jacobian at a nontrivial state. */
 static void test_bratu_vs_dense(check_tally *T, int N, double sigma, int nev) {
   cont_csc *J = bratu_jacobian(N, 2.385, 1.37);
   double *wr = malloc(N * sizeof *wr), *wi = malloc(N * sizeof *wi);
-  double wre[MAXEV], wim[MAXEV], re[MAXEV], im[MAXEV];
+  double wre[MAXEV], wim[MAXEV];
   int info = dense_eigs(J, wr, wi);
   check_true(T, info == 0, "Bratu N=%d lambda=2.385: dgeev succeeds", N);
   nearest(N, wr, wi, sigma, nev, wre, wim);
-  cont_eigs *w = cont_eigs_alloc(N, nev, NULL);
-  int nconv = -1;
-  int st = cont_eigs_shift_invert(w, J, sigma, re, im, &nconv);
-  check_true(T, st == CONT_SUCCESS && nconv == nev, "Bratu N=%d sigma=%g: %d converged", N, sigma, nconv);
-  char what[64];
-  snprintf(what, sizeof what, "Bratu N=%d sigma=%g vs dgeev", N, sigma);
-  compare(T, what, nev, re, im, wre, wim, 1e-10);
-  cont_eigs_free(w);
+  char tag[64];
+  snprintf(tag, sizeof tag, "Bratu N=%d sigma=%g", N, sigma);
+  check_against(T, J, N, sigma, nev, wre, wim, 1e-10, tag, "dgeev");
   cont_csc_free(J);
   free(wr); free(wi);
 }
@@ -230,16 +242,11 @@ static void test_bratu_vs_tridiagonal(check_tally *T, int N, double sigma, int n
     }
   int info = LAPACKE_dstev(LAPACK_COL_MAJOR, 'N', N, d, e, NULL, 1);
   check_true(T, info == 0, "Bratu N=%d: dstev succeeds", N);
-  double wre[MAXEV], wim[MAXEV], re[MAXEV], im[MAXEV];
+  double wre[MAXEV], wim[MAXEV];
   nearest(N, d, zero, sigma, nev, wre, wim);
-  cont_eigs *w = cont_eigs_alloc(N, nev, NULL);
-  int nconv = -1;
-  int st = cont_eigs_shift_invert(w, J, sigma, re, im, &nconv);
-  check_true(T, st == CONT_SUCCESS && nconv == nev, "Bratu N=%d sigma=%g: %d converged", N, sigma, nconv);
-  char what[64];
-  snprintf(what, sizeof what, "Bratu N=%d sigma=%g vs dstev", N, sigma);
-  compare(T, what, nev, re, im, wre, wim, 1e-9);
-  cont_eigs_free(w);
+  char tag[64];
+  snprintf(tag, sizeof tag, "Bratu N=%d sigma=%g", N, sigma);
+  check_against(T, J, N, sigma, nev, wre, wim, 1e-9, tag, "dstev");
   cont_csc_free(J);
   free(d); free(e); free(zero);
 }
@@ -263,7 +270,7 @@ static void test_laplacian_2d(check_tally *T, int m, double lambda, double sigma
       if (j + 1 < m) { r[t] = k; c[t] = k + m; v[t++] = inv_h2; }
     }
   cont_csc *J = cont_csc_from_triplets(N, t, r, c, v);
-  double ere[64], eim[64] = {0}, wre[MAXEV], wim[MAXEV], re[MAXEV], im[MAXEV];
+  double ere[64], eim[64] = {0}, wre[MAXEV], wim[MAXEV];
   int e = 0;
   for (int k = 1; k <= 8; k++)
     for (int l = 1; l <= 8; l++) {
@@ -272,14 +279,9 @@ static void test_laplacian_2d(check_tally *T, int m, double lambda, double sigma
     }
   nearest(64, ere, eim, sigma, nev, wre, wim);
   check_true(T, wre[1] == wre[2], "2-D m=%d: reference has a double eigenvalue (%.10g)", m, wre[1]);
-  cont_eigs *w = cont_eigs_alloc(N, nev, NULL);
-  int nconv = -1;
-  int st = cont_eigs_shift_invert(w, J, sigma, re, im, &nconv);
-  check_true(T, st == CONT_SUCCESS && nconv == nev, "2-D m=%d sigma=%g: %d converged", m, sigma, nconv);
-  char what[64];
-  snprintf(what, sizeof what, "2-D Laplacian m=%d sigma=%g", m, sigma);
-  compare(T, what, nev, re, im, wre, wim, 1e-10);
-  cont_eigs_free(w);
+  char tag[64];
+  snprintf(tag, sizeof tag, "2-D Laplacian m=%d sigma=%g", m, sigma);
+  check_against(T, J, N, sigma, nev, wre, wim, 1e-10, tag, "exact");
   cont_csc_free(J);
   free(r); free(c); free(v);
 }

@@ -239,19 +239,22 @@ static void null_accessors(check_tally *T) {
   check_true(T, 1, "free functions and setters given NULL return");
 }
 
-typedef struct {
-  const char *what;
-  int status;
-  const char *why;
-  int null_result;
-} refusal;
-
-static void check_refusal(check_tally *T, const refusal *r, const char *key) {
-  int one_line = r->why && !strchr(r->why, '\n');
-  check_true(T, r->null_result && r->status == CONT_EINVAL && one_line &&
-                    r->why && strstr(r->why, key) != NULL,
+/* An allocation refused: no object, CONT_EINVAL and one line naming key. */
+static void check_refusal(check_tally *T, const char *what, const void *obj,
+                          int status, const char *why, const char *key) {
+  int one_line = why && !strchr(why, '\n');
+  check_true(T, obj == NULL && status == CONT_EINVAL && one_line &&
+                    strstr(why, key) != NULL,
              "%s refused (status %d, why \"%s\", want a line naming %s)",
-             r->what, r->status, r->why ? r->why : "(null)", key);
+             what, status, why ? why : "(null)", key);
+}
+
+/* An allocation with default parameters accepted: an object, CONT_SUCCESS
+ * and an empty why. */
+static void check_accepted(check_tally *T, const char *what, const void *obj,
+                           int status, const char *why) {
+  check_true(T, obj && status == CONT_SUCCESS && why && why[0] == '\0',
+             "%s defaults accepted (status %d)", what, status);
 }
 
 static void refusals_eval(check_tally *T) {
@@ -263,35 +266,29 @@ static void refusals_eval(check_tally *T) {
   cont_problem bad = P;
   bad.np = 0;
   cont_eval *E = cont_eval_alloc_status(&bad, NULL, &st, &why);
-  refusal r1 = {"cont_eval np = 0", st, why, E == NULL};
-  check_refusal(T, &r1, "np");
+  check_refusal(T, "cont_eval np = 0", E, st, why, "np");
   bad = P;
   bad.f = NULL;
   E = cont_eval_alloc_status(&bad, NULL, &st, &why);
-  refusal r2 = {"cont_eval f = NULL", st, why, E == NULL};
-  check_refusal(T, &r2, "f ");
+  check_refusal(T, "cont_eval f = NULL", E, st, why, "f ");
   double lo[1] = {1.0}, hi[1] = {0.5};
   bad = P;
   bad.p_lo = lo;
   bad.p_hi = hi;
   E = cont_eval_alloc_status(&bad, NULL, &st, &why);
-  refusal r3 = {"cont_eval p_lo > p_hi", st, why, E == NULL};
-  check_refusal(T, &r3, "p_lo");
+  check_refusal(T, "cont_eval p_lo > p_hi", E, st, why, "p_lo");
   cont_fd_params fd;
   cont_fd_params_default(&fd);
   fd.B_step = -2.385e-4;
   E = cont_eval_alloc_status(&P, &fd, &st, &why);
-  refusal r4 = {"cont_eval B_step < 0", st, why, E == NULL};
-  check_refusal(T, &r4, "B_step");
+  check_refusal(T, "cont_eval B_step < 0", E, st, why, "B_step");
   double typ[2] = {1.0, 0.0};
   cont_fd_params_default(&fd);
   fd.x_typ = typ;
   E = cont_eval_alloc_status(&P, &fd, &st, &why);
-  refusal r5 = {"cont_eval x_typ[1] = 0", st, why, E == NULL};
-  check_refusal(T, &r5, "x_typ");
+  check_refusal(T, "cont_eval x_typ[1] = 0", E, st, why, "x_typ");
   E = cont_eval_alloc_status(&P, NULL, &st, &why);
-  check_true(T, E && st == CONT_SUCCESS && why && why[0] == '\0',
-             "cont_eval defaults accepted (status %d)", st);
+  check_accepted(T, "cont_eval", E, st, why);
   cont_eval_free(E);
 }
 
@@ -306,19 +303,15 @@ static void refusals_newton(check_tally *T) {
   cont_newton_params_default(&np);
   np.armijo = 0.5;
   cont_newton *s = cont_newton_alloc_status(E, &np, &st, &why);
-  refusal r6 = {"cont_newton armijo = 0.5", st, why, s == NULL};
-  check_refusal(T, &r6, "armijo");
+  check_refusal(T, "cont_newton armijo = 0.5", s, st, why, "armijo");
   cont_newton_params_default(&np);
   np.maxit = 0;
   s = cont_newton_alloc_status(E, &np, &st, &why);
-  refusal r7 = {"cont_newton maxit = 0", st, why, s == NULL};
-  check_refusal(T, &r7, "maxit");
+  check_refusal(T, "cont_newton maxit = 0", s, st, why, "maxit");
   s = cont_newton_alloc_status(NULL, NULL, &st, &why);
-  refusal r8 = {"cont_newton E = NULL", st, why, s == NULL};
-  check_refusal(T, &r8, "workspace");
+  check_refusal(T, "cont_newton E = NULL", s, st, why, "workspace");
   s = cont_newton_alloc_status(E, NULL, &st, &why);
-  check_true(T, s && st == CONT_SUCCESS && why && why[0] == '\0',
-             "cont_newton defaults accepted (status %d)", st);
+  check_accepted(T, "cont_newton", s, st, why);
   cont_newton_free(s);
   cont_eval_free(E);
 }
@@ -334,44 +327,34 @@ static void refusals_curve2(check_tally *T) {
   cont_curve2_params c2;
   cont_curve2_params_default(&c2);
   cont_curve2 *W = cont_curve2_alloc_status(&P3, 7, 0, 1, &c2, &st, &why);
-  refusal r9 = {"cont_curve2 kind = 7", st, why, W == NULL};
-  check_refusal(T, &r9, "kind");
+  check_refusal(T, "cont_curve2 kind = 7", W, st, why, "kind");
   W = cont_curve2_alloc_status(&P3, CONT_CURVE2_FOLD, 1, 1, &c2, &st, &why);
-  refusal r10 = {"cont_curve2 ip1 = ip2", st, why, W == NULL};
-  check_refusal(T, &r10, "ip1");
+  check_refusal(T, "cont_curve2 ip1 = ip2", W, st, why, "ip1");
   c2.max_special = 0;
   W = cont_curve2_alloc_status(&P3, CONT_CURVE2_FOLD, 0, 1, &c2, &st, &why);
-  refusal r11 = {"cont_curve2 max_special = 0", st, why, W == NULL};
-  check_refusal(T, &r11, "max_special");
+  check_refusal(T, "cont_curve2 max_special = 0", W, st, why, "max_special");
   cont_curve2_params_default(&c2);
   c2.curve.hmax = 0.5 * c2.curve.h0;
   W = cont_curve2_alloc_status(&P3, CONT_CURVE2_HOPF, 0, 1, &c2, &st, &why);
-  refusal r12 = {"cont_curve2 hmax < h0", st, why, W == NULL};
-  check_refusal(T, &r12, "hmax");
+  check_refusal(T, "cont_curve2 hmax < h0", W, st, why, "hmax");
   cont_curve2_params_default(&c2);
   c2.fd.jac_step = 0.0;
   W = cont_curve2_alloc_status(&P3, CONT_CURVE2_FOLD, 0, 1, &c2, &st, &why);
-  refusal r13 = {"cont_curve2 fd.jac_step = 0", st, why, W == NULL};
-  check_refusal(T, &r13, "jac_step");
+  check_refusal(T, "cont_curve2 fd.jac_step = 0", W, st, why, "jac_step");
   cont_problem P1 = P3;
   P1.n = 1;
   W = cont_curve2_alloc_status(&P1, CONT_CURVE2_HOPF, 0, 1, NULL, &st, &why);
-  refusal r14 = {"cont_curve2 Hopf with n = 1", st, why, W == NULL};
-  check_refusal(T, &r14, "n >= 2");
+  check_refusal(T, "cont_curve2 Hopf with n = 1", W, st, why, "n >= 2");
   W = cont_curve2_alloc_status(&P3, CONT_CURVE2_FOLD, 0, 1, NULL, &st, &why);
-  check_true(T, W && st == CONT_SUCCESS && why && why[0] == '\0',
-             "cont_curve2 defaults accepted (status %d)", st);
+  check_accepted(T, "cont_curve2", W, st, why);
   cont_curve2_free(W);
   cont_curve2_chain *C =
       cont_curve2_chain_alloc_status(&P3, 0, 1, NULL, 0, &st, &why);
-  refusal r15 = {"cont_curve2_chain max_curves = 0", st, why, C == NULL};
-  check_refusal(T, &r15, "max_curves");
+  check_refusal(T, "cont_curve2_chain max_curves = 0", C, st, why, "max_curves");
   C = cont_curve2_chain_alloc_status(&P3, 0, 2, NULL, 4, &st, &why);
-  refusal r16 = {"cont_curve2_chain ip2 = np", st, why, C == NULL};
-  check_refusal(T, &r16, "ip1");
+  check_refusal(T, "cont_curve2_chain ip2 = np", C, st, why, "ip1");
   C = cont_curve2_chain_alloc_status(&P3, 0, 1, NULL, 4, &st, &why);
-  check_true(T, C && st == CONT_SUCCESS && why && why[0] == '\0',
-             "cont_curve2_chain defaults accepted (status %d)", st);
+  check_accepted(T, "cont_curve2_chain", C, st, why);
   cont_curve2_chain_free(C);
 }
 
@@ -387,32 +370,25 @@ static void refusals_po(check_tally *T) {
   cont_po *w = cont_po_alloc(E, &pp);
   cont_po_branch *b = cont_po_branch_alloc_status(w, 3, 0, NULL, NULL, NULL,
                                                   &st, &why);
-  refusal r17 = {"cont_po_branch k = 3 (np = 1)", st, why, b == NULL};
-  check_refusal(T, &r17, "k ");
+  check_refusal(T, "cont_po_branch k = 3 (np = 1)", b, st, why, "k ");
   b = cont_po_branch_alloc_status(w, 0, 1, NULL, NULL, NULL, &st, &why);
-  refusal r18 = {"cont_po_branch nuser = 1 without fn", st, why, b == NULL};
-  check_refusal(T, &r18, "user function");
+  check_refusal(T, "cont_po_branch nuser = 1 without fn", b, st, why, "user function");
   cont_po_branch_params bp;
   cont_po_branch_params_default(&bp);
   bp.law_points = 3;
   b = cont_po_branch_alloc_status(w, 0, 0, NULL, NULL, &bp, &st, &why);
-  refusal r19 = {"cont_po_branch law_points = 3", st, why, b == NULL};
-  check_refusal(T, &r19, "law_points");
+  check_refusal(T, "cont_po_branch law_points = 3", b, st, why, "law_points");
   cont_po_branch_params_default(&bp);
   bp.curve.shrink = 1.0;
   b = cont_po_branch_alloc_status(w, 0, 0, NULL, NULL, &bp, &st, &why);
-  refusal r20 = {"cont_po_branch curve.shrink = 1", st, why, b == NULL};
-  check_refusal(T, &r20, "shrink");
+  check_refusal(T, "cont_po_branch curve.shrink = 1", b, st, why, "shrink");
   b = cont_po_branch_alloc2_status(w, 0, -1, 1, NULL, NULL, NULL, &st, &why);
-  refusal r21 = {"cont_po_branch2 k2 = -1", st, why, b == NULL};
-  check_refusal(T, &r21, "k2");
+  check_refusal(T, "cont_po_branch2 k2 = -1", b, st, why, "k2");
   b = cont_po_branch_alloc_status(NULL, 0, 0, NULL, NULL, NULL, &st, &why);
-  refusal r22 = {"cont_po_branch w = NULL", st, why, b == NULL};
-  check_refusal(T, &r22, "orbit workspace");
+  check_refusal(T, "cont_po_branch w = NULL", b, st, why, "orbit workspace");
   if (w) {
     b = cont_po_branch_alloc_status(w, 0, 0, NULL, NULL, NULL, &st, &why);
-    check_true(T, b && st == CONT_SUCCESS && why && why[0] == '\0',
-               "cont_po_branch defaults accepted (status %d)", st);
+    check_accepted(T, "cont_po_branch", b, st, why);
     cont_po_branch_free(b);
   } else {
     check_true(T, 0, "cont_po_alloc with defaults");

@@ -16,24 +16,11 @@
 #include <math.h>
 #include <string.h>
 
-#include "ab_problem.h"
+#include "ab_counting.h"
 #include "check.h"
 #include "cont/cont_problem.h"
 #include "cont/cont_status.h"
-
-typedef struct {
-  long nf, njac;
-} counts;
-
-static int cab_f(const double *x, const double *p, double *f, void *u) {
-  ((counts *)u)->nf++;
-  return ab_f(x, p, f, NULL);
-}
-
-static int cab_jac(const double *x, const double *p, double *J, void *u) {
-  ((counts *)u)->njac++;
-  return ab_jac(x, p, J, NULL);
-}
+#include "small_fold_problem.h"
 
 static long num_f(const cont_eval *E) {
   long n = -1;
@@ -88,7 +75,7 @@ static void reuse_far(check_tally *T, cont_eval *E, const double *x,
 }
 
 static void reuse_ab(check_tally *T) {
-  counts C = {0, 0};
+  ab_counts C = {0, 0};
   cont_problem P = {2, 3, cab_f, NULL, NULL, NULL, 0, NULL, NULL, &C, NULL,
                     NULL};
   cont_fd_params fixed;
@@ -133,17 +120,6 @@ static void reuse_ab(check_tally *T) {
   cont_eval_free(F);
 }
 
-#define LS 1e-5
-#define P0 0.5317
-
-static int fl_f(const double *x, const double *p, double *f, void *ud) {
-  (void)ud;
-  double u = x[0] - 2 * LS;
-  f[0] = (p[0] - P0) - LS * (expm1(u / LS) - u / LS);
-  f[1] = -1.7 * x[1] + 0.2 * u;
-  return 0;
-}
-
 static void small_feature(check_tally *T) {
   cont_problem P = {2, 1, fl_f, NULL, NULL, NULL, 0, NULL, NULL, NULL, NULL,
                     NULL};
@@ -170,7 +146,7 @@ static void small_feature(check_tally *T) {
 }
 
 static void counters(check_tally *T) {
-  counts C = {0, 0};
+  ab_counts C = {0, 0};
   cont_problem P = {2, 3, cab_f, cab_jac, NULL, NULL, 0, NULL, NULL, &C, NULL,
                     NULL};
   cont_eval *E = cont_eval_alloc(&P, NULL);

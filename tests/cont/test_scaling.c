@@ -19,6 +19,7 @@
 #include <string.h>
 
 #include "eq_helpers.h"
+#include "small_fold_problem.h"
 
 static int dec_f(const double *x, const double *p, double *f, void *u) {
   (void)u;
@@ -61,36 +62,6 @@ static void decades(check_tally *T, double dir) {
              tag, cont_eq_nspecial(b));
   cont_eq_free(b);
   cont_eval_free(E);
-}
-
-#define LS 1e-5
-#define P0 0.5317
-
-static int fl_f(const double *x, const double *p, double *f, void *ud) {
-  (void)ud;
-  double u = x[0] - 2 * LS;
-  f[0] = (p[0] - P0) - LS * (expm1(u / LS) - u / LS);
-  f[1] = -1.7 * x[1] + 0.2 * u;
-  return 0;
-}
-
-static int fl_jac(const double *x, const double *p, double *J, void *ud) {
-  (void)p; (void)ud;
-  double u = x[0] - 2 * LS;
-  J[0] = -expm1(u / LS);
-  J[1] = 0.2;
-  J[2] = 0.0;
-  J[3] = -1.7;
-  return 0;
-}
-
-static int fl_B(const double *x, const double *p, const double *q1,
-                const double *q2, double *out, void *ud) {
-  (void)p; (void)ud;
-  double u = x[0] - 2 * LS;
-  out[0] = -exp(u / LS) / LS * q1[0] * q2[0];
-  out[1] = 0.0;
-  return 0;
 }
 
 /* Derivatives of the small fold: exact J and B; differences given the

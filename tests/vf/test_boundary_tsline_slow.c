@@ -11,9 +11,10 @@
  *    1.2-1.4 % away in shear, or on the tank-treading side where it is not
  *    defined);
  *  - one curve of kind VF_BD_TSLINE, label ts-line, ends marked as END
- *    special points; three of its points (the second: the first is where
- *    the connection stops being defined, which a bracket in shear may not
- *    reach; the middle; the last) lie on the located line within 1e-6 in
+ *    special points; three of its points (the third: the first is the
+ *    end located on the saddle-node curve, the second the last traced
+ *    point next to it, where a bracket in shear may not reach the line;
+ *    the middle; the last) lie on the located line within 1e-6 in
  *    ln shear;
  *  - the TS special point lies within ts_tol in ln shear of the continued
  *    line, interpolated linearly in (visc, ln shear) between its two
@@ -97,7 +98,7 @@ static void check_plane(check_tally *t, const vf_shape_table *table, double vsta
   check_true(t, nline == 1, "V* %g %s: one TS line curve (%zu)", vstar, pn, nline);
   if (nline == 1) {
     const vf_bd_curve *cv = vf_bd_get_curve(w, cl);
-    size_t idx[3] = {1, cv->npoints / 2, cv->npoints - 1};
+    size_t idx[3] = {2, cv->npoints / 2, cv->npoints - 1};
     for (int j = 0; j < 3; j++) {
       const vf_bd_point *q = vf_bd_get_point(w, cl, idx[j]);
       double g = exact_shear(&L, q->visc, q->shear, 1.01);

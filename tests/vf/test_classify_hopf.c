@@ -15,6 +15,7 @@
 #include <math.h>
 
 #include "check.h"
+#include "model_setup.h"
 #include "vesflow/classify.h"
 #include "vesflow/fixed_points.h"
 #include "vesflow/status.h"
@@ -35,12 +36,9 @@ static int theta_neg_focus(vf_fp_workspace *fw, const vf_model *m,
 int main(void) {
   check_tally T = {0, 0};
   int st;
-  vf_shape_table *t = vf_shape_table_alloc(0.78, NULL, &st);
+  vf_shape_table *t;
   vf_params p;
-  vf_params_default(&p);
-  p.shear = 10.0;
-  p.eta_mb = 1.6;
-  vf_model *m = vf_model_alloc(t, &p, &st);
+  vf_model *m = setup_model(0.78, 1.6, 10.0, &t, &p);
   vf_fp_workspace *fw = vf_fp_alloc(NULL);
   vf_fixed_point f;
   /* bisection on tr J between a stable and an unstable focus */

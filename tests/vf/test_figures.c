@@ -12,6 +12,7 @@
 #include <stdlib.h>
 
 #include "check.h"
+#include "fig_table_check.h"
 #include "vesflow/dynamics.h"
 #include "vesflow/figures.h"
 #include "vesflow/status.h"
@@ -19,18 +20,6 @@
 #ifndef M_PI
 #define M_PI 3.14159265358979323846
 #endif
-
-static double col(const vf_fig_table *t, size_t i, const char *name) {
-  long j = vf_fig_table_col(t, name);
-  return j < 0 ? NAN : vf_fig_table_get(t, i, (size_t)j);
-}
-
-static int all_finite(const vf_fig_table *t) {
-  for (size_t i = 0; i < vf_fig_table_nrow(t); i++)
-    for (size_t j = 0; j < vf_fig_table_ncol(t); j++)
-      if (!isfinite(vf_fig_table_get(t, i, j))) return 0;
-  return 1;
-}
 
 static void test_table(check_tally *T) {
   static const char *const names[] = {"a", "b"};
@@ -103,6 +92,22 @@ static void test_fig2(check_tally *T, const vf_shape_table *t78) {
            fabs(col(t, 2, "ratio_exact") - 1),
            "fig2: |f_tum/f_KS - 1| grows with shear (0.05 vs 1.25)");
   vf_fig_table_free(t);
+  /* eta_mb* 2.9, shear 3.5232: the exact flow swings, RK4 with the reset
+   * rule resets a few times in the window; its frequency is a mean rate,
+   * never the inverse of the spacing of two bunched passages (1/h) */
+  p.shear_lo = p.shear_hi = 3.5232327330299693;
+  p.n_shear = 1;
+  st = vf_fig2_compute(t78, &p, &t, msg, sizeof msg);
+  check_true(T, st == VF_SUCCESS && t && vf_fig_table_nrow(t) == 1,
+             "fig2 at shear 3.5232: 1 row (%s)", msg);
+  if (t) {
+    check_true(T, col(t, 0, "state_exact") == VF_ATTR_SWINGING_SMOOTH,
+               "fig2: shear 3.5232 swings (exact flow)");
+    check_le(T, col(t, 0, "ratio_rk4"), 1.5,
+             "fig2: shear 3.5232 RK4 f/f_KS at most 1.5 (resets %.3g per tau)",
+             col(t, 0, "resets_rk4"));
+    vf_fig_table_free(t);
+  }
   p.shear_lo = p.shear_hi = 0.0;
   check_true(T, vf_fig2_compute(t78, &p, &t, msg, sizeof msg) == VF_EINVAL &&
                     t == NULL,

@@ -15,21 +15,12 @@
 #include <stdio.h>
 
 #include "check.h"
+#include "fig_table_check.h"
 #include "vesflow/figures.h"
 #include "vesflow/fixed_points.h"
 #include "vesflow/status.h"
 #include "vesflow/tsconnect.h"
 
-static double col(const vf_fig_table *t, size_t i, const char *name) {
-  return vf_fig_table_get(t, i, (size_t)vf_fig_table_col(t, name));
-}
-
-static int all_finite(const vf_fig_table *t) {
-  for (size_t i = 0; i < vf_fig_table_nrow(t); i++)
-    for (size_t j = 0; j < vf_fig_table_ncol(t); j++)
-      if (!isfinite(vf_fig_table_get(t, i, j))) return 0;
-  return 1;
-}
 
 /* Rows of line `line` into idx[] (at most cap); their number. */
 static size_t rows_of(const vf_fig_table *t, int line, size_t *idx, size_t cap) {
@@ -162,22 +153,42 @@ static void check_windows(check_tally *T, const vf_shape_table *tab,
   check_true(T, edges, "%s: fewer than two 1e-7 outside every edge", what);
 }
 
+/* The diagram of p with the checks of every plane (line 2, windows); NULL
+ * if it was not computed. */
+static vf_fig_table *compute_checked(const vf_shape_table *tab, const vf_pd_params *p,
+                                     check_tally *T, const char *what) {
+  vf_fig_table *t = compute(tab, p, T, what);
+  if (!t) return NULL;
+  check_line2(T, tab, p, t, what);
+  check_windows(T, tab, p, t, what);
+  return t;
+}
+
+/* The defaults with the window scan of these tests: 21 shears, 2 threads. */
+static void test_params_default(vf_pd_params *p) {
+  vf_pd_params_default(p);
+  p->window_shears = 21;
+  p->n_threads = 2;
+}
+
+/* How many of the rows idx[0..n) are flagged (flag 1). */
+static size_t n_flagged(const vf_fig_table *t, const size_t *idx, size_t n) {
+  size_t flagged = 0;
+  for (size_t k = 0; k < n; k++) flagged += col(t, idx[k], "flag") == 1;
+  return flagged;
+}
+
 /* eta_mb plane (V* 0.78, eta_in* 1): the reading lies far below the line */
 static void test_eta_mb(check_tally *T, const vf_shape_table *tab) {
   vf_pd_params p;
-  vf_pd_params_default(&p);
+  test_params_default(&p);
   p.plane = VF_BD_PLANE_ETA_MB;
   p.fixed_visc = 1.0;
   p.visc_lo = 0.0;
-  p.window_shears = 21;
-  p.n_threads = 2;
-  vf_fig_table *t = compute(tab, &p, T, "eta-mb");
+  vf_fig_table *t = compute_checked(tab, &p, T, "eta-mb");
   if (!t) return;
-  check_line2(T, tab, &p, t, "eta-mb");
-  check_windows(T, tab, &p, t, "eta-mb");
   size_t i2[512], i3[512], n2 = rows_of(t, 2, i2, 512), n3 = rows_of(t, 3, i3, 512);
-  size_t flagged = 0;
-  for (size_t k = 0; k < n3; k++) flagged += col(t, i3[k], "flag") == 1;
+  size_t flagged = n_flagged(t, i3, n3);
   check_true(T, n3 >= 10 && flagged >= 5, "eta-mb: reading has %zu points, %zu "
              "differ from the exact line", n3, flagged);
   if (n2 && n3) {
@@ -213,24 +224,19 @@ static void test_eta_mb(check_tally *T, const vf_shape_table *tab) {
  * with the bisection check */
 static void test_eta_in(check_tally *T, const vf_shape_table *tab) {
   vf_pd_params p;
-  vf_pd_params_default(&p);
+  test_params_default(&p);
   p.visc_lo = 3.5;
   p.visc_hi = 5.5;
   p.shear_lo = 1.0;
   p.shear_hi = 30.0;
-  p.window_shears = 21;
   p.with_bisection = 1;
   p.n_visc = 4;
   p.scan_shear = 7;
   p.refine_rounds = 1;
-  p.n_threads = 2;
-  vf_fig_table *t = compute(tab, &p, T, "eta-in");
+  vf_fig_table *t = compute_checked(tab, &p, T, "eta-in");
   if (!t) return;
-  check_line2(T, tab, &p, t, "eta-in");
-  check_windows(T, tab, &p, t, "eta-in");
   size_t i3[512], i5[512], n3 = rows_of(t, 3, i3, 512), n5 = rows_of(t, 5, i5, 512);
-  size_t flagged = 0;
-  for (size_t k = 0; k < n3; k++) flagged += col(t, i3[k], "flag") == 1;
+  size_t flagged = n_flagged(t, i3, n3);
   check_true(T, n3 >= 1 && flagged == 0, "eta-in: reading (%zu points) equal to "
              "the exact line", n3);
   size_t n_shear = 0;

@@ -11,6 +11,7 @@
 #include <stdio.h>
 
 #include "check.h"
+#include "fig_table_check.h"
 #include "vesflow/figures.h"
 #include "vesflow/status.h"
 
@@ -20,10 +21,6 @@ typedef struct {
   size_t n_line;
   int monotone, finite;
 } line_stats;
-
-static double col(const vf_fig_table *t, size_t i, const char *name) {
-  return vf_fig_table_get(t, i, (size_t)vf_fig_table_col(t, name));
-}
 
 /* The tumbling-to-swinging line of one V* in one plane. */
 static int line_of(double vstar, vf_bd_plane plane, line_stats *ls) {

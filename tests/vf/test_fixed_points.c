@@ -136,8 +136,9 @@ static void check_point(check_tally *T, const vf_model *m, const vf_fixed_point 
 }
 
 /* Compare with the brute-force scan; returns the number of points. */
-static size_t check_set(check_tally *T, vf_fp_workspace *w, vf_shape_table *tab,
-                        double vstar, double eta_in, double eta_mb, double shear) {
+/* The model of the table tab (V* vstar) at the viscosities and shear. */
+static vf_model *model_at(vf_shape_table *tab, double vstar, double eta_in, double eta_mb,
+                          double shear) {
   vf_params p;
   vf_params_default(&p);
   p.vstar = vstar;
@@ -145,13 +146,18 @@ static size_t check_set(check_tally *T, vf_fp_workspace *w, vf_shape_table *tab,
   p.eta_mb = eta_mb;
   p.shear = shear;
   int st;
-  vf_model *m = vf_model_alloc(tab, &p, &st);
+  return vf_model_alloc(tab, &p, &st);
+}
+
+static size_t check_set(check_tally *T, vf_fp_workspace *w, vf_shape_table *tab,
+                        double vstar, double eta_in, double eta_mb, double shear) {
+  vf_model *m = model_at(tab, vstar, eta_in, eta_mb, shear);
   char tag[96];
   snprintf(tag, sizeof tag, "V* %.2f eta_in %.4g eta_mb %.4g shear %.4g", vstar, eta_in,
            eta_mb, shear);
   vf_fixed_point fp[VF_FP_MAX_POINTS];
   size_t n = 0;
-  st = vf_fp_find(w, m, fp, VF_FP_MAX_POINTS, &n);
+  int st = vf_fp_find(w, m, fp, VF_FP_MAX_POINTS, &n);
   check_true(T, st == VF_SUCCESS && n >= 1, "%s: find ok, %zu points", tag, n);
   for (size_t i = 0; i < n; i++) check_point(T, m, &fp[i], tag);
   for (size_t i = 1; i < n; i++)
@@ -194,13 +200,7 @@ static double min_sep(const vf_fixed_point *fp, size_t n, size_t *ia) {
 /* A fold in shear (3 -> 1 points), located by bisection on the count; then
  * parameters just before it where the merging pair is ~1e-6 apart. */
 static void check_near_tangent(check_tally *T, vf_fp_workspace *w, vf_shape_table *tab) {
-  vf_params p;
-  vf_params_default(&p);
-  p.vstar = 0.78;
-  p.eta_in = 2.385;
-  p.shear = 1.0;
-  int st;
-  vf_model *m = vf_model_alloc(tab, &p, &st);
+  vf_model *m = model_at(tab, 0.78, 2.385, 0.0, 1.0);
   vf_fixed_point fp[VF_FP_MAX_POINTS];
   double lo = 0.5, hi = 2.0;
   check_true(T, count_at(w, m, lo, fp) == 3 && count_at(w, m, hi, fp) == 1,
@@ -253,13 +253,7 @@ static void rk4(const vf_model *m, double y[2], double dt, int nsteps) {
 }
 
 static void check_integration(check_tally *T, vf_fp_workspace *w, vf_shape_table *tab) {
-  vf_params p;
-  vf_params_default(&p);
-  p.vstar = 0.78;
-  p.eta_in = 2.385;
-  p.shear = 0.37;
-  int st;
-  vf_model *m = vf_model_alloc(tab, &p, &st);
+  vf_model *m = model_at(tab, 0.78, 2.385, 0.0, 0.37);
   vf_fixed_point fp[VF_FP_MAX_POINTS];
   size_t n;
   vf_fp_find(w, m, fp, VF_FP_MAX_POINTS, &n);
@@ -580,6 +574,58 @@ static void check_edges(check_tally *T, vf_fp_workspace *w, vf_shape_table *t78,
   vf_model_free(m);
 }
 
+/* Series of 128 samples and more (cosines read from the strided table)
+ * and of 16..64 (tabulated matrices) find the same points: both readings of
+ * the Chebyshev transform are the same sums. */
+static void check_untabulated(check_tally *T, vf_fp_workspace *w, vf_shape_table *tab) {
+  vf_fp_params par;
+  vf_fp_params_default(&par);
+  par.cheb_min_points = 128;
+  vf_fp_workspace *big = vf_fp_alloc(&par);
+  const double shears[3] = {0.37, 2.385, 93.7};
+  for (int k = 0; k < 3 && big; k++) {
+    vf_model *m = model_at(tab, 0.78, 2.385, 0.0, shears[k]);
+    vf_fixed_point a[VF_FP_MAX_POINTS], b[VF_FP_MAX_POINTS];
+    size_t na = 0, nb = 0;
+    int sa = vf_fp_find(w, m, a, VF_FP_MAX_POINTS, &na);
+    int sb = vf_fp_find(big, m, b, VF_FP_MAX_POINTS, &nb);
+    double worst = 0;
+    for (size_t i = 0; i < na && na == nb; i++)
+      worst = fmax(worst, fmax(fabs(a[i].s - b[i].s), fabs(wrap(a[i].theta - b[i].theta))));
+    check_true(T, sa == VF_SUCCESS && sb == VF_SUCCESS && na == nb && na >= 1 && worst < 1e-12,
+               "128-sample series at shear %g: %zu points as with 16..64 (%zu), within %.2g",
+               shears[k], nb, na, worst);
+    vf_model_free(m);
+  }
+  check_true(T, big != NULL, "workspace with cheb_min_points 128 allocated");
+  vf_fp_free(big);
+}
+
+/* A polish from a root, then from the same start after the model changed,
+ * is the polish of a fresh workspace bit for bit (nothing computed for the
+ * previous model at that point is reused). */
+static void check_polish_restart(check_tally *T, vf_fp_workspace *w, vf_shape_table *tab) {
+  vf_model *m = model_at(tab, 0.78, 2.385, 0.0, 0.37);
+  vf_fixed_point fp[VF_FP_MAX_POINTS], a, b;
+  size_t n = 0;
+  vf_fp_find(w, m, fp, VF_FP_MAX_POINTS, &n);
+  int same = n >= 1;
+  for (size_t i = 0; i < n; i++) {
+    double y0[2] = {fp[i].s, fp[i].theta}; /* a root of the first model */
+    vf_model_set_param(m, VF_PAR_SHEAR, 0.37);
+    int s1 = vf_fp_polish(w, m, y0, &a);
+    vf_model_set_param(m, VF_PAR_SHEAR, 0.3761);
+    int s2 = vf_fp_polish(w, m, y0, &a);
+    vf_fp_workspace *fresh = vf_fp_alloc(NULL);
+    int s3 = vf_fp_polish(fresh, m, y0, &b);
+    vf_fp_free(fresh);
+    same &= s1 == VF_SUCCESS && s2 == s3 && (s2 != VF_SUCCESS || (a.s == b.s && a.theta == b.theta &&
+                                                                  a.det == b.det && a.trace == b.trace));
+  }
+  check_true(T, same, "polish after a change of shear = a fresh workspace's (%zu starts)", n);
+  vf_model_free(m);
+}
+
 int main(void) {
   check_tally T = {0, 0};
   int st;
@@ -603,6 +649,8 @@ int main(void) {
   check_bad_input(&T, w, t78);
   check_edges(&T, w, t78, t90);
   check_sweep(&T);
+  check_untabulated(&T, w, t78);
+  check_polish_restart(&T, w, t78);
   vf_shape_table_free(t78);
   vf_shape_table_free(t85);
   vf_shape_table_free(t90);

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "model_fd.h"
 #include "vesflow/keller_skalak.h"
 #include "vesflow/model.h"
 #include "vesflow/status.h"
@@ -28,36 +29,6 @@ static vf_model *make(const vf_shape_table *tab, const case_t *c) {
   p.f3 = c->f3;
   int st;
   return vf_model_alloc(tab, &p, &st);
-}
-
-/* Richardson-extrapolated central difference of the rhs along y_j. */
-static void fd_column(const vf_model *m, const double y[2], int j, double h, double col[2]) {
-  double yp[2], ym[2], f1[2], f2[2], d[2][2];
-  for (int r = 0; r < 2; r++) {
-    double hh = r ? h / 2 : h;
-    memcpy(yp, y, sizeof yp);
-    memcpy(ym, y, sizeof ym);
-    yp[j] += hh;
-    ym[j] -= hh;
-    vf_model_rhs(m, yp, f1);
-    vf_model_rhs(m, ym, f2);
-    for (int i = 0; i < 2; i++) d[r][i] = (f1[i] - f2[i]) / (2 * hh);
-  }
-  for (int i = 0; i < 2; i++) col[i] = (4 * d[1][i] - d[0][i]) / 3;
-}
-
-/* Row-wise relative error of J against differences. */
-static double jac_error(const vf_model *m, const double y[2], double h) {
-  double J[4], c0[2], c1[2];
-  vf_model_jac(m, y, J);
-  fd_column(m, y, 0, h, c0);
-  fd_column(m, y, 1, h, c1);
-  double fd[4] = {c0[0], c1[0], c0[1], c1[1]}, worst = 0;
-  for (int i = 0; i < 2; i++) {
-    double scale = fmax(fabs(fd[2 * i]), fabs(fd[2 * i + 1])) + 1e-12;
-    for (int j = 0; j < 2; j++) worst = fmax(worst, fabs(J[2 * i + j] - fd[2 * i + j]) / scale);
-  }
-  return worst;
 }
 
 /* Parameter derivative by differences (one-sided third order at 0). */
@@ -104,7 +75,7 @@ static void derivatives(check_tally *t, const vf_shape_table *tab, const case_t 
   for (size_t k = 0; k < sizeof sf / sizeof sf[0]; k++) {
     for (int l = 0; l < 4; l += 3 - (int)(k % 2)) {
       double y[2] = {sf[k] * sm, th[l]};
-      check_le(t, jac_error(m, y, 1e-5 * sm), 2e-8, "V* %.2f eta_in %g: J vs differences at s/s_max %+g, theta %g",
+      check_le(t, model_jac_error(m, y, 1e-5 * sm), 2e-8, "V* %.2f eta_in %g: J vs differences at s/s_max %+g, theta %g",
                c->vstar, c->eta_in, sf[k], th[l]);
       for (int q = 0; q < 3; q++)
         check_le(t, dparam_error(m, y, (vf_param_id)q), 2e-8,

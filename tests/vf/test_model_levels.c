@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "model_fd.h"
 #include "vesflow/energy.h"
 #include "vesflow/geometry.h"
 #include "vesflow/keller_skalak.h"
@@ -29,34 +30,6 @@ static vf_model *make(const vf_shape_table *tab, vf_model_level level, vf_fricti
   p.shear = shear;
   int st;
   return vf_model_alloc(tab, &p, &st);
-}
-
-/* Richardson-extrapolated central difference of the rhs along y_j. */
-static void fd_column(const vf_model *m, const double y[2], int j, double h, double col[2]) {
-  double d[2][2];
-  for (int r = 0; r < 2; r++) {
-    double hh = r ? h / 2 : h, yp[2] = {y[0], y[1]}, ym[2] = {y[0], y[1]}, f1[2], f2[2];
-    yp[j] += hh;
-    ym[j] -= hh;
-    vf_model_rhs(m, yp, f1);
-    vf_model_rhs(m, ym, f2);
-    for (int i = 0; i < 2; i++) d[r][i] = (f1[i] - f2[i]) / (2 * hh);
-  }
-  for (int i = 0; i < 2; i++) col[i] = (4 * d[1][i] - d[0][i]) / 3;
-}
-
-/* Worst error of J relative to the row's size. */
-static double jac_error(const vf_model *m, const double y[2]) {
-  double J[4], c0[2], c1[2];
-  if (vf_model_jac(m, y, J) != VF_SUCCESS) return INFINITY;
-  fd_column(m, y, 0, 1e-4, c0);
-  fd_column(m, y, 1, 1e-4, c1);
-  double fd[4] = {c0[0], c1[0], c0[1], c1[1]}, worst = 0;
-  for (int i = 0; i < 2; i++) {
-    double scale = fmax(fabs(fd[2 * i]), fabs(fd[2 * i + 1])) + 1e-12;
-    for (int j = 0; j < 2; j++) worst = fmax(worst, fabs(J[2 * i + j] - fd[2 * i + j]) / scale);
-  }
-  return worst;
 }
 
 /* Worst error of d f/d p against a central difference in the parameter. */
@@ -121,7 +94,7 @@ static void check_derivatives(check_tally *t, const vf_shape_table *tab) {
       for (int i = 0; i < 4; i++)
         for (int k = 0; k < 3; k++) {
           double y[2] = {fr_s[i] * sm, th[k]};
-          worst_j = fmax(worst_j, jac_error(m, y));
+          worst_j = fmax(worst_j, model_jac_error(m, y, 1e-4));
           worst_p = fmax(worst_p, dparam_error(m, y));
         }
       check_le(t, worst_j, 1e-7, "%s, friction %s: Jacobian vs differences", names[lv],

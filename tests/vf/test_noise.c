@@ -18,6 +18,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "model_setup.h"
 #include "vesflow/classify.h"
 #include "vesflow/dynamics.h" /* vf_reset_rule */
 #include "vesflow/noise.h"
@@ -38,13 +39,10 @@ static double kurtosis(const double *x, size_t n) {
 int main(void) {
   check_tally T = {0, 0};
   int st;
-  vf_shape_table *t = vf_shape_table_alloc(0.78, NULL, &st);
+  vf_shape_table *t;
   vf_params p;
-  vf_params_default(&p);
-  p.eta_mb = 2.9;
-  p.shear = 1.8;
   /* deterministic reference from the classification */
-  vf_model *m = vf_model_alloc(t, &p, &st);
+  vf_model *m = setup_model(0.78, 2.9, 1.8, &t, &p);
   vf_classify_workspace *w = vf_classify_alloc(m, NULL, &st);
   double a0, th0;
   vf_attractor det;

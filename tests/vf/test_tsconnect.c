@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "model_setup.h"
 #include "vesflow/classify.h"
 #include "vesflow/fixed_points.h"
 #include "vesflow/status.h"
@@ -195,14 +196,20 @@ static void check_curve(check_tally *T, vf_tsc_workspace *w, double g10) {
              vf_tsc_stop_name(vf_tsc_curve_stop(c)));
   vf_model *m = vf_tsc_model(w);
   double gmax = 0;
-  for (size_t i = 0; i < n; i++) {
+  for (size_t i = 0; i + 1 < n; i++) { /* the last point: the end (G_f = 0) */
     vf_model_set_param(m, VF_PAR_ETA_MB, q[i].visc);
     vf_model_set_param(m, VF_PAR_SHEAR, q[i].shear);
     vf_tsc_eval_info info;
     vf_tsc_eval(w, &info);
     gmax = fmax(gmax, fabs(info.G));
   }
-  check_le(T, gmax, 1e-10, "|G| at every curve point");
+  check_le(T, gmax, 1e-10, "|G| at every traced curve point");
+  vf_tsc_end_result e;
+  vf_tsc_eval_info info;
+  int se = vf_tsc_curve_end(c, &e);
+  if (!se) se = vf_tsc_eval_fold(w, VF_PAR_ETA_MB, &e.fold, &info);
+  check_true(T, se == VF_SUCCESS && fabs(info.G) <= 1e-10,
+             "last point: the located end, G_f = %.3g there", se ? NAN : info.G);
   size_t mid = n / 2;
   vf_model_set_param(m, VF_PAR_ETA_MB, q[mid].visc);
   vf_tsc_params tp;
@@ -243,13 +250,10 @@ static int n_stable_at(vf_model *m, vf_fp_workspace *fw, double visc, double she
   return n;
 }
 
-/* The traced end (ve, ge) against the line's end on the saddle-node curve.
- * Just outside the fold W^u(S+) passes the ghost of the vanished pair in a
- * time ~ (visc - visc_fold)^(-1/2), so with the default cap_strain G stops
- * being defined a little before the fold; with a larger cap the line
- * continues to the fold viscosity (found here by bisection on the number
- * of stable states) and its shear there is the traced end's to the
- * tracer's step. */
+/* The curve's last point (ve, ge), the located end, against the fold found
+ * here by bisection on the number of stable states at ge, and against the
+ * line continued (cap_strain raised past the ghost passage time ~ (visc -
+ * visc_fold)^(-1/2)) to 2e-6 outside that fold. */
 static void check_end_on_fold(check_tally *T, vf_tsc_workspace *w,
                               vf_fp_workspace *fw, double ve, double ge) {
   vf_model *m = vf_tsc_model(w);
@@ -259,16 +263,16 @@ static void check_end_on_fold(check_tally *T, vf_tsc_workspace *w,
     if (n_stable_at(m, fw, mid, ge) > 0) in = mid;
     else out = mid;
   }
-  check_true(T, ve > out && ve - out < 2e-4,
-             "traced end eta_mb %.7f lies outside the fold %.7f by %.2g < 2e-4",
-             ve, out, ve - out);
+  check_close(T, ve, out, 2e-9, 0,
+              "curve's end eta_mb %.10f on the fold (bisected on stable states) %.10f",
+              ve, out);
   vf_tsc_params tp;
   vf_tsc_params_default(&tp);
   tp.cap_strain = 5e4; /* the ghost passage at 2e-6 outside: ~1e4 strain */
   vf_model_set_param(m, VF_PAR_ETA_MB, out * (1 + 2e-6));
   double g_fold = locate(w, &tp, 0.99 * ge, 1.01 * ge, 0);
-  check_close(T, g_fold, ge, 1e-4, 0,
-              "line at the fold (eta_mb %.7f, cap 5e4 strain) = traced end", out);
+  check_close(T, g_fold, ge, 1e-5, 0,
+              "line 2e-6 outside the fold (eta_mb %.7f, cap 5e4 strain) = the end", out);
   vf_tsc_params_default(&tp);
   vf_tsc_set_params(w, &tp);
 }
@@ -297,12 +301,9 @@ static void check_bad_input(check_tally *T, vf_tsc_workspace *w) {
 int main(void) {
   check_tally T = {0, 0};
   int st;
-  vf_shape_table *t = vf_shape_table_alloc(0.78, NULL, &st);
+  vf_shape_table *t;
   vf_params p;
-  vf_params_default(&p);
-  p.eta_mb = 10.0;
-  p.shear = 11.0;
-  vf_model *m = vf_model_alloc(t, &p, &st);
+  vf_model *m = setup_model(0.78, 10.0, 11.0, &t, &p);
   vf_tsc_workspace *w = vf_tsc_alloc(m, NULL, &st);
   vf_classify_workspace *cw = vf_classify_alloc(m, NULL, &st);
   check_expansion(&T, m);

@@ -9,7 +9,9 @@
  * be monotone (no turning point inside the box), and at 8 viscosities
  * spread over its range the located connection must lie inside the
  * bisection's bracket widened by its tolerance (1e-4), and within 0.02 of
- * the traced polyline in (visc, ln shear) (its chords). */
+ * the traced polyline in (visc, ln shear) (its chords).  The low end is the
+ * end located on the saddle-node curve: a fold point, and the limit of the
+ * connection located just outside it. */
 #include <math.h>
 #include <stdio.h>
 
@@ -35,6 +37,47 @@ static double polyline_distance(const vf_tsc_point *q, size_t n, double v,
     best = fmin(best, hypot(v - ax - f * dx, u - ay - f * dy));
   }
   return best;
+}
+
+/* The located end of the low half (c): on a fold (det J / |J|^2 at E), and
+ * the connection located by Brent at visc_fold + d outside, d = 8e-4,
+ * 4e-4, 2e-4 (cap raised past the ghost passage), extrapolated to d = 0 by
+ * Richardson for an error c1 d + c2 d^2: the end's shear. */
+static void check_end(check_tally *T, const plane_case *pc, vf_tsc_workspace *w,
+                      const vf_tsc_curve *c, const char *pl) {
+  vf_tsc_end_result e;
+  int st = vf_tsc_curve_end(c, &e);
+  size_t n = vf_tsc_curve_npoints(c);
+  check_true(T, st == VF_SUCCESS && n >= 2, "V* %.2f %s: end located (%.12f, %.12f)",
+             pc->vstar, pl, e.fold.visc, e.fold.shear);
+  if (st || n < 2) return;
+  vf_model *m = vf_tsc_model(w);
+  int out = vf_tsc_curve_points(c)[n - 2].visc > e.fold.visc ? 1 : -1;
+  vf_model_set_param(m, pc->which, e.fold.visc);
+  vf_model_set_param(m, VF_PAR_SHEAR, e.fold.shear);
+  double y[2] = {e.fold.s, e.fold.theta}, J[4];
+  vf_model_jac(m, y, J);
+  double nrm = J[0] * J[0] + J[1] * J[1] + J[2] * J[2] + J[3] * J[3];
+  check_le(T, fabs(J[0] * J[3] - J[1] * J[2]) / nrm, 1e-9,
+           "V* %.2f %s: det J / |J|^2 at the end's equilibrium", pc->vstar, pl);
+  vf_tsc_params tp;
+  vf_tsc_params_default(&tp);
+  tp.cap_strain = 5e4;
+  vf_tsc_set_params(w, &tp);
+  double g[3];
+  for (int k = 0; k < 3 && !st; k++) {
+    vf_model_set_param(m, pc->which, e.fold.visc + out * 8e-4 / (1 << k));
+    vf_tsc_locate_result r;
+    st = vf_tsc_locate(w, 0.98 * e.fold.shear, 1.02 * e.fold.shear, 0, &r, NULL, 0);
+    g[k] = log(r.shear);
+  }
+  double g0 = exp((8 * g[2] - 6 * g[1] + g[0]) / 3);
+  check_true(T, st == VF_SUCCESS && fabs(g0 - e.fold.shear) <= 1e-9 * e.fold.shear,
+             "V* %.2f %s: the connection 8e-4, 4e-4, 2e-4 outside, extrapolated, "
+             "%.12f = the end's shear (%.2g)", pc->vstar, pl, g0,
+             fabs(g0 - e.fold.shear) / e.fold.shear);
+  vf_tsc_params_default(&tp);
+  vf_tsc_set_params(w, &tp);
 }
 
 static void check_plane(check_tally *T, const plane_case *pc) {
@@ -67,6 +110,7 @@ static void check_plane(check_tally *T, const plane_case *pc) {
              "V* %.2f %s: low end at the tank-treading boundary (%s), high end "
              "on the box (%s)", pc->vstar, pl, vf_tsc_stop_name(stops[0]),
              vf_tsc_stop_name(stops[1]));
+  check_end(T, pc, w, c[0], pl);
   /* one polyline, low end first */
   size_t n0 = vf_tsc_curve_npoints(c[0]), n1 = vf_tsc_curve_npoints(c[1]), n = 0;
   vf_tsc_point q[2 * 802];

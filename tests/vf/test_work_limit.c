@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "model_setup.h"
 #include "vesflow/classify.h"
 #include "vesflow/dynamics.h"
 #include "vesflow/status.h"
@@ -138,13 +139,9 @@ static void sweep_limit(check_tally *T, const vf_shape_table *t,
 
 int main(void) {
   check_tally T = {0, 0};
-  int st;
-  vf_shape_table *t = vf_shape_table_alloc(0.78, NULL, &st);
+  vf_shape_table *t;
   vf_params p;
-  vf_params_default(&p);
-  p.eta_mb = 2.9;
-  p.shear = 3.1;
-  vf_model *m = vf_model_alloc(t, &p, &st);
+  vf_model *m = setup_model(0.78, 2.9, 3.1, &t, &p);
   trajectory_limit(&T, m);
   classify_limit(&T, m);
   sweep_limit(&T, t, &p);

@@ -10,6 +10,7 @@ set xlabel 'nu'
 set ylabel 'mu'
 set grid
 set key outside bottom center horizontal box
+set bmargin 6
 keep(c, g) = (k_ = (c || (k_prev && g == g_prev)), k_prev = c, g_prev = g, k_)
 k_prev = 0; g_prev = -1
 spec(s) = s ne '-' && s ne '' && s ne 'EP' && strstrt('|LP|H|NS|TURN1|TURN2|', '|'.s.'|') == 0

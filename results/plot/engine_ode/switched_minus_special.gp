@@ -10,7 +10,10 @@ set xlabel 'mu'
 set ylabel 'x'
 set grid
 set key outside bottom center horizontal box
-spec(s) = s ne '-' && s ne '' && s ne 'EP' && strstrt('|', '|'.s.'|') == 0
+set bmargin 6
+spec(s) = s ne '-' && s ne ''
+set key off
+set bmargin
 set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05
 plot 'switched_minus_special.tsv' using 4:(spec(strcol(1)) ? $6 : NaN) with points pt 7 ps 1.3 lc rgb '#000000' notitle, \
      'switched_minus_special.tsv' using 4:(spec(strcol(1)) ? $6 : NaN):(strcol(1)) with labels offset char 1.3,0.9 font ',12' notitle
