@@ -15,14 +15,14 @@ set bmargin 10
 keep(c, g) = (k_ = (c || (k_prev && g == g_prev)), k_prev = c, g_prev = g, k_)
 k_prev = 0; g_prev = -1
 sptype(s) = s eq '1' ? 'BT' : s eq '2' ? 'CP' : s eq '3' ? 'GH' : s eq '4' ? 'X' : s eq '6' ? 'TS' : s eq '5' || s eq 'END' ? '-' : s
-plot for [c=0:2] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'ellipsoid' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 1, column(2)) ? $7 : NaN) with lines lw 3 lc rgb '#0072b2' notitle, \
-     for [c=0:2] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'ellipsoid' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 0, column(2)) ? $7 : NaN) with lines lw 1.2 dt 2 lc rgb '#0072b2' notitle, \
+plot for [c=0:3] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'ellipsoid' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 1, column(2)) ? $7 : NaN) with lines lw 3 lc rgb '#0072b2' notitle, \
+     for [c=0:3] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'ellipsoid' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 0, column(2)) ? $7 : NaN) with lines lw 1.2 dt 2 lc rgb '#0072b2' notitle, \
      NaN with lines lw 3 lc rgb '#0072b2' title 'ellipsoid', \
-     for [c=0:2] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'qs-cubic' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 1, column(2)) ? $7 : NaN) with lines lw 3 lc rgb '#d55e00' notitle, \
-     for [c=0:2] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'qs-cubic' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 0, column(2)) ? $7 : NaN) with lines lw 1.2 dt 2 lc rgb '#d55e00' notitle, \
+     for [c=0:3] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'qs-cubic' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 1, column(2)) ? $7 : NaN) with lines lw 3 lc rgb '#d55e00' notitle, \
+     for [c=0:3] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'qs-cubic' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 0, column(2)) ? $7 : NaN) with lines lw 1.2 dt 2 lc rgb '#d55e00' notitle, \
      NaN with lines lw 3 lc rgb '#d55e00' title 'qs-cubic', \
-     for [c=0:2] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'fixed-shape' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 1, column(2)) ? $7 : NaN) with lines lw 3 lc rgb '#009e73' notitle, \
-     for [c=0:2] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'fixed-shape' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 0, column(2)) ? $7 : NaN) with lines lw 1.2 dt 2 lc rgb '#009e73' notitle, \
+     for [c=0:3] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'fixed-shape' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 1, column(2)) ? $7 : NaN) with lines lw 3 lc rgb '#009e73' notitle, \
+     for [c=0:3] '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(keep(column(2) == c && strcol(1) eq 'fixed-shape' && (strcol(3) eq 'fold' || strcol(3) eq 'hopf') && column(4) == 0, column(2)) ? $7 : NaN) with lines lw 1.2 dt 2 lc rgb '#009e73' notitle, \
      NaN with lines lw 3 lc rgb '#009e73' title 'fixed-shape', \
      NaN with lines lw 1.2 dt 2 lc rgb '#555555' title 'fold / Hopf inside', \
      '../compare_V0.78_eta-mb_qs-mb.tsv' using 6:(sptype(strcol(3)) eq 'BT' ? $7 : NaN) with points pt 5 ps 1.8 lw 2 lc rgb '#000000' title 'BT (Bogdanov-Takens)', \

@@ -13,6 +13,7 @@
 #include "cli_tsv.h"
 #include "cli_vary.h"
 #include "vesflow/boundary.h"
+#include "vesflow/figures.h"
 #include "vesflow/model.h"
 #include "vesflow/qs_cycles.h"
 #include "vesflow/status.h"
@@ -33,6 +34,7 @@ typedef struct {
   vf_bd_params bd;
   int ncurves[CMP_NLEVELS]; /* per level, for the plot */
   int ts_rows;              /* rows of qs-cubic's tumbling-to-swinging line */
+  int ts_rows_ellipsoid;    /* rows of the ellipsoid's (the connection) */
 } cmp_options;
 
 static int parse_compare(const cli_command *self, int argc, char **argv, cmp_options *o) {
@@ -92,7 +94,10 @@ static int write_header(cli_tsv *w, const cmp_options *o) {
                             "points of each level (kind BT, CP, GH, X, END; curve = its curve); "
                             "qs-harmonic: kind limit, its closed-form limit A1 = alpha_max; "
                             "qs-cubic: kind ts, its tumbling-to-swinging line (the cycle through "
-                            "alpha_D = 0, label UZ at the located seed), plane eta-in:shear only");
+                            "alpha_D = 0, label UZ at the located seed), plane eta-in:shear only; "
+                            "ellipsoid: kind ts, the connection of tsconnect.h continued as by "
+                            "tsline and phase-diagram (label END at its located end on the "
+                            "tank-treading boundary)");
   bad |= cli_tsv_comment(w, "visc = eta_in* or eta_mb* of the plane; boundary 1 where the segment "
                             "bounds tank-treading; alpha_D, theta of the bifurcating fixed point");
   bad |= cli_tsv_columns(w, cmp_columns, CMP_NCOL);
@@ -221,6 +226,47 @@ static int write_ts_line(const cli_command *self, cmp_options *o, const vf_shape
   return q ? code : CLI_EXIT_NUMERIC;
 }
 
+/* The ellipsoid's tumbling-to-swinging line: line 2 of the phase diagram
+ * (figures.h vf_pd_compute: the connection of tsconnect.h seeded and
+ * continued as `vesflow tsline` does) in the same box, as kind "ts" rows.
+ * 0 written (no line in the box writes nothing), else the exit code. */
+static int write_ellipsoid_ts(const cli_command *self, cmp_options *o,
+                              const vf_shape_table *table, cli_tsv *w) {
+  vf_pd_params pd;
+  vf_pd_params_default(&pd);
+  pd.plane = (vf_bd_plane)o->plane;
+  pd.fixed_visc = o->plane == VF_BD_PLANE_ETA_IN ? o->params.eta_mb : o->params.eta_in;
+  pd.visc_lo = o->bd.visc_lo, pd.visc_hi = o->bd.visc_hi;
+  pd.shear_lo = o->bd.shear_lo, pd.shear_hi = o->bd.shear_hi;
+  pd.f3 = o->params.f3, pd.friction = o->params.friction;
+  pd.alpha_reset = 0.0; /* no reading line */
+  vf_fig_table *t = NULL;
+  size_t n_failed = 0;
+  int next = 0;
+  char msg[256] = "";
+  int st = vf_pd_compute(table, &pd, 0, &next, &t, &n_failed, msg, sizeof msg);
+  int bad = 0, curve = o->ncurves[VF_MODEL_ELLIPSOID];
+  size_t n = t ? vf_fig_table_nrow(t) : 0, col_line = t ? (size_t)vf_fig_table_col(t, "line") : 0;
+  for (size_t i = 0; i < n && !bad; i++) {
+    if (vf_fig_table_get(t, i, col_line) != 2) continue;
+    int end = vf_fig_table_get(t, i, (size_t)vf_fig_table_col(t, "label")) == VF_TSC_STOP_UNDEFINED;
+    cli_tsv_cell row[CMP_NCOL] = {
+        cli_tsv_word("ellipsoid"), cli_tsv_num(curve), cli_tsv_word("ts"), cli_tsv_num(0),
+        cli_tsv_word(end ? "END" : "-"),
+        cli_tsv_num(vf_fig_table_get(t, i, (size_t)vf_fig_table_col(t, "visc"))),
+        cli_tsv_num(vf_fig_table_get(t, i, (size_t)vf_fig_table_col(t, "shear"))),
+        cli_tsv_num(0), cli_tsv_word("-")};
+    bad = cli_tsv_row_cells(w, row);
+    o->ts_rows_ellipsoid++;
+  }
+  vf_fig_table_free(t);
+  if (bad) cli_error(self, "%s", cli_tsv_message(w));
+  else if (st != VF_SUCCESS)
+    cli_error(self, "ellipsoid tumbling-to-swinging line: %s (%s); the rows traced so far are "
+              "written", vf_strerror(st), msg);
+  return bad || st != VF_SUCCESS ? CLI_EXIT_NUMERIC : CLI_EXIT_OK;
+}
+
 /* One level: its boundary traced and written.  Exit code of the level. */
 static int run_level(const cli_command *self, cmp_options *o, const vf_shape_table *table,
                      int level, cli_tsv *w) {
@@ -249,6 +295,10 @@ static int run_level(const cli_command *self, cmp_options *o, const vf_shape_tab
   }
   if (level == VF_MODEL_QS_CUBIC && o->plane == VF_BD_PLANE_ETA_IN) {
     int c = write_ts_line(self, o, table, w);
+    if (c != CLI_EXIT_OK) code = c;
+  }
+  if (level == VF_MODEL_ELLIPSOID) {
+    int c = write_ellipsoid_ts(self, o, table, w);
     if (c != CLI_EXIT_OK) code = c;
   }
   vf_bd_free(bw);
@@ -285,6 +335,14 @@ static void write_plot(FILE *fp, size_t dlen, int cairo, const void *ctx) {
     fprintf(fp, " using (strcol(1) eq '%s' && (strcol(3) eq 'BT' || strcol(3) eq 'CP' || "
                 "strcol(3) eq 'GH') ? $6 : NaN):7 with points pt 7 ps 1.2 lc rgb '%s' notitle",
             cli_model_names[lv], colours[lv]);
+    first = 0;
+  }
+  if (o->ts_rows_ellipsoid > 0) {
+    fprintf(fp, "%s", first ? "" : ", \\\n     ");
+    cli_plot_gp_string(fp, cp->data);
+    fprintf(fp, " using (strcol(1) eq 'ellipsoid' && strcol(3) eq 'ts' ? $6 : NaN):7 with lines "
+                "lw 2 dt 2 lc rgb '%s' title 'ellipsoid tumbling-swinging'",
+            colours[VF_MODEL_ELLIPSOID]);
     first = 0;
   }
   if (o->ts_rows > 0) {
