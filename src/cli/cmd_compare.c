@@ -311,6 +311,18 @@ typedef struct {
   const char *data; /* the table's name as seen from the PNG */
 } cmp_plot;
 
+/* One level's tumbling-to-swinging rows (kind ts) as a dashed line; 0
+ * (the next element is not the first). */
+static int plot_ts_line(FILE *fp, const cmp_plot *cp, int first, int level,
+                        const char *colour) {
+  fprintf(fp, "%s", first ? "" : ", \\\n     ");
+  cli_plot_gp_string(fp, cp->data);
+  fprintf(fp, " using (strcol(1) eq '%s' && strcol(3) eq 'ts' ? $6 : NaN):7 with lines "
+              "lw 2 dt 2 lc rgb '%s' title '%s tumbling-swinging'",
+          cli_model_names[level], colour, cli_model_names[level]);
+  return 0;
+}
+
 /* Boundary segments of each level, one colour per level; special points. */
 static void write_plot(FILE *fp, size_t dlen, int cairo, const void *ctx) {
   const cmp_plot *cp = ctx;
@@ -337,22 +349,10 @@ static void write_plot(FILE *fp, size_t dlen, int cairo, const void *ctx) {
             cli_model_names[lv], colours[lv]);
     first = 0;
   }
-  if (o->ts_rows_ellipsoid > 0) {
-    fprintf(fp, "%s", first ? "" : ", \\\n     ");
-    cli_plot_gp_string(fp, cp->data);
-    fprintf(fp, " using (strcol(1) eq 'ellipsoid' && strcol(3) eq 'ts' ? $6 : NaN):7 with lines "
-                "lw 2 dt 2 lc rgb '%s' title 'ellipsoid tumbling-swinging'",
-            colours[VF_MODEL_ELLIPSOID]);
-    first = 0;
-  }
-  if (o->ts_rows > 0) {
-    fprintf(fp, "%s", first ? "" : ", \\\n     ");
-    cli_plot_gp_string(fp, cp->data);
-    fprintf(fp, " using (strcol(1) eq 'qs-cubic' && strcol(3) eq 'ts' ? $6 : NaN):7 with lines "
-                "lw 2 dt 2 lc rgb '%s' title 'qs-cubic tumbling-swinging'",
-            colours[VF_MODEL_QS_CUBIC]);
-    first = 0;
-  }
+  if (o->ts_rows_ellipsoid > 0)
+    first = plot_ts_line(fp, cp, first, VF_MODEL_ELLIPSOID, colours[VF_MODEL_ELLIPSOID]);
+  if (o->ts_rows > 0)
+    first = plot_ts_line(fp, cp, first, VF_MODEL_QS_CUBIC, colours[VF_MODEL_QS_CUBIC]);
   if (first) fprintf(fp, "NaN notitle");
   fprintf(fp, "\nset output\n");
 }

@@ -18,6 +18,7 @@
 #include <stdio.h>
 
 #include "../check.h"
+#include "classify_tight.h"
 #include "model_rk4.h"
 #include "vesflow/classify.h"
 #include "vesflow/cycles.h"
@@ -166,14 +167,9 @@ static void against_integration(check_tally *T, const vf_shape_table *t, vf_para
   else p.eta_mb = r->param;
   int st;
   vf_model *m = vf_model_alloc(t, &p, &st);
-  vf_classify_params cp;
-  vf_classify_params_default(&cp);
-  cp.int_rtol = 1e-12, cp.int_atol = 1e-14, cp.period_rtol = 1e-11;
-  vf_classify_workspace *cw = vf_classify_alloc(m, &cp, &st);
   vf_attractor a;
   double a0, th0;
-  vf_coexist_initial(m, 0, &a0, &th0);
-  st = vf_classify(cw, a0, th0, &a);
+  st = classify_tight(m, &a, &a0, &th0);
   check_true(T, st == VF_SUCCESS && a.kind == (kind == VF_CYC_TUMBLING ? VF_ATTR_TUMBLING
                                                                        : VF_ATTR_SWINGING_SMOOTH),
              "%s: integration settles on a %s cycle (%s)", what, vf_cycles_kind_name(kind),
@@ -184,7 +180,6 @@ static void against_integration(check_tally *T, const vf_shape_table *t, vf_para
             &murk);
   check_close(T, r->period, Trk, 1e-6, 0, "%s: period = RK4 return time", what);
   check_close(T, r->mu, murk, 1e-6, 1e-9, "%s: multiplier = exp(int tr J dt) along RK4", what);
-  vf_classify_free(cw);
   vf_model_free(m);
   vf_cycles_free(w);
 }

@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "../check.h"
+#include "classify_tight.h"
 #include "cont/cont_po_shoot.h"
 #include "vesflow/classify.h"
 #include "vesflow/cycles.h"
@@ -122,14 +123,9 @@ static void near_the_end(check_tally *T, const vf_shape_table *t) {
   p.shear = r->param;
   int st;
   vf_model *m = vf_model_alloc(t, &p, &st);
-  vf_classify_params cp;
-  vf_classify_params_default(&cp);
-  cp.int_rtol = 1e-12, cp.int_atol = 1e-14, cp.period_rtol = 1e-11;
-  vf_classify_workspace *cw = vf_classify_alloc(m, &cp, &st);
   vf_attractor a;
   double a0, th0;
-  vf_coexist_initial(m, 0, &a0, &th0);
-  st = vf_classify(cw, a0, th0, &a);
+  st = classify_tight(m, &a, &a0, &th0);
   check_true(T, st == VF_SUCCESS && a.kind == VF_ATTR_TUMBLING,
              "shear %.12g: integration tumbles (%s)", r->param, vf_attractor_name(a.kind));
   check_close(T, r->period, a.period, 1e-9, 0, "alpha_min 1.9e-8: period = vf_classify's");
@@ -142,7 +138,6 @@ static void near_the_end(check_tally *T, const vf_shape_table *t) {
   check_true(T, fabs(rs->mu - mus) > 1e-3 && fabs(r->mu - mu) < 1e-3 * fabs(rs->mu - mus),
              "the s chart's multiplier at alpha_min %.2g is off by %.3g (regular: %.2g at "
              "1.9e-8)", rs->alpha_min, rs->mu - mus, r->mu - mu);
-  vf_classify_free(cw);
   vf_model_free(m);
   vf_cycles_free(w);
   vf_cycles_free(ws);
