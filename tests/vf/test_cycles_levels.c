@@ -56,8 +56,8 @@ static void check_case(check_tally *T, const vf_shape_table *tab, vf_params p,
   check_true(T, st == VF_SUCCESS && cy.winding == c->winding,
              "%s: qs_cycles cycle, winding %d (got %d)", c->what, c->winding, cy.winding);
   if (st != VF_SUCCESS) return;
-  check_close(T, r.period, cy.T, 1e-8, 0, "%s: period (tau) = qs_cycles'", c->what);
-  check_close(T, r.mu, cy.mu, 1e-7, 1e-9, "%s: multiplier = qs_cycles'", c->what);
+  check_close(T, r.period, cy.T, 1e-10, 0, "%s: period (tau) = qs_cycles'", c->what);
+  check_close(T, r.mu, cy.mu, 1e-9, 1e-12, "%s: multiplier = qs_cycles'", c->what);
   check_true(T, r.winding == c->winding, "%s: winding %d", c->what, r.winding);
 }
 
